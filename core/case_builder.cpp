@@ -1,0 +1,130 @@
+#include "core/case_builder.hpp"
+
+#include "core/equation_of_state.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <vector>
+
+namespace mixsph {
+
+int SimulationParams::wall_layers() const {
+    if (resolution.wall_layers > 0) return resolution.wall_layers;
+    return static_cast<int>(std::ceil(2.0 * h() / resolution.dx - 1e-9));
+}
+
+double reference_water_surface(const SimulationParams& p) {
+    switch (p.kind) {
+    case CaseKind::DamBreak:
+        return std::max(p.column.height, p.tank.water_depth);
+    case CaseKind::HydrostaticTank:
+        return p.tank.water_depth;
+    }
+    return p.tank.water_depth;
+}
+
+CellGrid domain_grid(const SimulationParams& p) {
+    const double wall = p.wall_layers() * p.resolution.dx;
+    const double margin = 2.0 * p.h();
+    return CellGrid(-wall - margin, -wall - margin, p.tank.length + wall + margin,
+                    p.tank.height + margin, 2.0 * p.h() / kReach);
+}
+
+namespace {
+
+struct Point {
+    double x, y;
+};
+
+/// Lattice points at ((i + 1/2) dx, (j + 1/2) dx) inside [x0, x1) x [y0, y1).
+void lattice(double x0, double x1, double y0, double y1, double dx, std::vector<Point>& out) {
+    const long i0 = std::lround(x0 / dx), i1 = std::lround(x1 / dx);
+    const long j0 = std::lround(y0 / dx), j1 = std::lround(y1 / dx);
+    for (long j = j0; j < j1; ++j)
+        for (long i = i0; i < i1; ++i)
+            out.push_back({(i + 0.5) * dx, (j + 0.5) * dx});
+}
+
+void build_walls(const SimulationParams& p, WallParticles& w) {
+    const double dx = p.resolution.dx;
+    const int layers = p.wall_layers();
+    const double L = p.tank.length, H = p.tank.height;
+    const double t = layers * dx;
+    std::vector<Point> pts;
+    lattice(-t, L + t, -t, 0.0, dx, pts); // floor, corners included
+    lattice(-t, 0.0, 0.0, H, dx, pts);    // left wall
+    lattice(L, L + t, 0.0, H, dx, pts);   // right wall
+    w.resize(pts.size());
+    const double m = p.water.density * dx * dx;
+    for (std::size_t k = 0; k < pts.size(); ++k) {
+        w.x[k] = pts[k].x;
+        w.y[k] = pts[k].y;
+        w.mass[k] = m;
+        // outward normal: away from the fluid region [0, L] x [0, inf)
+        const double ox = pts[k].x < 0 ? -1.0 : (pts[k].x > L ? 1.0 : 0.0);
+        const double oy = pts[k].y < 0 ? -1.0 : 0.0;
+        const double norm = std::sqrt(ox * ox + oy * oy);
+        w.nx_out[k] = ox / norm;
+        w.ny_out[k] = oy / norm;
+        w.id[k] = static_cast<std::int64_t>(k);
+    }
+}
+
+struct WaterBody {
+    double x0, x1, y0, y1; ///< extent
+    double surface;        ///< its still surface height, for the hydrostatic pressure
+};
+
+void build_water(const SimulationParams& p, const std::vector<WaterBody>& bodies,
+                 WaterParticles& wp) {
+    const double dx = p.resolution.dx;
+    const TaitEOS eos(p.water.density, p.water.sound_speed, p.water.gamma);
+    std::vector<Point> pts;
+    std::vector<double> surface;
+    for (const auto& b : bodies) {
+        const std::size_t before = pts.size();
+        lattice(b.x0, b.x1, b.y0, b.y1, dx, pts);
+        surface.insert(surface.end(), pts.size() - before, b.surface);
+    }
+    wp.resize(pts.size());
+    for (std::size_t a = 0; a < pts.size(); ++a) {
+        wp.x[a] = pts[a].x;
+        wp.y[a] = pts[a].y;
+        wp.vx[a] = wp.vy[a] = 0.0;
+        wp.phi[a] = 1.0;
+        const double p_h = p.water.density * p.numerics.gravity * (surface[a] - pts[a].y);
+        wp.rho[a] = wp.phi[a] * eos.density(p_h);
+        wp.mass[a] = wp.rho[a] * dx * dx;
+        wp.ax[a] = wp.ay[a] = wp.drho[a] = wp.dphi[a] = 0.0;
+        wp.id[a] = static_cast<std::int64_t>(a);
+    }
+}
+
+} // namespace
+
+SimulationState build_case(const SimulationParams& p) {
+    SimulationState s;
+    build_walls(p, s.walls);
+    std::vector<WaterBody> bodies;
+    const double L = p.tank.length, d = p.tank.water_depth;
+    switch (p.kind) {
+    case CaseKind::DamBreak: {
+        const double a = p.column.length, hc = p.column.height;
+        if (d >= hc) { // column fully submerged: one still body
+            bodies.push_back({0.0, L, 0.0, d, d});
+        } else {
+            bodies.push_back({0.0, a, 0.0, hc, hc});
+            if (d > 0) bodies.push_back({a, L, 0.0, d, d}); // wet bed
+        }
+        break;
+    }
+    case CaseKind::HydrostaticTank:
+        bodies.push_back({0.0, L, 0.0, d, d});
+        break;
+    }
+    build_water(p, bodies, s.water);
+    s.integrator.dt = p.numerics.dt;
+    return s;
+}
+
+} // namespace mixsph

@@ -1,0 +1,33 @@
+#include "core/cell_grid.hpp"
+
+#include <cmath>
+
+namespace mixsph {
+
+CellGrid::CellGrid(double xmin, double ymin, double xmax, double ymax, double cell_size)
+    : x0(xmin), y0(ymin), cell(cell_size), inv_cell(1.0 / cell_size) {
+    nx = std::max(1, static_cast<int>(std::ceil((xmax - xmin) / cell_size)));
+    ny = std::max(1, static_cast<int>(std::ceil((ymax - ymin) / cell_size)));
+}
+
+std::size_t sort_by_cell(const CellGrid& grid, const double* x, const double* y, std::size_t n,
+                         CellTable& table, std::vector<int>& order) {
+    const int nc = grid.num_cells();
+    table.start.assign(nc + 1, 0);
+    std::vector<int> cell(n);
+    std::size_t escaped = 0;
+    for (std::size_t i = 0; i < n; ++i) {
+        if (!grid.contains(x[i], y[i])) ++escaped;
+        cell[i] = grid.cell_of(x[i], y[i]);
+        ++table.start[cell[i] + 1];
+    }
+    for (int c = 0; c < nc; ++c)
+        table.start[c + 1] += table.start[c];
+    std::vector<int> fill(table.start.begin(), table.start.end() - 1);
+    order.resize(n);
+    for (std::size_t i = 0; i < n; ++i)
+        order[fill[cell[i]]++] = static_cast<int>(i);
+    return escaped;
+}
+
+} // namespace mixsph

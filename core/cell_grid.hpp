@@ -1,0 +1,91 @@
+#pragma once
+// Cell-linked list with particles sorted by cell (row-major), FORMULATION.md §2, §8.
+// Row-major order makes the cells of a neighbour row one contiguous index range, so a
+// neighbour loop is a few streams through memory. The sort is a stable counting
+// sort, so the neighbour order (and every floating-point sum) is a pure function of
+// the particle order before the sort: identical for any thread count or restart.
+#include "core/column.hpp"
+
+#include <cstdint>
+#include <vector>
+
+namespace mixsph {
+
+/// Cells searched on each side of a particle's cell: the cell edge is support / kReach.
+/// Smaller cells make the searched area hug the support circle (fewer wasted lanes)
+/// but add row ranges. Measured on the 20k-particle dam break, 1 thread, best of 5:
+/// kReach 1: 458, 2: 378, 3: 392 ns per particle-step.
+inline constexpr int kReach = 2;
+inline constexpr int kRows = 2 * kReach + 1;
+
+struct RowRanges {
+    int begin[kRows];
+    int end[kRows];
+};
+
+/// Grid geometry shared by every particle set (water, soil, walls).
+struct CellGrid {
+    double x0 = 0, y0 = 0; ///< lower-left corner of the domain
+    double cell = 1;       ///< cell edge, >= kernel support / kReach
+    double inv_cell = 1;
+    int nx = 1, ny = 1;
+
+    CellGrid() = default;
+    CellGrid(double xmin, double ymin, double xmax, double ymax, double cell_size);
+
+    double xmax() const { return x0 + nx * cell; }
+    double ymax() const { return y0 + ny * cell; }
+    bool contains(double x, double y) const {
+        return x >= x0 && y >= y0 && x < xmax() && y < ymax();
+    }
+    /// Cell of a point, clamped to the grid (callers check contains() for escapes).
+    int cell_of(double x, double y) const {
+        int cx = static_cast<int>((x - x0) * inv_cell);
+        int cy = static_cast<int>((y - y0) * inv_cell);
+        cx = cx < 0 ? 0 : (cx >= nx ? nx - 1 : cx);
+        cy = cy < 0 ? 0 : (cy >= ny ? ny - 1 : cy);
+        return cy * nx + cx;
+    }
+    int num_cells() const { return nx * ny; }
+};
+
+/// Where each cell's particles start in one sorted particle set.
+struct CellTable {
+    std::vector<int> start; ///< size num_cells + 1
+
+    RowRanges rows_around(const CellGrid& g, double x, double y) const {
+        const int c = g.cell_of(x, y);
+        const int cx = c % g.nx, cy = c / g.nx;
+        const int lo = cx >= kReach ? cx - kReach : 0;
+        const int hi = cx < g.nx - kReach ? cx + kReach : g.nx - 1;
+        RowRanges r;
+        for (int k = 0; k < kRows; ++k) {
+            const int row = cy - kReach + k;
+            if (row < 0 || row >= g.ny) {
+                r.begin[k] = r.end[k] = 0;
+                continue;
+            }
+            r.begin[k] = start[row * g.nx + lo];
+            r.end[k] = start[row * g.nx + hi + 1];
+        }
+        return r;
+    }
+};
+
+/// Stable counting sort of n points by cell. Fills `table` and `order` (order[new] =
+/// old index). Returns the number of points outside the grid (escaped particles).
+std::size_t sort_by_cell(const CellGrid& grid, const double* x, const double* y, std::size_t n,
+                         CellTable& table, std::vector<int>& order);
+
+/// Reorders a padded column in place by `order` (scratch is reused between calls).
+template <class Column> void permute(Column& col, const std::vector<int>& order, Column& scratch) {
+    const std::size_t n = order.size();
+    scratch.resize(col.size());
+    for (std::size_t i = 0; i < n; ++i)
+        scratch[i] = col[order[i]];
+    for (std::size_t i = n; i < col.size(); ++i)
+        scratch[i] = col[i];
+    col.swap(scratch);
+}
+
+} // namespace mixsph

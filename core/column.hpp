@@ -1,0 +1,34 @@
+#pragma once
+// Contiguous, 64-byte aligned per-particle arrays. Alignment is part of the
+// determinism contract: the pair loops work in fixed-width lane blocks, and an
+// aligned, padded array makes every block read the same memory pattern on every run.
+#include <cstddef>
+#include <cstdint>
+#include <new>
+#include <vector>
+
+namespace mixsph {
+
+template <class T, std::size_t Alignment = 64> struct AlignedAllocator {
+    using value_type = T;
+    AlignedAllocator() noexcept = default;
+    template <class U> AlignedAllocator(const AlignedAllocator<U, Alignment>&) noexcept {}
+    template <class U> struct rebind { using other = AlignedAllocator<U, Alignment>; };
+    T* allocate(std::size_t n) {
+        return static_cast<T*>(::operator new(n * sizeof(T), std::align_val_t(Alignment)));
+    }
+    void deallocate(T* p, std::size_t) noexcept {
+        ::operator delete(p, std::align_val_t(Alignment));
+    }
+    bool operator==(const AlignedAllocator&) const noexcept { return true; }
+    bool operator!=(const AlignedAllocator&) const noexcept { return false; }
+};
+
+using RealColumn = std::vector<double, AlignedAllocator<double>>;
+using IndexColumn = std::vector<std::int64_t, AlignedAllocator<std::int64_t>>;
+
+/// Lanes per block in the neighbour loops; also the padding every gathered array
+/// carries past its last particle, so a block may read past the end safely.
+inline constexpr int kLanes = 8;
+
+} // namespace mixsph

@@ -1,0 +1,40 @@
+#pragma once
+// Tait equation of state on the intrinsic water density, FORMULATION.md §3.
+#include <cmath>
+
+namespace mixsph {
+
+struct TaitEOS {
+    double rho0 = 1000; ///< reference intrinsic density, kg/m^3
+    double gamma = 7;
+    double B = 0; ///< rho0 c^2 / gamma, Pa
+    double inv_rho0 = 0;
+    double inv_gamma = 0;
+
+    TaitEOS() = default;
+    TaitEOS(double reference_density, double sound_speed, double exponent)
+        : rho0(reference_density), gamma(exponent),
+          B(reference_density * sound_speed * sound_speed / exponent),
+          inv_rho0(1.0 / reference_density), inv_gamma(1.0 / exponent) {}
+
+    double pressure(double intrinsic_density) const {
+        return B * (std::pow(intrinsic_density * inv_rho0, gamma) - 1.0);
+    }
+    /// Inverse EOS; pressures at or below -B (cavitation) are clamped to a tiny density.
+    double density(double p) const {
+        const double arg = 1.0 + p / B;
+        return rho0 * std::pow(arg > 1e-6 ? arg : 1e-6, inv_gamma);
+    }
+};
+
+/// gamma = 7 is by far the common case; an integer power is ~10x cheaper than pow().
+inline double tait_pressure_fast(const TaitEOS& eos, double intrinsic_density) {
+    if (eos.gamma == 7.0) {
+        const double r = intrinsic_density * eos.inv_rho0;
+        const double r2 = r * r;
+        return eos.B * (r2 * r2 * r2 * r - 1.0);
+    }
+    return eos.pressure(intrinsic_density);
+}
+
+} // namespace mixsph

@@ -1,0 +1,40 @@
+#pragma once
+// The one list of per-particle arrays a phase owns. Sorting, checkpoints, frames and
+// the restart tests all walk this list, so a field added to a phase cannot be
+// forgotten by any of them.
+#include "core/column.hpp"
+
+#include <string>
+#include <vector>
+
+namespace mixsph {
+
+enum class FieldRole {
+    State,      ///< evolved by the integrator; must survive a restart
+    BetweenStep ///< integrator memory carried from one step to the next (rates)
+};
+
+struct RealField {
+    std::string name;  ///< e.g. "position"
+    std::string units; ///< SI units, e.g. "m"
+    FieldRole role;
+    std::vector<RealColumn*> columns; ///< one column per component (SoA)
+};
+
+struct IndexField {
+    std::string name;
+    IndexColumn* column;
+};
+
+struct FieldRegistry {
+    std::vector<RealField> real;
+    std::vector<IndexField> index;
+
+    const RealField* find(const std::string& name) const {
+        for (const auto& f : real)
+            if (f.name == name) return &f;
+        return nullptr;
+    }
+};
+
+} // namespace mixsph

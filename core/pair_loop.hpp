@@ -1,0 +1,79 @@
+#pragma once
+// The neighbour loop, written once (after HOOMD-blue's evaluator pattern). A pass is
+// an evaluator struct whose operator()(j, lane, valid) accumulates one source particle
+// into per-lane sums of ONE target particle (gather only, FORMULATION.md §8). The loop
+// walks the contiguous row ranges in fixed-width lane blocks; lane sums are
+// reduced in a fixed order, so results do not depend on threads or alignment.
+#include "core/cell_grid.hpp"
+#include "core/column.hpp"
+#include "core/kernel.hpp"
+
+#include <cmath>
+
+namespace mixsph {
+
+template <int K> struct LaneSums {
+    double s[K][kLanes] = {};
+    double total(int k) const {
+        double t = 0;
+        for (int l = 0; l < kLanes; ++l)
+            t += s[k][l];
+        return t;
+    }
+};
+
+/// Geometry of one (target a, source b) pair, masked: every kernel quantity is 0 when
+/// the pair is invalid (past the range end) or outside the support.
+struct PairGeometry {
+    double rx, ry, r2, r;
+    double on; ///< 1 inside the support, else 0
+    double F;  ///< (dW/dr)/r, so grad_a W_ab = (rx, ry) F
+    double W;
+};
+
+inline PairGeometry pair_geometry(const WendlandQuintic2D& k, double xa, double ya, double xb,
+                                  double yb, bool valid) {
+    PairGeometry g;
+    g.rx = xa - xb;
+    g.ry = ya - yb;
+    g.r2 = g.rx * g.rx + g.ry * g.ry;
+    g.on = (valid && g.r2 < k.support2) ? 1.0 : 0.0;
+    g.r = std::sqrt(g.r2);
+    double q = g.r * k.inv_h;
+    q = q < 2.0 ? q : 2.0;
+    const double t = 1.0 - 0.5 * q;
+    const double t3 = t * t * t;
+    g.F = -5.0 * k.alpha_d * k.inv_h * k.inv_h * t3 * g.on;
+    g.W = k.alpha_d * t3 * t * (2.0 * q + 1.0) * g.on;
+    return g;
+}
+
+/// Runs a pair evaluator over the kRows row ranges and returns its lane-reduced sums.
+/// Eval provides `static constexpr int kSums` and a const
+/// `void pair(int j, bool valid, double (&out)[kSums])` that writes one pair's terms.
+/// The sums live in a local array so the compiler can prove they alias nothing.
+template <class Eval> inline LaneSums<Eval::kSums> gather(const RowRanges& rr, const Eval& ev) {
+    constexpr int K = Eval::kSums;
+    double acc[K][kLanes] = {}; // local, not the return slot: provably unaliased
+    const Eval e = ev;          // local copy: its pointers are loop invariants
+    for (int k = 0; k < kRows; ++k) {
+        const int end = rr.end[k];
+        for (int jb = rr.begin[k]; jb < end; jb += kLanes) {
+            const int rem = end - jb;
+#pragma omp simd
+            for (int l = 0; l < kLanes; ++l) {
+                double out[K];
+                e.pair(jb + l, l < rem, out);
+                for (int q = 0; q < K; ++q)
+                    acc[q][l] += out[q];
+            }
+        }
+    }
+    LaneSums<K> result;
+    for (int q = 0; q < K; ++q)
+        for (int l = 0; l < kLanes; ++l)
+            result.s[q][l] = acc[q][l];
+    return result;
+}
+
+} // namespace mixsph

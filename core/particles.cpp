@@ -1,0 +1,68 @@
+#include "core/particles.hpp"
+
+namespace mixsph {
+
+namespace {
+// Padding values: far away (so pairs are masked out by distance too) but finite, so
+// a masked lane never produces inf * 0 = NaN.
+constexpr double kFarAway = 1.0e15;
+
+double pad_value(const std::string& name) {
+    if (name == "position") return kFarAway;
+    if (name == "partial_density" || name == "mass" || name == "volume_fraction") return 1.0;
+    return 0.0;
+}
+} // namespace
+
+void resize_registry(FieldRegistry reg, std::size_t count) {
+    for (auto& f : reg.real)
+        for (auto* c : f.columns) {
+            c->resize(count + kLanes);
+            for (std::size_t i = count; i < c->size(); ++i)
+                (*c)[i] = pad_value(f.name);
+        }
+    for (auto& f : reg.index) {
+        f.column->resize(count + kLanes);
+        for (std::size_t i = count; i < f.column->size(); ++i)
+            (*f.column)[i] = -1;
+    }
+}
+
+FieldRegistry WaterParticles::registry() {
+    FieldRegistry r;
+    r.real = {
+        {"position", "m", FieldRole::State, {&x, &y}},
+        {"velocity", "m/s", FieldRole::State, {&vx, &vy}},
+        {"mass", "kg", FieldRole::State, {&mass}},
+        {"partial_density", "kg/m^3", FieldRole::State, {&rho}},
+        {"volume_fraction", "1", FieldRole::State, {&phi}},
+        {"acceleration", "m/s^2", FieldRole::BetweenStep, {&ax, &ay}},
+        {"partial_density_rate", "kg/m^3/s", FieldRole::BetweenStep, {&drho}},
+        {"volume_fraction_rate", "1/s", FieldRole::BetweenStep, {&dphi}},
+    };
+    r.index = {{"id", &id}};
+    return r;
+}
+
+void WaterParticles::resize(std::size_t count) {
+    n = count;
+    resize_registry(registry(), count);
+}
+
+FieldRegistry WallParticles::registry() {
+    FieldRegistry r;
+    r.real = {
+        {"position", "m", FieldRole::State, {&x, &y}},
+        {"mass", "kg", FieldRole::State, {&mass}},
+        {"normal", "1", FieldRole::State, {&nx_out, &ny_out}},
+    };
+    r.index = {{"id", &id}};
+    return r;
+}
+
+void WallParticles::resize(std::size_t count) {
+    n = count;
+    resize_registry(registry(), count);
+}
+
+} // namespace mixsph

@@ -1,0 +1,40 @@
+#pragma once
+// Per-phase particle storage: one struct of arrays per phase (ARCHITECTURE.md).
+// Every column is padded by kLanes entries past the last particle so the lane-block
+// neighbour loops can read past a range's end; padding holds finite, harmless values.
+#include "core/field_registry.hpp"
+
+#include <cstddef>
+
+namespace mixsph {
+
+/// Water particles (FORMULATION.md §1): x, v, m, partial density rho, volume
+/// fraction phi. Intrinsic density is rho / phi.
+struct WaterParticles {
+    std::size_t n = 0;
+    // state
+    RealColumn x, y, vx, vy, mass, rho, phi;
+    // between-step: rates at the end of the previous step (kick-drift-kick)
+    RealColumn ax, ay, drho, dphi;
+    IndexColumn id;
+
+    FieldRegistry registry();
+    void resize(std::size_t count);
+};
+
+/// Fixed wall particles. Geometry is static; the rest is re-derived every step from
+/// the neighbouring particles (generalised wall condition), so none of it is state.
+struct WallParticles {
+    std::size_t n = 0;
+    RealColumn x, y, mass;
+    RealColumn nx_out, ny_out; ///< unit normal pointing out of the fluid (into the wall)
+    IndexColumn id;
+
+    FieldRegistry registry();
+    void resize(std::size_t count);
+};
+
+/// Resizes every column of a registry to count + kLanes, filling the padding.
+void resize_registry(FieldRegistry reg, std::size_t count);
+
+} // namespace mixsph

@@ -1,0 +1,25 @@
+#include "core/scratch.hpp"
+
+namespace mixsph {
+
+namespace {
+void fit(RealColumn& c, std::size_t n, double pad) {
+    c.assign(n + kLanes, pad);
+}
+} // namespace
+
+void WaterScratch::resize(std::size_t n) {
+    for (auto* c : {&vx, &vy, &p, &txx, &txy, &tyy, &p_rho2, &phi_rho2, &vol})
+        fit(*c, n, 0.0);
+    for (auto* c : {&rho, &rho_t, &rho_h})
+        fit(*c, n, 1.0);
+}
+
+void WallScratch::resize(std::size_t n) {
+    for (auto* c : {&p, &vx, &vy, &zero, &txx, &txy, &tyy, &p_rho2, &phi_rho2, &vol, &mass})
+        fit(*c, n, 0.0);
+    for (auto* c : {&rho, &phi})
+        fit(*c, n, 1.0);
+}
+
+} // namespace mixsph

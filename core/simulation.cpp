@@ -1,0 +1,277 @@
+#include "core/simulation.hpp"
+
+#include "core/case_builder.hpp"
+#include "core/velocity_gradient.hpp"
+#include "core/wall_boundary.hpp"
+
+#include <cmath>
+
+namespace mixsph {
+
+Simulation::Simulation(const SimulationParams& params, SimulationState state, const CellGrid& grid)
+    : params_(params), state_(std::move(state)), grid_(grid), kernel_(params.h()),
+      eos_(params.water.density, params.water.sound_speed, params.water.gamma),
+      gravity_(params.numerics.gravity), reference_surface_(reference_water_surface(params)) {
+    auto& rc = rate_constants_;
+    rc.kernel = kernel_;
+    rc.h = kernel_.h;
+    rc.eta2 = 0.01 * kernel_.h * kernel_.h;
+    rc.av_alpha = params.water.av_alpha;
+    rc.av_beta = params.water.av_beta;
+    rc.sound_speed = params.water.sound_speed;
+    rc.delta_coeff = 2.0 * params.water.delta * kernel_.h * params.water.sound_speed;
+    rc.repulsion_D = params.walls.repulsion_strength;
+    rc.repulsion_r0 = params.repulsion_radius();
+    state_.integrator.dt = params.numerics.dt;
+
+    // Walls never move: sort them once. Their order is part of the built geometry.
+    auto& w = state_.walls;
+    sort_by_cell(grid_, w.x.data(), w.y.data(), w.n, wall_cells_, order_);
+    for (auto& f : w.registry().real)
+        for (auto* c : f.columns)
+            permute(*c, order_, permute_scratch_);
+    for (auto& f : w.registry().index)
+        permute(*f.column, order_, permute_index_scratch_);
+    wsc_.resize(state_.water.n);
+    wlsc_.resize(w.n);
+}
+
+double Simulation::hydrostatic_pressure(double y) const {
+    return eos_.rho0 * gravity_ * (reference_surface_ - y);
+}
+
+double Simulation::hydrostatic_density(double y) const {
+    return eos_.density(hydrostatic_pressure(y));
+}
+
+StepHealth Simulation::sort_particles() {
+    auto& wp = state_.water;
+    StepHealth h;
+    h.escaped = sort_by_cell(grid_, wp.x.data(), wp.y.data(), wp.n, water_cells_, order_);
+    for (auto& f : wp.registry().real)
+        for (auto* c : f.columns)
+            permute(*c, order_, permute_scratch_);
+    for (auto& f : wp.registry().index)
+        permute(*f.column, order_, permute_index_scratch_);
+    return h;
+}
+
+StepHealth Simulation::prepare() {
+    StepHealth h = sort_particles();
+    auto& wp = state_.water;
+    for (std::size_t a = 0; a < wp.n; ++a) {
+        wsc_.vx[a] = wp.vx[a];
+        wsc_.vy[a] = wp.vy[a];
+        wsc_.rho[a] = wp.rho[a];
+    }
+    evaluate_rates();
+    state_.integrator.rates_valid = true;
+    if (h.escaped) return h;
+    return health();
+}
+
+void Simulation::evaluate_rates() {
+    water_equation_of_state();
+    wall_extrapolation();
+    viscous_stresses();
+    water_rates();
+}
+
+void Simulation::water_equation_of_state() {
+    const auto& wp = state_.water;
+    const long n = static_cast<long>(wp.n);
+#pragma omp parallel for schedule(static)
+    for (long a = 0; a < n; ++a) {
+        const double rt = wsc_.rho[a] / wp.phi[a];
+        wsc_.rho_t[a] = rt;
+        wsc_.p[a] = tait_pressure_fast(eos_, rt);
+        wsc_.rho_h[a] = hydrostatic_density(wp.y[a]);
+        const double inv_r = 1.0 / wsc_.rho[a];
+        wsc_.p_rho2[a] = wsc_.p[a] * inv_r * inv_r;
+        wsc_.phi_rho2[a] = wp.phi[a] * inv_r * inv_r;
+        wsc_.vol[a] = wp.mass[a] * inv_r;
+    }
+}
+
+void Simulation::wall_extrapolation() {
+    const auto& w = state_.walls;
+    const auto& wp = state_.water;
+    const WallExtrapolationSource src{wp.x.data(),       wp.y.data(),    wsc_.p.data(),
+                                      wsc_.rho_t.data(), wsc_.vx.data(), wsc_.vy.data()};
+    const double slip = params_.walls.water_slip == WallSlip::NoSlip ? -1.0 : 1.0;
+    const long n = static_cast<long>(w.n);
+#pragma omp parallel for schedule(static)
+    for (long k = 0; k < n; ++k) {
+        const WallExtrapolationEval ev{kernel_, src, w.x[k], w.y[k], 0.0, -gravity_};
+        const auto acc = gather(water_cells_.rows_around(grid_, w.x[k], w.y[k]), ev);
+        const double sw = acc.total(0);
+        double p = 0, vx = 0, vy = 0;
+        if (sw > 1e-12 * kernel_.alpha_d) {
+            p = (acc.total(1) + acc.total(2)) / sw;
+            vx = slip * acc.total(3) / sw;
+            vy = slip * acc.total(4) / sw;
+        }
+        // Not clamped at zero: near the free surface the water itself sits at slightly
+        // negative pressure, and a clamped wall pushed harder than the water it replaces.
+        wlsc_.p[k] = p;
+        const double rho = eos_.density(p) * wlsc_.phi[k];
+        wlsc_.rho[k] = rho;
+        wlsc_.p_rho2[k] = p / (rho * rho);
+        wlsc_.phi_rho2[k] = wlsc_.phi[k] / (rho * rho);
+        // Fixed volume (the lattice cell), mass from the extrapolated density, as in
+        // Adami et al. (2012): a wall particle then pushes exactly as the water it
+        // replaces would. (A fixed mass instead made water creep up the side walls.)
+        wlsc_.vol[k] = w.mass[k] / eos_.rho0;
+        wlsc_.mass[k] = rho * wlsc_.vol[k];
+        wlsc_.vx[k] = vx;
+        wlsc_.vy[k] = vy;
+    }
+}
+
+namespace {
+template <class Targets>
+void velocity_gradient_into(const WendlandQuintic2D& kernel, const CellGrid& grid, long n,
+                            const double* x, const double* y, const double* vx, const double* vy,
+                            const CellTable& water_cells, const VelocitySourceView& water,
+                            const CellTable& wall_cells, const VelocitySourceView& walls, double mu,
+                            Targets&& store) {
+#pragma omp parallel for schedule(static)
+    for (long a = 0; a < n; ++a) {
+        const auto ew = gather(water_cells.rows_around(grid, x[a], y[a]),
+                               VelocityGradientEval{kernel, water, x[a], y[a], vx[a], vy[a]});
+        const auto ek = gather(wall_cells.rows_around(grid, x[a], y[a]),
+                               VelocityGradientEval{kernel, walls, x[a], y[a], vx[a], vy[a]});
+        const ViscousStress t =
+            viscous_stress(mu, ew.total(0) + ek.total(0), ew.total(1) + ek.total(1),
+                           ew.total(2) + ek.total(2), ew.total(3) + ek.total(3));
+        store(a, t);
+    }
+}
+} // namespace
+
+void Simulation::viscous_stresses() {
+    const double mu = params_.water.viscosity;
+    const auto& wp = state_.water;
+    const auto& w = state_.walls;
+    const VelocitySourceView water{wp.x.data(), wp.y.data(), wsc_.vol.data(), wsc_.vx.data(),
+                                   wsc_.vy.data()};
+    const VelocitySourceView walls{w.x.data(), w.y.data(), wlsc_.vol.data(), wlsc_.vx.data(),
+                                   wlsc_.vy.data()};
+    if (mu == 0.0) return; // scratch stays zero
+    velocity_gradient_into(kernel_, grid_, static_cast<long>(wp.n), wp.x.data(), wp.y.data(),
+                           wsc_.vx.data(), wsc_.vy.data(), water_cells_, water, wall_cells_, walls,
+                           mu, [&](long a, const ViscousStress& t) {
+                               wsc_.txx[a] = t.xx;
+                               wsc_.txy[a] = t.xy;
+                               wsc_.tyy[a] = t.yy;
+                           });
+    velocity_gradient_into(kernel_, grid_, static_cast<long>(w.n), w.x.data(), w.y.data(),
+                           wlsc_.vx.data(), wlsc_.vy.data(), water_cells_, water, wall_cells_,
+                           walls, mu, [&](long k, const ViscousStress& t) {
+                               wlsc_.txx[k] = t.xx;
+                               wlsc_.txy[k] = t.xy;
+                               wlsc_.tyy[k] = t.yy;
+                           });
+}
+
+void Simulation::water_rates() {
+    auto& wp = state_.water;
+    const auto& w = state_.walls;
+    const WaterSourceView water{wp.x.data(),        wp.y.data(),          wp.mass.data(),
+                                wsc_.rho.data(),    wsc_.rho_t.data(),    wsc_.rho_h.data(),
+                                wsc_.p_rho2.data(), wsc_.phi_rho2.data(), wsc_.vol.data(),
+                                wsc_.vx.data(),     wsc_.vy.data(),       wsc_.txx.data(),
+                                wsc_.txy.data(),    wsc_.tyy.data()};
+    // Walls: their own (zero) velocity for continuity and AV; delta term is water-water.
+    const WaterSourceView walls{
+        w.x.data(),       w.y.data(),        wlsc_.mass.data(),   wlsc_.rho.data(),
+        wlsc_.rho.data(), wlsc_.rho.data(),  wlsc_.p_rho2.data(), wlsc_.phi_rho2.data(),
+        wlsc_.vol.data(), wlsc_.zero.data(), wlsc_.zero.data(),   wlsc_.txx.data(),
+        wlsc_.txy.data(), wlsc_.tyy.data()};
+    const auto& c = rate_constants_;
+    const long n = static_cast<long>(wp.n);
+    const double g = gravity_;
+#pragma omp parallel for schedule(static)
+    for (long a = 0; a < n; ++a) {
+        const double ra = wsc_.rho[a];
+        const double fa = wsc_.phi_rho2[a];
+        const double xa = wp.x[a], ya = wp.y[a];
+        const auto ew = gather(water_cells_.rows_around(grid_, xa, ya),
+                               WaterRateEval<true, false>{c, water, xa, ya, wsc_.vx[a], wsc_.vy[a],
+                                                          ra, wsc_.rho_t[a], wsc_.rho_h[a],
+                                                          wsc_.p_rho2[a], fa * wsc_.txx[a],
+                                                          fa * wsc_.txy[a], fa * wsc_.tyy[a]});
+        const auto ek = gather(wall_cells_.rows_around(grid_, xa, ya),
+                               WaterRateEval<false, true>{c, walls, xa, ya, wsc_.vx[a], wsc_.vy[a],
+                                                          ra, wsc_.rho_t[a], wsc_.rho_h[a],
+                                                          wsc_.p_rho2[a], fa * wsc_.txx[a],
+                                                          fa * wsc_.txy[a], fa * wsc_.tyy[a]});
+        const auto tot = [&](int k) { return ew.total(k) + ek.total(k); };
+        const double phi_a = wp.phi[a];
+        wp.ax[a] = -phi_a * tot(0) + tot(2) + ek.total(6);
+        wp.ay[a] = -phi_a * tot(1) + tot(3) + ek.total(7) - g;
+        wp.drho[a] = tot(4) + c.delta_coeff * phi_a * ew.total(5);
+        wp.dphi[a] = 0.0; // no soil phase yet: phi is constant
+    }
+}
+
+StepHealth Simulation::health() const {
+    const auto& wp = state_.water;
+    StepHealth h;
+    for (std::size_t a = 0; a < wp.n; ++a) {
+        const double vals[] = {wp.x[a], wp.y[a], wp.vx[a], wp.vy[a], wp.rho[a]};
+        static const char* names[] = {"position", "position", "velocity", "velocity",
+                                      "partial_density"};
+        for (int k = 0; k < 5; ++k)
+            if (!std::isfinite(vals[k])) {
+                if (h.non_finite == 0) {
+                    h.first_bad_id = wp.id[a];
+                    h.first_bad_field = names[k];
+                }
+                ++h.non_finite;
+                break;
+            }
+    }
+    return h;
+}
+
+StepHealth Simulation::step() {
+    auto& wp = state_.water;
+    auto& it = state_.integrator;
+    const double dt = it.dt;
+    const long n = static_cast<long>(wp.n);
+    // Kick (half) and drift. v and rho hold their half-step values until the closing kick.
+#pragma omp parallel for schedule(static)
+    for (long a = 0; a < n; ++a) {
+        wp.vx[a] += 0.5 * dt * wp.ax[a];
+        wp.vy[a] += 0.5 * dt * wp.ay[a];
+        wp.rho[a] += 0.5 * dt * wp.drho[a];
+        wp.phi[a] += 0.5 * dt * wp.dphi[a];
+        wp.x[a] += dt * wp.vx[a];
+        wp.y[a] += dt * wp.vy[a];
+    }
+    StepHealth escaped = sort_particles();
+    // Rates are evaluated at x_{n+1} with velocity and density predicted to n+1.
+#pragma omp parallel for schedule(static)
+    for (long a = 0; a < n; ++a) {
+        wsc_.vx[a] = wp.vx[a] + 0.5 * dt * wp.ax[a];
+        wsc_.vy[a] = wp.vy[a] + 0.5 * dt * wp.ay[a];
+        wsc_.rho[a] = wp.rho[a] + 0.5 * dt * wp.drho[a];
+    }
+    evaluate_rates();
+    // Closing kick with the new rates.
+#pragma omp parallel for schedule(static)
+    for (long a = 0; a < n; ++a) {
+        wp.vx[a] += 0.5 * dt * wp.ax[a];
+        wp.vy[a] += 0.5 * dt * wp.ay[a];
+        wp.rho[a] += 0.5 * dt * wp.drho[a];
+        wp.phi[a] += 0.5 * dt * wp.dphi[a];
+    }
+    it.time = static_cast<double>(it.step + 1) * dt;
+    ++it.step;
+    StepHealth h = health();
+    h.escaped = escaped.escaped;
+    return h;
+}
+
+} // namespace mixsph

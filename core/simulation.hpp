@@ -1,0 +1,75 @@
+#pragma once
+// One case advancing in time. Owns the state, the derived constants and the per-step
+// scratch; step() is the only place that knows the order of the passes.
+#include "core/cell_grid.hpp"
+#include "core/equation_of_state.hpp"
+#include "core/kernel.hpp"
+#include "core/params.hpp"
+#include "core/scratch.hpp"
+#include "core/simulation_state.hpp"
+#include "core/water_rates.hpp"
+
+#include <cstddef>
+#include <string>
+
+namespace mixsph {
+
+/// What went wrong in a step, if anything (physics failure, exit code 4).
+struct StepHealth {
+    std::size_t escaped = 0;    ///< particles outside the domain grid
+    std::size_t non_finite = 0; ///< particles with a NaN/inf in position, velocity or density
+    std::int64_t first_bad_id = -1;
+    std::string first_bad_field;
+    bool ok() const { return escaped == 0 && non_finite == 0; }
+};
+
+class Simulation {
+  public:
+    Simulation(const SimulationParams& params, SimulationState state, const CellGrid& grid);
+
+    /// Advances one time step (kick-drift-kick, see integrator.md in docs/).
+    StepHealth step();
+
+    const SimulationState& state() const { return state_; }
+    SimulationState& state() { return state_; }
+    const SimulationParams& params() const { return params_; }
+    const CellGrid& grid() const { return grid_; }
+    const TaitEOS& eos() const { return eos_; }
+    const WendlandQuintic2D& kernel() const { return kernel_; }
+    const WaterScratch& water_scratch() const { return wsc_; }
+
+    /// Hydrostatic intrinsic density at height y (reference surface of the case).
+    double hydrostatic_density(double y) const;
+    double hydrostatic_pressure(double y) const;
+
+    /// Sorts by cell and evaluates the rates at the current state, without advancing:
+    /// what a fresh start or a restart does before its first step.
+    StepHealth prepare();
+
+  private:
+    StepHealth sort_particles();
+    void evaluate_rates();
+    void water_equation_of_state();
+    void wall_extrapolation();
+    void viscous_stresses();
+    void water_rates();
+    StepHealth health() const;
+
+    SimulationParams params_;
+    SimulationState state_;
+    CellGrid grid_;
+    WendlandQuintic2D kernel_;
+    TaitEOS eos_;
+    WaterRateConstants rate_constants_;
+    double gravity_ = 9.81;
+    double reference_surface_ = 0;
+
+    CellTable water_cells_, wall_cells_;
+    std::vector<int> order_;
+    RealColumn permute_scratch_;
+    IndexColumn permute_index_scratch_;
+    WaterScratch wsc_;
+    WallScratch wlsc_;
+};
+
+} // namespace mixsph

@@ -1,0 +1,42 @@
+#include "core/stability.hpp"
+
+#include "core/case_builder.hpp"
+
+#include <cmath>
+#include <cstdio>
+
+namespace mixsph {
+
+namespace {
+std::string fmt(const char* f, double a, double b, double c, double d = 0) {
+    char buf[256];
+    std::snprintf(buf, sizeof buf, f, a, b, c, d);
+    return buf;
+}
+} // namespace
+
+double expected_max_speed(const SimulationParams& p) {
+    // A collapsing body reaches about sqrt(2 g H) with H its initial height.
+    return std::sqrt(2.0 * p.numerics.gravity * reference_water_surface(p));
+}
+
+std::vector<TimeStepLimit> time_step_limits(const SimulationParams& p) {
+    const double h = p.h();
+    std::vector<TimeStepLimit> out;
+    const double c = p.water.sound_speed, v = expected_max_speed(p);
+    out.push_back(
+        {"acoustic", p.numerics.cfl * h / (c + v),
+         fmt("cfl h / (c_f + v_max) = %.3g * %.3g m / (%.3g + %.3g m/s), v_max = sqrt(2 g H)",
+             p.numerics.cfl, h, c, v)});
+    if (p.water.viscosity > 0) {
+        const double nu = p.water.viscosity / p.water.density;
+        out.push_back({"viscous", 0.125 * h * h / nu,
+                       fmt("0.125 h^2 / nu = 0.125 * (%.3g m)^2 / %.3g m^2/s%.0s", h, nu, 0)});
+    }
+    out.push_back(
+        {"force", 0.25 * std::sqrt(h / p.numerics.gravity),
+         fmt("0.25 sqrt(h / g) = 0.25 sqrt(%.3g m / %.3g m/s^2)%.0s", h, p.numerics.gravity, 0)});
+    return out;
+}
+
+} // namespace mixsph

@@ -1,0 +1,23 @@
+#pragma once
+// Time-step limits of the explicit scheme (FORMULATION.md §7). A fixed dt is checked
+// against them before a run starts; the caller turns violations into input errors.
+#include "core/params.hpp"
+
+#include <string>
+#include <vector>
+
+namespace mixsph {
+
+struct TimeStepLimit {
+    std::string name; ///< "acoustic", "viscous", "force"
+    double limit;     ///< largest stable dt for this criterion, s
+    std::string why;  ///< the formula with numbers, for the message
+};
+
+/// Every limit that applies to the case; the scheme is stable for dt <= min(limit).
+std::vector<TimeStepLimit> time_step_limits(const SimulationParams& p);
+
+/// Largest velocity the case can develop from rest (free fall over its height), m/s.
+double expected_max_speed(const SimulationParams& p);
+
+} // namespace mixsph

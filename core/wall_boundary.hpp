@@ -1,0 +1,31 @@
+#pragma once
+// Generalised wall condition of Adami, Hu & Adams (2012), FORMULATION.md §6: a wall
+// particle takes the Shepard-interpolated pressure of its water neighbours plus the
+// hydrostatic term, and for the viscous term the mirrored (no-slip) or copied
+// (free-slip) velocity.
+#include "core/pair_loop.hpp"
+
+namespace mixsph {
+
+struct WallExtrapolationSource {
+    const double *x, *y, *p, *rho_t, *vx, *vy;
+};
+
+/// 0 sum W, 1 sum p W, 2 sum rho_t (g . r_wb) W, 3 sum vx W, 4 sum vy W.
+struct WallExtrapolationEval {
+    WendlandQuintic2D kernel;
+    WallExtrapolationSource s;
+    double xw, yw, gx, gy;
+    static constexpr int kSums = 5;
+
+    inline void pair(int j, bool valid, double (&out)[kSums]) const {
+        const PairGeometry g = pair_geometry(kernel, xw, yw, s.x[j], s.y[j], valid);
+        out[0] = g.W;
+        out[1] = s.p[j] * g.W;
+        out[2] = s.rho_t[j] * (gx * g.rx + gy * g.ry) * g.W;
+        out[3] = s.vx[j] * g.W;
+        out[4] = s.vy[j] * g.W;
+    }
+};
+
+} // namespace mixsph

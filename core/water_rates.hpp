@@ -1,0 +1,81 @@
+#pragma once
+// Continuity with the delta-SPH term and the water momentum equation (P-18 without
+// the soil terms), FORMULATION.md §3, as one fused pair evaluator: one neighbour pass
+// feeds d(rho)/dt and dv/dt. Used for water and wall sources alike.
+#include "core/pair_loop.hpp"
+
+namespace mixsph {
+
+/// Read-only view of the particles a water particle interacts with.
+struct WaterSourceView {
+    const double *x, *y, *m;
+    const double* rho;           ///< partial density
+    const double *rho_t, *rho_h; ///< intrinsic and hydrostatic intrinsic density (delta term)
+    const double* p_rho2;        ///< p / rho^2
+    const double* phi_rho2;      ///< phi / rho^2
+    const double* vol;           ///< m / rho
+    const double *vx, *vy;       ///< velocity for continuity and artificial viscosity
+    const double *txx, *txy, *tyy;
+};
+
+struct WaterRateConstants {
+    WendlandQuintic2D kernel;
+    double h = 0, eta2 = 0; ///< eta2 = 0.01 h^2
+    double av_alpha = 0, av_beta = 0, sound_speed = 0;
+    double delta_coeff = 0; ///< 2 delta h c_f
+    double repulsion_D = 0, repulsion_r0 = 0;
+};
+
+/// Accumulators: 0,1 pressure+AV; 2,3 viscous; 4 continuity; 5 delta; 6,7 wall repulsion.
+template <bool WithDelta, bool WithRepulsion> struct WaterRateEval {
+    WaterRateConstants c;
+    WaterSourceView s;
+    double xa, ya, vxa, vya, rho_a, rho_ta, rho_ha;
+    double pa_rho2;       ///< p_a / rho_a^2
+    double sxx, sxy, syy; ///< phi_a tau_a / rho_a^2
+    static constexpr int kSums = 8;
+
+    inline void pair(int j, bool valid, double (&out)[kSums]) const {
+        const PairGeometry g = pair_geometry(c.kernel, xa, ya, s.x[j], s.y[j], valid);
+        const double vx = vxa - s.vx[j], vy = vya - s.vy[j];
+        const double vr = vx * g.rx + vy * g.ry;
+        const double rb = s.rho[j];
+        // one division per pair: inv = 1 / ((r^2 + eta^2)(rho_a + rho_b))
+        const double inv = 1.0 / ((g.r2 + c.eta2) * (rho_a + rb));
+        const double inv_r2e = inv * (rho_a + rb);
+        // Monaghan artificial viscosity, only for approaching pairs; rho_bar = (ra + rb)/2
+        const double mu = c.h * vr * inv_r2e;
+        const double pi_ab = vr < 0.0 ? (-c.av_alpha * c.sound_speed * mu + c.av_beta * mu * mu) *
+                                            2.0 * inv * (g.r2 + c.eta2)
+                                      : 0.0;
+        const double mF = s.m[j] * g.F;
+        const double pres = mF * (pa_rho2 + s.p_rho2[j] + pi_ab);
+        out[0] = pres * g.rx;
+        out[1] = pres * g.ry;
+        const double fb = s.phi_rho2[j];
+        const double Txx = sxx + fb * s.txx[j], Txy = sxy + fb * s.txy[j],
+                     Tyy = syy + fb * s.tyy[j];
+        out[2] = mF * (Txx * g.rx + Txy * g.ry);
+        out[3] = mF * (Txy * g.rx + Tyy * g.ry);
+        out[4] = mF * vr;
+        out[5] = 0.0;
+        out[6] = 0.0;
+        out[7] = 0.0;
+        if constexpr (WithDelta) {
+            const double drt = (rho_ta - s.rho_t[j]) - (rho_ha - s.rho_h[j]);
+            out[5] = s.vol[j] * drt * g.r2 * g.F * inv_r2e;
+        }
+        if constexpr (WithRepulsion) {
+            // Lennard-Jones-type repulsion D[(r0/r)^12 - (r0/r)^4] r/r^2 for r < r0
+            const double on = (valid && g.r2 < c.repulsion_r0 * c.repulsion_r0) ? 1.0 : 0.0;
+            const double rr = g.r > 1e-3 * c.repulsion_r0 ? g.r : 1e-3 * c.repulsion_r0;
+            const double q = c.repulsion_r0 / rr;
+            const double q4 = q * q * q * q;
+            const double f = on * c.repulsion_D * (q4 * q4 * q4 - q4) / (rr * rr);
+            out[6] = f * g.rx;
+            out[7] = f * g.ry;
+        }
+    }
+};
+
+} // namespace mixsph

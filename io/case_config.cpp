@@ -1,0 +1,87 @@
+#include "io/case_config.hpp"
+
+#include "core/stability.hpp"
+
+#include <cstdio>
+
+namespace mixsph::io {
+
+namespace {
+std::string num(double v) {
+    char b[32];
+    std::snprintf(b, sizeof b, "%.4g", v);
+    return b;
+}
+} // namespace
+
+CaseConfig to_case_config(const Config& c) {
+    CaseConfig out{c, {}, {}};
+    SimulationParams& p = out.sim;
+    const std::string& kind = c.text("case");
+    p.kind = kind == "hydrostatic_tank" ? CaseKind::HydrostaticTank : CaseKind::DamBreak;
+    p.tank = {c.real("tank.length"), c.real("tank.height"), c.real("tank.water_depth")};
+    p.column = {c.real("column.length"), c.real("column.height")};
+    p.resolution = {c.real("resolution.dx"), c.real("resolution.h_over_dx"),
+                    static_cast<int>(c.integer("resolution.wall_layers"))};
+    p.water = {c.real("water.density"),
+               c.real("water.viscosity"),
+               c.real("water.sound_speed"),
+               c.real("water.gamma"),
+               c.real("water.artificial_viscosity_alpha"),
+               c.real("water.artificial_viscosity_beta"),
+               c.real("water.delta")};
+    p.walls = {c.real("walls.repulsion_strength"), c.real("walls.repulsion_radius"),
+               c.text("walls.water_slip") == "free_slip" ? WallSlip::FreeSlip : WallSlip::NoSlip};
+    p.numerics = {c.real("numerics.dt"), c.real("numerics.cfl"), c.real("numerics.gravity")};
+    out.run = {c.text("name"), c.real("time.end"), c.real("output.every"),
+               c.real("output.progress_every")};
+
+    std::vector<ConfigError> errors = c.errors;
+    auto fail = [&](const std::string& key, const std::string& msg) {
+        if (!c.is_valid(key)) return; // its own error is already reported
+        errors.push_back({c.where(key), key, msg});
+    };
+    const double dx = p.resolution.dx;
+    if (p.tank.water_depth > p.tank.height)
+        fail("tank.water_depth", "water depth " + num(p.tank.water_depth) +
+                                     " m exceeds tank.height " + num(p.tank.height) + " m");
+    if (p.kind == CaseKind::DamBreak) {
+        if (p.column.length >= p.tank.length)
+            fail("column.length", "column (" + num(p.column.length) +
+                                      " m) does not fit in the tank (tank.length " +
+                                      num(p.tank.length) + " m)");
+        if (p.column.height > p.tank.height)
+            fail("column.height", "column (" + num(p.column.height) +
+                                      " m) is taller than the tank (tank.height " +
+                                      num(p.tank.height) + " m)");
+        if (p.column.length < 4 * dx || p.column.height < 4 * dx)
+            fail("resolution.dx",
+                 "dx = " + num(dx) + " m leaves fewer than 4 particles across the column");
+    }
+    if (p.kind == CaseKind::HydrostaticTank) {
+        if (p.tank.water_depth < 4 * dx)
+            fail("tank.water_depth",
+                 "a hydrostatic tank needs water at least 4 dx deep (dx = " + num(dx) + " m)");
+    }
+    if (p.tank.length < 4 * dx)
+        fail("resolution.dx", "dx = " + num(dx) + " m is too coarse for the tank");
+    for (const auto& lim : time_step_limits(p))
+        if (p.numerics.dt > lim.limit)
+            fail("numerics.dt", "dt = " + num(p.numerics.dt) + " s exceeds the " + lim.name +
+                                    " stability limit " + num(lim.limit) + " s (" + lim.why + ")");
+    if (out.run.output_every < p.numerics.dt)
+        fail("output.every",
+             "output interval " + num(out.run.output_every) + " s is shorter than dt");
+    if (!errors.empty()) {
+        sort_errors(errors);
+        throw ConfigErrors(std::move(errors));
+    }
+    out.config.errors.clear();
+    return out;
+}
+
+CaseConfig load_case_config(const std::string& path, const std::vector<std::string>& overrides) {
+    return to_case_config(read_config(path, overrides));
+}
+
+} // namespace mixsph::io

@@ -1,0 +1,32 @@
+#pragma once
+// From a validated Config to the plain structs core and runtime take, with the checks
+// that involve several keys (a column larger than the tank, dt above its limit).
+#include "core/params.hpp"
+#include "io/config.hpp"
+
+#include <string>
+
+namespace mixsph::io {
+
+/// What the run loop needs beyond the physics.
+struct RunSettings {
+    std::string name;
+    double end_time = 0;       ///< s
+    double output_every = 0;   ///< simulated s between series rows
+    double progress_every = 0; ///< wall-clock s between progress lines
+};
+
+struct CaseConfig {
+    Config config;
+    SimulationParams sim;
+    RunSettings run;
+};
+
+/// Throws ConfigErrors listing every problem: those the Config already carries and
+/// every cross-key one (checks involving a key whose own value was invalid are skipped).
+CaseConfig to_case_config(const Config& config);
+
+/// read_config + to_case_config: the one call `mixsph run` and `check` make.
+CaseConfig load_case_config(const std::string& path, const std::vector<std::string>& overrides);
+
+} // namespace mixsph::io

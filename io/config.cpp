@@ -1,0 +1,374 @@
+#include "io/config.hpp"
+
+#include "io/config_schema.hpp"
+
+#include <yaml-cpp/yaml.h>
+
+#include <algorithm>
+#include <charconv>
+#include <cmath>
+#include <fstream>
+#include <set>
+#include <sstream>
+
+namespace mixsph::io {
+
+std::string ConfigError::format() const {
+    std::ostringstream o;
+    o << where.file << ':' << where.line << ':' << where.col << ": "
+      << (key.empty() ? "" : key + ": ") << message;
+    return o.str();
+}
+
+std::string ConfigErrors::format() const {
+    std::string s;
+    for (const auto& e : errors)
+        s += e.format() + "\n";
+    return s;
+}
+
+namespace {
+
+SourceLocation at(const std::string& file, const YAML::Mark& m) {
+    // yaml-cpp marks are 0-based, and -1 when unknown
+    return {file, m.line >= 0 ? m.line + 1 : 0, m.column >= 0 ? m.column + 1 : 0};
+}
+
+bool parse_real(const std::string& t, double& out) {
+    if (t.empty()) return false;
+    const char* b = t.data();
+    const char* e = b + t.size();
+    if (*b == '+') ++b;
+    auto r = std::from_chars(b, e, out);
+    return r.ec == std::errc() && r.ptr == e && std::isfinite(out);
+}
+
+bool parse_integer(const std::string& t, long& out) {
+    if (t.empty()) return false;
+    // decimal only: "017" must not silently become octal 15
+    if (t.size() > 1 && t[0] == '0') return false;
+    auto r = std::from_chars(t.data(), t.data() + t.size(), out);
+    return r.ec == std::errc() && r.ptr == t.data() + t.size();
+}
+
+std::string shortest(double v) {
+    char buf[64];
+    auto r = std::to_chars(buf, buf + sizeof buf, v);
+    std::string s(buf, r.ptr);
+    // keep it a YAML float, not an int, so the type survives a round trip
+    if (s.find_first_of(".eEn") == std::string::npos) s += ".0";
+    return s;
+}
+
+std::string describe_range(const KeySpec& k) {
+    std::ostringstream o;
+    if (k.min > -1e307) o << (k.min_open ? "> " : ">= ") << k.min;
+    if (k.max < 1e307) o << (k.min > -1e307 ? " and " : "") << (k.max_open ? "< " : "<= ") << k.max;
+    return o.str();
+}
+
+/// Checks a raw scalar against its spec; on success returns the canonical text.
+bool check_value(const KeySpec& k, const std::string& raw, std::string& canonical,
+                 std::string& why) {
+    switch (k.type) {
+    case ValueType::Real: {
+        double v;
+        if (!parse_real(raw, v)) {
+            why = "expected a number, got '" + raw + "'";
+            return false;
+        }
+        if ((k.min_open ? v <= k.min : v < k.min) || (k.max_open ? v >= k.max : v > k.max)) {
+            why = "value " + raw + " out of range (must be " + describe_range(k) + ")";
+            return false;
+        }
+        canonical = shortest(v);
+        return true;
+    }
+    case ValueType::Integer: {
+        long v;
+        if (!parse_integer(raw, v)) {
+            why = "expected a whole number (decimal), got '" + raw + "'";
+            return false;
+        }
+        if (v < k.min || v > k.max) {
+            why = "value " + raw + " out of range (must be " + describe_range(k) + ")";
+            return false;
+        }
+        canonical = std::to_string(v);
+        return true;
+    }
+    case ValueType::Choice: {
+        for (const auto& c : k.choices)
+            if (raw == c) {
+                canonical = raw;
+                return true;
+            }
+        why = "'" + raw + "' is not one of:";
+        for (const auto& c : k.choices)
+            why += " " + c;
+        return false;
+    }
+    case ValueType::String:
+        canonical = raw;
+        return true;
+    }
+    return false;
+}
+
+struct RawEntry {
+    std::string text;
+    SourceLocation where;
+};
+
+std::string nearest_key(const std::string& key) {
+    // a cheap hint for typos: same leaf name in another section, or same section prefix
+    const auto dot = key.find('.');
+    const std::string leaf = dot == std::string::npos ? key : key.substr(dot + 1);
+    for (const auto& k : config_schema()) {
+        const auto d = k.key.find('.');
+        const std::string l = d == std::string::npos ? k.key : k.key.substr(d + 1);
+        if (l == leaf) return k.key;
+    }
+    return "";
+}
+
+void read_yaml(const std::string& text, const std::string& file,
+               std::map<std::string, RawEntry>& raw, std::vector<ConfigError>& errors) {
+    YAML::Node root;
+    try {
+        root = YAML::Load(text);
+    } catch (const YAML::ParserException& e) {
+        errors.push_back({at(file, e.mark), "", "YAML syntax error: " + e.msg});
+        return;
+    }
+    if (root.IsNull()) {
+        errors.push_back({{file, 1, 1}, "", "the config is empty"});
+        return;
+    }
+    if (!root.IsMap()) {
+        errors.push_back({at(file, root.Mark()), "", "the config must be a mapping of sections"});
+        return;
+    }
+    std::set<std::string> seen_sections;
+    auto add_scalar = [&](const std::string& key, const YAML::Node& keynode, const YAML::Node& v) {
+        if (raw.count(key)) {
+            errors.push_back(
+                {at(file, keynode.Mark()), key,
+                 "duplicate key (first set at line " + std::to_string(raw[key].where.line) + ")"});
+            return;
+        }
+        if (!find_key(key)) {
+            const std::string hint = nearest_key(key);
+            errors.push_back(
+                {at(file, keynode.Mark()), key,
+                 "unknown key" + (hint.empty() ? std::string() : " (did you mean " + hint + "?)")});
+            return;
+        }
+        if (v.IsNull()) {
+            errors.push_back({at(file, keynode.Mark()), key, "missing value"});
+            return;
+        }
+        if (!v.IsScalar()) {
+            errors.push_back(
+                {at(file, v.Mark()), key, "expected a single value, not a list or mapping"});
+            return;
+        }
+        raw[key] = {v.Scalar(), at(file, v.Mark())};
+    };
+    for (const auto& entry : root) {
+        const YAML::Node& keynode = entry.first;
+        const YAML::Node& v = entry.second;
+        const std::string name = keynode.Scalar();
+        if (v.IsMap()) {
+            if (!seen_sections.insert(name).second) {
+                errors.push_back({at(file, keynode.Mark()), name, "duplicate section"});
+                continue;
+            }
+            bool any = false;
+            for (const auto& k : config_schema())
+                any = any || k.key.rfind(name + ".", 0) == 0;
+            if (!any) {
+                errors.push_back({at(file, keynode.Mark()), name, "unknown section"});
+                continue;
+            }
+            for (const auto& item : v)
+                add_scalar(name + "." + item.first.Scalar(), item.first, item.second);
+        } else {
+            add_scalar(name, keynode, v);
+        }
+    }
+}
+
+SourceLocation section_location(const std::map<std::string, RawEntry>& raw, const std::string& key,
+                                const std::string& file) {
+    // a missing key is reported where its section is (or the file start)
+    const auto dot = key.find('.');
+    if (dot != std::string::npos) {
+        const std::string prefix = key.substr(0, dot + 1);
+        for (const auto& [k, e] : raw)
+            if (k.rfind(prefix, 0) == 0 && e.where.file == file) return e.where;
+    }
+    return {file, 1, 1};
+}
+
+Config resolve(const std::string& text, const std::string& path,
+               const std::vector<std::string>& overrides) {
+    std::vector<ConfigError> errors;
+    std::map<std::string, RawEntry> raw;
+    read_yaml(text, path, raw, errors);
+    for (std::size_t i = 0; i < overrides.size(); ++i) {
+        const std::string& o = overrides[i];
+        const SourceLocation where{"--set", static_cast<int>(i + 1), 1};
+        const auto eq = o.find('=');
+        if (eq == std::string::npos || eq == 0) {
+            errors.push_back({where, o, "expected --set section.key=value"});
+            continue;
+        }
+        const std::string key = o.substr(0, eq);
+        if (!find_key(key)) {
+            const std::string hint = nearest_key(key);
+            errors.push_back(
+                {where, key,
+                 "unknown key" + (hint.empty() ? std::string() : " (did you mean " + hint + "?)")});
+            continue;
+        }
+        raw[key] = {o.substr(eq + 1), where};
+    }
+    Config cfg;
+    for (const auto& k : config_schema()) {
+        auto it = raw.find(k.key);
+        ConfigValue v;
+        std::string source;
+        if (it == raw.end()) {
+            if (k.required) {
+                errors.push_back(
+                    {section_location(raw, k.key, path), k.key, "required key is missing"});
+                continue;
+            }
+            source = k.default_value;
+            v.where = {"default", 0, 0};
+        } else {
+            source = it->second.text;
+            v.where = it->second.where;
+            v.is_default = false;
+        }
+        std::string why;
+        if (!check_value(k, source, v.text, why)) {
+            errors.push_back({v.where, k.key, why});
+            continue;
+        }
+        cfg.values[k.key] = v;
+    }
+    if (cfg.values.count("name") && cfg.values["name"].text.empty() && cfg.values.count("case"))
+        cfg.values["name"].text = cfg.values["case"].text;
+    // Keys without a usable value fall back to their default (or the first choice) so
+    // later cross-key checks can run; is_valid() tells them apart.
+    for (const auto& k : config_schema()) {
+        if (cfg.values.count(k.key)) continue;
+        ConfigValue v;
+        v.where = {"invalid", 0, 0};
+        std::string why;
+        const std::string fallback = !k.default_value.empty()
+                                         ? k.default_value
+                                         : (k.type == ValueType::Choice ? k.choices.front() : "1");
+        check_value(k, fallback, v.text, why);
+        cfg.values[k.key] = v;
+    }
+    cfg.errors = std::move(errors);
+    return cfg;
+}
+
+} // namespace
+
+double Config::real(const std::string& key) const {
+    double v = 0;
+    parse_real(values.at(key).text, v);
+    return v;
+}
+
+long Config::integer(const std::string& key) const {
+    long v = 0;
+    parse_integer(values.at(key).text, v);
+    return v;
+}
+
+const std::string& Config::text(const std::string& key) const {
+    return values.at(key).text;
+}
+bool Config::is_valid(const std::string& key) const {
+    return values.at(key).where.file != "invalid";
+}
+const SourceLocation& Config::where(const std::string& key) const {
+    return values.at(key).where;
+}
+
+std::string Config::canonical_yaml() const {
+    std::ostringstream o;
+    o << "# mixsph resolved config: every key, defaults filled in.\n";
+    std::string section;
+    for (const auto& k : config_schema()) {
+        auto it = values.find(k.key);
+        if (it == values.end()) continue;
+        const auto dot = k.key.find('.');
+        std::string value = it->second.text;
+        if (k.type == ValueType::String) value = YAML::Dump(YAML::Node(value));
+        if (dot == std::string::npos) {
+            o << k.key << ": " << value << "\n";
+            continue;
+        }
+        const std::string s = k.key.substr(0, dot);
+        if (s != section) {
+            o << s << ":\n";
+            section = s;
+        }
+        o << "  " << k.key.substr(dot + 1) << ": " << value << "\n";
+    }
+    return o.str();
+}
+
+void sort_errors(std::vector<ConfigError>& errors) {
+    std::stable_sort(errors.begin(), errors.end(), [](const ConfigError& a, const ConfigError& b) {
+        const bool ca = a.where.file == "--set", cb = b.where.file == "--set";
+        if (ca != cb) return cb;
+        if (a.where.line != b.where.line) return a.where.line < b.where.line;
+        return a.where.col < b.where.col;
+    });
+}
+
+Config read_config_text(const std::string& yaml_text, const std::string& path,
+                        const std::vector<std::string>& overrides) {
+    return resolve(yaml_text, path, overrides);
+}
+
+Config read_config(const std::string& path, const std::vector<std::string>& overrides) {
+    std::ifstream in(path, std::ios::binary);
+    if (!in) {
+        Config c = resolve("{}", path, {});
+        c.errors = {ConfigError({path, 0, 0}, "", "cannot read the config file")};
+        return c;
+    }
+    std::stringstream ss;
+    ss << in.rdbuf();
+    return resolve(ss.str(), path, overrides);
+}
+
+namespace {
+Config or_throw(Config c) {
+    if (!c.errors.empty()) {
+        sort_errors(c.errors);
+        throw ConfigErrors(std::move(c.errors));
+    }
+    return c;
+}
+} // namespace
+
+Config parse_config(const std::string& yaml_text, const std::string& path,
+                    const std::vector<std::string>& overrides) {
+    return or_throw(read_config_text(yaml_text, path, overrides));
+}
+
+Config load_config(const std::string& path, const std::vector<std::string>& overrides) {
+    return or_throw(read_config(path, overrides));
+}
+
+} // namespace mixsph::io

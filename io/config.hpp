@@ -1,0 +1,75 @@
+#pragma once
+// A validated config: every schema key with its value and where it came from.
+// Loading collects all errors at once (FILE:LINE:COL: key: what is wrong) and never
+// touches the file system beyond reading the config.
+#include <map>
+#include <string>
+#include <vector>
+
+namespace mixsph::io {
+
+struct SourceLocation {
+    std::string file; ///< config path, or "--set" for command-line overrides
+    int line = 0;     ///< 1-based; 0 = unknown
+    int col = 0;
+    SourceLocation() = default;
+    SourceLocation(std::string f, int l, int c) : file(std::move(f)), line(l), col(c) {}
+};
+
+struct ConfigError {
+    SourceLocation where;
+    std::string key;
+    std::string message;
+    ConfigError(SourceLocation w, std::string k, std::string m)
+        : where(std::move(w)), key(std::move(k)), message(std::move(m)) {}
+    std::string format() const; ///< "FILE:LINE:COL: key: message"
+};
+
+/// Thrown with every error found, so callers can report all of them and exit 2.
+struct ConfigErrors : std::exception {
+    std::vector<ConfigError> errors;
+    explicit ConfigErrors(std::vector<ConfigError> e) : errors(std::move(e)) {}
+    const char* what() const noexcept override { return "invalid configuration"; }
+    std::string format() const;
+};
+
+struct ConfigValue {
+    std::string text;     ///< canonical text of the value
+    SourceLocation where; ///< where it was set (file, --set, or default)
+    bool is_default = true;
+};
+
+class Config {
+  public:
+    std::map<std::string, ConfigValue> values; ///< every schema key, defaults filled
+    /// Problems found while reading (empty for a config returned by load_config).
+    /// Keys with an invalid value hold their default so cross-key checks can still run.
+    std::vector<ConfigError> errors;
+    bool is_valid(const std::string& key) const;
+
+    double real(const std::string& key) const;
+    long integer(const std::string& key) const;
+    const std::string& text(const std::string& key) const;
+    const SourceLocation& where(const std::string& key) const;
+
+    /// Resolved config as YAML, sections in schema order: what DIR/config.yaml holds.
+    std::string canonical_yaml() const;
+};
+
+/// Reads and validates CONFIG with `--set key=value` overrides applied on top.
+/// Throws ConfigErrors listing every problem.
+Config load_config(const std::string& path, const std::vector<std::string>& overrides);
+
+/// Same, from YAML text (tests; `path` is only used in messages).
+Config parse_config(const std::string& yaml_text, const std::string& path,
+                    const std::vector<std::string>& overrides);
+
+/// Like load_config but never throws for bad input: errors are in Config::errors.
+Config read_config(const std::string& path, const std::vector<std::string>& overrides);
+Config read_config_text(const std::string& yaml_text, const std::string& path,
+                        const std::vector<std::string>& overrides);
+
+/// Errors sorted by file, line, column (command-line overrides last).
+void sort_errors(std::vector<ConfigError>& errors);
+
+} // namespace mixsph::io

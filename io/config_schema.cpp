@@ -1,0 +1,172 @@
+#include "io/config_schema.hpp"
+
+#include <sstream>
+
+namespace mixsph::io {
+
+namespace {
+
+KeySpec real(std::string key, std::string def, double lo, bool lo_open, double hi, bool hi_open,
+             std::string units, std::string doc) {
+    KeySpec k;
+    k.key = std::move(key);
+    k.type = ValueType::Real;
+    k.default_value = std::move(def);
+    k.required = k.default_value.empty();
+    k.min = lo, k.min_open = lo_open, k.max = hi, k.max_open = hi_open;
+    k.units = std::move(units);
+    k.doc = std::move(doc);
+    return k;
+}
+
+KeySpec positive(std::string key, std::string def, std::string units, std::string doc) {
+    return real(std::move(key), std::move(def), 0, true, 1e308, false, std::move(units),
+                std::move(doc));
+}
+
+KeySpec non_negative(std::string key, std::string def, std::string units, std::string doc) {
+    return real(std::move(key), std::move(def), 0, false, 1e308, false, std::move(units),
+                std::move(doc));
+}
+
+KeySpec choice(std::string key, std::string def, std::vector<std::string> choices,
+               std::string doc) {
+    KeySpec k;
+    k.key = std::move(key);
+    k.type = ValueType::Choice;
+    k.default_value = std::move(def);
+    k.required = k.default_value.empty();
+    k.choices = std::move(choices);
+    k.doc = std::move(doc);
+    return k;
+}
+
+KeySpec restartable(KeySpec k) {
+    k.changeable_on_restart = true;
+    return k;
+}
+
+std::vector<KeySpec> build_schema() {
+    std::vector<KeySpec> s;
+    s.push_back(choice("case", "", {"dam_break", "hydrostatic_tank"},
+                       "Geometry builder: dam_break (a water column at the left wall, optional "
+                       "wet bed of depth tank.water_depth), hydrostatic_tank (still water of depth "
+                       "tank.water_depth filling the tank)."));
+    {
+        KeySpec k;
+        k.key = "name";
+        k.type = ValueType::String;
+        k.doc = "Label of the run in logs and outputs; defaults to the case.";
+        s.push_back(k);
+    }
+    s.push_back(positive("tank.length", "0.30", "m", "Inner length of the tank."));
+    s.push_back(
+        positive("tank.height", "0.12", "m",
+                 "Inner height of the tank walls; particles above it may leave the domain."));
+    s.push_back(
+        non_negative("tank.water_depth", "0.08", "m", "Depth of the ambient water (0 = none)."));
+    s.push_back(positive("column.length", "0.06", "m",
+                         "Length of the column at the left wall (dam_break: the water column)."));
+    s.push_back(positive("column.height", "0.048", "m", "Height of the column."));
+    s.push_back(positive("resolution.dx", "0.00125", "m", "Initial particle spacing."));
+    s.push_back(real("resolution.h_over_dx", "1.5", 1.0, false, 3.0, false, "1",
+                     "Smoothing length over spacing, kappa = h/dx; the kernel support is 2h."));
+    {
+        KeySpec k = non_negative("resolution.wall_layers", "0", "1",
+                                 "Layers of wall particles; 0 = ceil(2h/dx), the fewest that "
+                                 "complete the kernel support.");
+        k.type = ValueType::Integer;
+        k.max = 20;
+        s.push_back(k);
+    }
+    s.push_back(
+        positive("water.density", "1000", "kg/m^3", "Reference intrinsic density of water."));
+    s.push_back(non_negative("water.viscosity", "0.012", "Pa s",
+                             "Dynamic viscosity mu (the paper's 0.012; normal water 0.001)."));
+    s.push_back(positive("water.sound_speed", "10", "m/s",
+                         "Numerical sound speed c_f; B = rho0 c_f^2 / gamma."));
+    s.push_back(real("water.gamma", "7", 1.0, false, 1e308, false, "1", "Tait exponent."));
+    s.push_back(non_negative("water.artificial_viscosity_alpha", "0.1", "1",
+                             "Monaghan artificial viscosity alpha."));
+    s.push_back(non_negative("water.artificial_viscosity_beta", "0", "1",
+                             "Monaghan artificial viscosity beta."));
+    s.push_back(real("water.delta", "0.1", 0.0, false, 1.0, false, "1",
+                     "delta-SPH density diffusion coefficient (Fourtakas et al. 2019 form)."));
+    s.push_back(non_negative("walls.repulsion_strength", "0.01", "m^2/s^2",
+                             "D of the repulsive wall force D[(r0/r)^12 - (r0/r)^4] r/r^2."));
+    s.push_back(non_negative("walls.repulsion_radius", "0", "m",
+                             "r0 of the repulsive wall force; 0 = dx."));
+    s.push_back(choice("walls.water_slip", "no_slip", {"no_slip", "free_slip"},
+                       "Wall condition on the water's viscous stress."));
+    s.push_back(
+        positive("numerics.dt", "2.5e-6", "s",
+                 "Fixed time step; checked against the stability limits before the run starts."));
+    s.push_back(real("numerics.cfl", "0.3", 0.0, true, 1.0, false, "1",
+                     "Courant number of the acoustic limit dt <= cfl h / (c + v_max)."));
+    s.push_back(non_negative("numerics.gravity", "9.81", "m/s^2",
+                             "Magnitude of gravity, acting along -y."));
+    s.push_back(
+        restartable(positive("time.end", "", "s", "Simulated time at which the run ends.")));
+    s.push_back(restartable(positive("output.every", "0.02", "s",
+                                     "Simulated time between output rows of series.csv.")));
+    s.push_back(restartable(positive("output.progress_every", "10", "s",
+                                     "Wall-clock seconds between progress lines in the log.")));
+    return s;
+}
+
+} // namespace
+
+const std::vector<KeySpec>& config_schema() {
+    static const std::vector<KeySpec> schema = build_schema();
+    return schema;
+}
+
+const KeySpec* find_key(const std::string& key) {
+    for (const auto& k : config_schema())
+        if (k.key == key) return &k;
+    return nullptr;
+}
+
+std::string config_reference_markdown() {
+    std::ostringstream o;
+    o << "# Config reference\n\n"
+         "Generated by `mixsph check --reference`; every key mixsph accepts. SI units; angles in "
+         "degrees where the key says so. A key marked *restart* may change when a run is "
+         "resumed.\n\n"
+         "| key | type | default | range | units | meaning |\n|---|---|---|---|---|---|\n";
+    for (const auto& k : config_schema()) {
+        std::string type, range;
+        switch (k.type) {
+        case ValueType::Real:
+            type = "real";
+            break;
+        case ValueType::Integer:
+            type = "integer";
+            break;
+        case ValueType::String:
+            type = "string";
+            break;
+        case ValueType::Choice:
+            type = "choice";
+            break;
+        }
+        if (k.type == ValueType::Choice) {
+            for (std::size_t i = 0; i < k.choices.size(); ++i)
+                range += (i ? ", " : "") + ("`" + k.choices[i] + "`");
+        } else if (k.type == ValueType::Real || k.type == ValueType::Integer) {
+            std::ostringstream r;
+            if (k.min > -1e307) r << (k.min_open ? "> " : ">= ") << k.min;
+            if (k.max < 1e307)
+                r << (k.min > -1e307 ? ", " : "") << (k.max_open ? "< " : "<= ") << k.max;
+            range = r.str();
+        }
+        o << "| `" << k.key << "` | " << type << " | "
+          << (k.required ? "required"
+                         : (k.default_value.empty() ? "\"\"" : "`" + k.default_value + "`"))
+          << " | " << range << " | " << k.units << " | " << k.doc
+          << (k.changeable_on_restart ? " *restart*" : "") << " |\n";
+    }
+    return o.str();
+}
+
+} // namespace mixsph::io

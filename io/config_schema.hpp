@@ -1,0 +1,30 @@
+#pragma once
+// Every config key mixsph accepts, with type, default, range, units and meaning. The
+// one source for validation, the resolved config, `mixsph check` and docs/config.md.
+#include <string>
+#include <vector>
+
+namespace mixsph::io {
+
+enum class ValueType { Real, Integer, String, Choice };
+
+struct KeySpec {
+    std::string key; ///< "section.name" (or "name" at the top level)
+    ValueType type;
+    std::string default_value; ///< used when absent; empty with required = true
+    bool required = false;
+    double min = -1e308, max = 1e308;
+    bool min_open = false, max_open = false; ///< exclusive bounds
+    std::vector<std::string> choices;        ///< for ValueType::Choice
+    std::string units;
+    std::string doc;
+    bool changeable_on_restart = false;
+};
+
+const std::vector<KeySpec>& config_schema();
+const KeySpec* find_key(const std::string& key);
+
+/// Markdown reference of every key (docs/config.md is this output).
+std::string config_reference_markdown();
+
+} // namespace mixsph::io

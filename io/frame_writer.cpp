@@ -1,0 +1,80 @@
+#include "io/frame_writer.hpp"
+
+#include "io/atomic_file.hpp"
+#include "io/hdf5_handle.hpp"
+
+#include <cstdio>
+#include <sstream>
+
+namespace mixsph::io {
+
+std::string frame_name(std::int64_t index) {
+    char b[32];
+    std::snprintf(b, sizeof b, "frame_%06lld.h5", static_cast<long long>(index));
+    return b;
+}
+
+void write_frame(const std::string& path, double time, std::int64_t step,
+                 const std::vector<OutputGroup>& groups) {
+    const std::string tmp = path + ".tmp";
+    {
+        H5Id file(H5Fcreate(tmp.c_str(), H5F_ACC_TRUNC, H5P_DEFAULT, H5P_DEFAULT), H5Fclose,
+                  "cannot create " + tmp);
+        write_attribute(file, "time", time);
+        write_attribute(file, "step", step);
+        write_attribute(file, "schema_version", kFrameSchemaVersion);
+        for (const auto& g : groups) {
+            H5Id grp(H5Gcreate2(file, g.name.c_str(), H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT),
+                     H5Gclose, "create group " + g.name);
+            write_dataset(grp, "id", g.ids.data(), g.count);
+            for (const auto& f : g.fields)
+                write_dataset(grp, f.name, f.data.data(), g.count, f.components, f.units);
+        }
+    }
+    fsync_path(tmp);
+    commit_file(tmp, path);
+}
+
+void write_xdmf(const std::string& path, const std::vector<FrameRecord>& frames) {
+    std::ostringstream o;
+    o.precision(17);
+    o << "<?xml version=\"1.0\" ?>\n<!DOCTYPE Xdmf SYSTEM \"Xdmf.dtd\" []>\n"
+         "<Xdmf Version=\"3.0\">\n <Domain>\n"
+         "  <Grid Name=\"frames\" GridType=\"Collection\" CollectionType=\"Temporal\">\n";
+    for (const auto& fr : frames) {
+        o << "   <Grid Name=\"" << fr.file
+          << "\" GridType=\"Collection\" CollectionType=\"Spatial\">\n"
+          << "    <Time Value=\"" << fr.time << "\"/>\n";
+        for (const auto& g : fr.layout) {
+            const std::size_t n = g.count;
+            auto item = [&](const std::string& field, int comps, const char* type, int prec) {
+                std::ostringstream d;
+                d << "<DataItem Dimensions=\"" << n
+                  << (comps > 1 ? " " + std::to_string(comps) : "") << "\" NumberType=\"" << type
+                  << "\" Precision=\"" << prec << "\" Format=\"HDF\">" << fr.file << ":/" << g.name
+                  << "/" << field << "</DataItem>";
+                return d.str();
+            };
+            o << "    <Grid Name=\"" << g.name << "\" GridType=\"Uniform\">\n"
+              << "     <Topology TopologyType=\"Polyvertex\" NumberOfElements=\"" << n
+              << "\" NodesPerElement=\"1\"/>\n"
+              << "     <Geometry GeometryType=\"XY\">" << item("position", 2, "Float", 8)
+              << "</Geometry>\n"
+              << "     <Attribute Name=\"id\" AttributeType=\"Scalar\" Center=\"Node\">"
+              << item("id", 1, "Int", 8) << "</Attribute>\n";
+            for (const auto& f : g.fields) {
+                if (f.name == "position") continue;
+                o << "     <Attribute Name=\"" << f.name << "\" AttributeType=\""
+                  << (f.components == 1 ? "Scalar" : (f.components == 2 ? "Vector" : "Matrix"))
+                  << "\" Center=\"Node\">" << item(f.name, f.components, "Float", 8)
+                  << "</Attribute>\n";
+            }
+            o << "    </Grid>\n";
+        }
+        o << "   </Grid>\n";
+    }
+    o << "  </Grid>\n </Domain>\n</Xdmf>\n";
+    write_file_atomically(path, o.str());
+}
+
+} // namespace mixsph::io

@@ -1,0 +1,85 @@
+#include "io/hdf5_handle.hpp"
+
+#include <algorithm>
+
+namespace mixsph::io {
+
+void hdf5_quiet() {
+    H5Eset_auto2(H5E_DEFAULT, nullptr, nullptr);
+}
+
+namespace {
+
+void check(herr_t rc, const std::string& what) {
+    if (rc < 0) throw std::runtime_error("HDF5: " + what);
+}
+
+H5Id scalar_space() {
+    return H5Id(H5Screate(H5S_SCALAR), H5Sclose, "scalar dataspace");
+}
+
+H5Id creation_plist(std::size_t rows, int cols, const DatasetOptions& opt) {
+    H5Id dcpl(H5Pcreate(H5P_DATASET_CREATE), H5Pclose, "dataset property list");
+    if (opt.checksummed && rows > 0) {
+        hsize_t chunk[2] = {std::min<hsize_t>(rows, 65536), static_cast<hsize_t>(cols)};
+        check(H5Pset_chunk(dcpl, cols > 1 ? 2 : 1, chunk), "set chunk");
+        check(H5Pset_fletcher32(dcpl), "set fletcher32");
+        check(H5Pset_shuffle(dcpl), "set shuffle");
+        check(H5Pset_deflate(dcpl, 1), "set deflate");
+    }
+    return dcpl;
+}
+
+} // namespace
+
+void write_attribute(hid_t obj, const std::string& name, double v) {
+    auto space = scalar_space();
+    H5Id a(H5Acreate2(obj, name.c_str(), H5T_NATIVE_DOUBLE, space, H5P_DEFAULT, H5P_DEFAULT),
+           H5Aclose, "create attribute " + name);
+    check(H5Awrite(a, H5T_NATIVE_DOUBLE, &v), "write attribute " + name);
+}
+
+void write_attribute(hid_t obj, const std::string& name, std::int64_t v) {
+    auto space = scalar_space();
+    H5Id a(H5Acreate2(obj, name.c_str(), H5T_NATIVE_INT64, space, H5P_DEFAULT, H5P_DEFAULT),
+           H5Aclose, "create attribute " + name);
+    check(H5Awrite(a, H5T_NATIVE_INT64, &v), "write attribute " + name);
+}
+
+void write_attribute(hid_t obj, const std::string& name, const std::string& v) {
+    H5Id type(H5Tcopy(H5T_C_S1), H5Tclose, "string type");
+    check(H5Tset_size(type, std::max<std::size_t>(1, v.size())), "string size");
+    auto space = scalar_space();
+    H5Id a(H5Acreate2(obj, name.c_str(), type, space, H5P_DEFAULT, H5P_DEFAULT), H5Aclose,
+           "create attribute " + name);
+    check(H5Awrite(a, type, v.empty() ? "" : v.data()), "write attribute " + name);
+}
+
+void write_dataset(hid_t parent, const std::string& name, const double* data, std::size_t rows,
+                   int cols, const std::string& units, const DatasetOptions& opt) {
+    hsize_t dims[2] = {rows, static_cast<hsize_t>(cols)};
+    H5Id space(H5Screate_simple(cols > 1 ? 2 : 1, dims, nullptr), H5Sclose, "dataspace " + name);
+    auto dcpl = creation_plist(rows, cols, opt);
+    H5Id ds(
+        H5Dcreate2(parent, name.c_str(), H5T_NATIVE_DOUBLE, space, H5P_DEFAULT, dcpl, H5P_DEFAULT),
+        H5Dclose, "create dataset " + name);
+    if (rows > 0)
+        check(H5Dwrite(ds, H5T_NATIVE_DOUBLE, H5S_ALL, H5S_ALL, H5P_DEFAULT, data),
+              "write " + name);
+    write_attribute(ds, "units", units);
+}
+
+void write_dataset(hid_t parent, const std::string& name, const std::int64_t* data,
+                   std::size_t rows, const DatasetOptions& opt) {
+    hsize_t dims[1] = {rows};
+    H5Id space(H5Screate_simple(1, dims, nullptr), H5Sclose, "dataspace " + name);
+    auto dcpl = creation_plist(rows, 1, opt);
+    H5Id ds(
+        H5Dcreate2(parent, name.c_str(), H5T_NATIVE_INT64, space, H5P_DEFAULT, dcpl, H5P_DEFAULT),
+        H5Dclose, "create dataset " + name);
+    if (rows > 0)
+        check(H5Dwrite(ds, H5T_NATIVE_INT64, H5S_ALL, H5S_ALL, H5P_DEFAULT, data), "write " + name);
+    write_attribute(ds, "units", std::string("1"));
+}
+
+} // namespace mixsph::io

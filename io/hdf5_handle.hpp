@@ -1,0 +1,56 @@
+#pragma once
+// RAII for HDF5 C-API identifiers, and the few dataset/attribute helpers io/ needs.
+// HDF5 calls stay out of OpenMP regions (the Debian build serialises them).
+#include <hdf5.h>
+
+#include <cstdint>
+#include <stdexcept>
+#include <string>
+#include <vector>
+
+namespace mixsph::io {
+
+class H5Id {
+  public:
+    using Closer = herr_t (*)(hid_t);
+    H5Id() = default;
+    H5Id(hid_t id, Closer closer, const std::string& what) : id_(id), closer_(closer) {
+        if (id < 0) throw std::runtime_error("HDF5: " + what);
+    }
+    H5Id(const H5Id&) = delete;
+    H5Id& operator=(const H5Id&) = delete;
+    H5Id(H5Id&& o) noexcept : id_(o.id_), closer_(o.closer_) { o.id_ = -1; }
+    H5Id& operator=(H5Id&& o) noexcept {
+        std::swap(id_, o.id_);
+        std::swap(closer_, o.closer_);
+        return *this;
+    }
+    ~H5Id() {
+        if (id_ >= 0 && closer_) closer_(id_);
+    }
+    hid_t get() const { return id_; }
+    operator hid_t() const { return id_; }
+
+  private:
+    hid_t id_ = -1;
+    Closer closer_ = nullptr;
+};
+
+/// Silences HDF5's own error printing: every call is checked and reported by us.
+void hdf5_quiet();
+
+struct DatasetOptions {
+    bool checksummed = false; ///< chunked + shuffle + deflate + Fletcher32 (checkpoints)
+};
+
+void write_attribute(hid_t obj, const std::string& name, double v);
+void write_attribute(hid_t obj, const std::string& name, std::int64_t v);
+void write_attribute(hid_t obj, const std::string& name, const std::string& v);
+
+/// rows x cols doubles (cols = 1 writes a 1-D dataset), with a `units` attribute.
+void write_dataset(hid_t parent, const std::string& name, const double* data, std::size_t rows,
+                   int cols, const std::string& units, const DatasetOptions& opt = {});
+void write_dataset(hid_t parent, const std::string& name, const std::int64_t* data,
+                   std::size_t rows, const DatasetOptions& opt = {});
+
+} // namespace mixsph::io

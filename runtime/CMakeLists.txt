@@ -1,0 +1,9 @@
+# runtime: the run loop, schedules, signals, status; and the mixsph binary.
+add_library(mixsph_runtime STATIC progress.cpp run_directory.cpp runner.cpp signals.cpp)
+target_include_directories(mixsph_runtime PUBLIC ${CMAKE_SOURCE_DIR} ${CMAKE_BINARY_DIR}/generated)
+target_link_libraries(mixsph_runtime PUBLIC mixsph_io mixsph_core spdlog::spdlog)
+
+add_executable(mixsph main.cpp)
+target_link_libraries(mixsph PRIVATE mixsph_runtime CLI11::CLI11)
+# the binary is build/mixsph (CLI.md), whatever the generator
+set_target_properties(mixsph PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR})

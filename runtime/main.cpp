@@ -1,0 +1,108 @@
+// mixsph: the one binary (CLI.md). This file only parses the command line and hands
+// over to the subcommand; exit codes are those of CLI.md.
+#include "io/case_config.hpp"
+#include "io/config_schema.hpp"
+#include "mixsph/build_info.hpp"
+#include "runtime/runner.hpp"
+
+#include <CLI/CLI.hpp>
+#include <Eigen/Core>
+#include <H5public.h>
+#include <spdlog/version.h>
+#include <yaml-cpp/yaml.h>
+
+#include <iostream>
+
+using namespace mixsph;
+
+namespace {
+
+std::string version_text() {
+    unsigned maj, min, rel;
+    H5get_libversion(&maj, &min, &rel);
+    std::string s =
+        std::string("mixsph ") + build::kVersion + "\n" + "git revision: " + build::kGitRevision +
+        "\n" + "build type: " + build::kBuildType + "\n" + "compiler: " + build::kCompiler + "\n";
+    s += "HDF5 " + std::to_string(maj) + "." + std::to_string(min) + "." + std::to_string(rel) +
+         ", spdlog " + std::to_string(SPDLOG_VER_MAJOR) + "." + std::to_string(SPDLOG_VER_MINOR) +
+         "." + std::to_string(SPDLOG_VER_PATCH) + ", Eigen " + std::to_string(EIGEN_WORLD_VERSION) +
+         "." + std::to_string(EIGEN_MAJOR_VERSION) + "." + std::to_string(EIGEN_MINOR_VERSION) +
+         ", yaml-cpp 0.7\n";
+    return s;
+}
+
+int check_command(const std::string& path, const std::vector<std::string>& overrides) {
+    try {
+        const auto cc = io::load_case_config(path, overrides);
+        std::cout << cc.config.canonical_yaml();
+        return runtime::kDone;
+    } catch (const io::ConfigErrors& e) {
+        std::cerr << e.format() << "mixsph: " << e.errors.size() << " error(s) in " << path << "\n";
+        return runtime::kBadInput;
+    }
+}
+
+} // namespace
+
+int main(int argc, char** argv) {
+    CLI::App app{"mixsph: two-fluid SPH for water-soil mixture flows"};
+    app.require_subcommand(0, 1);
+    bool show_version = false;
+    app.add_flag("--version", show_version, "version, git revision, build type, library versions");
+
+    runtime::RunOptions run;
+    auto* run_cmd = app.add_subcommand("run", "run (or resume) a case");
+    run_cmd->add_option("config", run.config_path, "case config (YAML)")->required();
+    run_cmd->add_option("--out", run.out_dir, "run directory (default runs/<name>)");
+    run_cmd->add_option("--set", run.overrides, "override a config key: section.key=value")
+        ->take_all();
+    run_cmd->add_option("--threads", run.threads, "OpenMP threads (default: all cores)")
+        ->check(CLI::Range(1, 4096));
+    run_cmd
+        ->add_option("--max-wall", run.max_wall_seconds,
+                     "stop cleanly before this many wall seconds")
+        ->check(CLI::PositiveNumber);
+    run_cmd->add_flag("--fresh", run.fresh,
+                      "start over; an existing run is kept as DIR.old-<timestamp>");
+
+    std::string check_path;
+    std::vector<std::string> check_overrides;
+    bool reference = false;
+    auto* check_cmd = app.add_subcommand("check", "validate a config and print it resolved");
+    check_cmd->add_option("config", check_path, "case config (YAML)");
+    check_cmd->add_option("--set", check_overrides, "override a config key")->take_all();
+    check_cmd->add_flag("--reference", reference,
+                        "print the reference of every config key (Markdown)");
+
+    try {
+        app.parse(argc, argv);
+    } catch (const CLI::CallForHelp& e) {
+        return app.exit(e);
+    } catch (const CLI::ParseError& e) {
+        app.exit(e);
+        return runtime::kBadInput;
+    }
+    try {
+        if (show_version) {
+            std::cout << version_text();
+            return runtime::kDone;
+        }
+        if (*run_cmd) return runtime::run_command(run);
+        if (*check_cmd) {
+            if (reference) {
+                std::cout << io::config_reference_markdown();
+                return runtime::kDone;
+            }
+            if (check_path.empty()) {
+                std::cerr << "mixsph check: a config path is required\n";
+                return runtime::kBadInput;
+            }
+            return check_command(check_path, check_overrides);
+        }
+        std::cout << app.help();
+        return runtime::kBadInput;
+    } catch (const std::exception& e) {
+        std::cerr << "mixsph: internal error: " << e.what() << "\n";
+        return runtime::kInternalError;
+    }
+}

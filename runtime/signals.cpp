@@ -1,0 +1,39 @@
+#include "runtime/signals.hpp"
+
+#include <atomic>
+#include <csignal>
+#include <initializer_list>
+
+namespace mixsph::runtime {
+
+namespace {
+std::atomic<int> g_signal{0};
+std::atomic<int> g_interrupts{0};
+
+extern "C" void on_stop_signal(int sig) {
+    g_signal.store(sig);
+    if (sig == SIGINT) g_interrupts.fetch_add(1);
+}
+} // namespace
+
+void install_stop_signal_handlers() {
+    struct sigaction sa {};
+    sa.sa_handler = on_stop_signal;
+    sigemptyset(&sa.sa_mask);
+    sa.sa_flags = 0; // no SA_RESTART: a blocking write returns EINTR and we look at the flag
+    for (int s : {SIGINT, SIGTERM, SIGUSR1})
+        sigaction(s, &sa, nullptr);
+}
+
+int stop_requested() {
+    return g_signal.load();
+}
+int interrupt_count() {
+    return g_interrupts.load();
+}
+void reset_stop_request() {
+    g_signal.store(0);
+    g_interrupts.store(0);
+}
+
+} // namespace mixsph::runtime

@@ -1,0 +1,22 @@
+#!/usr/bin/env bash
+# Installs what mixsph needs on Debian 12 (run as root). Idempotent: installs only
+# what is missing, so it is cheap to run before every build.
+set -euo pipefail
+packages=(build-essential cmake git pkg-config
+          libeigen3-dev libhdf5-dev hdf5-tools libspdlog-dev libyaml-cpp-dev
+          libcli11-dev nlohmann-json3-dev libssl-dev zlib1g-dev
+          libgtest-dev libgmock-dev libbenchmark-dev
+          python3 python3-numpy python3-h5py python3-matplotlib)
+missing=()
+for p in "${packages[@]}"; do
+    dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")
+done
+if [ ${#missing[@]} -gt 0 ]; then
+    echo "bootstrap: installing ${missing[*]}"
+    SUDO=""
+    [ "$(id -u)" -eq 0 ] || SUDO="sudo"
+    $SUDO apt-get update -qq
+    DEBIAN_FRONTEND=noninteractive $SUDO apt-get install -y -qq --no-install-recommends "${missing[@]}"
+else
+    echo "bootstrap: all dependencies present"
+fi
