@@ -37,32 +37,39 @@ CaseConfig to_case_config(const Config& c) {
                c.real("output.progress_every")};
 
     std::vector<ConfigError> errors = c.errors;
-    auto fail = [&](const std::string& key, const std::string& msg) {
-        if (!c.is_valid(key)) return; // its own error is already reported
-        errors.push_back({c.where(key), key, msg});
+    // `other` is the second key a check involves: when `key` was left at its default,
+    // the message points at the line that set `other`, which is what the user wrote.
+    auto fail = [&](const std::string& key, const std::string& msg, const std::string& other = "") {
+        if (!c.is_valid(key) || (!other.empty() && !c.is_valid(other))) return;
+        const bool use_other =
+            !other.empty() && c.values.at(key).is_default && !c.values.at(other).is_default;
+        errors.push_back({c.where(use_other ? other : key), key, msg});
     };
     const double dx = p.resolution.dx;
     if (p.tank.water_depth > p.tank.height)
-        fail("tank.water_depth", "water depth " + num(p.tank.water_depth) +
-                                     " m exceeds tank.height " + num(p.tank.height) + " m");
+        fail("tank.water_depth",
+             "water depth " + num(p.tank.water_depth) + " m exceeds tank.height " +
+                 num(p.tank.height) + " m",
+             "tank.height");
     if (p.kind == CaseKind::DamBreak) {
         if (p.column.length >= p.tank.length)
-            fail("column.length", "column (" + num(p.column.length) +
-                                      " m) does not fit in the tank (tank.length " +
-                                      num(p.tank.length) + " m)");
+            fail("column.length",
+                 "column (" + num(p.column.length) + " m) does not fit in the tank (tank.length " +
+                     num(p.tank.length) + " m)",
+                 "tank.length");
         if (p.column.height > p.tank.height)
-            fail("column.height", "column (" + num(p.column.height) +
-                                      " m) is taller than the tank (tank.height " +
-                                      num(p.tank.height) + " m)");
+            fail("column.height",
+                 "column (" + num(p.column.height) + " m) is taller than the tank (tank.height " +
+                     num(p.tank.height) + " m)",
+                 "tank.height");
         if (p.column.length < 4 * dx || p.column.height < 4 * dx)
             fail("resolution.dx",
                  "dx = " + num(dx) + " m leaves fewer than 4 particles across the column");
     }
-    if (p.kind == CaseKind::HydrostaticTank) {
-        if (p.tank.water_depth < 4 * dx)
-            fail("tank.water_depth",
-                 "a hydrostatic tank needs water at least 4 dx deep (dx = " + num(dx) + " m)");
-    }
+    if (p.kind == CaseKind::HydrostaticTank && p.tank.water_depth < 4 * dx)
+        fail("tank.water_depth",
+             "a hydrostatic tank needs water at least 4 dx deep (dx = " + num(dx) + " m)",
+             "resolution.dx");
     if (p.tank.length < 4 * dx)
         fail("resolution.dx", "dx = " + num(dx) + " m is too coarse for the tank");
     for (const auto& lim : time_step_limits(p))
@@ -71,7 +78,8 @@ CaseConfig to_case_config(const Config& c) {
                                     " stability limit " + num(lim.limit) + " s (" + lim.why + ")");
     if (out.run.output_every < p.numerics.dt)
         fail("output.every",
-             "output interval " + num(out.run.output_every) + " s is shorter than dt");
+             "output interval " + num(out.run.output_every) + " s is shorter than dt",
+             "numerics.dt");
     if (!errors.empty()) {
         sort_errors(errors);
         throw ConfigErrors(std::move(errors));

@@ -328,8 +328,11 @@ std::string Config::canonical_yaml() const {
 
 void sort_errors(std::vector<ConfigError>& errors) {
     std::stable_sort(errors.begin(), errors.end(), [](const ConfigError& a, const ConfigError& b) {
-        const bool ca = a.where.file == "--set", cb = b.where.file == "--set";
-        if (ca != cb) return cb;
+        // the file first, then command-line overrides, then anything only defaults explain
+        auto rank = [](const ConfigError& e) {
+            return e.where.file == "--set" ? 1 : (e.where.line == 0 ? 2 : 0);
+        };
+        if (rank(a) != rank(b)) return rank(a) < rank(b);
         if (a.where.line != b.where.line) return a.where.line < b.where.line;
         return a.where.col < b.where.col;
     });

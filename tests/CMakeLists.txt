@@ -1,1 +1,23 @@
+find_package(GTest REQUIRED)
+include(GoogleTest)
 
+# Where tests find the shipped configs and reference data.
+set(MIXSPH_TEST_DEFS MIXSPH_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
+
+add_executable(unit_tests
+  unit/test_kernel.cpp unit/test_neighbours.cpp unit/test_eos.cpp unit/test_water_rates.cpp
+  unit/test_config.cpp unit/test_determinism.cpp)
+target_link_libraries(unit_tests PRIVATE mixsph_runtime GTest::gtest_main)
+target_compile_definitions(unit_tests PRIVATE ${MIXSPH_TEST_DEFS})
+gtest_discover_tests(unit_tests PROPERTIES LABELS unit DISCOVERY_TIMEOUT 60)
+
+add_executable(validation_tests validation/test_hydrostatic.cpp validation/test_dam_break.cpp)
+target_link_libraries(validation_tests PRIVATE mixsph_runtime GTest::gtest_main)
+target_compile_definitions(validation_tests PRIVATE ${MIXSPH_TEST_DEFS})
+gtest_discover_tests(validation_tests PROPERTIES LABELS validation TIMEOUT 900 DISCOVERY_TIMEOUT 60)
+
+# The binary as users run it (exit codes, run directory, frame schema read by h5py).
+add_test(NAME system.cli COMMAND /usr/bin/python3 -m unittest -v test_cli
+         WORKING_DIRECTORY ${CMAKE_CURRENT_SOURCE_DIR}/system)
+set_tests_properties(system.cli PROPERTIES LABELS system TIMEOUT 600
+  ENVIRONMENT "MIXSPH_BIN=$<TARGET_FILE:mixsph>;MIXSPH_SOURCE_DIR=${CMAKE_SOURCE_DIR}")

@@ -1,0 +1,150 @@
+"""The mixsph binary as users run it: exit codes, the run directory, the frame schema
+(read with h5py, a client we did not write) and the XDMF index (parsed as XML)."""
+import json
+import os
+import signal
+import subprocess
+import tempfile
+import time
+import unittest
+import xml.etree.ElementTree as ET
+
+import h5py
+import numpy as np
+
+BIN = os.environ["MIXSPH_BIN"]
+SRC = os.environ["MIXSPH_SOURCE_DIR"]
+DAM = os.path.join(SRC, "configs", "dam_break.yaml")
+COARSE = ["--set", "resolution.dx=0.0028575", "--set", "numerics.dt=4e-5", "--set", "time.end=0.05",
+          "--set", "output.every=0.01"]
+
+
+def mixsph(*args, **kw):
+    return subprocess.run([BIN, *args], capture_output=True, text=True, timeout=300, **kw)
+
+
+class Cli(unittest.TestCase):
+    def setUp(self):
+        self.tmp = tempfile.TemporaryDirectory()
+        self.out = os.path.join(self.tmp.name, "run")
+
+    def tearDown(self):
+        self.tmp.cleanup()
+
+    def test_version(self):
+        r = mixsph("--version")
+        self.assertEqual(r.returncode, 0)
+        self.assertIn("mixsph", r.stdout)
+        self.assertIn("git revision", r.stdout)
+        self.assertIn("HDF5", r.stdout)
+
+    def test_bad_config_exits_2_and_writes_nothing(self):
+        bad = os.path.join(self.tmp.name, "bad.yaml")
+        with open(bad, "w") as f:
+            f.write("case: dam_break\ntank:\n  length: 0.3\n  length: 0.4\nwater: {viscosity: -1}\n")
+        r = mixsph("run", bad, "--out", self.out)
+        self.assertEqual(r.returncode, 2)
+        self.assertIn(bad + ":4:3: tank.length: duplicate key", r.stderr)
+        self.assertIn(bad + ":5:20: water.viscosity: value -1 out of range", r.stderr)
+        self.assertIn("time.end: required key is missing", r.stderr)
+        self.assertFalse(os.path.exists(self.out))
+        self.assertEqual(mixsph("check", bad).returncode, 2)
+        self.assertEqual(mixsph("run", DAM, "--out", self.out, "--threads", "0").returncode, 2)
+        self.assertEqual(mixsph("run", os.path.join(self.tmp.name, "missing.yaml")).returncode, 2)
+
+    def test_run_directory_frames_and_xdmf(self):
+        r = mixsph("run", DAM, "--out", self.out, "--threads", "2", *COARSE)
+        self.assertEqual(r.returncode, 0, r.stderr)
+        for name in ["config.yaml", "status.json", "log.txt", "series.csv", "frames.xdmf"]:
+            self.assertTrue(os.path.isfile(os.path.join(self.out, name)), name)
+        status = json.load(open(os.path.join(self.out, "status.json")))
+        self.assertEqual(status["state"], "finished")
+        for key in ["step", "time", "end_time", "wall_seconds", "eta_seconds", "pid", "host", "version",
+                    "config_sha256", "last_checkpoint", "message"]:
+            self.assertIn(key, status)
+        self.assertGreaterEqual(status["time"], 0.05 - 4e-5)
+        # the resolved config is itself a valid config that resolves to the same text
+        again = mixsph("check", os.path.join(self.out, "config.yaml"))
+        self.assertEqual(again.returncode, 0, again.stderr)
+        self.assertEqual(again.stdout, open(os.path.join(self.out, "config.yaml")).read())
+        # series: header plus one row per frame
+        series = np.genfromtxt(os.path.join(self.out, "series.csv"), delimiter=",", names=True)
+        frames = sorted(os.listdir(os.path.join(self.out, "frames")))
+        self.assertEqual(len(frames), 6)  # t = 0, 0.01, ..., 0.05
+        self.assertEqual(len(series), len(frames))
+        self.assertTrue(np.all(np.diff(series["time"]) > 0))
+        # frame schema (CLI.md)
+        with h5py.File(os.path.join(self.out, "frames", frames[-1]), "r") as f:
+            self.assertEqual(f.attrs["schema_version"], 1)
+            self.assertAlmostEqual(float(f.attrs["time"]), series["time"][-1])
+            self.assertEqual(int(f.attrs["step"]), int(series["step"][-1]))
+            w = f["water"]
+            n = w["position"].shape[0]
+            self.assertEqual(n, 800)
+            expect = {"position": ((n, 2), "m"), "velocity": ((n, 2), "m/s"), "pressure": ((n,), "Pa"),
+                      "pressure_excess": ((n,), "Pa"), "density": ((n,), "kg/m^3"),
+                      "volume_fraction": ((n,), "1")}
+            for name, (shape, units) in expect.items():
+                self.assertEqual(w[name].shape, shape, name)
+                self.assertEqual(w[name].attrs["units"].decode() if isinstance(w[name].attrs["units"], bytes)
+                                 else w[name].attrs["units"], units, name)
+                self.assertTrue(np.all(np.isfinite(w[name][...])), name)
+            self.assertTrue(np.all(w["volume_fraction"][...] == 1.0))
+            self.assertTrue(np.all(np.abs(w["density"][...] - 1000) < 20))
+            self.assertEqual(sorted(w["id"][...].tolist()), list(range(n)))
+        # every dataset the XDMF index references exists with the stated dimensions
+        root = ET.parse(os.path.join(self.out, "frames.xdmf")).getroot()
+        items = root.iter("DataItem")
+        count = 0
+        for item in items:
+            path, dataset = item.text.strip().split(":")
+            with h5py.File(os.path.join(self.out, path), "r") as f:
+                self.assertIn(dataset, f)
+                dims = tuple(int(d) for d in item.attrib["Dimensions"].split())
+                self.assertEqual(f[dataset].shape, dims, item.text)
+            count += 1
+        self.assertEqual(count, 6 * 7)  # geometry, id and 5 attributes per frame
+        times = [float(t.attrib["Value"]) for t in root.iter("Time")]
+        self.assertEqual(len(times), 6)
+
+    def test_existing_run_is_never_overwritten(self):
+        self.assertEqual(mixsph("run", DAM, "--out", self.out, *COARSE).returncode, 0)
+        before = {n: os.path.getmtime(os.path.join(self.out, n)) for n in os.listdir(self.out)}
+        r = mixsph("run", DAM, "--out", self.out, *COARSE)
+        self.assertEqual(r.returncode, 2)
+        self.assertIn("already holds a run", r.stderr)
+        after = {n: os.path.getmtime(os.path.join(self.out, n)) for n in os.listdir(self.out)}
+        self.assertEqual(before, after)
+        r = mixsph("run", DAM, "--out", self.out, "--fresh", *COARSE)
+        self.assertEqual(r.returncode, 0, r.stderr)
+        kept = [d for d in os.listdir(self.tmp.name) if d.startswith("run.old-")]
+        self.assertEqual(len(kept), 1)
+        self.assertTrue(os.path.isfile(os.path.join(self.tmp.name, kept[0], "status.json")))
+
+    def test_sigterm_stops_cleanly_with_exit_3(self):
+        p = subprocess.Popen([BIN, "run", DAM, "--out", self.out, "--threads", "1", "--set", "time.end=100"],
+                             stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True)
+        status = os.path.join(self.out, "status.json")
+        deadline = time.time() + 60
+        while time.time() < deadline and not os.path.exists(status):
+            time.sleep(0.1)
+        time.sleep(0.5)
+        p.send_signal(signal.SIGTERM)
+        _, err = p.communicate(timeout=60)
+        self.assertEqual(p.returncode, 3, err)
+        self.assertEqual(json.load(open(status))["state"], "interrupted")
+        self.assertIn("signal 15", err)
+
+    def test_physics_failure_exits_4_with_diagnostics(self):
+        # a sound speed far too low for the column: particles are thrown out of the tank
+        r = mixsph("run", DAM, "--out", self.out, "--set", "water.sound_speed=0.3", "--set", "numerics.dt=2e-4",
+                   "--set", "numerics.cfl=1", "--set", "time.end=2", "--set", "resolution.dx=0.0028575",
+                   "--set", "tank.height=0.115")
+        self.assertEqual(r.returncode, 4, r.stderr[-2000:])
+        self.assertIn("physics failure", r.stderr)
+        self.assertEqual(json.load(open(os.path.join(self.out, "status.json")))["state"], "failed")
+        self.assertTrue(os.path.isfile(os.path.join(self.out, "frames", "diagnostic.h5")))
+
+
+if __name__ == "__main__":
+    unittest.main()

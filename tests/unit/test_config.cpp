@@ -1,0 +1,139 @@
+// Strict config validation (issue 2, CLI.md): every error at once, FILE:LINE:COL.
+#include "../test_support.hpp"
+#include "io/config_schema.hpp"
+
+#include <gtest/gtest.h>
+
+#include <fstream>
+#include <sstream>
+
+using namespace mixsph;
+
+namespace {
+const char* kValid = R"(case: dam_break
+tank: {length: 0.4, height: 0.2, water_depth: 0}
+column: {length: 0.05, height: 0.1}
+resolution: {dx: 0.0025}
+water: {sound_speed: 25}
+numerics: {dt: 2.0e-5}
+time: {end: 0.1}
+)";
+
+std::vector<io::ConfigError> errors_of(const std::string& text,
+                                       const std::vector<std::string>& sets = {}) {
+    try {
+        io::to_case_config(io::read_config_text(text, "case.yaml", sets));
+    } catch (const io::ConfigErrors& e) {
+        return e.errors;
+    }
+    return {};
+}
+
+bool has(const std::vector<io::ConfigError>& es, const std::string& key,
+         const std::string& fragment, int line = -1) {
+    for (const auto& e : es)
+        if (e.key == key && e.message.find(fragment) != std::string::npos &&
+            (line < 0 || e.where.line == line))
+            return true;
+    return false;
+}
+} // namespace
+
+TEST(Config, AValidConfigLoadsWithDefaultsFilled) {
+    EXPECT_TRUE(errors_of(kValid).empty());
+    const auto cc = io::to_case_config(io::read_config_text(kValid, "case.yaml", {}));
+    EXPECT_DOUBLE_EQ(cc.sim.water.viscosity, 0.012); // default
+    EXPECT_DOUBLE_EQ(cc.sim.water.sound_speed, 25);
+    EXPECT_EQ(cc.run.name, "dam_break"); // name defaults to the case
+}
+
+TEST(Config, UnknownKeyIsReportedWithItsLine) {
+    const auto es = errors_of(std::string(kValid) + "water2: {x: 1}\nnumerics2: 3\n");
+    EXPECT_TRUE(has(es, "water2", "unknown section", 8));
+    EXPECT_TRUE(has(es, "numerics2", "unknown key", 9));
+    const auto typo = errors_of(std::string(kValid) + "output:\n  evrey: 0.1\n");
+    EXPECT_TRUE(has(typo, "output.evrey", "unknown key", 9));
+}
+
+TEST(Config, DuplicateKeysAreErrorsNotSilentlyFirstWins) {
+    const auto es = errors_of(std::string(kValid) + "time:\n  end: 0.2\n");
+    EXPECT_TRUE(has(es, "time", "duplicate section", 8));
+    const auto es2 = errors_of("case: dam_break\ntime:\n  end: 0.1\n  end: 0.2\n");
+    EXPECT_TRUE(has(es2, "time.end", "duplicate key", 4));
+}
+
+TEST(Config, WrongTypesAndRanges) {
+    const auto es =
+        errors_of(std::string(kValid) + "walls: {water_slip: sticky, repulsion_strength: -1}\n" +
+                  "output: {every: abc}\n");
+    EXPECT_TRUE(has(es, "walls.water_slip", "not one of"));
+    EXPECT_TRUE(has(es, "walls.repulsion_strength", "out of range"));
+    EXPECT_TRUE(has(es, "output.every", "expected a number"));
+    // yaml-cpp would read "017" as octal 15: we refuse it
+    EXPECT_TRUE(has(errors_of(std::string(kValid), {"resolution.wall_layers=017"}),
+                    "resolution.wall_layers", "decimal"));
+    EXPECT_TRUE(has(errors_of(std::string(kValid), {"resolution.dx=-0.001"}), "resolution.dx",
+                    "out of range"));
+    EXPECT_TRUE(has(errors_of(std::string(kValid), {"water.delta=nan"}), "water.delta",
+                    "expected a number"));
+}
+
+TEST(Config, MissingRequiredKeys) {
+    const auto es = errors_of("tank: {length: 0.3}\n");
+    EXPECT_TRUE(has(es, "case", "required key is missing"));
+    EXPECT_TRUE(has(es, "time.end", "required key is missing"));
+}
+
+TEST(Config, CrossKeyChecks) {
+    EXPECT_TRUE(has(errors_of(kValid, {"column.length=0.5"}), "column.length", "does not fit"));
+    EXPECT_TRUE(
+        has(errors_of(kValid, {"column.height=0.3"}), "column.height", "taller than the tank"));
+    EXPECT_TRUE(
+        has(errors_of(kValid, {"numerics.dt=1e-3"}), "numerics.dt", "acoustic stability limit"));
+    EXPECT_TRUE(has(errors_of(kValid, {"tank.water_depth=0.5"}), "tank.water_depth",
+                    "exceeds tank.height"));
+}
+
+TEST(Config, AllErrorsAtOnceSortedByLine) {
+    const auto es = errors_of(
+        "case: dam_break\ntank:\n  length: -1\n  bogus: 2\nnumerics: {dt: 1}\ntime: {end: 0}\n");
+    ASSERT_GE(es.size(), 4u);
+    for (std::size_t i = 1; i < es.size(); ++i)
+        EXPECT_LE(es[i - 1].where.line, es[i].where.line);
+    EXPECT_EQ(es[0].format().rfind("case.yaml:3:", 0), 0u) << es[0].format();
+}
+
+TEST(Config, SetOverridesUseTheSameValidation) {
+    const auto cc =
+        io::to_case_config(io::read_config_text(kValid, "case.yaml", {"water.viscosity=0.001"}));
+    EXPECT_DOUBLE_EQ(cc.sim.water.viscosity, 0.001);
+    const auto es = errors_of(kValid, {"water.viscosity=fast", "nosuch.key=1", "novalue"});
+    EXPECT_TRUE(has(es, "water.viscosity", "expected a number"));
+    EXPECT_TRUE(has(es, "nosuch.key", "unknown key"));
+    EXPECT_TRUE(has(es, "novalue", "expected --set"));
+    for (const auto& e : es)
+        EXPECT_EQ(e.where.file, "--set");
+}
+
+TEST(Config, ResolvedConfigRoundTripsToTheSameValues) {
+    const auto a = io::to_case_config(io::read_config_text(kValid, "case.yaml", {}));
+    const std::string yaml = a.config.canonical_yaml();
+    const auto b = io::to_case_config(io::read_config_text(yaml, "config.yaml", {}));
+    for (const auto& [key, v] : a.config.values)
+        EXPECT_EQ(v.text, b.config.values.at(key).text) << key;
+    EXPECT_EQ(yaml, b.config.canonical_yaml());
+}
+
+TEST(Config, EveryShippedConfigIsValid) {
+    for (const char* name : {"dam_break.yaml", "hydrostatic_tank.yaml"})
+        EXPECT_NO_THROW(test::shipped_config(name)) << name;
+}
+
+TEST(Config, DocsReferenceIsCurrent) {
+    std::ifstream in(test::source_path("docs/config.md"));
+    ASSERT_TRUE(in) << "docs/config.md is missing";
+    std::stringstream ss;
+    ss << in.rdbuf();
+    EXPECT_EQ(ss.str(), io::config_reference_markdown())
+        << "regenerate with: build/mixsph check --reference > docs/config.md";
+}

@@ -1,0 +1,42 @@
+// Bit-identical results for 1 and 2 OpenMP threads (FORMULATION.md §8): every array
+// of the field registry is compared byte for byte after N steps of a dam break.
+#include "../test_support.hpp"
+
+#include <gtest/gtest.h>
+
+#include <cstring>
+#include <omp.h>
+
+using namespace mixsph;
+
+namespace {
+SimulationState run_steps(int threads, int steps) {
+    const auto cc = test::shipped_config("dam_break.yaml", {"resolution.dx=0.0028575"});
+    omp_set_num_threads(threads);
+    auto sim = test::make_simulation(cc.sim);
+    for (int s = 0; s < steps; ++s)
+        EXPECT_TRUE(sim->step().ok());
+    omp_set_num_threads(omp_get_num_procs());
+    return sim->state();
+}
+} // namespace
+
+TEST(Determinism, OneAndTwoThreadsGiveBitIdenticalState) {
+    SimulationState a = run_steps(1, 300);
+    SimulationState b = run_steps(2, 300);
+    ASSERT_EQ(a.water.n, b.water.n);
+    auto ra = a.water.registry(), rb = b.water.registry();
+    for (std::size_t f = 0; f < ra.real.size(); ++f)
+        for (std::size_t c = 0; c < ra.real[f].columns.size(); ++c)
+            EXPECT_EQ(0, std::memcmp(ra.real[f].columns[c]->data(), rb.real[f].columns[c]->data(),
+                                     a.water.n * sizeof(double)))
+                << "field " << ra.real[f].name << " component " << c;
+    EXPECT_EQ(0,
+              std::memcmp(a.water.id.data(), b.water.id.data(), a.water.n * sizeof(std::int64_t)));
+    EXPECT_EQ(a.integrator.time, b.integrator.time);
+    // and the flow actually moved, so the comparison is not of two untouched states
+    double vmax = 0;
+    for (std::size_t i = 0; i < a.water.n; ++i)
+        vmax = std::max(vmax, std::abs(a.water.vx[i]));
+    EXPECT_GT(vmax, 0.1);
+}

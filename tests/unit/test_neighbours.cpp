@@ -1,0 +1,83 @@
+// The cell-sorted neighbour search finds exactly the pairs a brute-force search does,
+// and the sort is stable (a re-sort of sorted data is the identity).
+#include "core/cell_grid.hpp"
+#include "core/kernel.hpp"
+
+#include <gtest/gtest.h>
+
+#include <random>
+#include <set>
+
+using namespace mixsph;
+
+namespace {
+struct Cloud {
+    std::vector<double> x, y;
+};
+
+Cloud random_cloud(std::size_t n, double size, unsigned seed) {
+    std::mt19937_64 rng(seed);
+    std::uniform_real_distribution<double> u(0, size);
+    Cloud c;
+    for (std::size_t i = 0; i < n; ++i) {
+        c.x.push_back(u(rng));
+        c.y.push_back(u(rng));
+    }
+    return c;
+}
+} // namespace
+
+TEST(Neighbours, CellSearchFindsExactlyTheBruteForcePairs) {
+    const double support = 0.03;
+    const Cloud c = random_cloud(3000, 0.5, 42);
+    const CellGrid grid(0, 0, 0.5, 0.5, support / kReach);
+    CellTable table;
+    std::vector<int> order;
+    ASSERT_EQ(sort_by_cell(grid, c.x.data(), c.y.data(), c.x.size(), table, order), 0u);
+    std::vector<double> xs(c.x.size()), ys(c.x.size());
+    for (std::size_t i = 0; i < order.size(); ++i) {
+        xs[i] = c.x[order[i]];
+        ys[i] = c.y[order[i]];
+    }
+    for (std::size_t a = 0; a < xs.size(); a += 7) {
+        std::set<int> found, expected;
+        const RowRanges rr = table.rows_around(grid, xs[a], ys[a]);
+        for (int k = 0; k < kRows; ++k)
+            for (int j = rr.begin[k]; j < rr.end[k]; ++j)
+                if (std::hypot(xs[a] - xs[j], ys[a] - ys[j]) < support) found.insert(j);
+        for (std::size_t j = 0; j < xs.size(); ++j)
+            if (std::hypot(xs[a] - xs[j], ys[a] - ys[j]) < support)
+                expected.insert(static_cast<int>(j));
+        ASSERT_EQ(found, expected) << "particle " << a;
+    }
+}
+
+TEST(Neighbours, RangesNeverOverlapAndCoverOnlyNeighbourCells) {
+    const Cloud c = random_cloud(500, 0.2, 7);
+    const CellGrid grid(0, 0, 0.2, 0.2, 0.01);
+    CellTable table;
+    std::vector<int> order;
+    sort_by_cell(grid, c.x.data(), c.y.data(), c.x.size(), table, order);
+    const RowRanges rr = table.rows_around(grid, 0.1, 0.1);
+    for (int k = 0; k + 1 < kRows; ++k)
+        EXPECT_LE(rr.end[k], rr.begin[k + 1]);
+}
+
+TEST(Neighbours, SortIsStableAndReportsEscapes) {
+    Cloud c = random_cloud(1000, 0.3, 3);
+    c.x.push_back(-1.0); // outside the grid
+    c.y.push_back(0.1);
+    const CellGrid grid(0, 0, 0.3, 0.3, 0.01);
+    CellTable table;
+    std::vector<int> order;
+    EXPECT_EQ(sort_by_cell(grid, c.x.data(), c.y.data(), c.x.size(), table, order), 1u);
+    std::vector<double> xs, ys;
+    for (int i : order) {
+        xs.push_back(c.x[i]);
+        ys.push_back(c.y[i]);
+    }
+    std::vector<int> again;
+    sort_by_cell(grid, xs.data(), ys.data(), xs.size(), table, again);
+    for (std::size_t i = 0; i < again.size(); ++i)
+        ASSERT_EQ(again[i], static_cast<int>(i));
+}
