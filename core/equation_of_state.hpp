@@ -37,4 +37,19 @@ inline double tait_pressure_fast(const TaitEOS& eos, double intrinsic_density) {
     return eos.pressure(intrinsic_density);
 }
 
+/// Inverse EOS for gamma = 7 without pow(): y = (1 + p/B)^(1/7) from its Taylor start
+/// and three Newton steps (quadratic convergence: exact to rounding for |p/B| < 0.5,
+/// which covers every depth the cases have; beyond that it falls back to pow).
+inline double tait_density_fast(const TaitEOS& eos, double p) {
+    const double x = p / eos.B;
+    if (eos.gamma != 7.0 || x > 0.5 || x < -0.5) return eos.density(p);
+    const double a = 1.0 + x;
+    double y = 1.0 + x * (1.0 / 7.0 - x * (3.0 / 49.0));
+    for (int k = 0; k < 3; ++k) {
+        const double y2 = y * y, y3 = y2 * y, y6 = y3 * y3;
+        y -= (y6 * y - a) / (7.0 * y6);
+    }
+    return eos.rho0 * y;
+}
+
 } // namespace mixsph

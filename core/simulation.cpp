@@ -8,6 +8,13 @@
 
 namespace mixsph {
 
+namespace {
+// Pair passes are scheduled dynamically: the rows next to walls cost more, so static
+// halves left one thread waiting. Results do not depend on the schedule, because each
+// particle's sums are computed whole, in neighbour order, by whichever thread takes it.
+constexpr int kChunk = 256;
+} // namespace
+
 Simulation::Simulation(const SimulationParams& params, SimulationState state, const CellGrid& grid)
     : params_(params), state_(std::move(state)), grid_(grid), kernel_(params.h()),
       eos_(params.water.density, params.water.sound_speed, params.water.gamma),
@@ -41,7 +48,7 @@ double Simulation::hydrostatic_pressure(double y) const {
 }
 
 double Simulation::hydrostatic_density(double y) const {
-    return eos_.density(hydrostatic_pressure(y));
+    return tait_density_fast(eos_, hydrostatic_pressure(y));
 }
 
 StepHealth Simulation::sort_particles() {
@@ -100,7 +107,7 @@ void Simulation::wall_extrapolation() {
                                       wsc_.rho_t.data(), wsc_.vx.data(), wsc_.vy.data()};
     const double slip = params_.walls.water_slip == WallSlip::NoSlip ? -1.0 : 1.0;
     const long n = static_cast<long>(w.n);
-#pragma omp parallel for schedule(static)
+#pragma omp parallel for schedule(dynamic, kChunk)
     for (long k = 0; k < n; ++k) {
         const WallExtrapolationEval ev{kernel_, src, w.x[k], w.y[k], 0.0, -gravity_};
         const auto acc = gather(water_cells_.rows_around(grid_, w.x[k], w.y[k]), ev);
@@ -114,7 +121,7 @@ void Simulation::wall_extrapolation() {
         // Not clamped at zero: near the free surface the water itself sits at slightly
         // negative pressure, and a clamped wall pushed harder than the water it replaces.
         wlsc_.p[k] = p;
-        const double rho = eos_.density(p) * wlsc_.phi[k];
+        const double rho = tait_density_fast(eos_, p) * wlsc_.phi[k];
         wlsc_.rho[k] = rho;
         wlsc_.p_rho2[k] = p / (rho * rho);
         wlsc_.phi_rho2[k] = wlsc_.phi[k] / (rho * rho);
@@ -135,7 +142,7 @@ void velocity_gradient_into(const WendlandQuintic2D& kernel, const CellGrid& gri
                             const CellTable& water_cells, const VelocitySourceView& water,
                             const CellTable& wall_cells, const VelocitySourceView& walls, double mu,
                             Targets&& store) {
-#pragma omp parallel for schedule(static)
+#pragma omp parallel for schedule(dynamic, kChunk)
     for (long a = 0; a < n; ++a) {
         const auto ew = gather(water_cells.rows_around(grid, x[a], y[a]),
                                VelocityGradientEval{kernel, water, x[a], y[a], vx[a], vy[a]});
@@ -191,7 +198,7 @@ void Simulation::water_rates() {
     const auto& c = rate_constants_;
     const long n = static_cast<long>(wp.n);
     const double g = gravity_;
-#pragma omp parallel for schedule(static)
+#pragma omp parallel for schedule(dynamic, kChunk)
     for (long a = 0; a < n; ++a) {
         const double ra = wsc_.rho[a];
         const double fa = wsc_.phi_rho2[a];

@@ -30,3 +30,9 @@ TEST(EquationOfState, IncreasesWithDensity) {
     EXPECT_LT(eos.pressure(999), eos.pressure(1000));
     EXPECT_LT(eos.pressure(1000), eos.pressure(1001));
 }
+
+TEST(EquationOfState, FastInverseEqualsPow) {
+    const TaitEOS eos(1000, 10, 7);
+    for (double p : {-4000.0, -10.0, 0.0, 5.0, 784.8, 3000.0, 7000.0, 2.0e4})
+        EXPECT_NEAR(tait_density_fast(eos, p), eos.density(p), 1e-12 * eos.rho0) << p;
+}
