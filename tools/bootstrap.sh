@@ -6,7 +6,7 @@ packages=(build-essential cmake git pkg-config
           libeigen3-dev libhdf5-dev hdf5-tools libspdlog-dev libyaml-cpp-dev
           libcli11-dev nlohmann-json3-dev libssl-dev zlib1g-dev
           libgtest-dev libgmock-dev libbenchmark-dev
-          python3 python3-numpy python3-h5py python3-matplotlib)
+          python3 python3-numpy python3-h5py python3-matplotlib python3-yaml)
 missing=()
 for p in "${packages[@]}"; do
     dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")

@@ -1,0 +1,49 @@
+#!/usr/bin/python3
+"""Pressure against depth in the last frame of a hydrostatic-tank run.
+
+usage: tools/plot_hydrostatic.py RUN_DIR OUT.png
+"""
+import glob
+import os
+import sys
+
+import h5py
+import matplotlib
+
+matplotlib.use("Agg")
+import matplotlib.pyplot as plt
+import numpy as np
+import yaml
+
+
+def main(run_dir, out_png):
+    cfg = yaml.safe_load(open(os.path.join(run_dir, "config.yaml")))
+    H, rho, g = cfg["tank"]["water_depth"], cfg["water"]["density"], cfg["numerics"]["gravity"]
+    last = sorted(glob.glob(os.path.join(run_dir, "frames", "frame_*.h5")))[-1]
+    with h5py.File(last, "r") as f:
+        t = float(f.attrs["time"])
+        y = f["water/position"][:, 1]
+        p = f["water/pressure"][...]
+        v = np.linalg.norm(f["water/velocity"][...], axis=1)
+    fig, ax = plt.subplots(1, 2, figsize=(9, 4.2))
+    ax[0].plot(p, H - y, ".", ms=2, label="mixsph particles")
+    d = np.linspace(0, H, 20)
+    ax[0].plot(rho * g * d, d, "k-", label=r"$\rho g d$")
+    ax[0].invert_yaxis()
+    ax[0].set_xlabel("pressure (Pa)")
+    ax[0].set_ylabel("depth d (m)")
+    ax[0].legend()
+    ax[0].set_title("t = %.2f s" % t)
+    ax[1].hist(v * 1e3, bins=40)
+    ax[1].set_xlabel("speed (mm/s)")
+    ax[1].set_ylabel("particles")
+    ax[1].set_title("max %.2f mm/s" % (v.max() * 1e3))
+    fig.tight_layout()
+    fig.savefig(out_png, dpi=110)
+    print(out_png)
+
+
+if __name__ == "__main__":
+    if len(sys.argv) != 3:
+        sys.exit(__doc__)
+    main(sys.argv[1], sys.argv[2])
