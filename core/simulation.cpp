@@ -77,6 +77,14 @@ StepHealth Simulation::prepare() {
     return health();
 }
 
+StepHealth Simulation::resume() {
+    // The arrays were saved in the order of their last sort, which only the drift
+    // changes; the stable sort therefore leaves them as they are.
+    StepHealth h = sort_particles();
+    if (h.escaped) return h;
+    return health();
+}
+
 void Simulation::evaluate_rates() {
     water_equation_of_state();
     wall_extrapolation();

@@ -46,6 +46,10 @@ class Simulation {
     /// what a fresh start or a restart does before its first step.
     StepHealth prepare();
 
+    /// For a state read from a checkpoint: rebuilds the derived structures (cell sort,
+    /// tables) without re-evaluating the rates, which the checkpoint carries.
+    StepHealth resume();
+
   private:
     StepHealth sort_particles();
     void evaluate_rates();

@@ -1,6 +1,7 @@
 #include "io/case_config.hpp"
 
 #include "core/stability.hpp"
+#include "io/config_schema.hpp"
 
 #include <cstdio>
 
@@ -33,8 +34,15 @@ CaseConfig to_case_config(const Config& c) {
     p.walls = {c.real("walls.repulsion_strength"), c.real("walls.repulsion_radius"),
                c.text("walls.water_slip") == "free_slip" ? WallSlip::FreeSlip : WallSlip::NoSlip};
     p.numerics = {c.real("numerics.dt"), c.real("numerics.cfl"), c.real("numerics.gravity")};
-    out.run = {c.text("name"), c.real("time.end"), c.real("output.every"),
-               c.real("output.progress_every")};
+    out.run.name = c.text("name");
+    out.run.end_time = c.real("time.end");
+    out.run.output_every = c.real("output.every");
+    out.run.progress_every = c.real("output.progress_every");
+    out.run.checkpoint_every = c.real("checkpoint.every");
+    out.run.checkpoint_every_steps = c.integer("checkpoint.every_steps");
+    out.run.checkpoint_every_wall_minutes = c.real("checkpoint.every_wall_minutes");
+    out.run.checkpoint_keep = static_cast<int>(c.integer("checkpoint.keep"));
+    out.run.max_wall_seconds = c.real("limits.max_wall_seconds");
 
     std::vector<ConfigError> errors = c.errors;
     // `other` is the second key a check involves: when `key` was left at its default,
@@ -86,6 +94,19 @@ CaseConfig to_case_config(const Config& c) {
     }
     out.config.errors.clear();
     return out;
+}
+
+ConfigDrift config_drift(const Config& stored, const Config& now) {
+    ConfigDrift d;
+    for (const auto& k : config_schema()) {
+        const auto a = stored.values.find(k.key), b = now.values.find(k.key);
+        const std::string was = a == stored.values.end() ? "(absent)" : a->second.text;
+        const std::string is = b == now.values.end() ? "(absent)" : b->second.text;
+        if (was == is) continue;
+        (k.changeable_on_restart ? d.allowed : d.refused)
+            .push_back(k.key + ": was " + was + ", now " + is);
+    }
+    return d;
 }
 
 CaseConfig load_case_config(const std::string& path, const std::vector<std::string>& overrides) {

@@ -11,9 +11,14 @@ namespace mixsph::io {
 /// What the run loop needs beyond the physics.
 struct RunSettings {
     std::string name;
-    double end_time = 0;       ///< s
-    double output_every = 0;   ///< simulated s between series rows
-    double progress_every = 0; ///< wall-clock s between progress lines
+    double end_time = 0;                      ///< s
+    double output_every = 0;                  ///< simulated s between series rows
+    double progress_every = 0;                ///< wall-clock s between progress lines
+    double checkpoint_every = 0;              ///< simulated s
+    long checkpoint_every_steps = 0;          ///< 0 = off
+    double checkpoint_every_wall_minutes = 0; ///< 0 = off
+    int checkpoint_keep = 3;
+    double max_wall_seconds = 0; ///< 0 = no limit
 };
 
 struct CaseConfig {
@@ -25,6 +30,14 @@ struct CaseConfig {
 /// Throws ConfigErrors listing every problem: those the Config already carries and
 /// every cross-key one (checks involving a key whose own value was invalid are skipped).
 CaseConfig to_case_config(const Config& config);
+
+/// Keys whose values differ between a run's stored config and a new one: `refused`
+/// lists those that may not change on restart ("key: was X, now Y"), `allowed` those
+/// documented as changeable (time.end, output and checkpoint cadence, limits).
+struct ConfigDrift {
+    std::vector<std::string> refused, allowed;
+};
+ConfigDrift config_drift(const Config& stored, const Config& now);
 
 /// read_config + to_case_config: the one call `mixsph run` and `check` make.
 CaseConfig load_case_config(const std::string& path, const std::vector<std::string>& overrides);

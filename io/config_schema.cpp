@@ -111,6 +111,29 @@ std::vector<KeySpec> build_schema() {
                                      "Simulated time between output rows of series.csv.")));
     s.push_back(restartable(positive("output.progress_every", "10", "s",
                                      "Wall-clock seconds between progress lines in the log.")));
+    s.push_back(restartable(
+        positive("checkpoint.every", "0.1", "s", "Simulated time between checkpoints.")));
+    {
+        KeySpec k = restartable(non_negative("checkpoint.every_steps", "0", "1",
+                                             "Steps between checkpoints; 0 = off."));
+        k.type = ValueType::Integer;
+        k.max = 1e15;
+        s.push_back(k);
+    }
+    s.push_back(restartable(non_negative(
+        "checkpoint.every_wall_minutes", "30", "min",
+        "Wall-clock minutes between checkpoints; 0 = off. Whichever of the three cadences comes "
+        "first triggers a checkpoint.")));
+    {
+        KeySpec k = restartable(real("checkpoint.keep", "3", 1, false, 1000, false, "1",
+                                     "Checkpoints kept; the oldest is deleted only after a newer "
+                                     "one is committed."));
+        k.type = ValueType::Integer;
+        s.push_back(k);
+    }
+    s.push_back(restartable(non_negative("limits.max_wall_seconds", "0", "s",
+                                         "Stop cleanly with a checkpoint before this much wall "
+                                         "time (0 = no limit); --max-wall overrides it.")));
     return s;
 }
 

@@ -18,7 +18,9 @@ void write_frame(const std::string& path, double time, std::int64_t step,
                  const std::vector<OutputGroup>& groups) {
     const std::string tmp = path + ".tmp";
     {
-        H5Id file(H5Fcreate(tmp.c_str(), H5F_ACC_TRUNC, H5P_DEFAULT, H5P_DEFAULT), H5Fclose,
+        H5Id fcpl(H5Pcreate(H5P_FILE_CREATE), H5Pclose, "file creation list");
+        H5Pset_obj_track_times(fcpl, false);
+        H5Id file(H5Fcreate(tmp.c_str(), H5F_ACC_TRUNC, fcpl, H5P_DEFAULT), H5Fclose,
                   "cannot create " + tmp);
         write_attribute(file, "time", time);
         write_attribute(file, "step", step);
@@ -33,6 +35,18 @@ void write_frame(const std::string& path, double time, std::int64_t step,
     }
     fsync_path(tmp);
     commit_file(tmp, path);
+}
+
+double read_frame_time(const std::string& path) {
+    H5Id file(H5Fopen(path.c_str(), H5F_ACC_RDONLY, H5P_DEFAULT), H5Fclose,
+              "cannot open frame " + path);
+    if (H5Aexists(file, "time") <= 0)
+        throw std::runtime_error("frame " + path + " has no time attribute");
+    H5Id a(H5Aopen(file, "time", H5P_DEFAULT), H5Aclose, "time attribute of " + path);
+    double t = 0;
+    if (H5Aread(a, H5T_NATIVE_DOUBLE, &t) < 0)
+        throw std::runtime_error("cannot read the time of " + path);
+    return t;
 }
 
 void write_xdmf(const std::string& path, const std::vector<FrameRecord>& frames) {

@@ -23,6 +23,9 @@ struct FrameRecord {
 /// Rewrites DIR/frames.xdmf (atomically) listing every frame so far.
 void write_xdmf(const std::string& path, const std::vector<FrameRecord>& frames);
 
+/// The `time` attribute of a frame file (throws std::runtime_error if unreadable).
+double read_frame_time(const std::string& path);
+
 /// Frame file name for index k: "frame_NNNNNN.h5".
 std::string frame_name(std::int64_t index);
 

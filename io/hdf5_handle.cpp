@@ -20,6 +20,8 @@ H5Id scalar_space() {
 
 H5Id creation_plist(std::size_t rows, int cols, const DatasetOptions& opt) {
     H5Id dcpl(H5Pcreate(H5P_DATASET_CREATE), H5Pclose, "dataset property list");
+    // no modification times in object headers: identical states give identical bytes
+    check(H5Pset_obj_track_times(dcpl, false), "disable time tracking");
     if (opt.checksummed && rows > 0) {
         hsize_t chunk[2] = {std::min<hsize_t>(rows, 65536), static_cast<hsize_t>(cols)};
         check(H5Pset_chunk(dcpl, cols > 1 ? 2 : 1, chunk), "set chunk");

@@ -29,6 +29,12 @@ class H5Id {
         if (id_ >= 0 && closer_) closer_(id_);
     }
     hid_t get() const { return id_; }
+    /// Gives up ownership (the caller closes it).
+    hid_t release() {
+        const hid_t id = id_;
+        id_ = -1;
+        return id;
+    }
     operator hid_t() const { return id_; }
 
   private:

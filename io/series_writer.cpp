@@ -4,6 +4,7 @@
 #include <cstring>
 #include <stdexcept>
 #include <sys/stat.h>
+#include <unistd.h>
 
 namespace mixsph::io {
 
@@ -33,6 +34,12 @@ void SeriesWriter::row(const std::vector<double>& values) {
     std::fprintf(f_, "\n");
     if (std::fflush(f_) != 0 || std::ferror(f_))
         throw std::runtime_error("cannot write " + path_ + ": " + std::strerror(errno));
+}
+
+std::int64_t SeriesWriter::sync() {
+    if (std::fflush(f_) != 0 || ::fsync(fileno(f_)) != 0)
+        throw std::runtime_error("cannot sync " + path_ + ": " + std::strerror(errno));
+    return static_cast<std::int64_t>(std::ftell(f_));
 }
 
 } // namespace mixsph::io

@@ -1,6 +1,7 @@
 #pragma once
 // DIR/series.csv: one row per output time with global diagnostics. Rows are flushed as
 // they are written so a run that dies leaves every completed row readable.
+#include <cstdint>
 #include <cstdio>
 #include <string>
 #include <vector>
@@ -16,6 +17,8 @@ class SeriesWriter {
     SeriesWriter& operator=(const SeriesWriter&) = delete;
 
     void row(const std::vector<double>& values);
+    /// Flushes and fsyncs; returns the file size in bytes (recorded in checkpoints).
+    std::int64_t sync();
 
   private:
     std::FILE* f_ = nullptr;

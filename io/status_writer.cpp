@@ -16,6 +16,7 @@ void write_status(const std::string& path, const RunStatus& s) {
     j["eta_seconds"] =
         s.eta_seconds >= 0 ? nlohmann::ordered_json(s.eta_seconds) : nlohmann::ordered_json();
     j["pid"] = s.pid;
+    j["restarts"] = s.restarts;
     j["host"] = s.host;
     j["version"] = s.version;
     j["config_sha256"] = s.config_sha256;

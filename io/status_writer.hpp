@@ -13,6 +13,7 @@ struct RunStatus {
     double wall_seconds = 0;
     double eta_seconds = -1; ///< < 0: unknown
     long pid = 0;
+    std::int64_t restarts = 0;
     std::string host, version, config_sha256, last_checkpoint, message;
 };
 

@@ -12,7 +12,9 @@
 #include "io/sha256.hpp"
 #include "io/status_writer.hpp"
 #include "mixsph/build_info.hpp"
+#include "runtime/checkpoint_store.hpp"
 #include "runtime/progress.hpp"
+#include "runtime/resume.hpp"
 #include "runtime/run_directory.hpp"
 #include "runtime/signals.hpp"
 
@@ -22,8 +24,13 @@
 
 #include <chrono>
 #include <cmath>
+#include <cstdlib>
+#include <filesystem>
 #include <iostream>
+#include <limits>
 #include <omp.h>
+#include <optional>
+#include <sys/stat.h>
 #include <unistd.h>
 
 namespace mixsph::runtime {
@@ -50,98 +57,206 @@ std::shared_ptr<spdlog::logger> make_logger(const std::string& log_path) {
     return log;
 }
 
+const io::CheckpointMeta& point_meta(const ResumeSearch& s) {
+    return s.point->meta;
+}
+
 const std::vector<std::string> kSeriesColumns = {
     "time", "step", "kinetic_energy_water", "max_speed_water", "water_front", "water_max_height"};
+
+std::int64_t file_size_synced(const std::string& path) {
+    io::fsync_path(path);
+    struct stat st {};
+    return ::stat(path.c_str(), &st) == 0 ? static_cast<std::int64_t>(st.st_size) : 0;
+}
 
 /// The loop state that is not physics: schedules, output bookkeeping, timing.
 class Runner {
   public:
     Runner(const io::CaseConfig& cc, const RunOptions& opt, const RunDirectory& dir,
-           std::shared_ptr<spdlog::logger> log)
+           std::shared_ptr<spdlog::logger> log, std::optional<ResumePoint> resume)
         : cc_(cc), opt_(opt), dir_(dir), log_(std::move(log)),
-          sim_(cc.sim, build_case(cc.sim), domain_grid(cc.sim)),
-          series_(dir.path("series.csv"), kSeriesColumns) {
+          sim_(cc.sim, resume ? std::move(resume->state) : build_case(cc.sim), domain_grid(cc.sim)),
+          series_(dir.path("series.csv"), kSeriesColumns),
+          store_(dir.path("checkpoints"), cc.run.checkpoint_keep) {
         config_sha_ = io::sha256_hex(cc.config.canonical_yaml());
         status_.pid = static_cast<long>(::getpid());
         status_.host = hostname();
         status_.version = std::string(build::kVersion) + "+" + build::kGitRevision;
         status_.config_sha256 = config_sha_;
         status_.end_time = cc.run.end_time;
+        max_wall_ = opt.max_wall_seconds > 0 ? opt.max_wall_seconds : cc.run.max_wall_seconds;
+        if (resume) {
+            resumed_ = true;
+            meta_ = resume->meta;
+            last_checkpoint_ = resume->path;
+        }
     }
 
     int run() {
         const auto& w = sim_.state().water;
+        t_start_ = wall_clock();
         log_->info(
             "case {} ({}): {} water particles, {} wall particles, dt = {:.3g} s, end = {} s, "
             "{} thread(s)",
             cc_.run.name, cc_.config.text("case"), w.n, sim_.state().walls.n,
             sim_.state().integrator.dt, cc_.run.end_time, omp_get_max_threads());
-        const StepHealth first = sim_.prepare();
-        if (!first.ok()) return physics_failure(first);
-        const double t_start = wall_clock();
-        ProgressMeter meter(0.0, cc_.run.end_time, 0, t_start);
-        write_output();
-        update_status("running", "", -1, t_start);
+        if (resumed_) {
+            const StepHealth h = sim_.resume();
+            if (!h.ok()) return physics_failure(h);
+            ++meta_.restarts;
+            rebuild_frame_index();
+        } else {
+            const StepHealth h = sim_.prepare();
+            if (!h.ok()) return physics_failure(h);
+            meta_.next_output_time = 0;
+            meta_.next_checkpoint_time = cc_.run.checkpoint_every;
+            write_output();
+            // a checkpoint at t = 0 measures the write time for --max-wall and makes
+            // even an early kill resumable
+            if (!checkpoint("start")) return kInternalError;
+        }
+        status_.restarts = meta_.restarts;
+        ProgressMeter meter(sim_.state().integrator.time, cc_.run.end_time,
+                            sim_.state().integrator.step, t_start_);
+        update_status("running", "", -1);
         const double dt = sim_.state().integrator.dt;
         // the last step may overshoot end_time by less than dt/2 (fixed dt)
         const std::int64_t last_step = std::llround(std::ceil(cc_.run.end_time / dt - 1e-9));
+        const std::int64_t first_step = sim_.state().integrator.step;
+        double wall_last_checkpoint = wall_clock();
         while (sim_.state().integrator.step < last_step) {
             const StepHealth h = sim_.step();
             if (!h.ok()) return physics_failure(h);
             const double t = sim_.state().integrator.time;
-            if (t >= next_output_time() - 0.5 * dt) write_output();
+            const std::int64_t step = sim_.state().integrator.step;
+            if (t >= meta_.next_output_time - 0.5 * dt) write_output();
             const double now = wall_clock();
-            if (meter.due(now, cc_.run.progress_every)) {
-                meter.sample(t, sim_.state().integrator.step, now);
-                log_->info("{}", meter.line(t, sim_.state().integrator.step));
-                update_status("running", "", meter.eta_seconds(t), t_start);
+            const bool by_time = t >= meta_.next_checkpoint_time - 0.5 * dt;
+            const bool by_steps =
+                cc_.run.checkpoint_every_steps > 0 && step % cc_.run.checkpoint_every_steps == 0;
+            const bool by_wall =
+                cc_.run.checkpoint_every_wall_minutes > 0 &&
+                now - wall_last_checkpoint >= 60 * cc_.run.checkpoint_every_wall_minutes;
+            if ((by_time || by_steps || by_wall) && step < last_step) {
+                if (!checkpoint("cadence")) return kInternalError;
+                wall_last_checkpoint = wall_clock();
             }
-            if (const int sig = stop_requested())
-                return stopped("signal " + std::to_string(sig), t_start);
-            if (opt_.max_wall_seconds > 0 && now - t_start > opt_.max_wall_seconds)
-                return stopped(
-                    "wall-clock limit of " + std::to_string(opt_.max_wall_seconds) + " s", t_start);
+            if (meter.due(now, cc_.run.progress_every)) {
+                meter.sample(t, step, now);
+                log_->info("{}", meter.line(t, step));
+                update_status("running", "", meter.eta_seconds(t));
+            }
+            if (const int sig = stop_requested()) return stop("signal " + std::to_string(sig));
+            if (std::filesystem::exists(dir_.path("STOP"))) {
+                std::filesystem::remove(dir_.path("STOP"));
+                return stop("STOP file");
+            }
+            if (max_wall_ > 0) {
+                // leave room for one more step and a checkpoint, measured
+                const double per_step =
+                    (now - t_start_) / std::max<std::int64_t>(1, step - first_step);
+                const double margin = 1.5 * store_.last_write_seconds() + 3 * per_step + 0.5;
+                if (now - t_start_ + margin >= max_wall_)
+                    return stop("wall-clock limit of " + std::to_string(max_wall_) + " s");
+            }
         }
-        if (frames_.empty() || frames_.back().time < sim_.state().integrator.time - 0.5 * dt)
+        if (meta_.frames_written == 0 || last_frame_time_ < sim_.state().integrator.time - 0.5 * dt)
             write_output();
-        const double elapsed = wall_clock() - t_start;
-        const double steps = static_cast<double>(sim_.state().integrator.step);
-        log_->info("finished: {} steps in {} ({:.0f} steps/s, {:.1f} ns per particle-step)",
-                   sim_.state().integrator.step, format_duration(elapsed), steps / elapsed,
-                   elapsed * 1e9 / std::max(1.0, steps * static_cast<double>(w.n)));
-        update_status("finished", "reached end time", 0, t_start);
+        // a final checkpoint: raising time.end and running again continues from here
+        if (!checkpoint("end")) return kInternalError;
+        const double elapsed = wall_clock() - t_start_;
+        const double steps = static_cast<double>(sim_.state().integrator.step - first_step);
+        if (steps > 0)
+            log_->info("finished: {} steps in {} ({:.0f} steps/s, {:.1f} ns per particle-step)",
+                       sim_.state().integrator.step - first_step, format_duration(elapsed),
+                       steps / elapsed, elapsed * 1e9 / (steps * static_cast<double>(w.n)));
+        else
+            log_->info("already at the end time: nothing to do");
+        update_status("finished", "reached end time", 0);
         log_->info("output: {}", dir_.root);
         log_->flush();
         return kDone;
     }
 
   private:
-    double next_output_time() const {
-        return static_cast<double>(frames_.size()) * cc_.run.output_every;
-    }
-
     void write_output() {
         const auto& it = sim_.state().integrator;
         const auto d = water_diagnostics(sim_.state().water);
         series_.row({it.time, static_cast<double>(it.step), d.kinetic_energy, d.max_speed, d.front,
                      d.max_height});
         auto groups = output_groups(sim_);
-        const std::string rel =
-            "frames/" + io::frame_name(static_cast<std::int64_t>(frames_.size()));
+        const std::string rel = "frames/" + io::frame_name(meta_.frames_written);
         io::write_frame(dir_.path(rel), it.time, it.step, groups);
         for (auto& g : groups)
             for (auto& f : g.fields)
                 f.data.clear(); // the index needs names and counts only
         frames_.push_back({rel, it.time, std::move(groups)});
         io::write_xdmf(dir_.path("frames.xdmf"), frames_);
+        ++meta_.frames_written;
+        last_frame_time_ = it.time;
+        while (meta_.next_output_time <= it.time + 0.5 * it.dt)
+            meta_.next_output_time += cc_.run.output_every;
     }
 
-    void update_status(const std::string& state, const std::string& message, double eta,
-                       double t_start) {
+    void rebuild_frame_index() {
+        auto layout = output_groups(sim_);
+        for (auto& g : layout)
+            for (auto& f : g.fields)
+                f.data.clear();
+        for (std::int64_t k = 0; k < meta_.frames_written; ++k) {
+            const std::string rel = "frames/" + io::frame_name(k);
+            last_frame_time_ = io::read_frame_time(dir_.path(rel));
+            frames_.push_back({rel, last_frame_time_, layout});
+        }
+        io::write_xdmf(dir_.path("frames.xdmf"), frames_);
+    }
+
+    /// Writes a checkpoint; false (after logging) when it could not be written.
+    bool checkpoint(const char* why) {
+        const auto& it = sim_.state().integrator;
+        meta_.step = it.step;
+        meta_.time = it.time;
+        meta_.dt = it.dt;
+        meta_.rates_valid = it.rates_valid;
+        while (meta_.next_checkpoint_time <= it.time + 0.5 * it.dt)
+            meta_.next_checkpoint_time += cc_.run.checkpoint_every;
+        meta_.config_yaml = cc_.config.canonical_yaml();
+        meta_.config_sha256 = config_sha_;
+        meta_.version = build::kVersion;
+        meta_.git_revision = build::kGitRevision;
+        try {
+            // the outputs first: the checkpoint records their synced sizes
+            meta_.series_bytes = series_.sync();
+            log_->flush();
+            meta_.log_bytes = file_size_synced(dir_.path("log.txt"));
+            auto& st = const_cast<SimulationState&>(sim_.state());
+            const std::vector<io::PhaseRef> phases = {{"water", st.water.registry(), st.water.n},
+                                                      {"walls", st.walls.registry(), st.walls.n}};
+            last_checkpoint_ = store_.write(meta_, phases, [] { return interrupt_count() >= 2; });
+            status_.last_checkpoint = last_checkpoint_;
+            log_->debug("checkpoint ({}) {} in {:.3f} s", why, last_checkpoint_,
+                        store_.last_write_seconds());
+            return true;
+        } catch (const CheckpointAborted& e) {
+            log_->warn("{}; the last valid checkpoint is {}", e.what(),
+                       last_checkpoint_.empty() ? "none" : last_checkpoint_);
+            throw;
+        } catch (const std::exception& e) {
+            log_->error(
+                "{}. The previous checkpoint ({}) is intact; free space or fix the problem and run "
+                "the same command again to resume.",
+                e.what(), last_checkpoint_.empty() ? "none" : last_checkpoint_);
+            update_status("failed", e.what(), -1);
+            return false;
+        }
+    }
+
+    void update_status(const std::string& state, const std::string& message, double eta) {
         status_.state = state;
         status_.step = sim_.state().integrator.step;
         status_.time = sim_.state().integrator.time;
-        status_.wall_seconds = wall_clock() - t_start;
+        status_.wall_seconds = wall_clock() - t_start_;
         status_.eta_seconds = eta;
         status_.message = message;
         io::write_status(dir_.path("status.json"), status_);
@@ -155,8 +270,10 @@ class Runner {
                     " particle(s) with non-finite values (first: id " +
                     std::to_string(h.first_bad_id) + ", field " + h.first_bad_field + "); ";
         const auto& it = sim_.state().integrator;
-        const std::string msg = "physics failure at step " + std::to_string(it.step) +
-                                ", t = " + std::to_string(it.time) + " s: " + what;
+        const std::string msg =
+            "physics failure at step " + std::to_string(it.step) +
+            ", t = " + std::to_string(it.time) + " s: " + what +
+            "last good checkpoint: " + (last_checkpoint_.empty() ? "none" : last_checkpoint_);
         log_->error("{}", msg);
         try {
             io::write_frame(dir_.path("frames/diagnostic.h5"), it.time, it.step,
@@ -165,15 +282,23 @@ class Runner {
         } catch (const std::exception& e) {
             log_->error("could not write the diagnostic frame: {}", e.what());
         }
-        update_status("failed", msg, -1, wall_clock());
+        update_status("failed", msg, -1);
         return kPhysicsFailure;
     }
 
-    int stopped(const std::string& why, double t_start) {
+    int stop(const std::string& why) {
         log_->warn("stopping on {} at step {}, t = {} s", why, sim_.state().integrator.step,
                    sim_.state().integrator.time);
-        write_output();
-        update_status("interrupted", "stopped on " + why, -1, t_start);
+        try {
+            if (!checkpoint("stop")) return kInternalError;
+        } catch (const CheckpointAborted&) {
+            update_status("interrupted",
+                          "stopped on " + why + " (second interrupt: no new checkpoint)", -1);
+            return kStopped;
+        }
+        update_status("interrupted", "stopped on " + why, -1);
+        log_->info("resume with the same command; last checkpoint {}", last_checkpoint_);
+        log_->flush();
         return kStopped;
     }
 
@@ -183,9 +308,13 @@ class Runner {
     std::shared_ptr<spdlog::logger> log_;
     Simulation sim_;
     io::SeriesWriter series_;
+    CheckpointStore store_;
+    io::CheckpointMeta meta_;
     std::vector<io::FrameRecord> frames_;
     io::RunStatus status_;
-    std::string config_sha_;
+    std::string config_sha_, last_checkpoint_;
+    double last_frame_time_ = -1, max_wall_ = 0, t_start_ = 0;
+    bool resumed_ = false;
 };
 
 } // namespace
@@ -199,17 +328,65 @@ int run_command(const RunOptions& opt) {
         return kBadInput;
     }
     RunDirectory dir{opt.out_dir.empty() ? "runs/" + cc.run.name : opt.out_dir};
-    if (holds_run(dir.root) && !opt.fresh) {
-        std::cerr
-            << "mixsph: " << dir.root
-            << " already holds a run. Resuming is not implemented yet; choose another --out, or "
-               "pass --fresh (the old run is kept as "
-            << dir.root << ".old-<timestamp>)\n";
-        return kBadInput;
+    const bool resume = holds_run(dir.root) && !opt.fresh;
+    std::optional<ResumePoint> point;
+    std::vector<std::string> notes; // logged once the log is open
+    if (resume) {
+        const io::Config stored = io::read_config(dir.path("config.yaml"), {});
+        if (!stored.errors.empty()) {
+            std::cerr << "mixsph: " << dir.path("config.yaml") << " cannot be read back:\n";
+            for (const auto& e : stored.errors)
+                std::cerr << "  " << e.format() << "\n";
+            return kBadInput;
+        }
+        const io::ConfigDrift drift = io::config_drift(stored, cc.config);
+        if (!drift.refused.empty()) {
+            std::cerr << "mixsph: the config differs from the one " << dir.root
+                      << " was run with, in keys that cannot change on restart:\n";
+            for (const auto& d : drift.refused)
+                std::cerr << "  " << d << "\n";
+            std::cerr << "Run with the original config (" << dir.path("config.yaml")
+                      << "), or start a new run with --fresh or another --out.\n";
+            return kBadInput;
+        }
+        for (const auto& d : drift.allowed)
+            notes.push_back("changed on restart: " + d);
+        const CheckpointStore store(dir.path("checkpoints"), cc.run.checkpoint_keep);
+        ResumeSearch found = find_resume_point(store);
+        for (const auto& s : found.skipped) {
+            std::cerr << "mixsph: skipping damaged checkpoint " << s << "\n";
+            notes.push_back("skipped damaged checkpoint " + s);
+        }
+        if (!found.point) {
+            if (found.candidates > 0) {
+                std::cerr << "mixsph: " << dir.root << " holds " << found.candidates
+                          << " checkpoint(s) and none is usable; refusing to start over silently. "
+                             "Use --fresh to start again (the old run is kept).\n";
+                return kBadInput;
+            }
+            notes.push_back(
+                "no checkpoint was written before the run stopped: starting again from t = 0");
+            io::CheckpointMeta zero; // no frames, no series rows; the log is kept whole
+            zero.log_bytes = std::numeric_limits<std::int64_t>::max();
+            for (const auto& r : cut_back_outputs(dir, zero))
+                notes.push_back("removed " + r);
+            std::filesystem::remove(dir.path("series.csv"));
+        } else {
+            for (const auto& r : cut_back_outputs(dir, point_meta(found)))
+                notes.push_back("cut back " + r);
+            point = std::move(found.point);
+        }
+    } else {
+        try {
+            const std::string moved = create_run_directory(dir.root, opt.fresh);
+            if (!moved.empty()) std::cerr << "mixsph: previous run moved to " << moved << "\n";
+        } catch (const std::exception& e) {
+            std::cerr << "mixsph: " << e.what() << "\n";
+            return kBadInput;
+        }
     }
     try {
-        const std::string moved = create_run_directory(dir.root, opt.fresh);
-        if (!moved.empty()) std::cerr << "mixsph: previous run moved to " << moved << "\n";
+        std::filesystem::create_directories(dir.path("frames"));
         io::write_file_atomically(dir.path("config.yaml"), cc.config.canonical_yaml());
     } catch (const std::exception& e) {
         std::cerr << "mixsph: " << e.what() << "\n";
@@ -219,8 +396,16 @@ int run_command(const RunOptions& opt) {
     io::hdf5_quiet();
     install_stop_signal_handlers();
     auto log = make_logger(dir.path("log.txt"));
+    for (const auto& n : notes)
+        log->warn("{}", n);
+    if (point) {
+        const char* slurm = std::getenv("SLURM_RESTART_COUNT");
+        log->info("resumed from {} at step {}, t = {} s (restart #{}{})", point->path,
+                  point->meta.step, point->meta.time, point->meta.restarts + 1,
+                  slurm ? std::string(", SLURM_RESTART_COUNT=") + slurm : std::string());
+    }
     try {
-        Runner runner(cc, opt, dir, log);
+        Runner runner(cc, opt, dir, log, std::move(point));
         return runner.run();
     } catch (const std::exception& e) {
         log->critical("internal error: {}", e.what());

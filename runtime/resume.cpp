@@ -1,0 +1,80 @@
+#include "runtime/resume.hpp"
+
+#include "io/frame_writer.hpp"
+
+#include <filesystem>
+#include <sys/stat.h>
+
+namespace fs = std::filesystem;
+
+namespace mixsph::runtime {
+
+ResumeSearch find_resume_point(const CheckpointStore& store) {
+    ResumeSearch out;
+    const auto paths = store.list();
+    out.candidates = paths.size();
+    for (const auto& path : paths) {
+        const std::string why = store.check_sum(path);
+        if (!why.empty()) {
+            out.skipped.push_back(path + ": " + why);
+            continue;
+        }
+        try {
+            ResumePoint rp;
+            rp.path = path;
+            std::vector<io::PhaseRef> phases = {{"water", rp.state.water.registry(), 0},
+                                                {"walls", rp.state.walls.registry(), 0}};
+            rp.meta =
+                io::read_checkpoint_file(path, phases, [&](const std::string& name, std::size_t n) {
+                    if (name == "water") rp.state.water.resize(n);
+                    if (name == "walls") rp.state.walls.resize(n);
+                });
+            rp.state.integrator = {rp.meta.time, rp.meta.step, rp.meta.dt, rp.meta.rates_valid};
+            if (!rp.meta.rates_valid) throw io::CheckpointError(path + ": rates not valid");
+            out.point = std::move(rp);
+            return out;
+        } catch (const std::exception& e) {
+            out.skipped.push_back(path + ": " + e.what());
+        }
+    }
+    return out;
+}
+
+namespace {
+std::int64_t file_size(const std::string& p) {
+    struct stat st {};
+    return ::stat(p.c_str(), &st) == 0 ? static_cast<std::int64_t>(st.st_size) : -1;
+}
+} // namespace
+
+std::vector<std::string> cut_back_outputs(const RunDirectory& dir, const io::CheckpointMeta& meta) {
+    std::vector<std::string> removed;
+    for (const auto& [name, bytes] :
+         {std::pair<std::string, std::int64_t>{"series.csv", meta.series_bytes},
+          {"log.txt", meta.log_bytes}}) {
+        const std::string p = dir.path(name);
+        const auto size = file_size(p);
+        if (size > bytes) {
+            fs::resize_file(p, static_cast<std::uintmax_t>(bytes));
+            removed.push_back(name + ": " + std::to_string(size - bytes) +
+                              " bytes after the checkpoint");
+        }
+    }
+    std::error_code ec;
+    for (const auto& e : fs::directory_iterator(dir.path("frames"), ec)) {
+        const std::string n = e.path().filename().string();
+        bool drop =
+            n == "diagnostic.h5" || (n.size() > 3 && n.compare(n.size() - 4, 4, ".tmp") == 0);
+        if (n.rfind("frame_", 0) == 0 && n.size() == 15) {
+            const long long k = std::atoll(n.substr(6, 6).c_str());
+            drop = drop || k >= meta.frames_written;
+        }
+        if (drop) {
+            fs::remove(e.path(), ec);
+            removed.push_back("frames/" + n);
+        }
+    }
+    return removed;
+}
+
+} // namespace mixsph::runtime

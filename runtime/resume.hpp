@@ -1,0 +1,34 @@
+#pragma once
+// Resuming a run directory: pick the newest checkpoint that passes every check (and say
+// why others were skipped), and cut the outputs back to what that checkpoint had seen,
+// so the resumed run neither duplicates nor skips frames, series rows or log lines.
+#include "core/simulation_state.hpp"
+#include "io/checkpoint.hpp"
+#include "runtime/checkpoint_store.hpp"
+#include "runtime/run_directory.hpp"
+
+#include <optional>
+#include <string>
+#include <vector>
+
+namespace mixsph::runtime {
+
+struct ResumePoint {
+    std::string path;
+    io::CheckpointMeta meta;
+    SimulationState state; ///< water and walls as saved
+};
+
+struct ResumeSearch {
+    std::optional<ResumePoint> point; ///< empty: no usable checkpoint
+    std::vector<std::string> skipped; ///< "PATH: reason" for each rejected one
+    std::size_t candidates = 0;       ///< checkpoint files found
+};
+
+ResumeSearch find_resume_point(const CheckpointStore& store);
+
+/// Truncates series.csv and log.txt to the checkpoint's sizes, removes frames it had
+/// not written and any diagnostic frame. Returns what was removed, for the log.
+std::vector<std::string> cut_back_outputs(const RunDirectory& dir, const io::CheckpointMeta& meta);
+
+} // namespace mixsph::runtime
