@@ -8,6 +8,11 @@ void hdf5_quiet() {
     H5Eset_auto2(H5E_DEFAULT, nullptr, nullptr);
 }
 
+void hdf5_init() {
+    H5dont_atexit();
+    hdf5_quiet();
+}
+
 namespace {
 
 void check(herr_t rc, const std::string& what) {

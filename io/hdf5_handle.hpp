@@ -42,7 +42,11 @@ class H5Id {
     Closer closer_ = nullptr;
 };
 
-/// Silences HDF5's own error printing: every call is checked and reported by us.
+/// Call first in main: silences HDF5's own error printing (every call is checked and
+/// reported by us) and skips its exit-time cleanup. HDF5 1.10 crashes in that cleanup
+/// (H5F__close_cb) when a close had failed earlier, e.g. on a full disk; every file we
+/// open is closed explicitly, so the cleanup has nothing left to do.
+void hdf5_init();
 void hdf5_quiet();
 
 struct DatasetOptions {

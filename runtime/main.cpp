@@ -2,7 +2,9 @@
 // over to the subcommand; exit codes are those of CLI.md.
 #include "io/case_config.hpp"
 #include "io/config_schema.hpp"
+#include "io/hdf5_handle.hpp"
 #include "mixsph/build_info.hpp"
+#include "runtime/inspect.hpp"
 #include "runtime/runner.hpp"
 
 #include <CLI/CLI.hpp>
@@ -45,6 +47,7 @@ int check_command(const std::string& path, const std::vector<std::string>& overr
 } // namespace
 
 int main(int argc, char** argv) {
+    io::hdf5_init();
     CLI::App app{"mixsph: two-fluid SPH for water-soil mixture flows"};
     app.require_subcommand(0, 1);
     bool show_version = false;
@@ -74,6 +77,11 @@ int main(int argc, char** argv) {
     check_cmd->add_flag("--reference", reference,
                         "print the reference of every config key (Markdown)");
 
+    std::string inspect_path;
+    auto* inspect_cmd =
+        app.add_subcommand("inspect", "what a checkpoint or frame holds (verified)");
+    inspect_cmd->add_option("file", inspect_path, "checkpoint or frame (.h5)")->required();
+
     try {
         app.parse(argc, argv);
     } catch (const CLI::CallForHelp& e) {
@@ -88,6 +96,7 @@ int main(int argc, char** argv) {
             return runtime::kDone;
         }
         if (*run_cmd) return runtime::run_command(run);
+        if (*inspect_cmd) return runtime::inspect_command(inspect_path);
         if (*check_cmd) {
             if (reference) {
                 std::cout << io::config_reference_markdown();

@@ -130,8 +130,11 @@ class Runner {
             if (!h.ok()) return physics_failure(h);
             const double t = sim_.state().integrator.time;
             const std::int64_t step = sim_.state().integrator.step;
-            if (t >= meta_.next_output_time - 0.5 * dt) write_output();
             const double now = wall_clock();
+            if (t >= meta_.next_output_time - 0.5 * dt) {
+                write_output();
+                update_status("running", "", meter.eta_seconds(t));
+            }
             const bool by_time = t >= meta_.next_checkpoint_time - 0.5 * dt;
             const bool by_steps =
                 cc_.run.checkpoint_every_steps > 0 && step % cc_.run.checkpoint_every_steps == 0;
@@ -164,7 +167,8 @@ class Runner {
         if (meta_.frames_written == 0 || last_frame_time_ < sim_.state().integrator.time - 0.5 * dt)
             write_output();
         // a final checkpoint: raising time.end and running again continues from here
-        if (!checkpoint("end")) return kInternalError;
+        if (sim_.state().integrator.step > first_step || !resumed_)
+            if (!checkpoint("end")) return kInternalError;
         const double elapsed = wall_clock() - t_start_;
         const double steps = static_cast<double>(sim_.state().integrator.step - first_step);
         if (steps > 0)

@@ -21,3 +21,8 @@ add_test(NAME system.cli COMMAND /usr/bin/python3 -m unittest -v test_cli
          WORKING_DIRECTORY ${CMAKE_CURRENT_SOURCE_DIR}/system)
 set_tests_properties(system.cli PROPERTIES LABELS system TIMEOUT 600
   ENVIRONMENT "MIXSPH_BIN=$<TARGET_FILE:mixsph>;MIXSPH_SOURCE_DIR=${CMAKE_SOURCE_DIR}")
+
+add_test(NAME system.restart COMMAND /usr/bin/python3 -m unittest -v test_restart
+         WORKING_DIRECTORY ${CMAKE_CURRENT_SOURCE_DIR}/system)
+set_tests_properties(system.restart PROPERTIES LABELS system TIMEOUT 1200
+  ENVIRONMENT "MIXSPH_BIN=$<TARGET_FILE:mixsph>;MIXSPH_SOURCE_DIR=${CMAKE_SOURCE_DIR}")

@@ -19,6 +19,16 @@ COARSE = ["--set", "resolution.dx=0.0028575", "--set", "numerics.dt=4e-5", "--se
           "--set", "output.every=0.01"]
 
 
+
+def slurp(path, mode="r"):
+    with open(path, mode) as f:
+        return f.read()
+
+
+def spit(path, data, mode="w"):
+    with open(path, mode) as f:
+        f.write(data)
+
 def mixsph(*args, **kw):
     return subprocess.run([BIN, *args], capture_output=True, text=True, timeout=300, **kw)
 
@@ -57,7 +67,7 @@ class Cli(unittest.TestCase):
         self.assertEqual(r.returncode, 0, r.stderr)
         for name in ["config.yaml", "status.json", "log.txt", "series.csv", "frames.xdmf"]:
             self.assertTrue(os.path.isfile(os.path.join(self.out, name)), name)
-        status = json.load(open(os.path.join(self.out, "status.json")))
+        status = json.loads(slurp(os.path.join(self.out, "status.json")))
         self.assertEqual(status["state"], "finished")
         for key in ["step", "time", "end_time", "wall_seconds", "eta_seconds", "pid", "host", "version",
                     "config_sha256", "last_checkpoint", "message"]:
@@ -66,7 +76,7 @@ class Cli(unittest.TestCase):
         # the resolved config is itself a valid config that resolves to the same text
         again = mixsph("check", os.path.join(self.out, "config.yaml"))
         self.assertEqual(again.returncode, 0, again.stderr)
-        self.assertEqual(again.stdout, open(os.path.join(self.out, "config.yaml")).read())
+        self.assertEqual(again.stdout, slurp(os.path.join(self.out, "config.yaml")))
         # series: header plus one row per frame
         series = np.genfromtxt(os.path.join(self.out, "series.csv"), delimiter=",", names=True)
         frames = sorted(os.listdir(os.path.join(self.out, "frames")))
@@ -107,19 +117,19 @@ class Cli(unittest.TestCase):
         times = [float(t.attrib["Value"]) for t in root.iter("Time")]
         self.assertEqual(len(times), 6)
 
-    def test_existing_run_is_never_overwritten(self):
+    def test_rerunning_a_finished_run_changes_nothing_and_fresh_keeps_it(self):
         self.assertEqual(mixsph("run", DAM, "--out", self.out, *COARSE).returncode, 0)
-        before = {n: os.path.getmtime(os.path.join(self.out, n)) for n in os.listdir(self.out)}
+        files = ["series.csv", "frames.xdmf"] + ["frames/" + f for f in os.listdir(os.path.join(self.out, "frames"))]
+        before = {n: slurp(os.path.join(self.out, n), "rb") for n in files}
         r = mixsph("run", DAM, "--out", self.out, *COARSE)
-        self.assertEqual(r.returncode, 2)
-        self.assertIn("already holds a run", r.stderr)
-        after = {n: os.path.getmtime(os.path.join(self.out, n)) for n in os.listdir(self.out)}
-        self.assertEqual(before, after)
+        self.assertEqual(r.returncode, 0, r.stderr)
+        self.assertIn("already at the end time", r.stderr)
+        self.assertEqual(before, {n: slurp(os.path.join(self.out, n), "rb") for n in files})
         r = mixsph("run", DAM, "--out", self.out, "--fresh", *COARSE)
         self.assertEqual(r.returncode, 0, r.stderr)
         kept = [d for d in os.listdir(self.tmp.name) if d.startswith("run.old-")]
         self.assertEqual(len(kept), 1)
-        self.assertTrue(os.path.isfile(os.path.join(self.tmp.name, kept[0], "status.json")))
+        self.assertEqual(before["series.csv"], slurp(os.path.join(self.tmp.name, kept[0], "series.csv"), "rb"))
 
     def test_sigterm_stops_cleanly_with_exit_3(self):
         p = subprocess.Popen([BIN, "run", DAM, "--out", self.out, "--threads", "1", "--set", "time.end=100"],
@@ -131,8 +141,10 @@ class Cli(unittest.TestCase):
         time.sleep(0.5)
         p.send_signal(signal.SIGTERM)
         _, err = p.communicate(timeout=60)
+        p.stdout.close()
+        p.stderr.close()
         self.assertEqual(p.returncode, 3, err)
-        self.assertEqual(json.load(open(status))["state"], "interrupted")
+        self.assertEqual(json.loads(slurp(status))["state"], "interrupted")
         self.assertIn("signal 15", err)
 
     def test_physics_failure_exits_4_with_diagnostics(self):
@@ -142,7 +154,7 @@ class Cli(unittest.TestCase):
                    "--set", "tank.height=0.115")
         self.assertEqual(r.returncode, 4, r.stderr[-2000:])
         self.assertIn("physics failure", r.stderr)
-        self.assertEqual(json.load(open(os.path.join(self.out, "status.json")))["state"], "failed")
+        self.assertEqual(json.loads(slurp(os.path.join(self.out, "status.json")))["state"], "failed")
         self.assertTrue(os.path.isfile(os.path.join(self.out, "frames", "diagnostic.h5")))
 
 

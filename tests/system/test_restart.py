@@ -1,0 +1,295 @@
+"""Checkpoint/restart as users meet it (issue 5): exact continuation across a stop,
+kill -9 at random moments, damaged checkpoints, config drift, STOP file, wall-clock
+limit, a full disk, and a reader fed mutated checkpoints."""
+import hashlib
+import json
+import os
+import random
+import resource
+import shutil
+import signal
+import subprocess
+import tempfile
+import time
+import unittest
+
+import h5py
+import numpy as np
+
+BIN = os.environ["MIXSPH_BIN"]
+SRC = os.environ["MIXSPH_SOURCE_DIR"]
+DAM = os.path.join(SRC, "configs", "dam_break.yaml")
+# 800 water particles, 4000 steps: ~2 s a run
+CASE = ["--set", "resolution.dx=0.0028575", "--set", "numerics.dt=4e-5", "--set", "time.end=0.16",
+        "--set", "output.every=0.01", "--set", "checkpoint.every=0.02"]
+
+
+
+def slurp(path, mode="r"):
+    with open(path, mode) as f:
+        return f.read()
+
+
+def spit(path, data, mode="w"):
+    with open(path, mode) as f:
+        f.write(data)
+
+def run(out, *extra, threads=1, **kw):
+    return subprocess.run([BIN, "run", DAM, "--out", out, "--threads", str(threads), *CASE, *extra],
+                          capture_output=True, text=True, timeout=600, **kw)
+
+
+def start(out, *extra, threads=1):
+    return subprocess.Popen([BIN, "run", DAM, "--out", out, "--threads", str(threads), *CASE, *extra],
+                            stdout=subprocess.DEVNULL, stderr=subprocess.PIPE, text=True)
+
+
+def wait_for_step(out, min_step, timeout=60):
+    deadline = time.time() + timeout
+    while time.time() < deadline:
+        try:
+            if json.loads(slurp(os.path.join(out, "status.json")))["step"] >= min_step:
+                return
+        except (OSError, ValueError):
+            pass
+        time.sleep(0.02)
+    raise AssertionError("run did not reach step %d" % min_step)
+
+
+def frames(out):
+    d = os.path.join(out, "frames")
+    return sorted(f for f in os.listdir(d) if f.startswith("frame_"))
+
+
+def last_checkpoint(out):
+    d = os.path.join(out, "checkpoints")
+    return os.path.join(d, sorted(f for f in os.listdir(d) if f.endswith(".h5"))[-1])
+
+
+def checkpoint_arrays(path):
+    with h5py.File(path, "r") as f:
+        return {g + "/" + k: f[g][k][...] for g in ("water", "walls") for k in f[g]}
+
+
+class Restart(unittest.TestCase):
+    @classmethod
+    def setUpClass(cls):
+        cls.tmp = tempfile.mkdtemp()
+        cls.ref = {}
+        for threads in (1, 2):
+            out = os.path.join(cls.tmp, "straight%d" % threads)
+            r = run(out, threads=threads)
+            assert r.returncode == 0, r.stderr
+            cls.ref[threads] = out
+
+    @classmethod
+    def tearDownClass(cls):
+        shutil.rmtree(cls.tmp)
+
+    def setUp(self):
+        self.out = tempfile.mkdtemp(dir=self.tmp)
+        shutil.rmtree(self.out)
+
+    def assertSameRun(self, out, ref):
+        self.assertEqual(frames(out), frames(ref))
+        for f in frames(ref):
+            with open(os.path.join(out, "frames", f), "rb") as a, open(os.path.join(ref, "frames", f), "rb") as b:
+                self.assertEqual(a.read(), b.read(), "frame %s differs" % f)
+        self.assertEqual(slurp(os.path.join(out, "series.csv")), slurp(os.path.join(ref, "series.csv")))
+        a, b = checkpoint_arrays(last_checkpoint(out)), checkpoint_arrays(last_checkpoint(ref))
+        self.assertEqual(sorted(a), sorted(b))
+        for k in a:
+            self.assertTrue(np.array_equal(a[k], b[k]), k)
+            self.assertEqual(a[k].tobytes(), b[k].tobytes(), k)
+
+    def test_straight_runs_on_1_and_2_threads_are_identical(self):
+        self.assertSameRun(self.ref[2], self.ref[1])
+
+    def test_stop_by_signal_and_resume_is_bit_identical(self):
+        between = 0
+        for first, second, sig in ((1, 2, signal.SIGTERM), (2, 1, signal.SIGUSR1), (1, 1, signal.SIGINT)):
+            out = self.out + "_%d%d" % (first, second)
+            p = start(out, threads=first)
+            wait_for_step(out, random.randint(500, 2500))
+            time.sleep(random.uniform(0.02, 0.08))  # status is written at frames: land between them
+            p.send_signal(sig)
+            _, err = p.communicate(timeout=60)
+            self.assertEqual(p.returncode, 3, err)
+            status = json.loads(slurp(os.path.join(out, "status.json")))
+            self.assertEqual(status["state"], "interrupted")
+            between += status["step"] % 250 != 0
+            r = run(out, threads=second)
+            self.assertEqual(r.returncode, 0, r.stderr)
+            self.assertIn("resumed from", r.stderr)
+            self.assertEqual(json.loads(slurp(os.path.join(out, "status.json")))["restarts"], 1)
+            self.assertSameRun(out, self.ref[1])
+        self.assertGreaterEqual(between, 2, "the stops should fall between output frames")
+
+    def test_kill_9_at_random_moments_always_resumes_to_the_same_end(self):
+        random.seed(12345)
+        out = self.out
+        # frequent checkpoints so that many kills land inside a checkpoint write
+        extra = ["--set", "checkpoint.every_steps=100"]
+        kills = 0
+        for trial in range(12):
+            p = start(out, *extra)
+            time.sleep(random.uniform(0.05, 0.6))
+            if p.poll() is None:
+                p.kill()
+                kills += 1
+            p.wait()
+            # whatever state it died in, every remaining checkpoint is valid or detected
+            if os.path.isdir(os.path.join(out, "checkpoints")):
+                for f in os.listdir(os.path.join(out, "checkpoints")):
+                    self.assertFalse(f.endswith(".h5") and not os.path.exists(os.path.join(out, "checkpoints", f + ".sha256")),
+                                     "committed checkpoint without checksum: " + f)
+        self.assertGreaterEqual(kills, 10)
+        r = run(out, *extra)
+        self.assertEqual(r.returncode, 0, r.stderr)
+        self.assertSameRun(out, self.ref[1])
+
+    def test_flipped_byte_in_newest_checkpoint_falls_back_to_previous(self):
+        out = self.out
+        p = start(out)
+        wait_for_step(out, 2100)
+        p.send_signal(signal.SIGTERM)
+        p.communicate(timeout=60)
+        newest = last_checkpoint(out)
+        data = bytearray(slurp(newest, "rb"))
+        data[len(data) // 2] ^= 0x10
+        spit(newest, data, "wb")
+        r = run(out)
+        self.assertEqual(r.returncode, 0, r.stderr)
+        self.assertIn("skipping damaged checkpoint " + newest, r.stderr)
+        self.assertIn("SHA-256 mismatch", r.stderr)
+        self.assertSameRun(out, self.ref[1])
+
+    def test_truncated_and_all_damaged_checkpoints(self):
+        out = self.out
+        p = start(out)
+        wait_for_step(out, 1200)
+        p.send_signal(signal.SIGTERM)
+        p.communicate(timeout=60)
+        cps = sorted(f for f in os.listdir(os.path.join(out, "checkpoints")) if f.endswith(".h5"))
+        self.assertGreaterEqual(len(cps), 2)
+        newest = os.path.join(out, "checkpoints", cps[-1])
+        os.truncate(newest, os.path.getsize(newest) // 3)
+        # break every other one too: the run must refuse, not start over
+        saved = {}
+        for c in cps[:-1]:
+            path = os.path.join(out, "checkpoints", c)
+            saved[path] = slurp(path, "rb")
+            spit(path, b"x", "ab")
+        before = slurp(os.path.join(out, "series.csv"))
+        r = run(out)
+        self.assertEqual(r.returncode, 2, r.stderr)
+        self.assertIn("none is usable", r.stderr)
+        self.assertEqual(slurp(os.path.join(out, "series.csv")), before, "refusal must not touch outputs")
+        for path, data in saved.items():
+            spit(path, data, "wb")
+        r = run(out)
+        self.assertEqual(r.returncode, 0, r.stderr)
+        self.assertIn("skipping damaged checkpoint " + newest, r.stderr)
+        self.assertSameRun(out, self.ref[1])
+
+    def test_config_drift_is_refused_except_restartable_keys(self):
+        out = self.out
+        p = start(out)
+        wait_for_step(out, 800)
+        p.send_signal(signal.SIGTERM)
+        p.communicate(timeout=60)
+        r = run(out, "--set", "water.viscosity=0.002", "--set", "water.delta=0.2")
+        self.assertEqual(r.returncode, 2)
+        self.assertIn("water.viscosity: was 0.001, now 0.002", r.stderr)
+        self.assertIn("water.delta: was 0.1, now 0.2", r.stderr)
+        r = run(out, "--set", "output.progress_every=5")
+        self.assertEqual(r.returncode, 0, r.stderr)
+        self.assertIn("changed on restart: output.progress_every", r.stderr)
+        self.assertSameRun(out, self.ref[1])
+        # extending the end time continues from the final checkpoint
+        r = run(out, "--set", "time.end=0.2")
+        self.assertEqual(r.returncode, 0, r.stderr)
+        self.assertEqual(len(frames(out)), 21)
+
+    def test_stop_file_and_wall_clock_limit(self):
+        out = self.out
+        p = start(out)
+        wait_for_step(out, 600)
+        spit(os.path.join(out, "STOP"), "")
+        _, err = p.communicate(timeout=60)
+        self.assertEqual(p.returncode, 3, err)
+        self.assertIn("STOP file", err)
+        self.assertFalse(os.path.exists(os.path.join(out, "STOP")))
+        t0 = time.time()
+        r = run(out, "--max-wall", "1.0", "--set", "time.end=0.16")
+        self.assertEqual(r.returncode, 3, r.stderr)
+        self.assertLess(time.time() - t0, 1.0 + 1.5)  # process start and exit overheads
+        self.assertIn("wall-clock limit", r.stderr)
+        r = run(out)
+        self.assertEqual(r.returncode, 0, r.stderr)
+        self.assertSameRun(out, self.ref[1])
+
+    def test_disk_full_keeps_the_previous_checkpoint(self):
+        out = self.out
+        p = start(out)
+        wait_for_step(out, 1000)
+        p.send_signal(signal.SIGTERM)
+        p.communicate(timeout=60)
+        good = last_checkpoint(out)
+        digest = hashlib.sha256(slurp(good, "rb")).hexdigest()
+        limit = os.path.getsize(good) // 2  # room for frames, not for a checkpoint
+
+        def small_disk():
+            signal.signal(signal.SIGXFSZ, signal.SIG_IGN)
+            resource.setrlimit(resource.RLIMIT_FSIZE, (limit, limit))
+
+        r = run(out, preexec_fn=small_disk)
+        self.assertEqual(r.returncode, 1, r.stderr)
+        self.assertIn("cannot write checkpoint", r.stderr)
+        self.assertIn("is intact", r.stderr)
+        self.assertEqual(hashlib.sha256(slurp(good, "rb")).hexdigest(), digest)
+        self.assertFalse([f for f in os.listdir(os.path.join(out, "checkpoints")) if f.endswith(".tmp")])
+        r = run(out)
+        self.assertEqual(r.returncode, 0, r.stderr)
+        self.assertSameRun(out, self.ref[1])
+
+    def test_reader_survives_1000_mutated_checkpoints(self):
+        real = last_checkpoint(self.ref[1])
+        data = slurp(real, "rb")
+        rng = random.Random(7)
+        work = tempfile.mkdtemp(dir=self.tmp)
+        outcomes = {}
+        for k in range(1000):
+            b = bytearray(data)
+            kind = k % 4
+            if kind == 0:
+                for _ in range(rng.randint(1, 8)):
+                    b[rng.randrange(len(b))] = rng.randrange(256)
+            elif kind == 1:
+                b = b[: rng.randrange(len(b))]
+            elif kind == 2:
+                off = rng.randrange(len(b) - 64)
+                b[off : off + 64] = bytes(rng.randrange(256) for _ in range(64))
+            path = os.path.join(work, "m%04d.h5" % k)
+            spit(path, bytes(b), "wb")
+            if kind == 3:  # a well-formed HDF5 file with wrong dataset sizes or types
+                with h5py.File(path, "r+") as f:
+                    name = rng.choice(["water/position", "water/velocity", "water/id", "walls/mass"])
+                    n = f[name].shape[0]
+                    del f[name]
+                    f[name] = np.zeros((n + rng.choice([-1, 1]), 3)) if rng.random() < 0.5 else np.zeros(n, "i4")
+                # a matching checksum, so only the schema checks stand between it and the solver
+                spit(path + ".sha256", hashlib.sha256(slurp(path, "rb")).hexdigest() + "\n")
+            r = subprocess.run([BIN, "inspect", path], capture_output=True, text=True, timeout=30)
+            self.assertIn(r.returncode, (0, 2), "reader crashed on %s: %s" % (path, r.stderr[-500:]))
+            if kind == 3:
+                self.assertEqual(r.returncode, 2, path)
+            outcomes[r.returncode] = outcomes.get(r.returncode, 0) + 1
+            os.remove(path)
+            if os.path.exists(path + ".sha256"):
+                os.remove(path + ".sha256")
+        self.assertGreater(outcomes.get(2, 0), 700)
+
+
+if __name__ == "__main__":
+    unittest.main()
