@@ -25,8 +25,7 @@ void Checkpoint(benchmark::State& state) {
     io::CheckpointMeta meta;
     meta.dt = 1e-5;
     meta.config_yaml = "bench";
-    const std::vector<io::PhaseRef> phases = {{"water", s.water.registry(), s.water.n},
-                                              {"walls", s.walls.registry(), s.walls.n}};
+    const std::vector<io::PhaseRef> phases = s.phases();
     for (auto _ : state) {
         ++meta.step;
         store.write(meta, phases, [] { return false; });

@@ -8,6 +8,10 @@
 
 namespace mixsph {
 
+double SoilParams::lateral_coefficient() const {
+    return k0 > 0 ? k0 : 1.0 - std::sin(friction_angle_deg * M_PI / 180.0);
+}
+
 int SimulationParams::wall_layers() const {
     if (resolution.wall_layers > 0) return resolution.wall_layers;
     return static_cast<int>(std::ceil(2.0 * h() / resolution.dx - 1e-9));
@@ -18,6 +22,8 @@ double reference_water_surface(const SimulationParams& p) {
     case CaseKind::DamBreak:
         return std::max(p.column.height, p.tank.water_depth);
     case CaseKind::HydrostaticTank:
+    case CaseKind::ColumnCollapse:
+    case CaseKind::SoilLayer:
         return p.tank.water_depth;
     }
     return p.tank.water_depth;
@@ -100,6 +106,34 @@ void build_water(const SimulationParams& p, const std::vector<WaterBody>& bodies
     }
 }
 
+/// Soil on the lattice in [x0, x1) x [0, height), at rest under its own (submerged)
+/// weight: sigma~_yy = -(rho~_s - rho~_w) g (height - y), sigma~_xx = sigma~_zz = K0
+/// sigma~_yy (FORMULATION.md §6), partial density phi_s0 rho~_s, m = rho dx^2.
+void build_soil(const SimulationParams& p, double x0, double x1, double height, SoilParticles& s) {
+    const double dx = p.resolution.dx;
+    std::vector<Point> pts;
+    lattice(x0, x1, 0.0, height, dx, pts);
+    s.resize(pts.size());
+    const auto& sp = p.soil;
+    const double weight =
+        (sp.density - (p.tank.water_depth > 0 ? p.water.density : 0.0)) * p.numerics.gravity;
+    const double K0 = sp.lateral_coefficient();
+    for (std::size_t i = 0; i < pts.size(); ++i) {
+        s.x[i] = pts[i].x;
+        s.y[i] = pts[i].y;
+        s.vx[i] = s.vy[i] = 0.0;
+        s.rho[i] = sp.volume_fraction * sp.density;
+        s.mass[i] = s.rho[i] * dx * dx;
+        s.syy[i] = -weight * (height - pts[i].y);
+        s.sxx[i] = s.szz[i] = K0 * s.syy[i];
+        s.sxy[i] = 0.0;
+        s.eps_p[i] = 0.0;
+        s.ax[i] = s.ay[i] = s.drho[i] = s.dsxx[i] = s.dsyy[i] = s.dsxy[i] = s.dszz[i] =
+            s.deps_p[i] = 0.0;
+        s.id[i] = static_cast<std::int64_t>(i);
+    }
+}
+
 } // namespace
 
 SimulationState build_case(const SimulationParams& p) {
@@ -120,6 +154,14 @@ SimulationState build_case(const SimulationParams& p) {
     }
     case CaseKind::HydrostaticTank:
         bodies.push_back({0.0, L, 0.0, d, d});
+        break;
+    case CaseKind::ColumnCollapse:
+        build_soil(p, 0.0, p.column.length, p.column.height, s.soil);
+        if (d > 0) bodies.push_back({0.0, L, 0.0, d, d}); // ambient water (coupling: issue 4)
+        break;
+    case CaseKind::SoilLayer:
+        build_soil(p, 0.0, L, p.column.height, s.soil);
+        if (d > 0) bodies.push_back({0.0, L, 0.0, d, d});
         break;
     }
     build_water(p, bodies, s.water);

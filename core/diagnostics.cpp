@@ -4,7 +4,8 @@
 
 namespace mixsph {
 
-PhaseDiagnostics water_diagnostics(const WaterParticles& w) {
+namespace {
+template <class Phase> PhaseDiagnostics diagnostics_of(const Phase& w) {
     PhaseDiagnostics d;
     if (w.n == 0) return d;
     d.front = w.x[0];
@@ -18,6 +19,14 @@ PhaseDiagnostics water_diagnostics(const WaterParticles& w) {
         d.mass += w.mass[a];
     }
     return d;
+}
+} // namespace
+
+PhaseDiagnostics water_diagnostics(const WaterParticles& w) {
+    return diagnostics_of(w);
+}
+PhaseDiagnostics soil_diagnostics(const SoilParticles& s) {
+    return diagnostics_of(s);
 }
 
 } // namespace mixsph

@@ -14,5 +14,6 @@ struct PhaseDiagnostics {
 };
 
 PhaseDiagnostics water_diagnostics(const WaterParticles& w);
+PhaseDiagnostics soil_diagnostics(const SoilParticles& s);
 
 } // namespace mixsph

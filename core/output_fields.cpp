@@ -56,6 +56,31 @@ std::vector<OutputGroup> output_groups(const Simulation& sim) {
             scalar_field("volume_fraction", "1", order, [&](std::size_t i) { return w.phi[i]; }));
         groups.push_back(std::move(g));
     }
+    const auto& s = sim.state().soil;
+    if (s.n > 0) {
+        const auto order = id_order(s.id, s.n);
+        OutputGroup g{"soil", s.n, {}, {}};
+        g.ids.resize(s.n);
+        for (std::size_t k = 0; k < s.n; ++k)
+            g.ids[k] = s.id[order[k]];
+        g.fields.push_back(vector_field("position", "m", s.x, s.y, order));
+        g.fields.push_back(vector_field("velocity", "m/s", s.vx, s.vy, order));
+        OutputField stress{"stress", "Pa", 4, std::vector<double>(4 * s.n)};
+        for (std::size_t k = 0; k < s.n; ++k) {
+            const std::size_t i = order[k];
+            stress.data[4 * k] = s.sxx[i];
+            stress.data[4 * k + 1] = s.syy[i];
+            stress.data[4 * k + 2] = s.sxy[i];
+            stress.data[4 * k + 3] = s.szz[i];
+        }
+        g.fields.push_back(std::move(stress));
+        const double inv = 1.0 / sim.params().soil.density;
+        g.fields.push_back(scalar_field("volume_fraction", "1", order,
+                                        [&](std::size_t i) { return s.rho[i] * inv; }));
+        g.fields.push_back(
+            scalar_field("plastic_strain", "1", order, [&](std::size_t i) { return s.eps_p[i]; }));
+        groups.push_back(std::move(g));
+    }
     return groups;
 }
 

@@ -5,8 +5,13 @@
 
 namespace mixsph {
 
-enum class CaseKind { DamBreak, HydrostaticTank };
+enum class CaseKind { DamBreak, HydrostaticTank, ColumnCollapse, SoilLayer };
 enum class WallSlip { NoSlip, FreeSlip };
+
+/// True for the cases that have a soil phase.
+inline bool has_soil(CaseKind k) {
+    return k == CaseKind::ColumnCollapse || k == CaseKind::SoilLayer;
+}
 
 struct TankParams {
     double length = 0.30;      ///< inner length, m
@@ -35,6 +40,26 @@ struct WaterParams {
     double delta = 0.1;       ///< delta-SPH diffusion coefficient
 };
 
+struct SoilParams {
+    double density = 2700;          ///< true (intrinsic) density rho~_s, kg/m^3
+    double youngs_modulus = 150e6;  ///< E, Pa
+    double poisson_ratio = 0.3;     ///< nu
+    double friction_angle_deg = 25; ///< theta
+    double dilatancy_angle_deg = 0; ///< psi (non-associated flow)
+    double cohesion = 0;            ///< c, Pa
+    bool associated = false;        ///< flow rule: associated (H = F) or not
+    double volume_fraction = 0.55;  ///< initial phi_s0
+    double sound_speed = 215;       ///< c_s for AV, delta term and the time-step limit, m/s
+    double av_alpha = 0.1, av_beta = 0.0, delta = 0.1;
+    double k0 = 0; ///< lateral earth pressure coefficient; 0 = 1 - sin(theta)
+    int stress_smoothing_every =
+        20; ///< Shepard regularisation of the stress every N steps; 0 = off
+    WallSlip floor = WallSlip::NoSlip; ///< rough bed
+    WallSlip side_walls = WallSlip::FreeSlip;
+
+    double lateral_coefficient() const;
+};
+
 struct WallParams {
     double repulsion_strength = 0.01; ///< D, m^2/s^2
     double repulsion_radius = 0;      ///< r0, m (0 = dx)
@@ -53,6 +78,7 @@ struct SimulationParams {
     ColumnParams column;
     ResolutionParams resolution;
     WaterParams water;
+    SoilParams soil;
     WallParams walls;
     NumericsParams numerics;
 

@@ -49,6 +49,29 @@ void WaterParticles::resize(std::size_t count) {
     resize_registry(registry(), count);
 }
 
+FieldRegistry SoilParticles::registry() {
+    FieldRegistry r;
+    r.real = {
+        {"position", "m", FieldRole::State, {&x, &y}},
+        {"velocity", "m/s", FieldRole::State, {&vx, &vy}},
+        {"mass", "kg", FieldRole::State, {&mass}},
+        {"partial_density", "kg/m^3", FieldRole::State, {&rho}},
+        {"stress", "Pa", FieldRole::State, {&sxx, &syy, &sxy, &szz}},
+        {"plastic_strain", "1", FieldRole::State, {&eps_p}},
+        {"acceleration", "m/s^2", FieldRole::BetweenStep, {&ax, &ay}},
+        {"partial_density_rate", "kg/m^3/s", FieldRole::BetweenStep, {&drho}},
+        {"stress_rate", "Pa/s", FieldRole::BetweenStep, {&dsxx, &dsyy, &dsxy, &dszz}},
+        {"plastic_strain_rate", "1/s", FieldRole::BetweenStep, {&deps_p}},
+    };
+    r.index = {{"id", &id}};
+    return r;
+}
+
+void SoilParticles::resize(std::size_t count) {
+    n = count;
+    resize_registry(registry(), count);
+}
+
 FieldRegistry WallParticles::registry() {
     FieldRegistry r;
     r.real = {

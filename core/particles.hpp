@@ -22,6 +22,21 @@ struct WaterParticles {
     void resize(std::size_t count);
 };
 
+/// Soil particles (FORMULATION.md §1): x, v, m, partial density rho (phi_s = rho /
+/// rho~_s), intrinsic effective stress (xx, yy, xy, zz; tension positive) and the
+/// accumulated equivalent plastic strain (a diagnostic).
+struct SoilParticles {
+    std::size_t n = 0;
+    // state
+    RealColumn x, y, vx, vy, mass, rho, sxx, syy, sxy, szz, eps_p;
+    // between-step rates
+    RealColumn ax, ay, drho, dsxx, dsyy, dsxy, dszz, deps_p;
+    IndexColumn id;
+
+    FieldRegistry registry();
+    void resize(std::size_t count);
+};
+
 /// Fixed wall particles. Geometry is static; the rest is re-derived every step from
 /// the neighbouring particles (generalised wall condition), so none of it is state.
 struct WallParticles {

@@ -22,4 +22,19 @@ void WallScratch::resize(std::size_t n) {
         fit(*c, n, 1.0);
 }
 
+void SoilScratch::resize(std::size_t n) {
+    for (auto* c :
+         {&vx, &vy, &sxx, &syy, &sxy, &szz, &Sxx, &Syy, &Sxy, &Lxx, &Lxy, &Lyx, &Lyy, &vol})
+        fit(*c, n, 0.0);
+    fit(rho, n, 1.0);
+    for (auto& c : smooth)
+        fit(c, n, 0.0);
+}
+
+void WallSoilScratch::resize(std::size_t n) {
+    for (auto* c : {&mass, &vol, &sxx, &syy, &sxy, &szz, &Sxx, &Syy, &Sxy, &vx, &vy, &zero})
+        fit(*c, n, 0.0);
+    fit(rho, n, 1.0);
+}
+
 } // namespace mixsph

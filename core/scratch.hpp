@@ -30,4 +30,25 @@ struct WallScratch {
     void resize(std::size_t n);
 };
 
+struct SoilScratch {
+    RealColumn vx, vy, rho;        ///< evaluated with (predicted)
+    RealColumn sxx, syy, sxy, szz; ///< predicted stress after the return mapping
+    RealColumn vol;                ///< m / rho
+    RealColumn Sxx, Syy, Sxy;      ///< phi sigma / rho^2, the momentum's stress term
+    RealColumn Lxx, Lxy, Lyx, Lyy; ///< velocity gradient
+    RealColumn smooth[4];          ///< regularised stress before it is copied back
+    void resize(std::size_t n);
+};
+
+/// What the walls carry for the soil: Shepard-extrapolated from the soil neighbours.
+struct WallSoilScratch {
+    RealColumn rho, mass, vol; ///< partial density; mass = rho V0
+    RealColumn sxx, syy, sxy;  ///< extrapolated stress (yy with the geostatic term)
+    RealColumn szz;            ///< extrapolated out-of-plane stress
+    RealColumn Sxx, Syy, Sxy;  ///< phi sigma / rho^2
+    RealColumn vx, vy;         ///< extrapolated velocity: mirrored (rough) or copied (smooth)
+    RealColumn zero;
+    void resize(std::size_t n);
+};
+
 } // namespace mixsph

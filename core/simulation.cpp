@@ -15,6 +15,21 @@ namespace {
 constexpr int kChunk = 256;
 } // namespace
 
+namespace {
+/// Sorts one phase by cell, permuting every array of its registry together.
+template <class Phase>
+std::size_t sort_phase(const CellGrid& grid, Phase& p, CellTable& table, std::vector<int>& order,
+                       RealColumn& scratch, IndexColumn& index_scratch) {
+    const std::size_t escaped = sort_by_cell(grid, p.x.data(), p.y.data(), p.n, table, order);
+    for (auto& f : p.registry().real)
+        for (auto* c : f.columns)
+            permute(*c, order, scratch);
+    for (auto& f : p.registry().index)
+        permute(*f.column, order, index_scratch);
+    return escaped;
+}
+} // namespace
+
 Simulation::Simulation(const SimulationParams& params, SimulationState state, const CellGrid& grid)
     : params_(params), state_(std::move(state)), grid_(grid), kernel_(params.h()),
       eos_(params.water.density, params.water.sound_speed, params.water.gamma),
@@ -30,17 +45,23 @@ Simulation::Simulation(const SimulationParams& params, SimulationState state, co
     rc.repulsion_D = params.walls.repulsion_strength;
     rc.repulsion_r0 = params.repulsion_radius();
     state_.integrator.dt = params.numerics.dt;
+    const SoilParams& sp = params.soil;
+    soil_model_ = DruckerPrager::from_material(
+        sp.youngs_modulus, sp.poisson_ratio, sp.friction_angle_deg, sp.cohesion,
+        sp.associated ? FlowRule::Associated : FlowRule::NonAssociated, sp.dilatancy_angle_deg);
+    soil_constants_ = {kernel_,        kernel_.h,      0.01 * kernel_.h * kernel_.h,
+                       sp.av_alpha,    sp.av_beta,     sp.sound_speed,
+                       rc.repulsion_D, rc.repulsion_r0};
+    soil_delta_coeff_ = 2.0 * sp.delta * kernel_.h * sp.sound_speed;
+    soil_weight_density_ = sp.density - (params.tank.water_depth > 0 ? params.water.density : 0.0);
 
     // Walls never move: sort them once. Their order is part of the built geometry.
     auto& w = state_.walls;
-    sort_by_cell(grid_, w.x.data(), w.y.data(), w.n, wall_cells_, order_);
-    for (auto& f : w.registry().real)
-        for (auto* c : f.columns)
-            permute(*c, order_, permute_scratch_);
-    for (auto& f : w.registry().index)
-        permute(*f.column, order_, permute_index_scratch_);
+    sort_phase(grid_, w, wall_cells_, order_, permute_scratch_, permute_index_scratch_);
     wsc_.resize(state_.water.n);
     wlsc_.resize(w.n);
+    ssc_.resize(state_.soil.n);
+    wssc_.resize(w.n);
 }
 
 double Simulation::hydrostatic_pressure(double y) const {
@@ -52,14 +73,11 @@ double Simulation::hydrostatic_density(double y) const {
 }
 
 StepHealth Simulation::sort_particles() {
-    auto& wp = state_.water;
     StepHealth h;
-    h.escaped = sort_by_cell(grid_, wp.x.data(), wp.y.data(), wp.n, water_cells_, order_);
-    for (auto& f : wp.registry().real)
-        for (auto* c : f.columns)
-            permute(*c, order_, permute_scratch_);
-    for (auto& f : wp.registry().index)
-        permute(*f.column, order_, permute_index_scratch_);
+    h.escaped = sort_phase(grid_, state_.water, water_cells_, order_, permute_scratch_,
+                           permute_index_scratch_) +
+                sort_phase(grid_, state_.soil, soil_cells_, order_, permute_scratch_,
+                           permute_index_scratch_);
     return h;
 }
 
@@ -71,6 +89,7 @@ StepHealth Simulation::prepare() {
         wsc_.vy[a] = wp.vy[a];
         wsc_.rho[a] = wp.rho[a];
     }
+    soil_predict(0.0);
     evaluate_rates();
     state_.integrator.rates_valid = true;
     if (h.escaped) return h;
@@ -86,10 +105,18 @@ StepHealth Simulation::resume() {
 }
 
 void Simulation::evaluate_rates() {
-    water_equation_of_state();
-    wall_extrapolation();
-    viscous_stresses();
-    water_rates();
+    if (state_.water.n > 0) {
+        water_equation_of_state();
+        wall_extrapolation();
+        viscous_stresses();
+        water_rates();
+    }
+    if (state_.soil.n > 0) {
+        soil_wall_extrapolation();
+        soil_velocity_gradient();
+        soil_stress_rates();
+        soil_rates();
+    }
 }
 
 void Simulation::water_equation_of_state() {
@@ -233,6 +260,23 @@ void Simulation::water_rates() {
 StepHealth Simulation::health() const {
     const auto& wp = state_.water;
     StepHealth h;
+    const auto& sp = state_.soil;
+    for (std::size_t i = 0; i < sp.n; ++i) {
+        const double vals[] = {sp.x[i],   sp.y[i],   sp.vx[i],  sp.vy[i],
+                               sp.rho[i], sp.sxx[i], sp.syy[i], sp.sxy[i]};
+        static const char* names[] = {"soil position", "soil position",        "soil velocity",
+                                      "soil velocity", "soil partial_density", "soil stress",
+                                      "soil stress",   "soil stress"};
+        for (int k = 0; k < 8; ++k)
+            if (!std::isfinite(vals[k])) {
+                if (h.non_finite == 0) {
+                    h.first_bad_id = sp.id[i];
+                    h.first_bad_field = names[k];
+                }
+                ++h.non_finite;
+                break;
+            }
+    }
     for (std::size_t a = 0; a < wp.n; ++a) {
         const double vals[] = {wp.x[a], wp.y[a], wp.vx[a], wp.vy[a], wp.rho[a]};
         static const char* names[] = {"position", "position", "velocity", "velocity",
@@ -265,6 +309,16 @@ StepHealth Simulation::step() {
         wp.x[a] += dt * wp.vx[a];
         wp.y[a] += dt * wp.vy[a];
     }
+    soil_kick(0.5 * dt);
+    {
+        auto& sp = state_.soil;
+        const long ns = static_cast<long>(sp.n);
+#pragma omp parallel for schedule(static)
+        for (long i = 0; i < ns; ++i) {
+            sp.x[i] += dt * sp.vx[i];
+            sp.y[i] += dt * sp.vy[i];
+        }
+    }
     StepHealth escaped = sort_particles();
     // Rates are evaluated at x_{n+1} with velocity and density predicted to n+1.
 #pragma omp parallel for schedule(static)
@@ -273,6 +327,7 @@ StepHealth Simulation::step() {
         wsc_.vy[a] = wp.vy[a] + 0.5 * dt * wp.ay[a];
         wsc_.rho[a] = wp.rho[a] + 0.5 * dt * wp.drho[a];
     }
+    soil_predict(0.5 * dt);
     evaluate_rates();
     // Closing kick with the new rates.
 #pragma omp parallel for schedule(static)
@@ -282,6 +337,11 @@ StepHealth Simulation::step() {
         wp.rho[a] += 0.5 * dt * wp.drho[a];
         wp.phi[a] += 0.5 * dt * wp.dphi[a];
     }
+    soil_kick(0.5 * dt);
+    // stress regularisation on a fixed step schedule (a function of the step count only,
+    // so a restart reproduces it)
+    const int every = params_.soil.stress_smoothing_every;
+    if (state_.soil.n > 0 && every > 0 && (it.step + 1) % every == 0) soil_smooth_stress();
     it.time = static_cast<double>(it.step + 1) * dt;
     ++it.step;
     StepHealth h = health();

@@ -2,11 +2,13 @@
 // One case advancing in time. Owns the state, the derived constants and the per-step
 // scratch; step() is the only place that knows the order of the passes.
 #include "core/cell_grid.hpp"
+#include "core/drucker_prager.hpp"
 #include "core/equation_of_state.hpp"
 #include "core/kernel.hpp"
 #include "core/params.hpp"
 #include "core/scratch.hpp"
 #include "core/simulation_state.hpp"
+#include "core/soil_rates.hpp"
 #include "core/water_rates.hpp"
 
 #include <cstddef>
@@ -37,6 +39,7 @@ class Simulation {
     const TaitEOS& eos() const { return eos_; }
     const WendlandQuintic2D& kernel() const { return kernel_; }
     const WaterScratch& water_scratch() const { return wsc_; }
+    const DruckerPrager& soil_model() const { return soil_model_; }
 
     /// Hydrostatic intrinsic density at height y (reference surface of the case).
     double hydrostatic_density(double y) const;
@@ -57,6 +60,14 @@ class Simulation {
     void wall_extrapolation();
     void viscous_stresses();
     void water_rates();
+    // soil passes (simulation_soil.cpp)
+    void soil_wall_extrapolation();
+    void soil_velocity_gradient();
+    void soil_stress_rates();
+    void soil_rates();
+    void soil_kick(double half_dt);
+    void soil_predict(double half_dt);
+    void soil_smooth_stress();
     StepHealth health() const;
 
     SimulationParams params_;
@@ -68,12 +79,19 @@ class Simulation {
     double gravity_ = 9.81;
     double reference_surface_ = 0;
 
-    CellTable water_cells_, wall_cells_;
+    CellTable water_cells_, soil_cells_, wall_cells_;
     std::vector<int> order_;
     RealColumn permute_scratch_;
     IndexColumn permute_index_scratch_;
     WaterScratch wsc_;
     WallScratch wlsc_;
+    SoilScratch ssc_;
+    WallSoilScratch wssc_;
+    SoilRateConstants soil_constants_;
+    DruckerPrager soil_model_;
+    double soil_delta_coeff_ = 0;
+    double soil_weight_density_ =
+        0; ///< rho~_s (dry) or rho~_s - rho~_w: the geostatic gradient / g
 };
 
 } // namespace mixsph

@@ -4,6 +4,8 @@
 #include "core/particles.hpp"
 
 #include <cstdint>
+#include <string>
+#include <vector>
 
 namespace mixsph {
 
@@ -14,10 +16,30 @@ struct IntegratorState {
     bool rates_valid = false; ///< the between-step rates hold the rates at `time`
 };
 
+/// One phase as checkpoints, frames and restart tests see it.
+struct PhaseView {
+    std::string name; ///< "water", "soil", "walls"
+    FieldRegistry registry;
+    std::size_t count;
+};
+
 struct SimulationState {
     WaterParticles water;
+    SoilParticles soil;
     WallParticles walls;
     IntegratorState integrator;
+
+    /// Every phase, in a fixed order. The one list checkpoint code walks.
+    std::vector<PhaseView> phases() {
+        return {{"water", water.registry(), water.n},
+                {"soil", soil.registry(), soil.n},
+                {"walls", walls.registry(), walls.n}};
+    }
+    void resize_phase(const std::string& name, std::size_t n) {
+        if (name == "water") water.resize(n);
+        if (name == "soil") soil.resize(n);
+        if (name == "walls") walls.resize(n);
+    }
 };
 
 } // namespace mixsph

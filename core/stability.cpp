@@ -33,6 +33,12 @@ std::vector<TimeStepLimit> time_step_limits(const SimulationParams& p) {
         out.push_back({"viscous", 0.125 * h * h / nu,
                        fmt("0.125 h^2 / nu = 0.125 * (%.3g m)^2 / %.3g m^2/s%.0s", h, nu, 0)});
     }
+    if (has_soil(p.kind)) {
+        const double vs = std::sqrt(2.0 * p.numerics.gravity * p.column.height);
+        out.push_back({"soil acoustic", p.numerics.cfl * h / (p.soil.sound_speed + vs),
+                       fmt("cfl h / (c_s + v_max) = %.3g * %.3g m / (%.3g + %.3g m/s)",
+                           p.numerics.cfl, h, p.soil.sound_speed, vs)});
+    }
     out.push_back(
         {"force", 0.25 * std::sqrt(h / p.numerics.gravity),
          fmt("0.25 sqrt(h / g) = 0.25 sqrt(%.3g m / %.3g m/s^2)%.0s", h, p.numerics.gravity, 0)});

@@ -19,7 +19,27 @@ CaseConfig to_case_config(const Config& c) {
     CaseConfig out{c, {}, {}};
     SimulationParams& p = out.sim;
     const std::string& kind = c.text("case");
-    p.kind = kind == "hydrostatic_tank" ? CaseKind::HydrostaticTank : CaseKind::DamBreak;
+    p.kind = kind == "hydrostatic_tank"  ? CaseKind::HydrostaticTank
+             : kind == "column_collapse" ? CaseKind::ColumnCollapse
+             : kind == "soil_layer"      ? CaseKind::SoilLayer
+                                         : CaseKind::DamBreak;
+    SoilParams& sp = p.soil;
+    sp.density = c.real("soil.density");
+    sp.youngs_modulus = c.real("soil.youngs_modulus");
+    sp.poisson_ratio = c.real("soil.poisson_ratio");
+    sp.friction_angle_deg = c.real("soil.friction_angle_deg");
+    sp.dilatancy_angle_deg = c.real("soil.dilatancy_angle_deg");
+    sp.cohesion = c.real("soil.cohesion");
+    sp.associated = c.text("soil.flow_rule") == "associated";
+    sp.volume_fraction = c.real("soil.volume_fraction");
+    sp.sound_speed = c.real("soil.sound_speed");
+    sp.av_alpha = c.real("soil.artificial_viscosity_alpha");
+    sp.av_beta = c.real("soil.artificial_viscosity_beta");
+    sp.delta = c.real("soil.delta");
+    sp.k0 = c.real("soil.k0");
+    sp.stress_smoothing_every = static_cast<int>(c.integer("soil.stress_smoothing_every"));
+    sp.floor = c.text("soil.floor") == "rough" ? WallSlip::NoSlip : WallSlip::FreeSlip;
+    sp.side_walls = c.text("soil.side_walls") == "no_slip" ? WallSlip::NoSlip : WallSlip::FreeSlip;
     p.tank = {c.real("tank.length"), c.real("tank.height"), c.real("tank.water_depth")};
     p.column = {c.real("column.length"), c.real("column.height")};
     p.resolution = {c.real("resolution.dx"), c.real("resolution.h_over_dx"),
@@ -73,6 +93,31 @@ CaseConfig to_case_config(const Config& c) {
         if (p.column.length < 4 * dx || p.column.height < 4 * dx)
             fail("resolution.dx",
                  "dx = " + num(dx) + " m leaves fewer than 4 particles across the column");
+    }
+    if (has_soil(p.kind)) {
+        if (p.column.height > p.tank.height)
+            fail("column.height",
+                 "soil (" + num(p.column.height) + " m) is taller than the tank (tank.height " +
+                     num(p.tank.height) + " m)",
+                 "tank.height");
+        if (p.kind == CaseKind::ColumnCollapse && p.column.length >= p.tank.length)
+            fail("column.length",
+                 "column (" + num(p.column.length) + " m) does not fit in the tank (tank.length " +
+                     num(p.tank.length) + " m)",
+                 "tank.length");
+        if (p.column.height < 4 * dx ||
+            (p.kind == CaseKind::ColumnCollapse && p.column.length < 4 * dx))
+            fail("resolution.dx",
+                 "dx = " + num(dx) + " m leaves fewer than 4 particles across the soil");
+        if (p.tank.water_depth > 0)
+            fail("tank.water_depth", "water with soil needs the two-fluid coupling, which is not "
+                                     "implemented yet (issue 4); "
+                                     "set tank.water_depth: 0 for a dry case");
+        if (sp.associated && sp.dilatancy_angle_deg != 0 &&
+            !c.values.at("soil.dilatancy_angle_deg").is_default)
+            fail("soil.dilatancy_angle_deg",
+                 "the associated flow rule takes its dilatancy from the friction "
+                 "angle; remove this key or use flow_rule: non_associated");
     }
     if (p.kind == CaseKind::HydrostaticTank && p.tank.water_depth < 4 * dx)
         fail("tank.water_depth",

@@ -3,7 +3,7 @@
 // (RUNTIME_NOTES.md). HDF5, versioned schema; every per-particle array of every phase
 // through its field registry; checksummed datasets. The reader checks every name,
 // type, rank, dimension and attribute before use and throws CheckpointError.
-#include "core/field_registry.hpp"
+#include "core/simulation_state.hpp"
 
 #include <cstdint>
 #include <stdexcept>
@@ -35,12 +35,7 @@ struct CheckpointMeta {
     std::string config_yaml, config_sha256, version, git_revision;
 };
 
-/// One phase as the checkpoint sees it: a name and its registry.
-struct PhaseRef {
-    std::string name; ///< "water", "walls", ...
-    FieldRegistry registry;
-    std::size_t count;
-};
+using PhaseRef = PhaseView;
 
 /// Writes `path` (not atomically: the caller's policy does tmp/verify/rename).
 void write_checkpoint_file(const std::string& path, const CheckpointMeta& meta,

@@ -48,10 +48,13 @@ KeySpec restartable(KeySpec k) {
 
 std::vector<KeySpec> build_schema() {
     std::vector<KeySpec> s;
-    s.push_back(choice("case", "", {"dam_break", "hydrostatic_tank"},
+    s.push_back(choice("case", "",
+                       {"dam_break", "hydrostatic_tank", "column_collapse", "soil_layer"},
                        "Geometry builder: dam_break (a water column at the left wall, optional "
                        "wet bed of depth tank.water_depth), hydrostatic_tank (still water of depth "
-                       "tank.water_depth filling the tank)."));
+                       "tank.water_depth filling the tank), column_collapse (a soil column "
+                       "column.length x column.height at the left wall), soil_layer (soil "
+                       "column.height deep over the whole tank)."));
     {
         KeySpec k;
         k.key = "name";
@@ -92,6 +95,46 @@ std::vector<KeySpec> build_schema() {
                              "Monaghan artificial viscosity beta."));
     s.push_back(real("water.delta", "0.1", 0.0, false, 1.0, false, "1",
                      "delta-SPH density diffusion coefficient (Fourtakas et al. 2019 form)."));
+    s.push_back(positive("soil.density", "2700", "kg/m^3",
+                         "True (intrinsic) density of the grains, rho~_s."));
+    s.push_back(positive("soil.youngs_modulus", "150.0e6", "Pa", "Young's modulus E."));
+    s.push_back(real("soil.poisson_ratio", "0.3", 0.0, false, 0.5, true, "1", "Poisson ratio nu."));
+    s.push_back(real(
+        "soil.friction_angle_deg", "25", 0.0, true, 90.0, true, "deg",
+        "Internal friction angle theta (Drucker-Prager, plane strain match to Mohr-Coulomb)."));
+    s.push_back(real("soil.dilatancy_angle_deg", "0", -45.0, false, 45.0, false, "deg",
+                     "Dilatancy angle psi of the non-associated flow rule."));
+    s.push_back(non_negative("soil.cohesion", "0", "Pa", "Cohesion c."));
+    s.push_back(
+        choice("soil.flow_rule", "non_associated", {"associated", "non_associated"},
+               "Plastic potential: the yield function (associated) or sqrt(J2) + 3 I1 sin(psi)."));
+    s.push_back(real("soil.volume_fraction", "0.55", 0.0, true, 1.0, true, "1",
+                     "Initial solid volume fraction phi_s0."));
+    s.push_back(positive("soil.sound_speed", "215", "m/s",
+                         "Numerical sound speed c_s of the soil (artificial viscosity, delta term, "
+                         "time-step limit); the paper's 215 m/s is sqrt(K / rho~_s) for Table 1."));
+    s.push_back(non_negative("soil.artificial_viscosity_alpha", "0.1", "1",
+                             "Artificial viscosity alpha for the soil."));
+    s.push_back(non_negative("soil.artificial_viscosity_beta", "0", "1",
+                             "Artificial viscosity beta for the soil."));
+    s.push_back(real("soil.delta", "0.1", 0.0, false, 1.0, false, "1",
+                     "delta-SPH coefficient on the soil's partial density."));
+    s.push_back(real(
+        "soil.k0", "0", 0.0, false, 5.0, false, "1",
+        "Lateral earth pressure coefficient of the initial geostatic stress; 0 = 1 - sin(theta)."));
+    {
+        KeySpec k =
+            non_negative("soil.stress_smoothing_every", "20", "1",
+                         "Steps between Shepard regularisations of the soil stress (against the "
+                         "2dx zero-energy stress mode); 0 = off. See docs/soil.md.");
+        k.type = ValueType::Integer;
+        k.max = 1e9;
+        s.push_back(k);
+    }
+    s.push_back(choice("soil.floor", "rough", {"rough", "smooth"},
+                       "Floor condition for the soil: rough (no-slip) or smooth (free-slip)."));
+    s.push_back(choice("soil.side_walls", "free_slip", {"free_slip", "no_slip"},
+                       "Side-wall condition for the soil."));
     s.push_back(non_negative("walls.repulsion_strength", "0.01", "m^2/s^2",
                              "D of the repulsive wall force D[(r0/r)^12 - (r0/r)^4] r/r^2."));
     s.push_back(non_negative("walls.repulsion_radius", "0", "m",

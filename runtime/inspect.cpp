@@ -23,13 +23,9 @@ int inspect_checkpoint(const std::string& path) {
         }
     }
     SimulationState s;
-    std::vector<io::PhaseRef> phases = {{"water", s.water.registry(), 0},
-                                        {"walls", s.walls.registry(), 0}};
-    const io::CheckpointMeta m =
-        io::read_checkpoint_file(path, phases, [&](const std::string& name, std::size_t n) {
-            if (name == "water") s.water.resize(n);
-            if (name == "walls") s.walls.resize(n);
-        });
+    std::vector<io::PhaseRef> phases = s.phases();
+    const io::CheckpointMeta m = io::read_checkpoint_file(
+        path, phases, [&](const std::string& name, std::size_t n) { s.resize_phase(name, n); });
     std::cout << path << ": mixsph checkpoint, schema " << io::kCheckpointSchemaVersion << "\n"
               << "  step " << m.step << ", time " << m.time << " s, dt " << m.dt << " s, restarts "
               << m.restarts << "\n  frames written " << m.frames_written << ", next output at "

@@ -22,12 +22,10 @@ ResumeSearch find_resume_point(const CheckpointStore& store) {
         try {
             ResumePoint rp;
             rp.path = path;
-            std::vector<io::PhaseRef> phases = {{"water", rp.state.water.registry(), 0},
-                                                {"walls", rp.state.walls.registry(), 0}};
+            std::vector<io::PhaseRef> phases = rp.state.phases();
             rp.meta =
                 io::read_checkpoint_file(path, phases, [&](const std::string& name, std::size_t n) {
-                    if (name == "water") rp.state.water.resize(n);
-                    if (name == "walls") rp.state.walls.resize(n);
+                    rp.state.resize_phase(name, n);
                 });
             rp.state.integrator = {rp.meta.time, rp.meta.step, rp.meta.dt, rp.meta.rates_valid};
             if (!rp.meta.rates_valid) throw io::CheckpointError(path + ": rates not valid");

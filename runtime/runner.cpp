@@ -61,8 +61,16 @@ const io::CheckpointMeta& point_meta(const ResumeSearch& s) {
     return s.point->meta;
 }
 
-const std::vector<std::string> kSeriesColumns = {
-    "time", "step", "kinetic_energy_water", "max_speed_water", "water_front", "water_max_height"};
+const std::vector<std::string> kSeriesColumns = {"time",
+                                                 "step",
+                                                 "kinetic_energy_water",
+                                                 "max_speed_water",
+                                                 "water_front",
+                                                 "water_max_height",
+                                                 "kinetic_energy_soil",
+                                                 "max_speed_soil",
+                                                 "soil_front",
+                                                 "soil_max_height"};
 
 std::int64_t file_size_synced(const std::string& path) {
     io::fsync_path(path);
@@ -96,11 +104,11 @@ class Runner {
     int run() {
         const auto& w = sim_.state().water;
         t_start_ = wall_clock();
-        log_->info(
-            "case {} ({}): {} water particles, {} wall particles, dt = {:.3g} s, end = {} s, "
-            "{} thread(s)",
-            cc_.run.name, cc_.config.text("case"), w.n, sim_.state().walls.n,
-            sim_.state().integrator.dt, cc_.run.end_time, omp_get_max_threads());
+        log_->info("case {} ({}): {} water, {} soil, {} wall particles, dt = {:.3g} s, end = {} s, "
+                   "{} thread(s)",
+                   cc_.run.name, cc_.config.text("case"), w.n, sim_.state().soil.n,
+                   sim_.state().walls.n, sim_.state().integrator.dt, cc_.run.end_time,
+                   omp_get_max_threads());
         if (resumed_) {
             const StepHealth h = sim_.resume();
             if (!h.ok()) return physics_failure(h);
@@ -174,7 +182,8 @@ class Runner {
         if (steps > 0)
             log_->info("finished: {} steps in {} ({:.0f} steps/s, {:.1f} ns per particle-step)",
                        sim_.state().integrator.step - first_step, format_duration(elapsed),
-                       steps / elapsed, elapsed * 1e9 / (steps * static_cast<double>(w.n)));
+                       steps / elapsed,
+                       elapsed * 1e9 / (steps * static_cast<double>(w.n + sim_.state().soil.n)));
         else
             log_->info("already at the end time: nothing to do");
         update_status("finished", "reached end time", 0);
@@ -187,8 +196,9 @@ class Runner {
     void write_output() {
         const auto& it = sim_.state().integrator;
         const auto d = water_diagnostics(sim_.state().water);
+        const auto e = soil_diagnostics(sim_.state().soil);
         series_.row({it.time, static_cast<double>(it.step), d.kinetic_energy, d.max_speed, d.front,
-                     d.max_height});
+                     d.max_height, e.kinetic_energy, e.max_speed, e.front, e.max_height});
         auto groups = output_groups(sim_);
         const std::string rel = "frames/" + io::frame_name(meta_.frames_written);
         io::write_frame(dir_.path(rel), it.time, it.step, groups);
@@ -234,9 +244,7 @@ class Runner {
             meta_.series_bytes = series_.sync();
             log_->flush();
             meta_.log_bytes = file_size_synced(dir_.path("log.txt"));
-            auto& st = const_cast<SimulationState&>(sim_.state());
-            const std::vector<io::PhaseRef> phases = {{"water", st.water.registry(), st.water.n},
-                                                      {"walls", st.walls.registry(), st.walls.n}};
+            const std::vector<io::PhaseRef> phases = sim_.state().phases();
             last_checkpoint_ = store_.write(meta_, phases, [] { return interrupt_count() >= 2; });
             status_.last_checkpoint = last_checkpoint_;
             log_->debug("checkpoint ({}) {} in {:.3f} s", why, last_checkpoint_,

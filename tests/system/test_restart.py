@@ -68,7 +68,7 @@ def last_checkpoint(out):
 
 def checkpoint_arrays(path):
     with h5py.File(path, "r") as f:
-        return {g + "/" + k: f[g][k][...] for g in ("water", "walls") for k in f[g]}
+        return {g + "/" + k: f[g][k][...] for g in ("water", "soil", "walls") for k in f[g]}
 
 
 class Restart(unittest.TestCase):
@@ -124,6 +124,29 @@ class Restart(unittest.TestCase):
             self.assertEqual(json.loads(slurp(os.path.join(out, "status.json")))["restarts"], 1)
             self.assertSameRun(out, self.ref[1])
         self.assertGreaterEqual(between, 2, "the stops should fall between output frames")
+
+    def test_dry_soil_column_stop_and_resume_is_bit_identical(self):
+        dry = [os.path.join(SRC, "configs", "dry_column.yaml"), "--set", "resolution.dx=0.003", "--set",
+               "numerics.dt=5e-6", "--set", "time.end=0.06", "--set", "output.every=0.01", "--set",
+               "checkpoint.every=0.02"]
+        ref, out = self.out + "_dry_ref", self.out + "_dry"
+        r = subprocess.run([BIN, "run", *dry[:1], "--out", ref, "--threads", "1", *dry[1:]], capture_output=True,
+                           text=True, timeout=600)
+        self.assertEqual(r.returncode, 0, r.stderr)
+        p = subprocess.Popen([BIN, "run", dry[0], "--out", out, "--threads", "2", *dry[1:]],
+                             stdout=subprocess.DEVNULL, stderr=subprocess.PIPE, text=True)
+        wait_for_step(out, 4000)
+        time.sleep(random.uniform(0.02, 0.1))
+        p.send_signal(signal.SIGTERM)
+        _, err = p.communicate(timeout=60)
+        p.stderr.close()
+        self.assertEqual(p.returncode, 3, err)
+        r = subprocess.run([BIN, "run", dry[0], "--out", out, "--threads", "1", *dry[1:]], capture_output=True,
+                           text=True, timeout=600)
+        self.assertEqual(r.returncode, 0, r.stderr)
+        self.assertSameRun(out, ref)
+        with h5py.File(last_checkpoint(out), "r") as f:
+            self.assertGreater(f["soil"]["plastic_strain"][...].max(), 0.0)  # the plastic path was exercised
 
     def test_kill_9_at_random_moments_always_resumes_to_the_same_end(self):
         random.seed(12345)

@@ -125,7 +125,8 @@ TEST(Config, ResolvedConfigRoundTripsToTheSameValues) {
 }
 
 TEST(Config, EveryShippedConfigIsValid) {
-    for (const char* name : {"dam_break.yaml", "hydrostatic_tank.yaml"})
+    for (const char* name :
+         {"dam_break.yaml", "hydrostatic_tank.yaml", "soil_layer_dry.yaml", "dry_column.yaml"})
         EXPECT_NO_THROW(test::shipped_config(name)) << name;
 }
 

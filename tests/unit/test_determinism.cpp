@@ -21,6 +21,37 @@ SimulationState run_steps(int threads, int steps) {
 }
 } // namespace
 
+namespace {
+SoilParticles dry_collapse_steps(int threads, int steps) {
+    const auto cc =
+        test::shipped_config("dry_column.yaml", {"resolution.dx=0.003", "numerics.dt=5e-6"});
+    omp_set_num_threads(threads);
+    auto sim = test::make_simulation(cc.sim);
+    for (int s = 0; s < steps; ++s)
+        EXPECT_TRUE(sim->step().ok());
+    omp_set_num_threads(omp_get_num_procs());
+    return sim->state().soil;
+}
+} // namespace
+
+TEST(Determinism, SoilOnOneAndTwoThreadsIsBitIdentical) {
+    SoilParticles a = dry_collapse_steps(1, 400), b = dry_collapse_steps(2, 400);
+    ASSERT_EQ(a.n, b.n);
+    auto ra = a.registry(), rb = b.registry();
+    for (std::size_t f = 0; f < ra.real.size(); ++f)
+        for (std::size_t c = 0; c < ra.real[f].columns.size(); ++c)
+            EXPECT_EQ(0, std::memcmp(ra.real[f].columns[c]->data(), rb.real[f].columns[c]->data(),
+                                     a.n * sizeof(double)))
+                << "soil field " << ra.real[f].name << " component " << c;
+    double vmax = 0, epmax = 0;
+    for (std::size_t i = 0; i < a.n; ++i) {
+        vmax = std::max(vmax, std::abs(a.vx[i]));
+        epmax = std::max(epmax, a.eps_p[i]);
+    }
+    EXPECT_GT(vmax, 0.01); // the column is collapsing
+    EXPECT_GT(epmax, 0.0); // and yielding: the plastic branch is covered too
+}
+
 TEST(Determinism, OneAndTwoThreadsGiveBitIdenticalState) {
     SimulationState a = run_steps(1, 300);
     SimulationState b = run_steps(2, 300);

@@ -1,0 +1,221 @@
+// The soil passes of Simulation (FORMULATION.md §4, §6): wall extrapolation, velocity
+// gradient, constitutive update, rates, and the soil's part of the kick-drift-kick.
+#include "core/simulation.hpp"
+#include "core/velocity_gradient.hpp"
+
+#include <cmath>
+
+namespace mixsph {
+
+namespace {
+constexpr int kChunk = 256;
+} // namespace
+
+void Simulation::soil_kick(double half_dt) {
+    auto& s = state_.soil;
+    const long n = static_cast<long>(s.n);
+#pragma omp parallel for schedule(static)
+    for (long i = 0; i < n; ++i) {
+        s.vx[i] += half_dt * s.ax[i];
+        s.vy[i] += half_dt * s.ay[i];
+        s.rho[i] += half_dt * s.drho[i];
+        s.eps_p[i] += half_dt * s.deps_p[i];
+        Stress t{s.sxx[i] + half_dt * s.dsxx[i], s.syy[i] + half_dt * s.dsyy[i],
+                 s.sxy[i] + half_dt * s.dsxy[i], s.szz[i] + half_dt * s.dszz[i]};
+        return_map(soil_model_, t); // after every stress update (Bui et al. 2008)
+        s.sxx[i] = t.xx;
+        s.syy[i] = t.yy;
+        s.sxy[i] = t.xy;
+        s.szz[i] = t.zz;
+    }
+}
+
+void Simulation::soil_predict(double half_dt) {
+    const auto& s = state_.soil;
+    const double inv_rho_s = 1.0 / params_.soil.density;
+    const long n = static_cast<long>(s.n);
+#pragma omp parallel for schedule(static)
+    for (long i = 0; i < n; ++i) {
+        ssc_.vx[i] = s.vx[i] + half_dt * s.ax[i];
+        ssc_.vy[i] = s.vy[i] + half_dt * s.ay[i];
+        const double rho = s.rho[i] + half_dt * s.drho[i];
+        ssc_.rho[i] = rho;
+        Stress t{s.sxx[i] + half_dt * s.dsxx[i], s.syy[i] + half_dt * s.dsyy[i],
+                 s.sxy[i] + half_dt * s.dsxy[i], s.szz[i] + half_dt * s.dszz[i]};
+        return_map(soil_model_, t);
+        ssc_.sxx[i] = t.xx;
+        ssc_.syy[i] = t.yy;
+        ssc_.sxy[i] = t.xy;
+        ssc_.szz[i] = t.zz;
+        ssc_.vol[i] = s.mass[i] / rho;
+        // partial stress phi sigma~ over rho^2, with phi = rho / rho~_s
+        const double f = rho * inv_rho_s / (rho * rho);
+        ssc_.Sxx[i] = f * t.xx;
+        ssc_.Syy[i] = f * t.yy;
+        ssc_.Sxy[i] = f * t.xy;
+    }
+}
+
+void Simulation::soil_wall_extrapolation() {
+    const auto& w = state_.walls;
+    const auto& s = state_.soil;
+    const double inv_rho_s = 1.0 / params_.soil.density;
+    const double floor_slip = params_.soil.floor == WallSlip::NoSlip ? -1.0 : 1.0;
+    const double side_slip = params_.soil.side_walls == WallSlip::NoSlip ? -1.0 : 1.0;
+    const double rho_default = params_.soil.volume_fraction * params_.soil.density;
+    const long n = static_cast<long>(w.n);
+#pragma omp parallel for schedule(dynamic, kChunk)
+    for (long k = 0; k < n; ++k) {
+        const WallSoilExtrapolationEval ev{kernel_,
+                                           s.x.data(),
+                                           s.y.data(),
+                                           ssc_.rho.data(),
+                                           ssc_.sxx.data(),
+                                           ssc_.syy.data(),
+                                           ssc_.sxy.data(),
+                                           ssc_.szz.data(),
+                                           ssc_.vx.data(),
+                                           ssc_.vy.data(),
+                                           w.x[k],
+                                           w.y[k],
+                                           0.0,
+                                           -gravity_};
+        const auto acc = gather(soil_cells_.rows_around(grid_, w.x[k], w.y[k]), ev);
+        const double sw = acc.total(0);
+        double rho = rho_default, sxx = 0, syy = 0, sxy = 0, szz = 0, vx = 0, vy = 0;
+        if (sw > 1e-12 * kernel_.alpha_d) {
+            rho = acc.total(1) / sw;
+            const double xx = acc.total(2) / sw, yy = acc.total(3) / sw, zz = acc.total(8) / sw;
+            // geostatic term, as Adami's hydrostatic one: d sigma_yy = -(rho~_s - rho~_w) g . r;
+            // the normal stresses in the plane and out of it follow in their local ratio
+            const double dyy = -soil_weight_density_ * acc.total(5) / sw;
+            syy = yy + dyy;
+            sxx = xx + (yy < 0.0 ? xx / yy : 0.0) * dyy;
+            szz = zz + (yy < 0.0 ? zz / yy : 0.0) * dyy;
+            sxy = acc.total(4) / sw;
+            const double slip = w.ny_out[k] < 0 ? floor_slip : side_slip;
+            vx = slip * acc.total(6) / sw;
+            vy = slip * acc.total(7) / sw;
+        }
+        wssc_.rho[k] = rho;
+        wssc_.vol[k] = params_.resolution.dx * params_.resolution.dx; // the lattice cell
+        wssc_.mass[k] = rho * wssc_.vol[k];
+        wssc_.sxx[k] = sxx;
+        wssc_.syy[k] = syy;
+        wssc_.sxy[k] = sxy;
+        wssc_.szz[k] = szz;
+        const double f = rho * inv_rho_s / (rho * rho);
+        wssc_.Sxx[k] = f * sxx;
+        wssc_.Syy[k] = f * syy;
+        wssc_.Sxy[k] = f * sxy;
+        wssc_.vx[k] = vx;
+        wssc_.vy[k] = vy;
+    }
+}
+
+void Simulation::soil_velocity_gradient() {
+    const auto& s = state_.soil;
+    const auto& w = state_.walls;
+    const VelocitySourceView soil{s.x.data(), s.y.data(), ssc_.vol.data(), ssc_.vx.data(),
+                                  ssc_.vy.data()};
+    const VelocitySourceView walls{w.x.data(), w.y.data(), wssc_.vol.data(), wssc_.vx.data(),
+                                   wssc_.vy.data()};
+    const long n = static_cast<long>(s.n);
+#pragma omp parallel for schedule(dynamic, kChunk)
+    for (long i = 0; i < n; ++i) {
+        const double x = s.x[i], y = s.y[i];
+        const auto a = gather(soil_cells_.rows_around(grid_, x, y),
+                              VelocityGradientEval{kernel_, soil, x, y, ssc_.vx[i], ssc_.vy[i]});
+        const auto b = gather(wall_cells_.rows_around(grid_, x, y),
+                              VelocityGradientEval{kernel_, walls, x, y, ssc_.vx[i], ssc_.vy[i]});
+        ssc_.Lxx[i] = a.total(0) + b.total(0);
+        ssc_.Lxy[i] = a.total(1) + b.total(1);
+        ssc_.Lyx[i] = a.total(2) + b.total(2);
+        ssc_.Lyy[i] = a.total(3) + b.total(3);
+    }
+}
+
+void Simulation::soil_stress_rates() {
+    auto& s = state_.soil;
+    const long n = static_cast<long>(s.n);
+    const double inv_sqrt3 = 1.0 / std::sqrt(3.0);
+#pragma omp parallel for schedule(static)
+    for (long i = 0; i < n; ++i) {
+        const Stress t{ssc_.sxx[i], ssc_.syy[i], ssc_.sxy[i], ssc_.szz[i]};
+        const StressRate r =
+            stress_rate(soil_model_, t, {ssc_.Lxx[i], ssc_.Lxy[i], ssc_.Lyx[i], ssc_.Lyy[i]});
+        s.dsxx[i] = r.rate.xx;
+        s.dsyy[i] = r.rate.yy;
+        s.dsxy[i] = r.rate.xy;
+        s.dszz[i] = r.rate.zz;
+        // equivalent plastic strain rate of the flow lambda. dH/dsigma: deviatoric part lambda. s /
+        // (2 sqrt J2)
+        s.deps_p[i] = r.plastic_multiplier_rate * inv_sqrt3;
+    }
+}
+
+void Simulation::soil_rates() {
+    auto& s = state_.soil;
+    const auto& w = state_.walls;
+    const SoilSourceView soil{s.x.data(),      s.y.data(),     s.mass.data(),  ssc_.rho.data(),
+                              ssc_.vol.data(), ssc_.vx.data(), ssc_.vy.data(), ssc_.Sxx.data(),
+                              ssc_.Syy.data(), ssc_.Sxy.data()};
+    // walls: their own (zero) velocity for continuity and AV; stress extrapolated
+    const SoilSourceView walls{w.x.data(),        w.y.data(),       wssc_.mass.data(),
+                               wssc_.rho.data(),  wssc_.vol.data(), wssc_.zero.data(),
+                               wssc_.zero.data(), wssc_.Sxx.data(), wssc_.Syy.data(),
+                               wssc_.Sxy.data()};
+    const long n = static_cast<long>(s.n);
+    const double g = gravity_;
+#pragma omp parallel for schedule(dynamic, kChunk)
+    for (long i = 0; i < n; ++i) {
+        const double x = s.x[i], y = s.y[i];
+        const auto a =
+            gather(soil_cells_.rows_around(grid_, x, y),
+                   SoilRateEval<true, false>{soil_constants_, soil, x, y, ssc_.vx[i], ssc_.vy[i],
+                                             ssc_.rho[i], ssc_.Sxx[i], ssc_.Syy[i], ssc_.Sxy[i]});
+        const auto b =
+            gather(wall_cells_.rows_around(grid_, x, y),
+                   SoilRateEval<false, true>{soil_constants_, walls, x, y, ssc_.vx[i], ssc_.vy[i],
+                                             ssc_.rho[i], ssc_.Sxx[i], ssc_.Syy[i], ssc_.Sxy[i]});
+        s.ax[i] = a.total(0) + b.total(0) + b.total(4);
+        s.ay[i] = a.total(1) + b.total(1) + b.total(5) - g;
+        s.drho[i] = a.total(2) + b.total(2) + soil_delta_coeff_ * a.total(3);
+    }
+}
+
+void Simulation::soil_smooth_stress() {
+    auto& s = state_.soil;
+    const auto& w = state_.walls;
+    const long n = static_cast<long>(s.n);
+#pragma omp parallel for schedule(dynamic, kChunk)
+    for (long i = 0; i < n; ++i) {
+        const double x = s.x[i], y = s.y[i];
+        const auto a = gather(soil_cells_.rows_around(grid_, x, y),
+                              StressSmoothingEval{kernel_, s.x.data(), s.y.data(), ssc_.vol.data(),
+                                                  s.sxx.data(), s.syy.data(), s.sxy.data(),
+                                                  s.szz.data(), x, y});
+        // walls carry the geostatically extrapolated stress, so a linear field stays exact
+        const auto b = gather(wall_cells_.rows_around(grid_, x, y),
+                              StressSmoothingEval{kernel_, w.x.data(), w.y.data(), wssc_.vol.data(),
+                                                  wssc_.sxx.data(), wssc_.syy.data(),
+                                                  wssc_.sxy.data(), wssc_.szz.data(), x, y});
+        const double sum = a.total(0) + b.total(0);
+        Stress t{(a.total(1) + b.total(1)) / sum, (a.total(2) + b.total(2)) / sum,
+                 (a.total(3) + b.total(3)) / sum, (a.total(4) + b.total(4)) / sum};
+        return_map(soil_model_, t);
+        ssc_.smooth[0][i] = t.xx;
+        ssc_.smooth[1][i] = t.yy;
+        ssc_.smooth[2][i] = t.xy;
+        ssc_.smooth[3][i] = t.zz;
+    }
+#pragma omp parallel for schedule(static)
+    for (long i = 0; i < n; ++i) {
+        s.sxx[i] = ssc_.smooth[0][i];
+        s.syy[i] = ssc_.smooth[1][i];
+        s.sxy[i] = ssc_.smooth[2][i];
+        s.szz[i] = ssc_.smooth[3][i];
+    }
+}
+
+} // namespace mixsph

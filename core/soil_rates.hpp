@@ -1,0 +1,106 @@
+#pragma once
+// Soil continuity (with the delta term on the partial density) and momentum with the
+// partial effective stress and artificial viscosity, FORMULATION.md §4, as one fused
+// pair evaluator for soil and wall sources. The pore-pressure and drag terms of the
+// coupled model are added by the coupling passes (issue 4).
+#include "core/pair_loop.hpp"
+
+namespace mixsph {
+
+struct SoilSourceView {
+    const double *x, *y, *m, *rho, *vol;
+    const double *vx, *vy;         ///< velocity for continuity and AV
+    const double *Sxx, *Syy, *Sxy; ///< phi sigma / rho^2
+};
+
+struct SoilRateConstants {
+    WendlandQuintic2D kernel;
+    double h = 0, eta2 = 0;
+    double av_alpha = 0, av_beta = 0, sound_speed = 0;
+    double repulsion_D = 0, repulsion_r0 = 0;
+};
+
+/// Sums: 0,1 stress divergence and AV; 2 continuity; 3 delta; 4,5 wall repulsion.
+template <bool WithDelta, bool WithRepulsion> struct SoilRateEval {
+    SoilRateConstants c;
+    SoilSourceView s;
+    double xa, ya, vxa, vya, rho_a;
+    double Sxx, Syy, Sxy; ///< target's phi sigma / rho^2
+    static constexpr int kSums = 6;
+
+    inline void pair(int j, bool valid, double (&out)[kSums]) const {
+        const PairGeometry g = pair_geometry(c.kernel, xa, ya, s.x[j], s.y[j], valid);
+        const double vx = vxa - s.vx[j], vy = vya - s.vy[j];
+        const double vr = vx * g.rx + vy * g.ry;
+        const double rb = s.rho[j];
+        const double inv = 1.0 / ((g.r2 + c.eta2) * (rho_a + rb));
+        const double inv_r2e = inv * (rho_a + rb);
+        const double mu = c.h * vr * inv_r2e;
+        const double pi_ab = vr < 0.0 ? (-c.av_alpha * c.sound_speed * mu + c.av_beta * mu * mu) *
+                                            2.0 * inv * (g.r2 + c.eta2)
+                                      : 0.0;
+        const double mF = s.m[j] * g.F;
+        // (S_a + S_b - Pi I) . grad W, tension positive
+        const double Txx = Sxx + s.Sxx[j] - pi_ab, Tyy = Syy + s.Syy[j] - pi_ab,
+                     Txy = Sxy + s.Sxy[j];
+        out[0] = mF * (Txx * g.rx + Txy * g.ry);
+        out[1] = mF * (Txy * g.rx + Tyy * g.ry);
+        out[2] = mF * vr;
+        out[3] = 0.0;
+        out[4] = 0.0;
+        out[5] = 0.0;
+        if constexpr (WithDelta) out[3] = s.vol[j] * (rho_a - rb) * g.r2 * g.F * inv_r2e;
+        if constexpr (WithRepulsion) {
+            const double on = (valid && g.r2 < c.repulsion_r0 * c.repulsion_r0) ? 1.0 : 0.0;
+            const double rr = g.r > 1e-3 * c.repulsion_r0 ? g.r : 1e-3 * c.repulsion_r0;
+            const double q = c.repulsion_r0 / rr;
+            const double q4 = q * q * q * q;
+            const double f = on * c.repulsion_D * (q4 * q4 * q4 - q4) / (rr * rr);
+            out[4] = f * g.rx;
+            out[5] = f * g.ry;
+        }
+    }
+};
+
+/// Shepard extrapolation of the soil onto a wall particle: 0 sum W, 1 rho W, 2-4 sigma W
+/// (xx, yy, xy), 5 (g . r_wj) W for the geostatic term, 6,7 v W, 8 sigma_zz W.
+struct WallSoilExtrapolationEval {
+    WendlandQuintic2D kernel;
+    const double *x, *y, *rho, *sxx, *syy, *sxy, *szz, *vx, *vy;
+    double xw, yw, gx, gy;
+    static constexpr int kSums = 9;
+
+    inline void pair(int j, bool valid, double (&out)[kSums]) const {
+        const PairGeometry g = pair_geometry(kernel, xw, yw, x[j], y[j], valid);
+        out[0] = g.W;
+        out[1] = rho[j] * g.W;
+        out[2] = sxx[j] * g.W;
+        out[3] = syy[j] * g.W;
+        out[4] = sxy[j] * g.W;
+        out[5] = (gx * g.rx + gy * g.ry) * g.W;
+        out[6] = vx[j] * g.W;
+        out[7] = vy[j] * g.W;
+        out[8] = szz[j] * g.W;
+    }
+};
+
+/// Shepard average of the stress (regularisation against the 2dx zero-energy mode):
+/// 0 sum V W, 1-4 sum V W sigma (xx, yy, xy, zz).
+struct StressSmoothingEval {
+    WendlandQuintic2D kernel;
+    const double *x, *y, *vol, *sxx, *syy, *sxy, *szz;
+    double xa, ya;
+    static constexpr int kSums = 5;
+
+    inline void pair(int j, bool valid, double (&out)[kSums]) const {
+        const PairGeometry g = pair_geometry(kernel, xa, ya, x[j], y[j], valid);
+        const double w = vol[j] * g.W;
+        out[0] = w;
+        out[1] = w * sxx[j];
+        out[2] = w * syy[j];
+        out[3] = w * sxy[j];
+        out[4] = w * szz[j];
+    }
+};
+
+} // namespace mixsph
