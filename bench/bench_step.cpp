@@ -49,7 +49,36 @@ void DamBreak(benchmark::State& state) {
     state.counters["threads"] = threads;
 }
 
+/// Dry soil column (Table 1 soil, theta = 25 deg), aspect ratio 0.8, ~n soil particles.
+void DryColumn(benchmark::State& state) {
+    const long n = state.range(0);
+    omp_set_num_threads(static_cast<int>(state.range(1)));
+    SimulationParams p;
+    p.kind = CaseKind::ColumnCollapse;
+    const double L = 0.06, H = 0.048;
+    p.column = {L, H};
+    p.tank = {5 * L, 1.5 * H, 0.0};
+    p.resolution.dx = std::sqrt(L * H / n);
+    p.numerics.dt = 0.3 * p.h() / (p.soil.sound_speed + 1.0) * 0.99;
+    Simulation sim(p, build_case(p), domain_grid(p));
+    sim.prepare();
+    for (int s = 0; s < 100; ++s) sim.step();
+    for (auto _ : state) benchmark::DoNotOptimize(sim.step());
+    const double particles = static_cast<double>(sim.state().soil.n);
+    state.counters["particles"] = particles;
+    state.counters["ns_per_particle_step"] = benchmark::Counter(
+        particles * 1e-9, benchmark::Counter::kIsIterationInvariantRate | benchmark::Counter::kInvert);
+    state.counters["threads"] = static_cast<double>(state.range(1));
+}
+
 } // namespace
+
+BENCHMARK(DryColumn)
+    ->ArgsProduct({{20000}, {1, 2}})
+    ->ArgNames({"particles", "threads"})
+    ->Unit(benchmark::kMillisecond)
+    ->UseRealTime()
+    ->MinTime(3.0);
 
 BENCHMARK(DamBreak)
     ->ArgsProduct({{20000, 80000}, {1, 2}})
