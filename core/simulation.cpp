@@ -258,34 +258,22 @@ void Simulation::water_rates() {
 }
 
 StepHealth Simulation::health() const {
-    const auto& wp = state_.water;
+    // every state field of every moving phase, through the registry: a field a phase
+    // adds is checked without code here
     StepHealth h;
-    const auto& sp = state_.soil;
-    for (std::size_t i = 0; i < sp.n; ++i) {
-        const double vals[] = {sp.x[i],   sp.y[i],   sp.vx[i],  sp.vy[i],
-                               sp.rho[i], sp.sxx[i], sp.syy[i], sp.sxy[i]};
-        static const char* names[] = {"soil position", "soil position",        "soil velocity",
-                                      "soil velocity", "soil partial_density", "soil stress",
-                                      "soil stress",   "soil stress"};
-        for (int k = 0; k < 8; ++k)
-            if (!std::isfinite(vals[k])) {
+    for (const auto& ph : const_cast<SimulationState&>(state_).phases()) {
+        if (ph.name == "walls") continue; // fixed geometry
+        const IndexColumn& id = *ph.registry.index.front().column;
+        for (std::size_t i = 0; i < ph.count; ++i)
+            for (const auto& f : ph.registry.real) {
+                if (f.role != FieldRole::State) continue;
+                bool bad = false;
+                for (const auto* c : f.columns)
+                    bad = bad || !std::isfinite((*c)[i]);
+                if (!bad) continue;
                 if (h.non_finite == 0) {
-                    h.first_bad_id = sp.id[i];
-                    h.first_bad_field = names[k];
-                }
-                ++h.non_finite;
-                break;
-            }
-    }
-    for (std::size_t a = 0; a < wp.n; ++a) {
-        const double vals[] = {wp.x[a], wp.y[a], wp.vx[a], wp.vy[a], wp.rho[a]};
-        static const char* names[] = {"position", "position", "velocity", "velocity",
-                                      "partial_density"};
-        for (int k = 0; k < 5; ++k)
-            if (!std::isfinite(vals[k])) {
-                if (h.non_finite == 0) {
-                    h.first_bad_id = wp.id[a];
-                    h.first_bad_field = names[k];
+                    h.first_bad_id = id[i];
+                    h.first_bad_field = ph.name + " " + f.name;
                 }
                 ++h.non_finite;
                 break;

@@ -3,7 +3,7 @@
 // partial effective stress and artificial viscosity, FORMULATION.md §4, as one fused
 // pair evaluator for soil and wall sources. The pore-pressure and drag terms of the
 // coupled model are added by the coupling passes (issue 4).
-#include "core/pair_loop.hpp"
+#include "core/pair_terms.hpp"
 
 namespace mixsph {
 
@@ -35,10 +35,8 @@ template <bool WithDelta, bool WithRepulsion> struct SoilRateEval {
         const double rb = s.rho[j];
         const double inv = 1.0 / ((g.r2 + c.eta2) * (rho_a + rb));
         const double inv_r2e = inv * (rho_a + rb);
-        const double mu = c.h * vr * inv_r2e;
-        const double pi_ab = vr < 0.0 ? (-c.av_alpha * c.sound_speed * mu + c.av_beta * mu * mu) *
-                                            2.0 * inv * (g.r2 + c.eta2)
-                                      : 0.0;
+        const double pi_ab = artificial_viscosity(vr, c.h, c.av_alpha, c.av_beta, c.sound_speed,
+                                                  inv_r2e, 2.0 * inv * (g.r2 + c.eta2));
         const double mF = s.m[j] * g.F;
         // (S_a + S_b - Pi I) . grad W, tension positive
         const double Txx = Sxx + s.Sxx[j] - pi_ab, Tyy = Syy + s.Syy[j] - pi_ab,
@@ -51,11 +49,7 @@ template <bool WithDelta, bool WithRepulsion> struct SoilRateEval {
         out[5] = 0.0;
         if constexpr (WithDelta) out[3] = s.vol[j] * (rho_a - rb) * g.r2 * g.F * inv_r2e;
         if constexpr (WithRepulsion) {
-            const double on = (valid && g.r2 < c.repulsion_r0 * c.repulsion_r0) ? 1.0 : 0.0;
-            const double rr = g.r > 1e-3 * c.repulsion_r0 ? g.r : 1e-3 * c.repulsion_r0;
-            const double q = c.repulsion_r0 / rr;
-            const double q4 = q * q * q * q;
-            const double f = on * c.repulsion_D * (q4 * q4 * q4 - q4) / (rr * rr);
+            const double f = wall_repulsion(g, valid, c.repulsion_D, c.repulsion_r0);
             out[4] = f * g.rx;
             out[5] = f * g.ry;
         }

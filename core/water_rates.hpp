@@ -2,7 +2,7 @@
 // Continuity with the delta-SPH term and the water momentum equation (P-18 without
 // the soil terms), FORMULATION.md §3, as one fused pair evaluator: one neighbour pass
 // feeds d(rho)/dt and dv/dt. Used for water and wall sources alike.
-#include "core/pair_loop.hpp"
+#include "core/pair_terms.hpp"
 
 namespace mixsph {
 
@@ -43,11 +43,8 @@ template <bool WithDelta, bool WithRepulsion> struct WaterRateEval {
         // one division per pair: inv = 1 / ((r^2 + eta^2)(rho_a + rho_b))
         const double inv = 1.0 / ((g.r2 + c.eta2) * (rho_a + rb));
         const double inv_r2e = inv * (rho_a + rb);
-        // Monaghan artificial viscosity, only for approaching pairs; rho_bar = (ra + rb)/2
-        const double mu = c.h * vr * inv_r2e;
-        const double pi_ab = vr < 0.0 ? (-c.av_alpha * c.sound_speed * mu + c.av_beta * mu * mu) *
-                                            2.0 * inv * (g.r2 + c.eta2)
-                                      : 0.0;
+        const double pi_ab = artificial_viscosity(vr, c.h, c.av_alpha, c.av_beta, c.sound_speed,
+                                                  inv_r2e, 2.0 * inv * (g.r2 + c.eta2));
         const double mF = s.m[j] * g.F;
         const double pres = mF * (pa_rho2 + s.p_rho2[j] + pi_ab);
         out[0] = pres * g.rx;
@@ -66,12 +63,7 @@ template <bool WithDelta, bool WithRepulsion> struct WaterRateEval {
             out[5] = s.vol[j] * drt * g.r2 * g.F * inv_r2e;
         }
         if constexpr (WithRepulsion) {
-            // Lennard-Jones-type repulsion D[(r0/r)^12 - (r0/r)^4] r/r^2 for r < r0
-            const double on = (valid && g.r2 < c.repulsion_r0 * c.repulsion_r0) ? 1.0 : 0.0;
-            const double rr = g.r > 1e-3 * c.repulsion_r0 ? g.r : 1e-3 * c.repulsion_r0;
-            const double q = c.repulsion_r0 / rr;
-            const double q4 = q * q * q * q;
-            const double f = on * c.repulsion_D * (q4 * q4 * q4 - q4) / (rr * rr);
+            const double f = wall_repulsion(g, valid, c.repulsion_D, c.repulsion_r0);
             out[6] = f * g.rx;
             out[7] = f * g.ry;
         }

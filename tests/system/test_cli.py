@@ -12,22 +12,12 @@ import xml.etree.ElementTree as ET
 import h5py
 import numpy as np
 
-BIN = os.environ["MIXSPH_BIN"]
-SRC = os.environ["MIXSPH_SOURCE_DIR"]
+from support import BIN, SRC, slurp, spit
+
 DAM = os.path.join(SRC, "configs", "dam_break.yaml")
 COARSE = ["--set", "resolution.dx=0.0028575", "--set", "numerics.dt=4e-5", "--set", "time.end=0.05",
           "--set", "output.every=0.01"]
 
-
-
-def slurp(path, mode="r"):
-    with open(path, mode) as f:
-        return f.read()
-
-
-def spit(path, data, mode="w"):
-    with open(path, mode) as f:
-        f.write(data)
 
 def mixsph(*args, **kw):
     return subprocess.run([BIN, *args], capture_output=True, text=True, timeout=300, **kw)

@@ -16,23 +16,13 @@ import unittest
 import h5py
 import numpy as np
 
-BIN = os.environ["MIXSPH_BIN"]
-SRC = os.environ["MIXSPH_SOURCE_DIR"]
+from support import BIN, SRC, slurp, spit
+
 DAM = os.path.join(SRC, "configs", "dam_break.yaml")
 # 800 water particles, 4000 steps: ~2 s a run
 CASE = ["--set", "resolution.dx=0.0028575", "--set", "numerics.dt=4e-5", "--set", "time.end=0.16",
         "--set", "output.every=0.01", "--set", "checkpoint.every=0.02"]
 
-
-
-def slurp(path, mode="r"):
-    with open(path, mode) as f:
-        return f.read()
-
-
-def spit(path, data, mode="w"):
-    with open(path, mode) as f:
-        f.write(data)
 
 def run(out, *extra, threads=1, **kw):
     return subprocess.run([BIN, "run", DAM, "--out", out, "--threads", str(threads), *CASE, *extra],
@@ -54,6 +44,17 @@ def wait_for_step(out, min_step, timeout=60):
             pass
         time.sleep(0.02)
     raise AssertionError("run did not reach step %d" % min_step)
+
+
+def stop_midway(out, min_step, *extra, sig=signal.SIGTERM, threads=1):
+    """Starts a run, lets it reach min_step, stops it with sig; returns its stderr."""
+    p = start(out, *extra, threads=threads)
+    wait_for_step(out, min_step)
+    p.send_signal(sig)
+    _, err = p.communicate(timeout=60)
+    p.stderr.close()
+    assert p.returncode == 3, err
+    return err
 
 
 def frames(out):
@@ -173,10 +174,7 @@ class Restart(unittest.TestCase):
 
     def test_flipped_byte_in_newest_checkpoint_falls_back_to_previous(self):
         out = self.out
-        p = start(out)
-        wait_for_step(out, 2100)
-        p.send_signal(signal.SIGTERM)
-        p.communicate(timeout=60)
+        stop_midway(out, 2100)
         newest = last_checkpoint(out)
         data = bytearray(slurp(newest, "rb"))
         data[len(data) // 2] ^= 0x10
@@ -189,10 +187,7 @@ class Restart(unittest.TestCase):
 
     def test_truncated_and_all_damaged_checkpoints(self):
         out = self.out
-        p = start(out)
-        wait_for_step(out, 1200)
-        p.send_signal(signal.SIGTERM)
-        p.communicate(timeout=60)
+        stop_midway(out, 1200)
         cps = sorted(f for f in os.listdir(os.path.join(out, "checkpoints")) if f.endswith(".h5"))
         self.assertGreaterEqual(len(cps), 2)
         newest = os.path.join(out, "checkpoints", cps[-1])
@@ -217,10 +212,7 @@ class Restart(unittest.TestCase):
 
     def test_config_drift_is_refused_except_restartable_keys(self):
         out = self.out
-        p = start(out)
-        wait_for_step(out, 800)
-        p.send_signal(signal.SIGTERM)
-        p.communicate(timeout=60)
+        stop_midway(out, 800)
         r = run(out, "--set", "water.viscosity=0.002", "--set", "water.delta=0.2")
         self.assertEqual(r.returncode, 2)
         self.assertIn("water.viscosity: was 0.001, now 0.002", r.stderr)
@@ -254,10 +246,7 @@ class Restart(unittest.TestCase):
 
     def test_disk_full_keeps_the_previous_checkpoint(self):
         out = self.out
-        p = start(out)
-        wait_for_step(out, 1000)
-        p.send_signal(signal.SIGTERM)
-        p.communicate(timeout=60)
+        stop_midway(out, 1000)
         good = last_checkpoint(out)
         digest = hashlib.sha256(slurp(good, "rb")).hexdigest()
         limit = os.path.getsize(good) // 2  # room for frames, not for a checkpoint

@@ -1,0 +1,28 @@
+#pragma once
+// Pair terms shared by the water and the soil evaluators: Monaghan's artificial
+// viscosity and the paper's repulsive wall force (FORMULATION.md §3, §6).
+#include "core/pair_loop.hpp"
+
+namespace mixsph {
+
+/// Monaghan artificial viscosity Pi_ab for approaching pairs (v.r < 0), with
+/// mu = h v.r / (r^2 + eta^2) and rho_bar = (rho_a + rho_b) / 2. `inv_r2e` is
+/// 1 / (r^2 + eta^2) and `inv_rho_bar` 2 / (rho_a + rho_b), precomputed by the caller
+/// from one division.
+inline double artificial_viscosity(double vr, double h, double alpha, double beta, double c,
+                                   double inv_r2e, double inv_rho_bar) {
+    const double mu = h * vr * inv_r2e;
+    return vr < 0.0 ? (-alpha * c * mu + beta * mu * mu) * inv_rho_bar : 0.0;
+}
+
+/// Repulsive force per unit mass D[(r0/r)^12 - (r0/r)^4] r_vec / r^2 for r < r0, as a
+/// factor of (rx, ry); zero outside r0 or for an invalid lane.
+inline double wall_repulsion(const PairGeometry& g, bool valid, double D, double r0) {
+    const double on = (valid && g.r2 < r0 * r0) ? 1.0 : 0.0;
+    const double rr = g.r > 1e-3 * r0 ? g.r : 1e-3 * r0;
+    const double q = r0 / rr;
+    const double q4 = q * q * q * q;
+    return on * D * (q4 * q4 * q4 - q4) / (rr * rr);
+}
+
+} // namespace mixsph
