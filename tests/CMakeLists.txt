@@ -9,13 +9,16 @@ add_executable(unit_tests
   unit/test_config.cpp unit/test_determinism.cpp unit/test_drucker_prager.cpp)
 target_link_libraries(unit_tests PRIVATE mixsph_runtime GTest::gtest_main)
 target_compile_definitions(unit_tests PRIVATE ${MIXSPH_TEST_DEFS})
-gtest_discover_tests(unit_tests PROPERTIES LABELS unit DISCOVERY_TIMEOUT 60)
+# ctest -j2 runs two tests at once: one OpenMP thread each, so two tests do not put
+# four spinning threads on two cores. The determinism tests set their own counts.
+gtest_discover_tests(unit_tests PROPERTIES LABELS unit DISCOVERY_TIMEOUT 60 ENVIRONMENT OMP_NUM_THREADS=1)
 
 add_executable(validation_tests validation/test_hydrostatic.cpp validation/test_dam_break.cpp
   validation/test_soil_layer.cpp validation/test_dry_collapse.cpp)
 target_link_libraries(validation_tests PRIVATE mixsph_runtime GTest::gtest_main)
 target_compile_definitions(validation_tests PRIVATE ${MIXSPH_TEST_DEFS})
-gtest_discover_tests(validation_tests PROPERTIES LABELS validation TIMEOUT 900 DISCOVERY_TIMEOUT 60)
+gtest_discover_tests(validation_tests PROPERTIES LABELS validation TIMEOUT 900 DISCOVERY_TIMEOUT 60
+  ENVIRONMENT OMP_NUM_THREADS=1)
 
 # The binary as users run it (exit codes, run directory, frame schema read by h5py).
 add_test(NAME system.cli COMMAND /usr/bin/python3 -m unittest -v test_cli
