@@ -62,12 +62,15 @@ void DryColumn(benchmark::State& state) {
     p.numerics.dt = 0.3 * p.h() / (p.soil.sound_speed + 1.0) * 0.99;
     Simulation sim(p, build_case(p), domain_grid(p));
     sim.prepare();
-    for (int s = 0; s < 100; ++s) sim.step();
-    for (auto _ : state) benchmark::DoNotOptimize(sim.step());
+    for (int s = 0; s < 100; ++s)
+        sim.step();
+    for (auto _ : state)
+        benchmark::DoNotOptimize(sim.step());
     const double particles = static_cast<double>(sim.state().soil.n);
     state.counters["particles"] = particles;
-    state.counters["ns_per_particle_step"] = benchmark::Counter(
-        particles * 1e-9, benchmark::Counter::kIsIterationInvariantRate | benchmark::Counter::kInvert);
+    state.counters["ns_per_particle_step"] =
+        benchmark::Counter(particles * 1e-9, benchmark::Counter::kIsIterationInvariantRate |
+                                                 benchmark::Counter::kInvert);
     state.counters["threads"] = static_cast<double>(state.range(1));
 }
 

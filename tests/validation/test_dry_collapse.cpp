@@ -18,12 +18,14 @@ double swelling(const std::vector<std::string>& flow) {
     auto area = [&] {
         const auto& s = sim->state().soil;
         double a = 0;
-        for (std::size_t i = 0; i < s.n; ++i) a += s.mass[i] / s.rho[i];
+        for (std::size_t i = 0; i < s.n; ++i)
+            a += s.mass[i] / s.rho[i];
         return a;
     };
     const double a0 = area();
     const auto steps = static_cast<long>(std::ceil(cc.run.end_time / cc.sim.numerics.dt - 1e-9));
-    for (long k = 0; k < steps; ++k) EXPECT_TRUE(sim->step().ok());
+    for (long k = 0; k < steps; ++k)
+        EXPECT_TRUE(sim->step().ok());
     return area() / a0;
 }
 } // namespace
@@ -31,11 +33,12 @@ double swelling(const std::vector<std::string>& flow) {
 TEST(DryCollapse, SwellingGrowsWithDilatancyAndAssociatedMatchesPsi2p61) {
     const double s0 = swelling({"soil.flow_rule=non_associated", "soil.dilatancy_angle_deg=0"});
     const double s1 = swelling({"soil.flow_rule=non_associated", "soil.dilatancy_angle_deg=1"});
-    const double s261 = swelling({"soil.flow_rule=non_associated", "soil.dilatancy_angle_deg=2.61"});
+    const double s261 =
+        swelling({"soil.flow_rule=non_associated", "soil.dilatancy_angle_deg=2.61"});
     const double s5 = swelling({"soil.flow_rule=non_associated", "soil.dilatancy_angle_deg=5"});
     const double sa = swelling({"soil.flow_rule=associated"});
-    std::printf("swelling: psi=0 %.5f  psi=1 %.5f  psi=2.61 %.5f  psi=5 %.5f  associated %.5f\n", s0, s1, s261, s5,
-                sa);
+    std::printf("swelling: psi=0 %.5f  psi=1 %.5f  psi=2.61 %.5f  psi=5 %.5f  associated %.5f\n",
+                s0, s1, s261, s5, sa);
     EXPECT_LT(s0, s1);
     EXPECT_LT(s1, s261);
     EXPECT_LT(s261, s5);
