@@ -115,8 +115,7 @@ void build_soil(const SimulationParams& p, double x0, double x1, double height, 
     lattice(x0, x1, 0.0, height, dx, pts);
     s.resize(pts.size());
     const auto& sp = p.soil;
-    const double weight =
-        (sp.density - (p.tank.water_depth > 0 ? p.water.density : 0.0)) * p.numerics.gravity;
+    const double weight = p.soil_effective_density() * p.numerics.gravity;
     const double K0 = sp.lateral_coefficient();
     for (std::size_t i = 0; i < pts.size(); ++i) {
         s.x[i] = pts[i].x;

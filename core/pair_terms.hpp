@@ -15,6 +15,26 @@ inline double artificial_viscosity(double vr, double h, double alpha, double bet
     return vr < 0.0 ? (-alpha * c * mu + beta * mu * mu) * inv_rho_bar : 0.0;
 }
 
+/// What both phases' rate evaluators need of a pair's relative motion, from one
+/// division: v_ab . r_ab, 1 / (r^2 + eta^2) and the artificial viscosity Pi_ab.
+/// `Constants` provides h, eta2, av_alpha, av_beta and sound_speed.
+struct PairFlow {
+    double vr, inv_r2e, pi;
+};
+
+template <class Constants>
+inline PairFlow pair_flow(const PairGeometry& g, double vx, double vy, double rho_a, double rho_b,
+                          const Constants& c) {
+    PairFlow f;
+    f.vr = vx * g.rx + vy * g.ry;
+    // one division per pair: inv = 1 / ((r^2 + eta^2)(rho_a + rho_b))
+    const double inv = 1.0 / ((g.r2 + c.eta2) * (rho_a + rho_b));
+    f.inv_r2e = inv * (rho_a + rho_b);
+    f.pi = artificial_viscosity(f.vr, c.h, c.av_alpha, c.av_beta, c.sound_speed, f.inv_r2e,
+                                2.0 * inv * (g.r2 + c.eta2));
+    return f;
+}
+
 /// Repulsive force per unit mass D[(r0/r)^12 - (r0/r)^4] r_vec / r^2 for r < r0, as a
 /// factor of (rx, ry); zero outside r0 or for an invalid lane.
 inline double wall_repulsion(const PairGeometry& g, bool valid, double D, double r0) {

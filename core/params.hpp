@@ -87,6 +87,13 @@ struct SimulationParams {
         return walls.repulsion_radius > 0 ? walls.repulsion_radius : resolution.dx;
     }
     int wall_layers() const;
+    /// A wall particle's fixed volume: its lattice cell, dx^2 (Adami et al. 2012).
+    double wall_particle_volume() const { return resolution.dx * resolution.dx; }
+    /// Density behind the soil's geostatic stress gradient: rho~_s, or rho~_s - rho~_w
+    /// when the soil is submerged (the water carries the rest through buoyancy).
+    double soil_effective_density() const {
+        return soil.density - (tank.water_depth > 0 ? water.density : 0.0);
+    }
 };
 
 } // namespace mixsph

@@ -53,7 +53,7 @@ Simulation::Simulation(const SimulationParams& params, SimulationState state, co
                        sp.av_alpha,    sp.av_beta,     sp.sound_speed,
                        rc.repulsion_D, rc.repulsion_r0};
     soil_delta_coeff_ = 2.0 * sp.delta * kernel_.h * sp.sound_speed;
-    soil_weight_density_ = sp.density - (params.tank.water_depth > 0 ? params.water.density : 0.0);
+    soil_weight_density_ = params.soil_effective_density();
 
     // Walls never move: sort them once. Their order is part of the built geometry.
     auto& w = state_.walls;
@@ -83,12 +83,7 @@ StepHealth Simulation::sort_particles() {
 
 StepHealth Simulation::prepare() {
     StepHealth h = sort_particles();
-    auto& wp = state_.water;
-    for (std::size_t a = 0; a < wp.n; ++a) {
-        wsc_.vx[a] = wp.vx[a];
-        wsc_.vy[a] = wp.vy[a];
-        wsc_.rho[a] = wp.rho[a];
-    }
+    water_predict(0.0);
     soil_predict(0.0);
     evaluate_rates();
     state_.integrator.rates_valid = true;
@@ -163,7 +158,7 @@ void Simulation::wall_extrapolation() {
         // Fixed volume (the lattice cell), mass from the extrapolated density, as in
         // Adami et al. (2012): a wall particle then pushes exactly as the water it
         // replaces would. (A fixed mass instead made water creep up the side walls.)
-        wlsc_.vol[k] = w.mass[k] / eos_.rho0;
+        wlsc_.vol[k] = params_.wall_particle_volume();
         wlsc_.mass[k] = rho * wlsc_.vol[k];
         wlsc_.vx[k] = vx;
         wlsc_.vy[k] = vy;
@@ -282,49 +277,57 @@ StepHealth Simulation::health() const {
     return h;
 }
 
-StepHealth Simulation::step() {
+namespace {
+/// x += dt v for every particle of a phase (velocities already at the half step).
+template <class Phase> void drift(Phase& p, double dt) {
+    const long n = static_cast<long>(p.n);
+#pragma omp parallel for schedule(static)
+    for (long i = 0; i < n; ++i) {
+        p.x[i] += dt * p.vx[i];
+        p.y[i] += dt * p.vy[i];
+    }
+}
+} // namespace
+
+void Simulation::water_kick(double half_dt) {
     auto& wp = state_.water;
+    const long n = static_cast<long>(wp.n);
+#pragma omp parallel for schedule(static)
+    for (long a = 0; a < n; ++a) {
+        wp.vx[a] += half_dt * wp.ax[a];
+        wp.vy[a] += half_dt * wp.ay[a];
+        wp.rho[a] += half_dt * wp.drho[a];
+        wp.phi[a] += half_dt * wp.dphi[a];
+    }
+}
+
+void Simulation::water_predict(double half_dt) {
+    const auto& wp = state_.water;
+    const long n = static_cast<long>(wp.n);
+#pragma omp parallel for schedule(static)
+    for (long a = 0; a < n; ++a) {
+        wsc_.vx[a] = wp.vx[a] + half_dt * wp.ax[a];
+        wsc_.vy[a] = wp.vy[a] + half_dt * wp.ay[a];
+        wsc_.rho[a] = wp.rho[a] + half_dt * wp.drho[a];
+    }
+}
+
+StepHealth Simulation::step() {
     auto& it = state_.integrator;
     const double dt = it.dt;
-    const long n = static_cast<long>(wp.n);
-    // Kick (half) and drift. v and rho hold their half-step values until the closing kick.
-#pragma omp parallel for schedule(static)
-    for (long a = 0; a < n; ++a) {
-        wp.vx[a] += 0.5 * dt * wp.ax[a];
-        wp.vy[a] += 0.5 * dt * wp.ay[a];
-        wp.rho[a] += 0.5 * dt * wp.drho[a];
-        wp.phi[a] += 0.5 * dt * wp.dphi[a];
-        wp.x[a] += dt * wp.vx[a];
-        wp.y[a] += dt * wp.vy[a];
-    }
+    // Kick (half) and drift. v, rho (and stress) hold their half-step values until the
+    // closing kick.
+    water_kick(0.5 * dt);
     soil_kick(0.5 * dt);
-    {
-        auto& sp = state_.soil;
-        const long ns = static_cast<long>(sp.n);
-#pragma omp parallel for schedule(static)
-        for (long i = 0; i < ns; ++i) {
-            sp.x[i] += dt * sp.vx[i];
-            sp.y[i] += dt * sp.vy[i];
-        }
-    }
+    drift(state_.water, dt);
+    drift(state_.soil, dt);
     StepHealth escaped = sort_particles();
-    // Rates are evaluated at x_{n+1} with velocity and density predicted to n+1.
-#pragma omp parallel for schedule(static)
-    for (long a = 0; a < n; ++a) {
-        wsc_.vx[a] = wp.vx[a] + 0.5 * dt * wp.ax[a];
-        wsc_.vy[a] = wp.vy[a] + 0.5 * dt * wp.ay[a];
-        wsc_.rho[a] = wp.rho[a] + 0.5 * dt * wp.drho[a];
-    }
+    // Rates are evaluated at x_{n+1} with velocity, density and stress predicted to n+1.
+    water_predict(0.5 * dt);
     soil_predict(0.5 * dt);
     evaluate_rates();
     // Closing kick with the new rates.
-#pragma omp parallel for schedule(static)
-    for (long a = 0; a < n; ++a) {
-        wp.vx[a] += 0.5 * dt * wp.ax[a];
-        wp.vy[a] += 0.5 * dt * wp.ay[a];
-        wp.rho[a] += 0.5 * dt * wp.drho[a];
-        wp.phi[a] += 0.5 * dt * wp.dphi[a];
-    }
+    water_kick(0.5 * dt);
     soil_kick(0.5 * dt);
     // stress regularisation on a fixed step schedule (a function of the step count only,
     // so a restart reproduces it)

@@ -65,6 +65,8 @@ class Simulation {
     void soil_velocity_gradient();
     void soil_stress_rates();
     void soil_rates();
+    void water_kick(double half_dt);
+    void water_predict(double half_dt);
     void soil_kick(double half_dt);
     void soil_predict(double half_dt);
     void soil_smooth_stress();

@@ -98,7 +98,7 @@ void Simulation::soil_wall_extrapolation() {
             vy = slip * acc.total(7) / sw;
         }
         wssc_.rho[k] = rho;
-        wssc_.vol[k] = params_.resolution.dx * params_.resolution.dx; // the lattice cell
+        wssc_.vol[k] = params_.wall_particle_volume();
         wssc_.mass[k] = rho * wssc_.vol[k];
         wssc_.sxx[k] = sxx;
         wssc_.syy[k] = syy;

@@ -30,13 +30,9 @@ template <bool WithDelta, bool WithRepulsion> struct SoilRateEval {
 
     inline void pair(int j, bool valid, double (&out)[kSums]) const {
         const PairGeometry g = pair_geometry(c.kernel, xa, ya, s.x[j], s.y[j], valid);
-        const double vx = vxa - s.vx[j], vy = vya - s.vy[j];
-        const double vr = vx * g.rx + vy * g.ry;
         const double rb = s.rho[j];
-        const double inv = 1.0 / ((g.r2 + c.eta2) * (rho_a + rb));
-        const double inv_r2e = inv * (rho_a + rb);
-        const double pi_ab = artificial_viscosity(vr, c.h, c.av_alpha, c.av_beta, c.sound_speed,
-                                                  inv_r2e, 2.0 * inv * (g.r2 + c.eta2));
+        const PairFlow fl = pair_flow(g, vxa - s.vx[j], vya - s.vy[j], rho_a, rb, c);
+        const double vr = fl.vr, inv_r2e = fl.inv_r2e, pi_ab = fl.pi;
         const double mF = s.m[j] * g.F;
         // (S_a + S_b - Pi I) . grad W, tension positive
         const double Txx = Sxx + s.Sxx[j] - pi_ab, Tyy = Syy + s.Syy[j] - pi_ab,

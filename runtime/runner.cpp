@@ -57,10 +57,6 @@ std::shared_ptr<spdlog::logger> make_logger(const std::string& log_path) {
     return log;
 }
 
-const io::CheckpointMeta& point_meta(const ResumeSearch& s) {
-    return s.point->meta;
-}
-
 const std::vector<std::string> kSeriesColumns = {"time",
                                                  "step",
                                                  "kinetic_energy_water",
@@ -83,7 +79,7 @@ class Runner {
   public:
     Runner(const io::CaseConfig& cc, const RunOptions& opt, const RunDirectory& dir,
            std::shared_ptr<spdlog::logger> log, std::optional<ResumePoint> resume)
-        : cc_(cc), opt_(opt), dir_(dir), log_(std::move(log)),
+        : cc_(cc), dir_(dir), log_(std::move(log)),
           sim_(cc.sim, resume ? std::move(resume->state) : build_case(cc.sim), domain_grid(cc.sim)),
           series_(dir.path("series.csv"), kSeriesColumns),
           store_(dir.path("checkpoints"), cc.run.checkpoint_keep) {
@@ -315,7 +311,6 @@ class Runner {
     }
 
     const io::CaseConfig& cc_;
-    RunOptions opt_;
     RunDirectory dir_;
     std::shared_ptr<spdlog::logger> log_;
     Simulation sim_;
@@ -384,7 +379,7 @@ int run_command(const RunOptions& opt) {
                 notes.push_back("removed " + r);
             std::filesystem::remove(dir.path("series.csv"));
         } else {
-            for (const auto& r : cut_back_outputs(dir, point_meta(found)))
+            for (const auto& r : cut_back_outputs(dir, found.point->meta))
                 notes.push_back("cut back " + r);
             point = std::move(found.point);
         }
