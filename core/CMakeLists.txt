@@ -2,6 +2,7 @@
 add_library(mixsph_core STATIC
   case_builder.cpp cell_grid.cpp diagnostics.cpp output_fields.cpp particles.cpp scratch.cpp
   simulation_soil.cpp
+  simulation_coupling.cpp
   simulation.cpp stability.cpp)
 target_include_directories(mixsph_core PUBLIC ${CMAKE_SOURCE_DIR})
 target_link_libraries(mixsph_core PUBLIC OpenMP::OpenMP_CXX Eigen3::Eigen)

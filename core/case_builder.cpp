@@ -127,6 +127,9 @@ void build_soil(const SimulationParams& p, double x0, double x1, double height, 
         s.sxx[i] = s.szz[i] = K0 * s.syy[i];
         s.sxy[i] = 0.0;
         s.eps_p[i] = 0.0;
+        // a surcharge q acts on the top row: force q dx per particle (per unit depth)
+        const bool top = height - pts[i].y < dx;
+        s.load_ay[i] = top ? -sp.surcharge / (s.rho[i] * dx) : 0.0;
         s.ax[i] = s.ay[i] = s.drho[i] = s.dsxx[i] = s.dsyy[i] = s.dsxy[i] = s.dszz[i] =
             s.deps_p[i] = 0.0;
         s.id[i] = static_cast<std::int64_t>(i);
@@ -156,7 +159,9 @@ SimulationState build_case(const SimulationParams& p) {
         break;
     case CaseKind::ColumnCollapse:
         build_soil(p, 0.0, p.column.length, p.column.height, s.soil);
-        if (d > 0) bodies.push_back({0.0, L, 0.0, d, d}); // ambient water (coupling: issue 4)
+        // the water fills the tank, the column's pores included: a mixture there, whose
+        // volume fraction and partial density Simulation::prepare derives (P-19)
+        if (d > 0) bodies.push_back({0.0, L, 0.0, d, d});
         break;
     case CaseKind::SoilLayer:
         build_soil(p, 0.0, L, p.column.height, s.soil);

@@ -51,13 +51,31 @@ struct SoilParams {
     double volume_fraction = 0.55;  ///< initial phi_s0
     double sound_speed = 215;       ///< c_s for AV, delta term and the time-step limit, m/s
     double av_alpha = 0.1, av_beta = 0.0, delta = 0.1;
-    double k0 = 0; ///< lateral earth pressure coefficient; 0 = 1 - sin(theta)
+    double k0 = 0;        ///< lateral earth pressure coefficient; 0 = 1 - sin(theta)
+    double surcharge = 0; ///< load on the top of the soil, Pa (a consolidation test's q)
+    /// Critical-state dilatancy (P-21..P-23): tan psi = K3 (phi_s - phi_eq), per particle
+    /// from its own phi_s, in place of the constant psi.
+    bool critical_state = false;
+    double critical_state_k3 = 4.09;
+    double critical_state_phi_eq = 0.60;
     int stress_smoothing_every =
         20; ///< Shepard regularisation of the stress every N steps; 0 = off
     WallSlip floor = WallSlip::NoSlip; ///< rough bed
     WallSlip side_walls = WallSlip::FreeSlip;
 
     double lateral_coefficient() const;
+};
+
+enum class ConductivityModel { Constant, KozenyCarman };
+
+/// Two-fluid coupling (FORMULATION.md §5): volume fraction, pore-pressure buoyancy and
+/// Darcy drag between the phases.
+struct CouplingParams {
+    int phi_reinit_every = 20; ///< steps between P-19 re-initialisations of phi_f
+    double phi_min = 0.2;      ///< lower clamp of the water volume fraction
+    ConductivityModel conductivity_model = ConductivityModel::Constant;
+    double conductivity = 0.005;    ///< hydraulic conductivity k, m/s (constant model)
+    double grain_diameter = 225e-6; ///< d of Kozeny-Carman (P-24), m
 };
 
 struct WallParams {
@@ -79,6 +97,7 @@ struct SimulationParams {
     ResolutionParams resolution;
     WaterParams water;
     SoilParams soil;
+    CouplingParams coupling;
     WallParams walls;
     NumericsParams numerics;
 
@@ -91,6 +110,8 @@ struct SimulationParams {
     double wall_particle_volume() const { return resolution.dx * resolution.dx; }
     /// Density behind the soil's geostatic stress gradient: rho~_s, or rho~_s - rho~_w
     /// when the soil is submerged (the water carries the rest through buoyancy).
+    /// True when both phases are present and interact.
+    bool coupled() const { return has_soil(kind) && tank.water_depth > 0; }
     double soil_effective_density() const {
         return soil.density - (tank.water_depth > 0 ? water.density : 0.0);
     }

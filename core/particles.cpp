@@ -58,6 +58,7 @@ FieldRegistry SoilParticles::registry() {
         {"partial_density", "kg/m^3", FieldRole::State, {&rho}},
         {"stress", "Pa", FieldRole::State, {&sxx, &syy, &sxy, &szz}},
         {"plastic_strain", "1", FieldRole::State, {&eps_p}},
+        {"external_load", "m/s^2", FieldRole::State, {&load_ay}},
         {"acceleration", "m/s^2", FieldRole::BetweenStep, {&ax, &ay}},
         {"partial_density_rate", "kg/m^3/s", FieldRole::BetweenStep, {&drho}},
         {"stress_rate", "Pa/s", FieldRole::BetweenStep, {&dsxx, &dsyy, &dsxy, &dszz}},

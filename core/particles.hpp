@@ -29,6 +29,7 @@ struct SoilParticles {
     std::size_t n = 0;
     // state
     RealColumn x, y, vx, vy, mass, rho, sxx, syy, sxy, szz, eps_p;
+    RealColumn load_ay; ///< constant external load per unit mass (a surcharge), m/s^2
     // between-step rates
     RealColumn ax, ay, drho, dsxx, dsyy, dsxy, dszz, deps_p;
     IndexColumn id;

@@ -9,22 +9,28 @@ void fit(RealColumn& c, std::size_t n, double pad) {
 } // namespace
 
 void WaterScratch::resize(std::size_t n) {
-    for (auto* c : {&vx, &vy, &p, &txx, &txy, &tyy, &p_rho2, &phi_rho2, &vol})
+    for (auto* c : {&vx, &vy, &p, &txx, &txy, &tyy, &p_rho, &inv_rho, &phi_rho2, &vol})
         fit(*c, n, 0.0);
-    for (auto* c : {&rho, &rho_t, &rho_h})
+    for (auto* c : {&rho, &rho_t, &rho_h, &phi})
         fit(*c, n, 1.0);
 }
 
+void DragScratch::resize(std::size_t n) {
+    for (auto* c : {&weight, &lambda, &dvx, &dvy, &decay})
+        fit(*c, n, 0.0);
+}
+
 void WallScratch::resize(std::size_t n) {
-    for (auto* c : {&p, &vx, &vy, &zero, &txx, &txy, &tyy, &p_rho2, &phi_rho2, &vol, &mass})
+    for (auto* c :
+         {&p, &vx, &vy, &zero, &txx, &txy, &tyy, &p_rho, &inv_rho, &phi_rho2, &vol, &mass})
         fit(*c, n, 0.0);
     for (auto* c : {&rho, &phi})
         fit(*c, n, 1.0);
 }
 
 void SoilScratch::resize(std::size_t n) {
-    for (auto* c :
-         {&vx, &vy, &sxx, &syy, &sxy, &szz, &Sxx, &Syy, &Sxy, &Lxx, &Lxy, &Lyx, &Lyy, &vol})
+    for (auto* c : {&vx, &vy, &sxx, &syy, &sxy, &szz, &Sxx, &Syy, &Sxy, &Lxx, &Lxy, &Lyx, &Lyy,
+                    &vol, &gpx, &gpy})
         fit(*c, n, 0.0);
     fit(rho, n, 1.0);
     for (auto& c : smooth)

@@ -8,13 +8,25 @@
 namespace mixsph {
 
 struct WaterScratch {
-    RealColumn vx, vy;                ///< velocity the rates are evaluated with (predicted)
-    RealColumn rho;                   ///< partial density the rates are evaluated with
-    RealColumn rho_t;                 ///< intrinsic density rho / phi
-    RealColumn rho_h;                 ///< hydrostatic intrinsic density at the particle's depth
-    RealColumn p;                     ///< pressure
-    RealColumn txx, txy, tyy;         ///< viscous stress tau
-    RealColumn p_rho2, phi_rho2, vol; ///< p/rho^2, phi/rho^2, m/rho: no divisions in pair loops
+    RealColumn vx, vy;        ///< velocity the rates are evaluated with (predicted)
+    RealColumn rho;           ///< partial density the rates are evaluated with
+    RealColumn rho_t;         ///< intrinsic density rho / phi
+    RealColumn rho_h;         ///< hydrostatic intrinsic density at the particle's depth
+    RealColumn p;             ///< pressure
+    RealColumn txx, txy, tyy; ///< viscous stress tau
+    RealColumn p_rho, inv_rho, phi_rho2, vol; ///< p/rho, 1/rho, phi/rho^2, m/rho: no
+                                              ///< divisions in pair loops
+    RealColumn phi;                           ///< volume fraction the rates are evaluated with
+    void resize(std::size_t n);
+};
+
+/// What the implicit drag step needs of a particle (FORMULATION.md §5, docs/coupling.md):
+/// its pair weight (C_a V_a for water, V_i for soil, so that a pair's K_ai = C_a V_a V_i
+/// W_ai is the same product from both sides), its drag stiffness Lambda = sum K / m, and
+/// the velocity change it receives.
+struct DragScratch {
+    RealColumn weight, lambda, dvx, dvy;
+    RealColumn decay; ///< exp(-Lambda tau)
     void resize(std::size_t n);
 };
 
@@ -23,9 +35,9 @@ struct WallScratch {
     RealColumn rho;           ///< density from the inverse EOS of p
     RealColumn vx, vy;        ///< extrapolated velocity for the viscous term (no/free slip)
     RealColumn zero;          ///< the wall's own (zero) velocity, for continuity and AV
-    RealColumn phi;           ///< water volume fraction carried by the wall (1 for now)
+    RealColumn phi;           ///< water volume fraction, Shepard-extrapolated from the water
     RealColumn txx, txy, tyy; ///< viscous stress from the extrapolated velocities
-    RealColumn p_rho2, phi_rho2, vol;
+    RealColumn p_rho, inv_rho, phi_rho2, vol;
     RealColumn mass; ///< rho * V0: the wall's volume is fixed, its mass follows rho
     void resize(std::size_t n);
 };
@@ -37,6 +49,7 @@ struct SoilScratch {
     RealColumn Sxx, Syy, Sxy;      ///< phi sigma / rho^2, the momentum's stress term
     RealColumn Lxx, Lxy, Lyx, Lyy; ///< velocity gradient
     RealColumn smooth[4];          ///< regularised stress before it is copied back
+    RealColumn gpx, gpy;           ///< pore-pressure gradient at the particle (coupling)
     void resize(std::size_t n);
 };
 

@@ -4,6 +4,7 @@
 #include "core/velocity_gradient.hpp"
 #include "core/wall_boundary.hpp"
 
+#include <algorithm>
 #include <cmath>
 
 namespace mixsph {
@@ -62,6 +63,13 @@ Simulation::Simulation(const SimulationParams& params, SimulationState state, co
     wlsc_.resize(w.n);
     ssc_.resize(state_.soil.n);
     wssc_.resize(w.n);
+    water_drag_.resize(state_.water.n);
+    soil_drag_.resize(state_.soil.n);
+    const CouplingParams& cp = params.coupling;
+    conductivity_.kozeny_carman = cp.conductivity_model == ConductivityModel::KozenyCarman;
+    conductivity_.k = cp.conductivity;
+    conductivity_.kc_factor = cp.grain_diameter * cp.grain_diameter * params.water.density *
+                              gravity_ / (150.0 * params.water.viscosity);
 }
 
 double Simulation::hydrostatic_pressure(double y) const {
@@ -82,7 +90,12 @@ StepHealth Simulation::sort_particles() {
 }
 
 StepHealth Simulation::prepare() {
+    drag_stiffness_current_ = false;
     StepHealth h = sort_particles();
+    // A fresh coupled case: the water's volume fraction and partial density come from
+    // the soil around it (P-19), which needs the cell sort.
+    if (params_.coupled() && !state_.integrator.rates_valid && state_.integrator.step == 0)
+        initial_mixture();
     water_predict(0.0);
     soil_predict(0.0);
     evaluate_rates();
@@ -94,22 +107,26 @@ StepHealth Simulation::prepare() {
 StepHealth Simulation::resume() {
     // The arrays were saved in the order of their last sort, which only the drift
     // changes; the stable sort therefore leaves them as they are.
+    drag_stiffness_current_ = false;
     StepHealth h = sort_particles();
     if (h.escaped) return h;
     return health();
 }
 
 void Simulation::evaluate_rates() {
+    const bool coupled = state_.water.n > 0 && state_.soil.n > 0;
     if (state_.water.n > 0) {
         water_equation_of_state();
         wall_extrapolation();
         viscous_stresses();
         water_rates();
+        if (coupled) volume_fraction_rate();
     }
     if (state_.soil.n > 0) {
         soil_wall_extrapolation();
         soil_velocity_gradient();
         soil_stress_rates();
+        if (coupled) pore_pressure_gradient();
         soil_rates();
     }
 }
@@ -119,13 +136,14 @@ void Simulation::water_equation_of_state() {
     const long n = static_cast<long>(wp.n);
 #pragma omp parallel for schedule(static)
     for (long a = 0; a < n; ++a) {
-        const double rt = wsc_.rho[a] / wp.phi[a];
+        const double rt = wsc_.rho[a] / wsc_.phi[a];
         wsc_.rho_t[a] = rt;
         wsc_.p[a] = tait_pressure_fast(eos_, rt);
         wsc_.rho_h[a] = hydrostatic_density(wp.y[a]);
         const double inv_r = 1.0 / wsc_.rho[a];
-        wsc_.p_rho2[a] = wsc_.p[a] * inv_r * inv_r;
-        wsc_.phi_rho2[a] = wp.phi[a] * inv_r * inv_r;
+        wsc_.p_rho[a] = wsc_.p[a] * inv_r;
+        wsc_.inv_rho[a] = inv_r;
+        wsc_.phi_rho2[a] = wsc_.phi[a] * inv_r * inv_r;
         wsc_.vol[a] = wp.mass[a] * inv_r;
     }
 }
@@ -134,7 +152,8 @@ void Simulation::wall_extrapolation() {
     const auto& w = state_.walls;
     const auto& wp = state_.water;
     const WallExtrapolationSource src{wp.x.data(),       wp.y.data(),    wsc_.p.data(),
-                                      wsc_.rho_t.data(), wsc_.vx.data(), wsc_.vy.data()};
+                                      wsc_.rho_t.data(), wsc_.vx.data(), wsc_.vy.data(),
+                                      wsc_.phi.data()};
     const double slip = params_.walls.water_slip == WallSlip::NoSlip ? -1.0 : 1.0;
     const long n = static_cast<long>(w.n);
 #pragma omp parallel for schedule(dynamic, kChunk)
@@ -142,18 +161,21 @@ void Simulation::wall_extrapolation() {
         const WallExtrapolationEval ev{kernel_, src, w.x[k], w.y[k], 0.0, -gravity_};
         const auto acc = gather(water_cells_.rows_around(grid_, w.x[k], w.y[k]), ev);
         const double sw = acc.total(0);
-        double p = 0, vx = 0, vy = 0;
+        double p = 0, vx = 0, vy = 0, phi = 1;
         if (sw > 1e-12 * kernel_.alpha_d) {
             p = (acc.total(1) + acc.total(2)) / sw;
             vx = slip * acc.total(3) / sw;
             vy = slip * acc.total(4) / sw;
+            phi = acc.total(5) / sw;
         }
+        wlsc_.phi[k] = phi;
         // Not clamped at zero: near the free surface the water itself sits at slightly
         // negative pressure, and a clamped wall pushed harder than the water it replaces.
         wlsc_.p[k] = p;
         const double rho = tait_density_fast(eos_, p) * wlsc_.phi[k];
         wlsc_.rho[k] = rho;
-        wlsc_.p_rho2[k] = p / (rho * rho);
+        wlsc_.p_rho[k] = p / rho;
+        wlsc_.inv_rho[k] = 1.0 / rho;
         wlsc_.phi_rho2[k] = wlsc_.phi[k] / (rho * rho);
         // Fixed volume (the lattice cell), mass from the extrapolated density, as in
         // Adami et al. (2012): a wall particle then pushes exactly as the water it
@@ -214,17 +236,17 @@ void Simulation::viscous_stresses() {
 void Simulation::water_rates() {
     auto& wp = state_.water;
     const auto& w = state_.walls;
-    const WaterSourceView water{wp.x.data(),        wp.y.data(),          wp.mass.data(),
-                                wsc_.rho.data(),    wsc_.rho_t.data(),    wsc_.rho_h.data(),
-                                wsc_.p_rho2.data(), wsc_.phi_rho2.data(), wsc_.vol.data(),
-                                wsc_.vx.data(),     wsc_.vy.data(),       wsc_.txx.data(),
-                                wsc_.txy.data(),    wsc_.tyy.data()};
+    const WaterSourceView water{wp.x.data(),       wp.y.data(),         wp.mass.data(),
+                                wsc_.rho.data(),   wsc_.rho_t.data(),   wsc_.rho_h.data(),
+                                wsc_.p_rho.data(), wsc_.inv_rho.data(), wsc_.phi_rho2.data(),
+                                wsc_.vol.data(),   wsc_.vx.data(),      wsc_.vy.data(),
+                                wsc_.txx.data(),   wsc_.txy.data(),     wsc_.tyy.data()};
     // Walls: their own (zero) velocity for continuity and AV; delta term is water-water.
-    const WaterSourceView walls{
-        w.x.data(),       w.y.data(),        wlsc_.mass.data(),   wlsc_.rho.data(),
-        wlsc_.rho.data(), wlsc_.rho.data(),  wlsc_.p_rho2.data(), wlsc_.phi_rho2.data(),
-        wlsc_.vol.data(), wlsc_.zero.data(), wlsc_.zero.data(),   wlsc_.txx.data(),
-        wlsc_.txy.data(), wlsc_.tyy.data()};
+    const WaterSourceView walls{w.x.data(),         w.y.data(),           wlsc_.mass.data(),
+                                wlsc_.rho.data(),   wlsc_.rho.data(),     wlsc_.rho.data(),
+                                wlsc_.p_rho.data(), wlsc_.inv_rho.data(), wlsc_.phi_rho2.data(),
+                                wlsc_.vol.data(),   wlsc_.zero.data(),    wlsc_.zero.data(),
+                                wlsc_.txx.data(),   wlsc_.txy.data(),     wlsc_.tyy.data()};
     const auto& c = rate_constants_;
     const long n = static_cast<long>(wp.n);
     const double g = gravity_;
@@ -233,22 +255,22 @@ void Simulation::water_rates() {
         const double ra = wsc_.rho[a];
         const double fa = wsc_.phi_rho2[a];
         const double xa = wp.x[a], ya = wp.y[a];
-        const auto ew = gather(water_cells_.rows_around(grid_, xa, ya),
-                               WaterRateEval<true, false>{c, water, xa, ya, wsc_.vx[a], wsc_.vy[a],
-                                                          ra, wsc_.rho_t[a], wsc_.rho_h[a],
-                                                          wsc_.p_rho2[a], fa * wsc_.txx[a],
-                                                          fa * wsc_.txy[a], fa * wsc_.tyy[a]});
-        const auto ek = gather(wall_cells_.rows_around(grid_, xa, ya),
-                               WaterRateEval<false, true>{c, walls, xa, ya, wsc_.vx[a], wsc_.vy[a],
-                                                          ra, wsc_.rho_t[a], wsc_.rho_h[a],
-                                                          wsc_.p_rho2[a], fa * wsc_.txx[a],
-                                                          fa * wsc_.txy[a], fa * wsc_.tyy[a]});
+        const auto ew = gather(
+            water_cells_.rows_around(grid_, xa, ya),
+            WaterRateEval<true, false>{c, water, xa, ya, wsc_.vx[a], wsc_.vy[a], ra, wsc_.rho_t[a],
+                                       wsc_.rho_h[a], wsc_.p_rho[a], wsc_.inv_rho[a],
+                                       fa * wsc_.txx[a], fa * wsc_.txy[a], fa * wsc_.tyy[a]});
+        const auto ek = gather(
+            wall_cells_.rows_around(grid_, xa, ya),
+            WaterRateEval<false, true>{c, walls, xa, ya, wsc_.vx[a], wsc_.vy[a], ra, wsc_.rho_t[a],
+                                       wsc_.rho_h[a], wsc_.p_rho[a], wsc_.inv_rho[a],
+                                       fa * wsc_.txx[a], fa * wsc_.txy[a], fa * wsc_.tyy[a]});
         const auto tot = [&](int k) { return ew.total(k) + ek.total(k); };
-        const double phi_a = wp.phi[a];
+        const double phi_a = wsc_.phi[a];
         wp.ax[a] = -phi_a * tot(0) + tot(2) + ek.total(6);
         wp.ay[a] = -phi_a * tot(1) + tot(3) + ek.total(7) - g;
         wp.drho[a] = tot(4) + c.delta_coeff * phi_a * ew.total(5);
-        wp.dphi[a] = 0.0; // no soil phase yet: phi is constant
+        wp.dphi[a] = 0.0; // volume_fraction_rate() sets it when there is soil
     }
 }
 
@@ -291,13 +313,14 @@ template <class Phase> void drift(Phase& p, double dt) {
 
 void Simulation::water_kick(double half_dt) {
     auto& wp = state_.water;
+    const double phi_min = params_.coupling.phi_min;
     const long n = static_cast<long>(wp.n);
 #pragma omp parallel for schedule(static)
     for (long a = 0; a < n; ++a) {
         wp.vx[a] += half_dt * wp.ax[a];
         wp.vy[a] += half_dt * wp.ay[a];
         wp.rho[a] += half_dt * wp.drho[a];
-        wp.phi[a] += half_dt * wp.dphi[a];
+        wp.phi[a] = std::clamp(wp.phi[a] + half_dt * wp.dphi[a], phi_min, 1.0);
     }
 }
 
@@ -309,12 +332,18 @@ void Simulation::water_predict(double half_dt) {
         wsc_.vx[a] = wp.vx[a] + half_dt * wp.ax[a];
         wsc_.vy[a] = wp.vy[a] + half_dt * wp.ay[a];
         wsc_.rho[a] = wp.rho[a] + half_dt * wp.drho[a];
+        wsc_.phi[a] = wp.phi[a] + half_dt * wp.dphi[a];
     }
 }
 
 StepHealth Simulation::step() {
     auto& it = state_.integrator;
     const double dt = it.dt;
+    const bool coupled = state_.water.n > 0 && state_.soil.n > 0;
+    // The drag is split off (Strang): half a step of implicit drag on either side of
+    // the kick-drift-kick, so that it is stable for any conductivity (docs/coupling.md).
+    if (coupled) drag_step(0.5 * dt);
+    drag_stiffness_current_ = false; // the drift moves the particles
     // Kick (half) and drift. v, rho (and stress) hold their half-step values until the
     // closing kick.
     water_kick(0.5 * dt);
@@ -333,6 +362,12 @@ StepHealth Simulation::step() {
     // so a restart reproduces it)
     const int every = params_.soil.stress_smoothing_every;
     if (state_.soil.n > 0 && every > 0 && (it.step + 1) % every == 0) soil_smooth_stress();
+    const int reinit = params_.coupling.phi_reinit_every;
+    if (coupled && reinit > 0 && (it.step + 1) % reinit == 0) reinitialise_volume_fraction();
+    if (coupled) {
+        drag_step(0.5 * dt);
+        drag_stiffness_current_ = true; // positions, phi and rho stay until the next drift
+    }
     it.time = static_cast<double>(it.step + 1) * dt;
     ++it.step;
     StepHealth h = health();

@@ -2,6 +2,7 @@
 // One case advancing in time. Owns the state, the derived constants and the per-step
 // scratch; step() is the only place that knows the order of the passes.
 #include "core/cell_grid.hpp"
+#include "core/coupling_terms.hpp"
 #include "core/drucker_prager.hpp"
 #include "core/equation_of_state.hpp"
 #include "core/kernel.hpp"
@@ -70,6 +71,13 @@ class Simulation {
     void soil_kick(double half_dt);
     void soil_predict(double half_dt);
     void soil_smooth_stress();
+    // coupling passes (simulation_coupling.cpp)
+    void volume_fraction_rate();
+    void reinitialise_volume_fraction();
+    void initial_mixture();
+    void pore_pressure_gradient();
+    void drag_stiffness(double tau);
+    void drag_step(double tau);
     StepHealth health() const;
 
     SimulationParams params_;
@@ -91,6 +99,12 @@ class Simulation {
     WallSoilScratch wssc_;
     SoilRateConstants soil_constants_;
     DruckerPrager soil_model_;
+    DragScratch water_drag_, soil_drag_;
+    Conductivity conductivity_;
+    /// The drag stiffness depends on positions, phi and rho only, which do not change
+    /// between the drag that closes a step and the one that opens the next: the second
+    /// reuses it (bit-identical to recomputing, so a restart, which recomputes, agrees).
+    bool drag_stiffness_current_ = false;
     double soil_delta_coeff_ = 0;
     double soil_weight_density_ =
         0; ///< rho~_s (dry) or rho~_s - rho~_w: the geostatic gradient / g

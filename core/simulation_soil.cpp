@@ -1,5 +1,6 @@
 // The soil passes of Simulation (FORMULATION.md §4, §6): wall extrapolation, velocity
 // gradient, constitutive update, rates, and the soil's part of the kick-drift-kick.
+#include "core/coupling_terms.hpp"
 #include "core/simulation.hpp"
 #include "core/velocity_gradient.hpp"
 
@@ -139,11 +140,17 @@ void Simulation::soil_stress_rates() {
     auto& s = state_.soil;
     const long n = static_cast<long>(s.n);
     const double inv_sqrt3 = 1.0 / std::sqrt(3.0);
+    const SoilParams& sp = params_.soil;
+    const double inv_rho_s = 1.0 / sp.density;
 #pragma omp parallel for schedule(static)
     for (long i = 0; i < n; ++i) {
         const Stress t{ssc_.sxx[i], ssc_.syy[i], ssc_.sxy[i], ssc_.szz[i]};
+        DruckerPrager model = soil_model_;
+        if (sp.critical_state)
+            model.b = critical_state_flow_coefficient(ssc_.rho[i] * inv_rho_s, sp.critical_state_k3,
+                                                      sp.critical_state_phi_eq);
         const StressRate r =
-            stress_rate(soil_model_, t, {ssc_.Lxx[i], ssc_.Lxy[i], ssc_.Lyx[i], ssc_.Lyy[i]});
+            stress_rate(model, t, {ssc_.Lxx[i], ssc_.Lxy[i], ssc_.Lyx[i], ssc_.Lyy[i]});
         s.dsxx[i] = r.rate.xx;
         s.dsyy[i] = r.rate.yy;
         s.dsxy[i] = r.rate.xy;
@@ -167,6 +174,7 @@ void Simulation::soil_rates() {
                                wssc_.Sxy.data()};
     const long n = static_cast<long>(s.n);
     const double g = gravity_;
+    const double inv_rho_s = 1.0 / params_.soil.density;
 #pragma omp parallel for schedule(dynamic, kChunk)
     for (long i = 0; i < n; ++i) {
         const double x = s.x[i], y = s.y[i];
@@ -178,8 +186,9 @@ void Simulation::soil_rates() {
             gather(wall_cells_.rows_around(grid_, x, y),
                    SoilRateEval<false, true>{soil_constants_, walls, x, y, ssc_.vx[i], ssc_.vy[i],
                                              ssc_.rho[i], ssc_.Sxx[i], ssc_.Syy[i], ssc_.Sxy[i]});
-        s.ax[i] = a.total(0) + b.total(0) + b.total(4);
-        s.ay[i] = a.total(1) + b.total(1) + b.total(5) - g;
+        // buoyancy -(1/rho~_s) grad p (zero without water), and any surcharge
+        s.ax[i] = a.total(0) + b.total(0) + b.total(4) - inv_rho_s * ssc_.gpx[i];
+        s.ay[i] = a.total(1) + b.total(1) + b.total(5) - g - inv_rho_s * ssc_.gpy[i] + s.load_ay[i];
         s.drho[i] = a.total(2) + b.total(2) + soil_delta_coeff_ * a.total(3);
     }
 }

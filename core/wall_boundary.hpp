@@ -9,14 +9,16 @@ namespace mixsph {
 
 struct WallExtrapolationSource {
     const double *x, *y, *p, *rho_t, *vx, *vy;
+    const double* phi; ///< volume fraction: the wall carries its water's, so a wall next to
+                       ///< the mixture has the partial density the water there has
 };
 
-/// 0 sum W, 1 sum p W, 2 sum rho_t (g . r_wb) W, 3 sum vx W, 4 sum vy W.
+/// 0 sum W, 1 sum p W, 2 sum rho_t (g . r_wb) W, 3 sum vx W, 4 sum vy W, 5 sum phi W.
 struct WallExtrapolationEval {
     WendlandQuintic2D kernel;
     WallExtrapolationSource s;
     double xw, yw, gx, gy;
-    static constexpr int kSums = 5;
+    static constexpr int kSums = 6;
 
     inline void pair(int j, bool valid, double (&out)[kSums]) const {
         const PairGeometry g = pair_geometry(kernel, xw, yw, s.x[j], s.y[j], valid);
@@ -25,6 +27,7 @@ struct WallExtrapolationEval {
         out[2] = s.rho_t[j] * (gx * g.rx + gy * g.ry) * g.W;
         out[3] = s.vx[j] * g.W;
         out[4] = s.vy[j] * g.W;
+        out[5] = s.phi[j] * g.W;
     }
 };
 

@@ -1,7 +1,7 @@
 #pragma once
 // Continuity with the delta-SPH term and the water momentum equation (P-18 without
-// the soil terms), FORMULATION.md §3, as one fused pair evaluator: one neighbour pass
-// feeds d(rho)/dt and dv/dt. Used for water and wall sources alike.
+// the drag, which is a separate implicit step), FORMULATION.md §3, as one fused pair evaluator: one
+// neighbour pass feeds d(rho)/dt and dv/dt. Used for water and wall sources alike.
 #include "core/pair_terms.hpp"
 
 namespace mixsph {
@@ -11,7 +11,8 @@ struct WaterSourceView {
     const double *x, *y, *m;
     const double* rho;           ///< partial density
     const double *rho_t, *rho_h; ///< intrinsic and hydrostatic intrinsic density (delta term)
-    const double* p_rho2;        ///< p / rho^2
+    const double* p_rho;         ///< p / rho
+    const double* inv_rho;       ///< 1 / rho
     const double* phi_rho2;      ///< phi / rho^2
     const double* vol;           ///< m / rho
     const double *vx, *vy;       ///< velocity for continuity and artificial viscosity
@@ -31,7 +32,8 @@ template <bool WithDelta, bool WithRepulsion> struct WaterRateEval {
     WaterRateConstants c;
     WaterSourceView s;
     double xa, ya, vxa, vya, rho_a, rho_ta, rho_ha;
-    double pa_rho2;       ///< p_a / rho_a^2
+    double pa_rho;        ///< p_a / rho_a
+    double inv_rho_a;     ///< 1 / rho_a
     double sxx, sxy, syy; ///< phi_a tau_a / rho_a^2
     static constexpr int kSums = 8;
 
@@ -41,7 +43,9 @@ template <bool WithDelta, bool WithRepulsion> struct WaterRateEval {
         const PairFlow fl = pair_flow(g, vxa - s.vx[j], vya - s.vy[j], rho_a, rb, c);
         const double vr = fl.vr, inv_r2e = fl.inv_r2e, pi_ab = fl.pi;
         const double mF = s.m[j] * g.F;
-        const double pres = mF * (pa_rho2 + s.p_rho2[j] + pi_ab);
+        // (p_a + p_b) / (rho_a rho_b): with phi_a in front it vanishes for a uniform p
+        // across a jump of phi, which p_a/rho_a^2 + p_b/rho_b^2 does not (docs/coupling.md)
+        const double pres = mF * (pa_rho * s.inv_rho[j] + s.p_rho[j] * inv_rho_a + pi_ab);
         out[0] = pres * g.rx;
         out[1] = pres * g.ry;
         const double fb = s.phi_rho2[j];

@@ -38,6 +38,18 @@ CaseConfig to_case_config(const Config& c) {
     sp.delta = c.real("soil.delta");
     sp.k0 = c.real("soil.k0");
     sp.stress_smoothing_every = static_cast<int>(c.integer("soil.stress_smoothing_every"));
+    sp.surcharge = c.real("soil.surcharge");
+    sp.critical_state = c.text("soil.dilatancy_model") == "critical_state";
+    sp.critical_state_k3 = c.real("soil.critical_state_k3");
+    sp.critical_state_phi_eq = c.real("soil.critical_state_phi_eq");
+    CouplingParams& cp = p.coupling;
+    cp.phi_reinit_every = static_cast<int>(c.integer("coupling.volume_fraction_reinit_every"));
+    cp.phi_min = c.real("coupling.volume_fraction_min");
+    cp.conductivity_model = c.text("coupling.conductivity_model") == "kozeny_carman"
+                                ? ConductivityModel::KozenyCarman
+                                : ConductivityModel::Constant;
+    cp.conductivity = c.real("coupling.conductivity");
+    cp.grain_diameter = c.real("coupling.grain_diameter");
     sp.floor = c.text("soil.floor") == "rough" ? WallSlip::NoSlip : WallSlip::FreeSlip;
     sp.side_walls = c.text("soil.side_walls") == "no_slip" ? WallSlip::NoSlip : WallSlip::FreeSlip;
     p.tank = {c.real("tank.length"), c.real("tank.height"), c.real("tank.water_depth")};
@@ -109,10 +121,15 @@ CaseConfig to_case_config(const Config& c) {
             (p.kind == CaseKind::ColumnCollapse && p.column.length < 4 * dx))
             fail("resolution.dx",
                  "dx = " + num(dx) + " m leaves fewer than 4 particles across the soil");
-        if (p.tank.water_depth > 0)
-            fail("tank.water_depth", "water with soil needs the two-fluid coupling, which is not "
-                                     "implemented yet (issue 4); "
-                                     "set tank.water_depth: 0 for a dry case");
+        if (p.tank.water_depth > 0 && p.numerics.gravity == 0)
+            fail("numerics.gravity",
+                 "the Darcy drag C = phi_f^2 rho~_f g / k is defined through gravity; a submerged "
+                 "case needs numerics.gravity > 0");
+        if (sp.critical_state && sp.associated)
+            fail("soil.dilatancy_model",
+                 "critical_state dilatancy sets psi of the non-associated flow rule; use "
+                 "soil.flow_rule: non_associated",
+                 "soil.flow_rule");
         if (sp.associated && sp.dilatancy_angle_deg != 0 &&
             !c.values.at("soil.dilatancy_angle_deg").is_default)
             fail("soil.dilatancy_angle_deg",

@@ -131,6 +131,35 @@ std::vector<KeySpec> build_schema() {
         k.max = 1e9;
         s.push_back(k);
     }
+    s.push_back(non_negative("soil.surcharge", "0", "Pa",
+                             "Load q on the top of the soil from t = 0, carried by the top row of "
+                             "particles (a consolidation test's loading)."));
+    s.push_back(choice("soil.dilatancy_model", "constant", {"constant", "critical_state"},
+                       "Dilatancy of the non-associated flow rule: the constant "
+                       "soil.dilatancy_angle_deg, or critical_state, tan psi = K3 (phi_s - "
+                       "phi_eq) per particle from its own phi_s (P-21 to P-23)."));
+    s.push_back(
+        non_negative("soil.critical_state_k3", "4.09", "1", "K3 of the critical-state dilatancy."));
+    s.push_back(real("soil.critical_state_phi_eq", "0.60", 0.0, true, 1.0, true, "1",
+                     "Equilibrium (critical-state) solid volume fraction phi_eq."));
+    {
+        KeySpec k = non_negative(
+            "coupling.volume_fraction_reinit_every", "20", "1",
+            "Steps between re-initialisations of the water volume fraction by the soil "
+            "summation (P-19); it is integrated with P-20 in between. 0 = never.");
+        k.type = ValueType::Integer;
+        k.max = 1e9;
+        s.push_back(k);
+    }
+    s.push_back(real("coupling.volume_fraction_min", "0.2", 0.0, true, 1.0, true, "1",
+                     "Lower clamp of the water volume fraction phi_f."));
+    s.push_back(choice("coupling.conductivity_model", "constant", {"constant", "kozeny_carman"},
+                       "Hydraulic conductivity: the constant coupling.conductivity, or "
+                       "Kozeny-Carman (P-24) from the local phi_s and coupling.grain_diameter."));
+    s.push_back(positive("coupling.conductivity", "0.005", "m/s",
+                         "Hydraulic conductivity k of the Darcy drag C = phi_f^2 rho~_f g / k."));
+    s.push_back(
+        positive("coupling.grain_diameter", "225e-6", "m", "Grain diameter d of Kozeny-Carman."));
     s.push_back(choice("soil.floor", "rough", {"rough", "smooth"},
                        "Floor condition for the soil: rough (no-slip) or smooth (free-slip)."));
     s.push_back(choice("soil.side_walls", "free_slip", {"free_slip", "no_slip"},

@@ -6,7 +6,8 @@ set(MIXSPH_TEST_DEFS MIXSPH_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
 
 add_executable(unit_tests
   unit/test_kernel.cpp unit/test_neighbours.cpp unit/test_eos.cpp unit/test_water_rates.cpp
-  unit/test_config.cpp unit/test_determinism.cpp unit/test_drucker_prager.cpp)
+  unit/test_config.cpp unit/test_determinism.cpp unit/test_drucker_prager.cpp
+  unit/test_coupling.cpp)
 target_link_libraries(unit_tests PRIVATE mixsph_runtime GTest::gtest_main)
 target_compile_definitions(unit_tests PRIVATE ${MIXSPH_TEST_DEFS})
 # ctest -j2 runs two tests at once: one OpenMP thread each, so two tests do not put
@@ -14,7 +15,8 @@ target_compile_definitions(unit_tests PRIVATE ${MIXSPH_TEST_DEFS})
 gtest_discover_tests(unit_tests PROPERTIES LABELS unit DISCOVERY_TIMEOUT 60 ENVIRONMENT OMP_NUM_THREADS=1)
 
 add_executable(validation_tests validation/test_hydrostatic.cpp validation/test_dam_break.cpp
-  validation/test_soil_layer.cpp validation/test_dry_collapse.cpp)
+  validation/test_soil_layer.cpp validation/test_dry_collapse.cpp
+  validation/test_submerged_layer.cpp)
 target_link_libraries(validation_tests PRIVATE mixsph_runtime GTest::gtest_main)
 target_compile_definitions(validation_tests PRIVATE ${MIXSPH_TEST_DEFS})
 gtest_discover_tests(validation_tests PROPERTIES LABELS validation TIMEOUT 900 DISCOVERY_TIMEOUT 60

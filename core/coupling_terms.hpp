@@ -1,0 +1,118 @@
+#pragma once
+// Pair terms of the two-fluid coupling, FORMULATION.md §5 and docs/coupling.md: the water
+// volume fraction (P-19, P-20), the pore-pressure gradient at a soil particle, and the
+// implicit inter-phase Darcy drag (P-17). Pure evaluators for the one neighbour loop.
+#include "core/pair_loop.hpp"
+
+#include <cmath>
+
+namespace mixsph {
+
+/// P-20 at a water particle over its soil neighbours: 0 sum m_j (v_a - v_j) . grad_a W_aj.
+/// d phi_a / dt = -sum / rho~_s.
+struct VolumeFractionRateEval {
+    WendlandQuintic2D kernel;
+    const double *x, *y, *m, *vx, *vy; ///< soil
+    double xa, ya, vxa, vya;
+    static constexpr int kSums = 1;
+
+    inline void pair(int j, bool valid, double (&out)[kSums]) const {
+        const PairGeometry g = pair_geometry(kernel, xa, ya, x[j], y[j], valid);
+        out[0] = m[j] * g.F * ((vxa - vx[j]) * g.rx + (vya - vy[j]) * g.ry);
+    }
+};
+
+/// sum_j w_j W_aj: the soil mass summation of P-19 (w = m), the walls' share of the
+/// kernel support (w = V0), the drag stiffness sums (w = V or C V).
+struct KernelSumEval {
+    WendlandQuintic2D kernel;
+    const double *x, *y, *w;
+    double xa, ya;
+    static constexpr int kSums = 1;
+
+    inline void pair(int j, bool valid, double (&out)[kSums]) const {
+        const PairGeometry g = pair_geometry(kernel, xa, ya, x[j], y[j], valid);
+        out[0] = w[j] * g.W;
+    }
+};
+
+/// Pore pressure at a soil particle from the water (and wall) particles around it:
+/// 0 sum V W, 1 sum V p W (Shepard p*), 2,3 sum V p grad W, 4,5 sum V grad W, so that
+/// the difference form sum V (p_b - p*) grad W = (2,3) - p* (4,5) needs one pass.
+struct PorePressureEval {
+    WendlandQuintic2D kernel;
+    const double *x, *y, *vol, *p;
+    double xi, yi;
+    static constexpr int kSums = 6;
+
+    inline void pair(int j, bool valid, double (&out)[kSums]) const {
+        const PairGeometry g = pair_geometry(kernel, xi, yi, x[j], y[j], valid);
+        const double vW = vol[j] * g.W, vF = vol[j] * g.F;
+        out[0] = vW;
+        out[1] = vW * p[j];
+        out[2] = vF * p[j] * g.rx;
+        out[3] = vF * p[j] * g.ry;
+        out[4] = vF * g.rx;
+        out[5] = vF * g.ry;
+    }
+};
+
+/// (1 - exp(-lambda tau)) / lambda, the impulse factor of a linear drag integrated
+/// exactly over tau, for lambda = Lambda_a + Lambda_b given E = exp(-Lambda tau) of each
+/// side: exp(-lambda tau) = E_a E_b, so the pair loop needs no exp. Below x = lambda tau
+/// = 1e-4 the difference 1 - E_a E_b loses digits; there the series to x^2 is exact to
+/// round-off. Tends to tau for a weak drag and to 1/lambda for a stiff one.
+inline double drag_relaxation(double lambda, double tau, double e_a, double e_b) {
+    const double x = lambda * tau;
+    const double series = tau * (1.0 - x * (0.5 - x * (1.0 / 6.0)));
+    const double lam = lambda > 0.0 ? lambda : 1.0;
+    return x < 1e-4 ? series : (1.0 - e_a * e_b) / lam;
+}
+
+/// The drag impulse a particle receives from the other phase in an implicit step of
+/// length tau: 0,1 sum K_ab f(lambda_ab) (v_a - v_b), K_ab = w_a w_b W_ab and lambda_ab
+/// = Lambda_a + Lambda_b. Both phases use this one evaluator, and K, lambda and so each
+/// pair's impulse are the same floating-point products seen from either side: the
+/// exchange is equal and opposite pair by pair.
+struct DragImpulseEval {
+    WendlandQuintic2D kernel;
+    const double *x, *y, *w, *lambda, *decay, *vx, *vy; ///< the other phase
+    double xa, ya, wa, lambda_a, decay_a, vxa, vya, tau;
+    static constexpr int kSums = 2;
+
+    inline void pair(int j, bool valid, double (&out)[kSums]) const {
+        const PairGeometry g = pair_geometry(kernel, xa, ya, x[j], y[j], valid);
+        const double K = (wa * w[j]) * g.W;
+        const double f = K * drag_relaxation(lambda_a + lambda[j], tau, decay_a, decay[j]);
+        out[0] = f * (vxa - vx[j]);
+        out[1] = f * (vya - vy[j]);
+    }
+};
+
+/// Hydraulic conductivity k at a water volume fraction phi_f: the constant k, or
+/// Kozeny-Carman (P-24) k = K_p rho~_f g / mu, K_p = d^2 phi_f^3 / (150 phi_s^2).
+struct Conductivity {
+    bool kozeny_carman = false;
+    double k = 0;         ///< constant model
+    double kc_factor = 0; ///< d^2 rho~_f g / (150 mu) for Kozeny-Carman
+
+    double operator()(double phi_f) const {
+        if (!kozeny_carman) return k;
+        const double phi_s = phi_f < 1.0 - 1e-6 ? 1.0 - phi_f : 1e-6;
+        return kc_factor * phi_f * phi_f * phi_f / (phi_s * phi_s);
+    }
+};
+
+/// Drag coefficient of P-17 with the partial unit weight: C = phi_f^2 rho~_f g / k.
+inline double drag_coefficient(double phi_f, double rho_f, double g, double k) {
+    return phi_f * phi_f * rho_f * g / k;
+}
+
+/// Dilatancy angle of the critical-state option (P-21 to P-23):
+/// tan psi = K3 (phi_s - phi_eq); returns the flow-rule coefficient b = 3 sin psi.
+inline double critical_state_flow_coefficient(double phi_s, double k3, double phi_eq) {
+    const double t = k3 * (phi_s - phi_eq);
+    return 3.0 * t / std::sqrt(1.0 + t * t);
+}
+
+} // namespace mixsph

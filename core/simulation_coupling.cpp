@@ -1,0 +1,189 @@
+// The coupling passes of Simulation (FORMULATION.md §5, docs/coupling.md): the water
+// volume fraction (P-19, P-20), the pore-pressure gradient on the soil, and the implicit
+// inter-phase drag (P-17). Gather loops only, like every other pass (§8).
+#include "core/coupling_terms.hpp"
+#include "core/simulation.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+namespace mixsph {
+
+namespace {
+constexpr int kChunk = 256;
+} // namespace
+
+void Simulation::volume_fraction_rate() {
+    auto& wp = state_.water;
+    const auto& s = state_.soil;
+    const double inv_rho_s = 1.0 / params_.soil.density;
+    const long n = static_cast<long>(wp.n);
+#pragma omp parallel for schedule(dynamic, kChunk)
+    for (long a = 0; a < n; ++a) {
+        const double xa = wp.x[a], ya = wp.y[a];
+        const auto acc = gather(
+            soil_cells_.rows_around(grid_, xa, ya),
+            VolumeFractionRateEval{kernel_, s.x.data(), s.y.data(), s.mass.data(), ssc_.vx.data(),
+                                   ssc_.vy.data(), xa, ya, wsc_.vx[a], wsc_.vy[a]});
+        wp.dphi[a] = -inv_rho_s * acc.total(0); // P-20
+    }
+}
+
+void Simulation::reinitialise_volume_fraction() {
+    // P-19 with the wall correction: near a wall the soil sum sees only the part of the
+    // kernel support inside the tank, 1 - sum_w V0 W_aw (walls are a fixed lattice), so
+    // the sum is divided by it. Away from walls the divisor is exactly 1.
+    auto& wp = state_.water;
+    const auto& s = state_.soil;
+    const auto& w = state_.walls;
+    const double inv_rho_s = 1.0 / params_.soil.density;
+    const double phi_min = params_.coupling.phi_min;
+    const long n = static_cast<long>(wp.n);
+    const RealColumn& wall_volume = wlsc_.vol; // V0 for every wall particle
+#pragma omp parallel for schedule(dynamic, kChunk)
+    for (long a = 0; a < n; ++a) {
+        const double xa = wp.x[a], ya = wp.y[a];
+        const auto soil =
+            gather(soil_cells_.rows_around(grid_, xa, ya),
+                   KernelSumEval{kernel_, s.x.data(), s.y.data(), s.mass.data(), xa, ya});
+        const auto wall =
+            gather(wall_cells_.rows_around(grid_, xa, ya),
+                   KernelSumEval{kernel_, w.x.data(), w.y.data(), wall_volume.data(), xa, ya});
+        const double inside = std::max(1.0 - wall.total(0), 0.25);
+        const double phi_s = inv_rho_s * soil.total(0) / inside;
+        wp.phi[a] = std::clamp(1.0 - phi_s, phi_min, 1.0);
+    }
+}
+
+void Simulation::initial_mixture() {
+    // Fresh start (FORMULATION.md §3, §6): phi_a from P-19, then the hydrostatic partial
+    // density phi_a rho~^H(y) and the mass that goes with the lattice volume dx^2.
+    auto& wp = state_.water;
+    std::fill(wlsc_.vol.begin(), wlsc_.vol.begin() + static_cast<long>(state_.walls.n),
+              params_.wall_particle_volume());
+    reinitialise_volume_fraction();
+    const double v0 = params_.resolution.dx * params_.resolution.dx;
+    for (std::size_t a = 0; a < wp.n; ++a) {
+        wp.rho[a] = wp.phi[a] * hydrostatic_density(wp.y[a]);
+        wp.mass[a] = wp.rho[a] * v0;
+        wp.dphi[a] = 0.0;
+    }
+}
+
+void Simulation::pore_pressure_gradient() {
+    // grad p at a soil particle in the difference form sum V_b (p_b - p*) grad W, p* the
+    // Shepard pore pressure, over water and walls (whose Adami pressure completes the
+    // support at the floor, so a hydrostatic field has its exact gradient there too).
+    const auto& s = state_.soil;
+    const auto& wp = state_.water;
+    const auto& w = state_.walls;
+    const long n = static_cast<long>(s.n);
+#pragma omp parallel for schedule(dynamic, kChunk)
+    for (long i = 0; i < n; ++i) {
+        const double x = s.x[i], y = s.y[i];
+        const auto a = gather(water_cells_.rows_around(grid_, x, y),
+                              PorePressureEval{kernel_, wp.x.data(), wp.y.data(), wsc_.vol.data(),
+                                               wsc_.p.data(), x, y});
+        const auto b = gather(wall_cells_.rows_around(grid_, x, y),
+                              PorePressureEval{kernel_, w.x.data(), w.y.data(), wlsc_.vol.data(),
+                                               wlsc_.p.data(), x, y});
+        const auto t = [&](int k) { return a.total(k) + b.total(k); };
+        const double sw = t(0);
+        double gx = 0, gy = 0;
+        if (a.total(0) > 1e-6) { // no water around: no pore pressure (a dry grain)
+            const double p_star = t(1) / sw;
+            gx = t(2) - p_star * t(4);
+            gy = t(3) - p_star * t(5);
+        }
+        ssc_.gpx[i] = gx;
+        ssc_.gpy[i] = gy;
+    }
+}
+
+void Simulation::drag_stiffness(double tau) {
+    // Lambda_a = w_a sum_i w_i W_ai / m_a and its mirror for the soil, with w = C V for
+    // water and V for soil, so that K_ai = w_a w_i W_ai.
+    auto& wp = state_.water;
+    auto& s = state_.soil;
+    const double rho_f = params_.water.density;
+    const long nw = static_cast<long>(wp.n), ns = static_cast<long>(s.n);
+    auto& dw = water_drag_;
+    auto& ds = soil_drag_;
+#pragma omp parallel for schedule(static)
+    for (long a = 0; a < nw; ++a) {
+        const double phi = wp.phi[a];
+        dw.weight[a] =
+            drag_coefficient(phi, rho_f, gravity_, conductivity_(phi)) * (wp.mass[a] / wp.rho[a]);
+    }
+#pragma omp parallel for schedule(static)
+    for (long i = 0; i < ns; ++i)
+        ds.weight[i] = s.mass[i] / s.rho[i];
+#pragma omp parallel for schedule(dynamic, kChunk)
+    for (long a = 0; a < nw; ++a) {
+        const double xa = wp.x[a], ya = wp.y[a];
+        const auto acc =
+            gather(soil_cells_.rows_around(grid_, xa, ya),
+                   KernelSumEval{kernel_, s.x.data(), s.y.data(), ds.weight.data(), xa, ya});
+        dw.lambda[a] = dw.weight[a] * acc.total(0) / wp.mass[a];
+        dw.decay[a] = std::exp(-dw.lambda[a] * tau);
+    }
+#pragma omp parallel for schedule(dynamic, kChunk)
+    for (long i = 0; i < ns; ++i) {
+        const double xi = s.x[i], yi = s.y[i];
+        const auto acc =
+            gather(water_cells_.rows_around(grid_, xi, yi),
+                   KernelSumEval{kernel_, wp.x.data(), wp.y.data(), dw.weight.data(), xi, yi});
+        ds.lambda[i] = ds.weight[i] * acc.total(0) / s.mass[i];
+        ds.decay[i] = std::exp(-ds.lambda[i] * tau);
+    }
+}
+
+void Simulation::drag_step(double tau) {
+    // Implicit Darcy drag over tau (docs/coupling.md): every pair's relative velocity is
+    // relaxed with the exact exponential of its stiffness lambda_ai = Lambda_a + Lambda_i,
+    // Lambda = sum K / m the particle's own. A two-body pair then relaxes exactly as the
+    // analytic solution, a uniform mixture relaxes its mean relative velocity exactly, and
+    // no k, however small, makes the step overshoot. Jacobi: all changes from the old
+    // velocities, then applied.
+    auto& wp = state_.water;
+    auto& s = state_.soil;
+    const long nw = static_cast<long>(wp.n), ns = static_cast<long>(s.n);
+    auto& dw = water_drag_;
+    auto& ds = soil_drag_;
+    if (!drag_stiffness_current_) drag_stiffness(tau);
+        // dv = -(1/m) sum K f(lambda) (v_self - v_other), the same expression for both phases
+#pragma omp parallel for schedule(dynamic, kChunk)
+    for (long a = 0; a < nw; ++a) {
+        const double xa = wp.x[a], ya = wp.y[a];
+        const auto acc = gather(soil_cells_.rows_around(grid_, xa, ya),
+                                DragImpulseEval{kernel_, s.x.data(), s.y.data(), ds.weight.data(),
+                                                ds.lambda.data(), ds.decay.data(), s.vx.data(),
+                                                s.vy.data(), xa, ya, dw.weight[a], dw.lambda[a],
+                                                dw.decay[a], wp.vx[a], wp.vy[a], tau});
+        dw.dvx[a] = -acc.total(0) / wp.mass[a];
+        dw.dvy[a] = -acc.total(1) / wp.mass[a];
+    }
+#pragma omp parallel for schedule(dynamic, kChunk)
+    for (long i = 0; i < ns; ++i) {
+        const double xi = s.x[i], yi = s.y[i];
+        const auto acc = gather(water_cells_.rows_around(grid_, xi, yi),
+                                DragImpulseEval{kernel_, wp.x.data(), wp.y.data(), dw.weight.data(),
+                                                dw.lambda.data(), dw.decay.data(), wp.vx.data(),
+                                                wp.vy.data(), xi, yi, ds.weight[i], ds.lambda[i],
+                                                ds.decay[i], s.vx[i], s.vy[i], tau});
+        ds.dvx[i] = -acc.total(0) / s.mass[i];
+        ds.dvy[i] = -acc.total(1) / s.mass[i];
+    }
+#pragma omp parallel for schedule(static)
+    for (long a = 0; a < nw; ++a) {
+        wp.vx[a] += dw.dvx[a];
+        wp.vy[a] += dw.dvy[a];
+    }
+#pragma omp parallel for schedule(static)
+    for (long i = 0; i < ns; ++i) {
+        s.vx[i] += ds.dvx[i];
+        s.vy[i] += ds.dvy[i];
+    }
+}
+
+} // namespace mixsph
