@@ -109,13 +109,15 @@ void build_water(const SimulationParams& p, const std::vector<WaterBody>& bodies
 /// Soil on the lattice in [x0, x1) x [0, height), at rest under its own (submerged)
 /// weight: sigma~_yy = -(rho~_s - rho~_w) g (height - y), sigma~_xx = sigma~_zz = K0
 /// sigma~_yy (FORMULATION.md §6), partial density phi_s0 rho~_s, m = rho dx^2.
-void build_soil(const SimulationParams& p, double x0, double x1, double height, SoilParticles& s) {
+void build_soil(const SimulationParams& p, double x0, double x1, double y0, double height,
+                SoilParticles& s) {
     const double dx = p.resolution.dx;
     std::vector<Point> pts;
-    lattice(x0, x1, 0.0, height, dx, pts);
+    lattice(x0, x1, y0, y0 + height, dx, pts);
     s.resize(pts.size());
     const auto& sp = p.soil;
-    const double weight = p.soil_effective_density() * p.numerics.gravity;
+    const double weight =
+        sp.geostatic_start ? p.soil_effective_density() * p.numerics.gravity : 0.0;
     const double K0 = sp.lateral_coefficient();
     for (std::size_t i = 0; i < pts.size(); ++i) {
         s.x[i] = pts[i].x;
@@ -123,12 +125,12 @@ void build_soil(const SimulationParams& p, double x0, double x1, double height, 
         s.vx[i] = s.vy[i] = 0.0;
         s.rho[i] = sp.volume_fraction * sp.density;
         s.mass[i] = s.rho[i] * dx * dx;
-        s.syy[i] = -weight * (height - pts[i].y);
+        s.syy[i] = -weight * (y0 + height - pts[i].y);
         s.sxx[i] = s.szz[i] = K0 * s.syy[i];
         s.sxy[i] = 0.0;
         s.eps_p[i] = 0.0;
         // a surcharge q acts on the top row: force q dx per particle (per unit depth)
-        const bool top = height - pts[i].y < dx;
+        const bool top = y0 + height - pts[i].y < dx;
         s.load_ay[i] = top ? -sp.surcharge / (s.rho[i] * dx) : 0.0;
         s.ax[i] = s.ay[i] = s.drho[i] = s.dsxx[i] = s.dsyy[i] = s.dsxy[i] = s.dszz[i] =
             s.deps_p[i] = 0.0;
@@ -158,13 +160,13 @@ SimulationState build_case(const SimulationParams& p) {
         bodies.push_back({0.0, L, 0.0, d, d});
         break;
     case CaseKind::ColumnCollapse:
-        build_soil(p, 0.0, p.column.length, p.column.height, s.soil);
+        build_soil(p, 0.0, p.column.length, 0.0, p.column.height, s.soil);
         // the water fills the tank, the column's pores included: a mixture there, whose
         // volume fraction and partial density Simulation::prepare derives (P-19)
         if (d > 0) bodies.push_back({0.0, L, 0.0, d, d});
         break;
     case CaseKind::SoilLayer:
-        build_soil(p, 0.0, L, p.column.height, s.soil);
+        build_soil(p, 0.0, L, p.column.base, p.column.height, s.soil);
         if (d > 0) bodies.push_back({0.0, L, 0.0, d, d});
         break;
     }

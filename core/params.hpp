@@ -22,6 +22,7 @@ struct TankParams {
 struct ColumnParams {
     double length = 0.06;  ///< m, against the left wall
     double height = 0.048; ///< m
+    double base = 0;       ///< soil_layer: height of the layer's bottom above the floor, m
 };
 
 struct ResolutionParams {
@@ -51,8 +52,9 @@ struct SoilParams {
     double volume_fraction = 0.55;  ///< initial phi_s0
     double sound_speed = 215;       ///< c_s for AV, delta term and the time-step limit, m/s
     double av_alpha = 0.1, av_beta = 0.0, delta = 0.1;
-    double k0 = 0;        ///< lateral earth pressure coefficient; 0 = 1 - sin(theta)
-    double surcharge = 0; ///< load on the top of the soil, Pa (a consolidation test's q)
+    double k0 = 0;               ///< lateral earth pressure coefficient; 0 = 1 - sin(theta)
+    double surcharge = 0;        ///< load on the top of the soil, Pa (a consolidation test's q)
+    bool geostatic_start = true; ///< initial stress geostatic (FORMULATION §6) or zero
     /// Critical-state dilatancy (P-21..P-23): tan psi = K3 (phi_s - phi_eq), per particle
     /// from its own phi_s, in place of the constant psi.
     bool critical_state = false;

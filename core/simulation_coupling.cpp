@@ -109,15 +109,27 @@ void Simulation::drag_stiffness(double tau) {
     const long nw = static_cast<long>(wp.n), ns = static_cast<long>(s.n);
     auto& dw = water_drag_;
     auto& ds = soil_drag_;
-#pragma omp parallel for schedule(static)
+    // Near a wall the kernel sums of the other phase miss the part of the support the
+    // wall takes, s = 1 - sum_w V0 W (as for phi, P-19), and the drag would lose that
+    // share: water would slip past a layer along the walls. Each weight is divided by
+    // sqrt(s), so K_ai gains 1 / sqrt(s_a s_i), symmetric in the pair and exactly 1 away
+    // from walls.
+    const auto& wl = state_.walls;
+    const auto wall_share = [&](double x, double y) {
+        const auto acc =
+            gather(wall_cells_.rows_around(grid_, x, y),
+                   KernelSumEval{kernel_, wl.x.data(), wl.y.data(), wlsc_.vol.data(), x, y});
+        return 1.0 / std::sqrt(std::max(1.0 - acc.total(0), 0.25));
+    };
+#pragma omp parallel for schedule(dynamic, kChunk)
     for (long a = 0; a < nw; ++a) {
         const double phi = wp.phi[a];
-        dw.weight[a] =
-            drag_coefficient(phi, rho_f, gravity_, conductivity_(phi)) * (wp.mass[a] / wp.rho[a]);
+        dw.weight[a] = drag_coefficient(phi, rho_f, gravity_, conductivity_(phi)) *
+                       (wp.mass[a] / wp.rho[a]) * wall_share(wp.x[a], wp.y[a]);
     }
-#pragma omp parallel for schedule(static)
+#pragma omp parallel for schedule(dynamic, kChunk)
     for (long i = 0; i < ns; ++i)
-        ds.weight[i] = s.mass[i] / s.rho[i];
+        ds.weight[i] = s.mass[i] / s.rho[i] * wall_share(s.x[i], s.y[i]);
 #pragma omp parallel for schedule(dynamic, kChunk)
     for (long a = 0; a < nw; ++a) {
         const double xa = wp.x[a], ya = wp.y[a];

@@ -39,6 +39,7 @@ CaseConfig to_case_config(const Config& c) {
     sp.k0 = c.real("soil.k0");
     sp.stress_smoothing_every = static_cast<int>(c.integer("soil.stress_smoothing_every"));
     sp.surcharge = c.real("soil.surcharge");
+    sp.geostatic_start = c.text("soil.initial_stress") == "geostatic";
     sp.critical_state = c.text("soil.dilatancy_model") == "critical_state";
     sp.critical_state_k3 = c.real("soil.critical_state_k3");
     sp.critical_state_phi_eq = c.real("soil.critical_state_phi_eq");
@@ -53,7 +54,7 @@ CaseConfig to_case_config(const Config& c) {
     sp.floor = c.text("soil.floor") == "rough" ? WallSlip::NoSlip : WallSlip::FreeSlip;
     sp.side_walls = c.text("soil.side_walls") == "no_slip" ? WallSlip::NoSlip : WallSlip::FreeSlip;
     p.tank = {c.real("tank.length"), c.real("tank.height"), c.real("tank.water_depth")};
-    p.column = {c.real("column.length"), c.real("column.height")};
+    p.column = {c.real("column.length"), c.real("column.height"), c.real("column.base")};
     p.resolution = {c.real("resolution.dx"), c.real("resolution.h_over_dx"),
                     static_cast<int>(c.integer("resolution.wall_layers"))};
     p.water = {c.real("water.density"),
@@ -107,11 +108,13 @@ CaseConfig to_case_config(const Config& c) {
                  "dx = " + num(dx) + " m leaves fewer than 4 particles across the column");
     }
     if (has_soil(p.kind)) {
-        if (p.column.height > p.tank.height)
+        if (p.column.base + p.column.height > p.tank.height)
             fail("column.height",
-                 "soil (" + num(p.column.height) + " m) is taller than the tank (tank.height " +
-                     num(p.tank.height) + " m)",
+                 "soil (top at " + num(p.column.base + p.column.height) +
+                     " m) is taller than the tank (tank.height " + num(p.tank.height) + " m)",
                  "tank.height");
+        if (p.column.base > 0 && p.kind != CaseKind::SoilLayer)
+            fail("column.base", "only a soil_layer can be raised off the floor");
         if (p.kind == CaseKind::ColumnCollapse && p.column.length >= p.tank.length)
             fail("column.length",
                  "column (" + num(p.column.length) + " m) does not fit in the tank (tank.length " +

@@ -71,6 +71,9 @@ std::vector<KeySpec> build_schema() {
     s.push_back(positive("column.length", "0.06", "m",
                          "Length of the column at the left wall (dam_break: the water column)."));
     s.push_back(positive("column.height", "0.048", "m", "Height of the column."));
+    s.push_back(non_negative("column.base", "0", "m",
+                             "soil_layer: height of the layer's bottom above the floor (a layer "
+                             "suspended in water, e.g. the settling test)."));
     s.push_back(positive("resolution.dx", "0.00125", "m", "Initial particle spacing."));
     s.push_back(real("resolution.h_over_dx", "1.5", 1.0, false, 3.0, false, "1",
                      "Smoothing length over spacing, kappa = h/dx; the kernel support is 2h."));
@@ -134,6 +137,9 @@ std::vector<KeySpec> build_schema() {
     s.push_back(non_negative("soil.surcharge", "0", "Pa",
                              "Load q on the top of the soil from t = 0, carried by the top row of "
                              "particles (a consolidation test's loading)."));
+    s.push_back(choice("soil.initial_stress", "geostatic", {"geostatic", "zero"},
+                       "Initial effective stress: geostatic from the (submerged) weight with K0, "
+                       "or zero (a suspension, e.g. a settling layer)."));
     s.push_back(choice("soil.dilatancy_model", "constant", {"constant", "critical_state"},
                        "Dilatancy of the non-associated flow rule: the constant "
                        "soil.dilatancy_angle_deg, or critical_state, tan psi = K3 (phi_s - "
@@ -142,6 +148,10 @@ std::vector<KeySpec> build_schema() {
         non_negative("soil.critical_state_k3", "4.09", "1", "K3 of the critical-state dilatancy."));
     s.push_back(real("soil.critical_state_phi_eq", "0.60", 0.0, true, 1.0, true, "1",
                      "Equilibrium (critical-state) solid volume fraction phi_eq."));
+    s.push_back(choice("soil.floor", "rough", {"rough", "smooth"},
+                       "Floor condition for the soil: rough (no-slip) or smooth (free-slip)."));
+    s.push_back(choice("soil.side_walls", "free_slip", {"free_slip", "no_slip"},
+                       "Side-wall condition for the soil."));
     {
         KeySpec k = non_negative(
             "coupling.volume_fraction_reinit_every", "20", "1",
@@ -160,10 +170,6 @@ std::vector<KeySpec> build_schema() {
                          "Hydraulic conductivity k of the Darcy drag C = phi_f^2 rho~_f g / k."));
     s.push_back(
         positive("coupling.grain_diameter", "225e-6", "m", "Grain diameter d of Kozeny-Carman."));
-    s.push_back(choice("soil.floor", "rough", {"rough", "smooth"},
-                       "Floor condition for the soil: rough (no-slip) or smooth (free-slip)."));
-    s.push_back(choice("soil.side_walls", "free_slip", {"free_slip", "no_slip"},
-                       "Side-wall condition for the soil."));
     s.push_back(non_negative("walls.repulsion_strength", "0.01", "m^2/s^2",
                              "D of the repulsive wall force D[(r0/r)^12 - (r0/r)^4] r/r^2."));
     s.push_back(non_negative("walls.repulsion_radius", "0", "m",

@@ -16,7 +16,7 @@ gtest_discover_tests(unit_tests PROPERTIES LABELS unit DISCOVERY_TIMEOUT 60 ENVI
 
 add_executable(validation_tests validation/test_hydrostatic.cpp validation/test_dam_break.cpp
   validation/test_soil_layer.cpp validation/test_dry_collapse.cpp
-  validation/test_submerged_layer.cpp)
+  validation/test_submerged_layer.cpp validation/test_seepage.cpp)
 target_link_libraries(validation_tests PRIVATE mixsph_runtime GTest::gtest_main)
 target_compile_definitions(validation_tests PRIVATE ${MIXSPH_TEST_DEFS})
 gtest_discover_tests(validation_tests PROPERTIES LABELS validation TIMEOUT 900 DISCOVERY_TIMEOUT 60
