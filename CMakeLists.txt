@@ -44,6 +44,7 @@ configure_file(${CMAKE_SOURCE_DIR}/runtime/build_info.hpp.in
 
 add_subdirectory(core)
 add_subdirectory(io)
+add_subdirectory(tools/extract)
 add_subdirectory(runtime)
 
 if(MIXSPH_BUILD_BENCH)

@@ -14,6 +14,16 @@ using namespace mixsph;
 
 namespace {
 
+/// Counters every step benchmark reports: particles, threads, and ns per particle-step
+/// (wall time / (iterations x particles)).
+void report_per_particle(benchmark::State& state, double particles, double threads) {
+    state.counters["particles"] = particles;
+    state.counters["ns_per_particle_step"] =
+        benchmark::Counter(particles * 1e-9, benchmark::Counter::kIsIterationInvariantRate |
+                                                 benchmark::Counter::kInvert);
+    state.counters["threads"] = threads;
+}
+
 /// Martin & Moyce geometry (a x 2a column) with dx chosen for ~n water particles.
 SimulationParams dam_break(long n) {
     SimulationParams p;
@@ -42,11 +52,7 @@ void DamBreak(benchmark::State& state) {
         benchmark::DoNotOptimize(h);
     }
     const double particles = static_cast<double>(sim.state().water.n);
-    state.counters["particles"] = particles;
-    state.counters["ns_per_particle_step"] =
-        benchmark::Counter(particles * 1e-9, benchmark::Counter::kIsIterationInvariantRate |
-                                                 benchmark::Counter::kInvert);
-    state.counters["threads"] = threads;
+    report_per_particle(state, particles, threads);
 }
 
 /// Dry soil column (Table 1 soil, theta = 25 deg), aspect ratio 0.8, ~n soil particles.
@@ -67,14 +73,68 @@ void DryColumn(benchmark::State& state) {
     for (auto _ : state)
         benchmark::DoNotOptimize(sim.step());
     const double particles = static_cast<double>(sim.state().soil.n);
-    state.counters["particles"] = particles;
-    state.counters["ns_per_particle_step"] =
-        benchmark::Counter(particles * 1e-9, benchmark::Counter::kIsIterationInvariantRate |
-                                                 benchmark::Counter::kInvert);
-    state.counters["threads"] = static_cast<double>(state.range(1));
+    report_per_particle(state, particles, static_cast<double>(state.range(1)));
+}
+
+/// The paper's loose submerged collapse at its resolution (dx = 1.25 mm: 15,360 water
+/// and 1,824 soil particles), the full two-phase step; ns per particle-step counts both
+/// phases' particles.
+SimulationParams submerged_loose() {
+    SimulationParams p;
+    p.kind = CaseKind::ColumnCollapse;
+    p.column = {0.06, 0.048};
+    p.tank = {0.30, 0.12, 0.08};
+    p.soil.density = 2700;
+    p.soil.friction_angle_deg = 5;
+    p.soil.volume_fraction = 0.55;
+    p.coupling.conductivity = 0.005;
+    p.numerics.dt = 2.5e-6;
+    return p;
+}
+
+void SubmergedLoose(benchmark::State& state) {
+    omp_set_num_threads(static_cast<int>(state.range(0)));
+    const SimulationParams p = submerged_loose();
+    Simulation sim(p, build_case(p), domain_grid(p));
+    sim.prepare();
+    for (int s = 0; s < 2000; ++s)
+        sim.step(); // 5 ms: the column is moving
+    for (auto _ : state)
+        benchmark::DoNotOptimize(sim.step());
+    const double particles = static_cast<double>(sim.state().soil.n + sim.state().water.n);
+    report_per_particle(state, particles, static_cast<double>(state.range(0)));
+}
+
+/// The same tank with water only (no column): the reference for the coupling's cost.
+void WaterTank(benchmark::State& state) {
+    omp_set_num_threads(static_cast<int>(state.range(0)));
+    SimulationParams p = submerged_loose();
+    p.kind = CaseKind::HydrostaticTank;
+    Simulation sim(p, build_case(p), domain_grid(p));
+    sim.prepare();
+    for (int s = 0; s < 2000; ++s)
+        sim.step();
+    for (auto _ : state)
+        benchmark::DoNotOptimize(sim.step());
+    const double particles = static_cast<double>(sim.state().water.n);
+    report_per_particle(state, particles, static_cast<double>(state.range(0)));
 }
 
 } // namespace
+
+BENCHMARK(SubmergedLoose)
+    ->ArgsProduct({{1, 2}})
+    ->ArgNames({"threads"})
+    ->Unit(benchmark::kMillisecond)
+    ->UseRealTime()
+    ->MinTime(3.0);
+
+BENCHMARK(WaterTank)
+    ->ArgsProduct({{1, 2}})
+    ->ArgNames({"threads"})
+    ->Unit(benchmark::kMillisecond)
+    ->UseRealTime()
+    ->MinTime(3.0);
 
 BENCHMARK(DryColumn)
     ->ArgsProduct({{20000}, {1, 2}})

@@ -6,6 +6,7 @@
 #include "mixsph/build_info.hpp"
 #include "runtime/inspect.hpp"
 #include "runtime/runner.hpp"
+#include "tools/extract/extract_command.hpp"
 
 #include <CLI/CLI.hpp>
 #include <Eigen/Core>
@@ -82,6 +83,19 @@ int main(int argc, char** argv) {
         app.add_subcommand("inspect", "what a checkpoint or frame holds (verified)");
     inspect_cmd->add_option("file", inspect_path, "checkpoint or frame (.h5)")->required();
 
+    tools::ExtractOptions extract;
+    auto* extract_cmd =
+        app.add_subcommand("extract", "numbers and pictures from a run's frames (docs/tools.md)");
+    extract_cmd->add_option("what", extract.what, "profile, runout, series or field")
+        ->required()
+        ->check(CLI::IsMember({"profile", "runout", "series", "field"}));
+    extract_cmd->add_option("run_dir", extract.run_dir, "run directory")->required();
+    extract_cmd->add_option("--time", extract.time, "frame nearest this time (default: last)");
+    extract_cmd->add_flag("--json", extract.json, "runout: as JSON");
+    extract_cmd->add_option("--out", extract.out, "write to this file instead of stdout");
+    extract_cmd->add_option("--field", extract.field, "field: which field to draw");
+    extract_cmd->add_option("--png", extract.png, "field: the PNG to write");
+
     try {
         app.parse(argc, argv);
     } catch (const CLI::CallForHelp& e) {
@@ -97,6 +111,7 @@ int main(int argc, char** argv) {
         }
         if (*run_cmd) return runtime::run_command(run);
         if (*inspect_cmd) return runtime::inspect_command(inspect_path);
+        if (*extract_cmd) return tools::extract_command(extract);
         if (*check_cmd) {
             if (reference) {
                 std::cout << io::config_reference_markdown();

@@ -16,7 +16,8 @@ gtest_discover_tests(unit_tests PROPERTIES LABELS unit DISCOVERY_TIMEOUT 60 ENVI
 
 add_executable(validation_tests validation/test_hydrostatic.cpp validation/test_dam_break.cpp
   validation/test_soil_layer.cpp validation/test_dry_collapse.cpp
-  validation/test_submerged_layer.cpp validation/test_seepage.cpp)
+  validation/test_submerged_layer.cpp validation/test_seepage.cpp
+  validation/test_submerged_collapse.cpp)
 target_link_libraries(validation_tests PRIVATE mixsph_runtime GTest::gtest_main)
 target_compile_definitions(validation_tests PRIVATE ${MIXSPH_TEST_DEFS})
 gtest_discover_tests(validation_tests PROPERTIES LABELS validation TIMEOUT 900 DISCOVERY_TIMEOUT 60
@@ -31,4 +32,9 @@ set_tests_properties(system.cli PROPERTIES LABELS system TIMEOUT 600
 add_test(NAME system.restart COMMAND /usr/bin/python3 -m unittest -v test_restart
          WORKING_DIRECTORY ${CMAKE_CURRENT_SOURCE_DIR}/system)
 set_tests_properties(system.restart PROPERTIES LABELS system TIMEOUT 1200
+  ENVIRONMENT "MIXSPH_BIN=$<TARGET_FILE:mixsph>;MIXSPH_SOURCE_DIR=${CMAKE_SOURCE_DIR}")
+
+add_test(NAME system.extract COMMAND /usr/bin/python3 -m unittest -v test_extract
+         WORKING_DIRECTORY ${CMAKE_CURRENT_SOURCE_DIR}/system)
+set_tests_properties(system.extract PROPERTIES LABELS system TIMEOUT 900
   ENVIRONMENT "MIXSPH_BIN=$<TARGET_FILE:mixsph>;MIXSPH_SOURCE_DIR=${CMAKE_SOURCE_DIR}")

@@ -1,0 +1,82 @@
+#include "io/frame_reader.hpp"
+
+#include "io/hdf5_handle.hpp"
+
+#include <stdexcept>
+
+namespace mixsph::io {
+
+namespace {
+template <class T> T read_attr(hid_t obj, const char* name, hid_t type, const std::string& where) {
+    if (H5Aexists(obj, name) <= 0)
+        throw std::runtime_error(where + ": no '" + name + "' attribute");
+    H5Id a(H5Aopen(obj, name, H5P_DEFAULT), H5Aclose, where + " attribute " + name);
+    T v{};
+    if (H5Aread(a, type, &v) < 0) throw std::runtime_error(where + ": cannot read " + name);
+    return v;
+}
+
+herr_t collect(hid_t, const char* name, const H5L_info_t*, void* out) {
+    static_cast<std::vector<std::string>*>(out)->push_back(name);
+    return 0;
+}
+
+std::vector<std::string> children(hid_t g) {
+    std::vector<std::string> names;
+    if (H5Literate(g, H5_INDEX_NAME, H5_ITER_INC, nullptr, collect, &names) < 0)
+        throw std::runtime_error("cannot list group");
+    return names;
+}
+} // namespace
+
+FrameData read_frame(const std::string& path) {
+    const std::string where = "frame " + path;
+    try {
+        H5Id file(H5Fopen(path.c_str(), H5F_ACC_RDONLY, H5P_DEFAULT), H5Fclose,
+                  "cannot open " + path + " (missing, damaged or not HDF5)");
+        FrameData f;
+        f.time = read_attr<double>(file, "time", H5T_NATIVE_DOUBLE, where);
+        f.step = read_attr<std::int64_t>(file, "step", H5T_NATIVE_INT64, where);
+        for (const std::string phase : {"water", "soil"}) {
+            if (H5Lexists(file, phase.c_str(), H5P_DEFAULT) <= 0) continue;
+            H5Id g(H5Gopen2(file, phase.c_str(), H5P_DEFAULT), H5Gclose, where + " /" + phase);
+            FramePhase ph;
+            {
+                H5Id ids(H5Dopen2(g, "id", H5P_DEFAULT), H5Dclose, where + " /" + phase + "/id");
+                H5Id space(H5Dget_space(ids), H5Sclose, where + " /" + phase + "/id");
+                hsize_t n = 0;
+                if (H5Sget_simple_extent_dims(space, &n, nullptr) != 1)
+                    throw std::runtime_error(where + " /" + phase + "/id: not one-dimensional");
+                ph.count = static_cast<std::size_t>(n);
+            }
+            for (const auto& name : children(g)) {
+                if (name == "id") continue;
+                const std::string ds_where = where + " /" + phase + "/" + name;
+                H5Id ds(H5Dopen2(g, name.c_str(), H5P_DEFAULT), H5Dclose, ds_where);
+                H5Id space(H5Dget_space(ds), H5Sclose, ds_where);
+                hsize_t dims[2] = {0, 1};
+                const int rank = H5Sget_simple_extent_dims(space, dims, nullptr);
+                if (rank < 1 || rank > 2 || dims[0] != ph.count)
+                    throw std::runtime_error(ds_where + ": shape does not match count " +
+                                             std::to_string(ph.count));
+                const int comps = rank == 2 ? static_cast<int>(dims[1]) : 1;
+                std::vector<double> data(ph.count * static_cast<std::size_t>(comps));
+                if (!data.empty() &&
+                    H5Dread(ds, H5T_NATIVE_DOUBLE, H5S_ALL, H5S_ALL, H5P_DEFAULT, data.data()) < 0)
+                    throw std::runtime_error(ds_where + ": cannot read (damaged?)");
+                ph.fields[name] = std::move(data);
+                ph.components[name] = comps;
+            }
+            if (!ph.has("position"))
+                throw std::runtime_error(where + " /" + phase + ": no position dataset");
+            f.phases[phase] = std::move(ph);
+        }
+        return f;
+    } catch (const std::runtime_error& e) {
+        const std::string m = e.what();
+        if (m.rfind(where, 0) == 0) throw;
+        throw std::runtime_error(where + ": " + m);
+    }
+}
+
+} // namespace mixsph::io

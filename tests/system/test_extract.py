@@ -1,0 +1,134 @@
+"""`mixsph extract` and the figure scripts on a small real run (issue 7): the surface
+definition against the known initial column, the runout numbers, the series, the PNGs,
+and bad input (exit 2, nothing written)."""
+import csv
+import io
+import json
+import os
+import shutil
+import subprocess
+import tempfile
+import unittest
+
+import matplotlib.image as mpimg
+import numpy as np
+
+from support import BIN, SRC
+
+LOOSE = os.path.join(SRC, "configs", "submerged_loose.yaml")
+SMALL = ["--set", "resolution.dx=0.005", "--set", "numerics.dt=1e-5", "--set", "time.end=0.2",
+         "--set", "output.every=0.05", "--threads", "1"]
+DX, LI, HI = 0.005, 0.06, 0.048
+
+
+def mixsph(*args):
+    return subprocess.run([BIN, *args], capture_output=True, text=True, timeout=600)
+
+
+def rows(text):
+    return list(csv.DictReader(io.StringIO(text)))
+
+
+def valid_png(test, path, width, height):
+    with open(path, "rb") as f:
+        test.assertEqual(f.read(8), b"\x89PNG\r\n\x1a\n")
+    img = mpimg.imread(path)
+    test.assertEqual(img.shape[:2], (height, width))
+    test.assertGreater(float(np.std(img[..., :3])), 0.01)  # not blank
+
+
+class Extract(unittest.TestCase):
+    @classmethod
+    def setUpClass(cls):
+        cls.tmp = tempfile.TemporaryDirectory()
+        cls.rundir = os.path.join(cls.tmp.name, "loose")
+        r = mixsph("run", LOOSE, "--out", cls.rundir, *SMALL)
+        assert r.returncode == 0, r.stderr
+
+    @classmethod
+    def tearDownClass(cls):
+        cls.tmp.cleanup()
+
+    def test_initial_profile_is_the_column(self):
+        # the surface sits on the lattice's edge, H_i rounded to whole rows (dx = 5 mm:
+        # 10 rows, 0.05 m), flat to dx/100 away from the column's corner, zero beyond it
+        r = mixsph("extract", "profile", self.rundir, "--time", "0")
+        self.assertEqual(r.returncode, 0, r.stderr)
+        prof = rows(r.stdout)
+        self.assertEqual(len(prof), round(0.30 / DX))
+        top = round(HI / DX) * DX
+        for p in prof:
+            x, h = float(p["x"]), float(p["height"])
+            if x < LI - 2 * DX:
+                self.assertAlmostEqual(h, top, delta=DX / 100, msg="x = %g" % x)
+            if x > LI + 2 * DX:
+                self.assertEqual(h, 0.0, msg="x = %g" % x)
+
+    def test_runout_json_and_text(self):
+        r0 = mixsph("extract", "runout", self.rundir, "--time", "0", "--json")
+        self.assertEqual(r0.returncode, 0, r0.stderr)
+        d0 = json.loads(r0.stdout)
+        self.assertAlmostEqual(d0["front"], LI, delta=DX)
+        self.assertAlmostEqual(d0["runout"], 0.0, delta=DX / LI)
+        r1 = mixsph("extract", "runout", self.rundir, "--json")  # the last frame
+        d1 = json.loads(r1.stdout)
+        self.assertAlmostEqual(d1["time"], 0.2, places=9)
+        self.assertGreater(d1["front"], d0["front"])  # the loose column is collapsing
+        self.assertLess(d1["height"], d0["height"])
+        self.assertAlmostEqual(d1["slope"], d1["height"] / d1["front"], places=5)
+        self.assertFalse(d1["stopped"])
+        text = mixsph("extract", "runout", self.rundir).stdout
+        self.assertIn("front: ", text)
+
+    def test_series_has_a_row_per_frame(self):
+        r = mixsph("extract", "series", self.rundir)
+        self.assertEqual(r.returncode, 0, r.stderr)
+        s = rows(r.stdout)
+        self.assertEqual([float(x["time"]) for x in s], [0.0, 0.05, 0.1, 0.15, 0.2])
+        with open(os.path.join(self.rundir, "series.csv")) as f:
+            native = list(csv.DictReader(f))
+        for a, b in zip(s, native):
+            self.assertEqual(float(a["kinetic_energy_soil"]), float("%.6g" % float(b["kinetic_energy_soil"])))
+        self.assertGreater(float(s[-1]["max_excess_pore_pressure"]), 0.0)
+
+    def test_field_and_profile_pictures(self):
+        png = os.path.join(self.tmp.name, "p.png")
+        r = mixsph("extract", "field", self.rundir, "--time", "0.2", "--field", "pressure_excess", "--png", png)
+        self.assertEqual(r.returncode, 0, r.stderr)
+        valid_png(self, png, 1200, 432)
+        for field in ("volume_fraction", "speed_soil", "mean_stress", "deviatoric_stress", "plastic_strain"):
+            self.assertEqual(mixsph("extract", "field", self.rundir, "--field", field, "--png", png).returncode, 0)
+        ref = os.path.join(self.tmp.name, "ref.csv")
+        with open(ref, "w") as f:
+            f.write("x,height,experiment\n0.0,0.03,lab\n0.1,0.01,lab\n")
+        fig = os.path.join(self.tmp.name, "profiles.png")
+        r = subprocess.run(["/usr/bin/python3", os.path.join(SRC, "tools", "plot_profiles.py"), self.rundir,
+                            "--times", "0,0.1,0.2", "--reference", ref, "--out", fig],
+                           capture_output=True, text=True, env={**os.environ, "MIXSPH_BIN": BIN})
+        self.assertEqual(r.returncode, 0, r.stderr)
+        valid_png(self, fig, 960, 420)
+
+    def test_bad_input_exits_2_and_writes_nothing(self):
+        out = os.path.join(self.tmp.name, "never.csv")
+        r = mixsph("extract", "profile", self.tmp.name, "--out", out)  # not a run
+        self.assertEqual(r.returncode, 2)
+        self.assertIn("not a mixsph run directory", r.stderr)
+        r = mixsph("extract", "profile", self.rundir, "--time", "7", "--out", out)
+        self.assertEqual(r.returncode, 2)
+        self.assertIn("outside the run's frames", r.stderr)
+        r = mixsph("extract", "field", self.rundir, "--field", "colour", "--png", out)
+        self.assertEqual(r.returncode, 2)
+        self.assertIn("unknown field", r.stderr)
+        broken = os.path.join(self.tmp.name, "broken")
+        shutil.copytree(self.rundir, broken)
+        last = sorted(os.listdir(os.path.join(broken, "frames")))[-1]
+        with open(os.path.join(broken, "frames", last), "r+b") as f:
+            f.truncate(2000)
+        r = mixsph("extract", "runout", broken, "--out", out)
+        self.assertEqual(r.returncode, 2)
+        self.assertIn("damaged frame", r.stderr)
+        self.assertFalse(os.path.exists(out))
+
+
+if __name__ == "__main__":
+    unittest.main()

@@ -1,0 +1,82 @@
+// The paper's central finding at coarse resolution (issue 4): a loose submerged column
+// (phi_s0 = 0.55, theta = 5 deg, k = 5e-3 m/s) collapses quickly and far, a dense one
+// (phi_s0 = 0.60, theta = 25 deg, k = 5e-5 m/s) creeps; at t = 2 s the pore water inside
+// the dense column is below hydrostatic (it dilates) and inside the loose one above
+// (it contracts); and lower k slows the dense collapse (Fig. 7). dx = 5 mm, 12 particles
+// across the column: the shipped configs at 4x the paper's spacing. Full-resolution
+// results are in docs/coupling.md.
+#include "../test_support.hpp"
+
+#include "core/diagnostics.hpp"
+
+#include <gtest/gtest.h>
+
+#include <cstdio>
+#include <map>
+
+using namespace mixsph;
+
+namespace {
+const std::vector<std::string> kCoarse = {"resolution.dx=0.005", "numerics.dt=1e-5"};
+
+struct Snapshot {
+    double front;          ///< furthest soil particle, m
+    double mixture_excess; ///< mean excess pore pressure of the water in the column, Pa
+};
+
+/// Runs a shipped config at the coarse resolution, sampling at the given times.
+std::map<double, Snapshot> run(const std::string& config, std::vector<std::string> overrides,
+                               const std::vector<double>& times) {
+    overrides.insert(overrides.end(), kCoarse.begin(), kCoarse.end());
+    const auto cc = test::shipped_config(config, overrides);
+    auto sim = test::make_simulation(cc.sim);
+    std::map<double, Snapshot> out;
+    for (double t : times) {
+        const auto steps = std::lround(t / cc.sim.numerics.dt);
+        while (sim->state().integrator.step < steps)
+            EXPECT_TRUE(sim->step().ok());
+        const auto& w = sim->state().water;
+        double sum = 0;
+        int n = 0;
+        for (std::size_t a = 0; a < w.n; ++a)
+            if (w.phi[a] < 0.6) { // in the pores of the column (ambient water has phi = 1)
+                sum += sim->eos().pressure(w.rho[a] / w.phi[a]) - sim->hydrostatic_pressure(w.y[a]);
+                ++n;
+            }
+        out[t] = {soil_diagnostics(sim->state().soil).front, n ? sum / n : 0.0};
+    }
+    return out;
+}
+} // namespace
+
+TEST(SubmergedCollapse, LooseRunsOutFarDenseCreepsWithOppositePorePressures) {
+    const auto loose = run("submerged_loose.yaml", {}, {1.0, 2.0});
+    const auto dense = run("submerged_dense.yaml", {}, {1.0, 2.0});
+    const double front0 = 0.06 - 0.0025; // the column's last particle at t = 0
+    const double loose_runout = loose.at(1.0).front - front0;
+    const double dense_runout = dense.at(1.0).front - front0;
+    std::printf("front advance at t = 1 s: loose %.4f m, dense %.4f m\n", loose_runout,
+                dense_runout);
+    std::printf("excess pore pressure in the column at t = 2 s: loose %.2f Pa, dense %.2f Pa\n",
+                loose.at(2.0).mixture_excess, dense.at(2.0).mixture_excess);
+    // "much further": at least 5x (measured 30x); the loose front has passed half L_i
+    EXPECT_GT(loose_runout, 0.5 * 0.06);
+    EXPECT_GT(loose_runout, 5 * dense_runout);
+    // signs, each beyond 2 Pa: the resting layer's row means stay within 0.8 Pa of
+    // hydrostatic, so 2 Pa is above the noise floor
+    EXPECT_LT(dense.at(2.0).mixture_excess, -2.0);
+    EXPECT_GT(loose.at(2.0).mixture_excess, 2.0);
+}
+
+TEST(SubmergedCollapse, DenseSlowsAsConductivityFalls) {
+    double previous = 1e9;
+    for (const char* k : {"5e-3", "5e-4", "5e-5"}) {
+        const auto r =
+            run("submerged_dense.yaml", {std::string("coupling.conductivity=") + k}, {0.5});
+        const double advance = r.at(0.5).front - (0.06 - 0.0025);
+        std::printf("k = %s m/s: front advance at t = 0.5 s %.4f m\n", k, advance);
+        EXPECT_LT(advance, 0.8 * previous) << "k = " << k; // each decade at least 20% slower
+        EXPECT_GT(advance, 0.0);
+        previous = advance;
+    }
+}

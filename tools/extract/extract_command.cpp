@@ -1,0 +1,182 @@
+#include "tools/extract/extract_command.hpp"
+
+#include "io/atomic_file.hpp"
+#include "tools/extract/deposit.hpp"
+#include "tools/extract/run_reader.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <cstdlib>
+#include <iostream>
+#include <sstream>
+
+namespace mixsph::tools {
+
+namespace {
+
+DepositGrid grid_of(const RunFrames& r) {
+    const auto& p = r.config.sim;
+    const double dx = p.resolution.dx;
+    return {dx, p.h(), p.tank.length, p.soil.volume_fraction * dx * dx, p.soil.volume_fraction};
+}
+
+struct SoilXY {
+    std::vector<double> x, y;
+};
+
+SoilXY soil_positions(const io::FrameData& f, const std::string& file) {
+    const auto it = f.phases.find("soil");
+    if (it == f.phases.end()) throw ExtractError(file + ": the run has no soil phase");
+    SoilXY s;
+    for (std::size_t i = 0; i < it->second.count; ++i) {
+        s.x.push_back(it->second.at("position", i, 0));
+        s.y.push_back(it->second.at("position", i, 1));
+    }
+    return s;
+}
+
+std::size_t pick(const RunFrames& r, double t) {
+    return std::isnan(t) ? r.times.size() - 1 : r.nearest(t);
+}
+
+std::string num(double v) {
+    char b[40];
+    std::snprintf(b, sizeof b, "%.6g", v);
+    return b;
+}
+
+void emit(const ExtractOptions& o, const std::string& text) {
+    if (o.out.empty())
+        std::cout << text;
+    else
+        io::write_file_atomically(o.out, text); // all or nothing
+}
+
+std::string profile_csv(const RunFrames& r, std::size_t k) {
+    const auto f = r.read(k);
+    const auto s = soil_positions(f, r.files[k]);
+    std::ostringstream o;
+    o << "time,x,height\n";
+    for (const auto& p : surface_profile(grid_of(r), s.x, s.y))
+        o << num(f.time) << "," << num(p.x) << "," << num(p.height) << "\n";
+    return o.str();
+}
+
+std::string runout_text(const RunFrames& r, std::size_t k, bool json) {
+    const auto f = r.read(k);
+    const auto s = soil_positions(f, r.files[k]);
+    const DepositGrid g = grid_of(r);
+    const DepositShape d = deposit_shape(g, surface_profile(g, s.x, s.y));
+    const double Li = r.config.sim.column.length;
+    // stopped: soil kinetic energy below 1e-4 of its peak so far (series.csv)
+    const auto series = read_series(r.dir);
+    double ke = std::nan(""), peak = 0;
+    if (series.count("kinetic_energy_soil") && series.count("time")) {
+        const auto& t = series.at("time");
+        const auto& e = series.at("kinetic_energy_soil");
+        for (std::size_t i = 0; i < t.size() && t[i] <= f.time + 1e-12; ++i) {
+            peak = std::max(peak, e[i]);
+            ke = e[i];
+        }
+    }
+    const bool stopped = !std::isnan(ke) && peak > 0 && ke < 1e-4 * peak;
+    std::ostringstream o;
+    const auto row = [&](const char* key, const std::string& v, bool last = false) {
+        if (json)
+            o << "  \"" << key << "\": " << v << (last ? "\n" : ",\n");
+        else
+            o << key << ": " << v << "\n";
+    };
+    if (json) o << "{\n";
+    row("time", num(f.time));
+    row("front", num(d.front));
+    row("height", num(d.height));
+    row("slope", num(d.front > 0 ? d.height / d.front : 0));
+    row("initial_length", num(Li));
+    row("runout", num((d.front - Li) / Li));
+    row("kinetic_energy_soil", std::isnan(ke) ? (json ? "null" : "unknown") : num(ke));
+    row("stopped", stopped ? "true" : "false", true);
+    if (json) o << "}\n";
+    return o.str();
+}
+
+std::string series_csv(const RunFrames& r) {
+    const auto series = read_series(r.dir);
+    const auto value_at = [&](const std::string& col, double t) {
+        if (!series.count(col) || !series.count("time")) return std::nan("");
+        const auto& ts = series.at("time");
+        for (std::size_t i = 0; i < ts.size(); ++i)
+            if (std::abs(ts[i] - t) < 1e-9) return series.at(col)[i];
+        return std::nan("");
+    };
+    const DepositGrid g = grid_of(r);
+    std::ostringstream o;
+    o << "time,step,front,height,kinetic_energy_water,kinetic_energy_soil,"
+         "max_excess_pore_pressure\n";
+    for (std::size_t k = 0; k < r.files.size(); ++k) {
+        const auto f = r.read(k);
+        DepositShape d;
+        if (f.phases.count("soil")) {
+            const auto s = soil_positions(f, r.files[k]);
+            d = deposit_shape(g, surface_profile(g, s.x, s.y));
+        }
+        double pmax = std::nan("");
+        if (f.phases.count("water") && f.phases.at("water").has("pressure_excess")) {
+            const auto& w = f.phases.at("water");
+            pmax = -1e300;
+            for (std::size_t i = 0; i < w.count; ++i)
+                pmax = std::max(pmax, w.at("pressure_excess", i));
+        }
+        o << num(f.time) << "," << f.step << "," << num(d.front) << "," << num(d.height) << ","
+          << num(value_at("kinetic_energy_water", f.time)) << ","
+          << num(value_at("kinetic_energy_soil", f.time)) << "," << num(pmax) << "\n";
+    }
+    return o.str();
+}
+
+int field_png(const ExtractOptions& o, const RunFrames& r, std::size_t k) {
+    static const char* known[] = {"pressure_excess", "volume_fraction", "speed_water",
+                                  "speed_soil",      "mean_stress",     "deviatoric_stress",
+                                  "plastic_strain"};
+    if (std::find(std::begin(known), std::end(known), o.field) == std::end(known)) {
+        std::string list;
+        for (auto* n : known)
+            list += std::string(list.empty() ? "" : ", ") + n;
+        throw ExtractError("unknown field '" + o.field + "' (known: " + list + ")");
+    }
+    if (o.png.empty()) throw ExtractError("field needs --png FILE");
+    r.read(k); // validates the frame before Python sees it
+    const std::string cmd = "/usr/bin/python3 '" + std::string(MIXSPH_TOOLS_DIR) +
+                            "/plot_field.py' '" + r.files[k] + "' '" + o.field + "' '" + o.png +
+                            "'";
+    const int rc = std::system(cmd.c_str());
+    if (rc != 0) throw ExtractError("plotting failed (" + cmd + ")");
+    std::cout << o.png << "\n";
+    return 0;
+}
+
+} // namespace
+
+int extract_command(const ExtractOptions& o) {
+    try {
+        const RunFrames r = open_run(o.run_dir);
+        if (o.what == "profile")
+            emit(o, profile_csv(r, pick(r, o.time)));
+        else if (o.what == "runout")
+            emit(o, runout_text(r, pick(r, o.time), o.json));
+        else if (o.what == "series")
+            emit(o, series_csv(r));
+        else if (o.what == "field")
+            return field_png(o, r, pick(r, o.time));
+        else
+            throw ExtractError("unknown extraction '" + o.what +
+                               "' (profile, runout, series, field)");
+        return 0;
+    } catch (const ExtractError& e) {
+        std::cerr << "mixsph extract: " << e.what() << "\n";
+        return 2;
+    }
+}
+
+} // namespace mixsph::tools

@@ -1,0 +1,21 @@
+#pragma once
+// `mixsph extract profile|runout|series|field RUN_DIR` (CLI.md, docs/tools.md).
+#include <limits>
+#include <string>
+
+namespace mixsph::tools {
+
+struct ExtractOptions {
+    std::string what; ///< profile, runout, series, field
+    std::string run_dir;
+    double time = std::numeric_limits<double>::quiet_NaN(); ///< NaN: the last frame
+    bool json = false;                                      ///< runout as JSON
+    std::string out;   ///< write here (atomically) instead of stdout
+    std::string field; ///< field: which one
+    std::string png;   ///< field: the picture to write
+};
+
+/// 0 done, 2 bad input (message on stderr; nothing written).
+int extract_command(const ExtractOptions& o);
+
+} // namespace mixsph::tools

@@ -1,0 +1,69 @@
+#!/usr/bin/python3
+"""One field of one frame over the particles, as a PNG (called by `mixsph extract field`).
+
+usage: plot_field.py FRAME.h5 FIELD OUT.png
+FIELD: pressure_excess, volume_fraction (water), speed_water, speed_soil, mean_stress,
+deviatoric_stress, plastic_strain (soil). Axes in m, colour bar with units, time in title.
+"""
+import os
+import sys
+
+import h5py
+import matplotlib
+
+matplotlib.use("Agg")
+import matplotlib.pyplot as plt  # noqa: E402
+import numpy as np  # noqa: E402
+
+
+def field_values(frame, name):
+    """(phase, positions, values, label) of the field."""
+    if name in ("pressure_excess", "volume_fraction", "speed_water"):
+        g = frame["water"]
+        if name == "speed_water":
+            v = np.linalg.norm(g["velocity"][:], axis=1)
+            return g["position"][:], v, "water speed (m/s)"
+        units = g[name].attrs.get("units", b"")
+        units = units.decode() if isinstance(units, bytes) else units
+        label = {"pressure_excess": "excess pore pressure", "volume_fraction": "water volume fraction"}[name]
+        return g["position"][:], g[name][:], "%s (%s)" % (label, units)
+    g = frame["soil"]
+    if name == "speed_soil":
+        return g["position"][:], np.linalg.norm(g["velocity"][:], axis=1), "soil speed (m/s)"
+    if name == "plastic_strain":
+        return g["position"][:], g["plastic_strain"][:], "equivalent plastic strain (1)"
+    s = g["stress"][:]  # xx, yy, xy, zz; tension positive
+    mean = (s[:, 0] + s[:, 1] + s[:, 3]) / 3.0
+    if name == "mean_stress":
+        return g["position"][:], -mean, "mean effective stress -I1/3 (Pa)"
+    dev = s.copy()
+    for c in (0, 1, 3):
+        dev[:, c] -= mean
+    j2 = 0.5 * (dev[:, 0] ** 2 + dev[:, 1] ** 2 + dev[:, 3] ** 2) + dev[:, 2] ** 2
+    return g["position"][:], np.sqrt(j2), "deviatoric stress sqrt(J2) (Pa)"
+
+
+def main(frame_path, name, out):
+    with h5py.File(frame_path, "r") as f:
+        pos, val, label = field_values(f, name)
+        t = float(f.attrs["time"])
+        others = [f[p]["position"][:] for p in ("water", "soil") if p in f]
+    fig, ax = plt.subplots(figsize=(10, 3.6), dpi=120)
+    for o in others:  # context: every particle in light grey
+        ax.scatter(o[:, 0], o[:, 1], s=0.5, c="0.85", linewidths=0)
+    sc = ax.scatter(pos[:, 0], pos[:, 1], c=val, s=2.5, cmap="viridis", linewidths=0)
+    fig.colorbar(sc, ax=ax, label=label)
+    ax.set_xlabel("x (m)")
+    ax.set_ylabel("y (m)")
+    ax.set_aspect("equal")
+    ax.set_title("%s, t = %.3f s" % (os.path.basename(os.path.dirname(os.path.dirname(os.path.abspath(frame_path)))), t))
+    fig.tight_layout()
+    tmp = out + ".tmp.png"
+    fig.savefig(tmp)
+    os.replace(tmp, out)  # never a half-written picture
+
+
+if __name__ == "__main__":
+    if len(sys.argv) != 4:
+        sys.exit(__doc__)
+    main(*sys.argv[1:])

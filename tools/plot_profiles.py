@@ -1,0 +1,92 @@
+#!/usr/bin/python3
+"""Deposit profiles h(x) of one run at several times (like the paper's Figs. 6 and 8), or
+of several runs at one time (Fig. 7), optionally over a reference CSV of the user's.
+
+  plot_profiles.py RUN_DIR [RUN_DIR...] --times 0,0.5,1 --out profiles.png
+                   [--reference digitised.csv] [--label-key coupling.conductivity]
+
+The numbers come from `mixsph extract profile` (one definition of the surface, see
+docs/tools.md); the binary is $MIXSPH_BIN or build/mixsph next to this script. A
+reference CSV has columns x,height (m), optionally a third column naming the curve.
+"""
+import argparse
+import csv
+import io
+import os
+import subprocess
+import sys
+
+import matplotlib
+
+matplotlib.use("Agg")
+import matplotlib.pyplot as plt  # noqa: E402
+
+HERE = os.path.dirname(os.path.abspath(__file__))
+BIN = os.environ.get("MIXSPH_BIN", os.path.join(HERE, "..", "build", "mixsph"))
+
+
+def profile(run, t):
+    r = subprocess.run([BIN, "extract", "profile", run, "--time", str(t)], capture_output=True, text=True)
+    if r.returncode != 0:
+        sys.exit(r.stderr.strip() or "mixsph extract failed")
+    rows = list(csv.DictReader(io.StringIO(r.stdout)))
+    return float(rows[0]["time"]), [float(x["x"]) for x in rows], [float(x["height"]) for x in rows]
+
+
+def config_value(run, key):
+    """A key of the run's resolved config (two-level YAML, as mixsph writes it)."""
+    section, name = key.split(".", 1)
+    current = None
+    with open(os.path.join(run, "config.yaml")) as f:
+        for line in f:
+            if not line.startswith(" ") and line.rstrip().endswith(":"):
+                current = line.strip()[:-1]
+            elif current == section and line.strip().startswith(name + ":"):
+                return line.split(":", 1)[1].strip()
+    return "?"
+
+
+def main():
+    ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    ap.add_argument("runs", nargs="+")
+    ap.add_argument("--times", default="", help="comma-separated times, s (default: last frame)")
+    ap.add_argument("--out", required=True)
+    ap.add_argument("--reference", help="CSV x,height[,label] to overlay")
+    ap.add_argument("--label-key", help="label each run by this config key (e.g. coupling.conductivity)")
+    a = ap.parse_args()
+    times = [float(t) for t in a.times.split(",") if t] or [1e300]
+    fig, ax = plt.subplots(figsize=(8, 3.5), dpi=120)
+    for run in a.runs:
+        for t in times:
+            tt, x, h = profile(run, t if t < 1e299 else "")
+            parts = []
+            if len(a.runs) > 1:
+                parts.append(("%s = %s" % (a.label_key, config_value(run, a.label_key))) if a.label_key
+                             else os.path.basename(os.path.normpath(run)))
+            parts.append("t = %.2f s" % tt)
+            ax.plot(x, h, label=", ".join(parts))
+    if a.reference:
+        curves = {}
+        with open(a.reference) as f:
+            for row in csv.reader(f):
+                try:
+                    x, h = float(row[0]), float(row[1])
+                except (ValueError, IndexError):
+                    continue  # header or blank line
+                curves.setdefault(row[2] if len(row) > 2 else "reference", []).append((x, h))
+        for name, pts in curves.items():
+            ax.plot([p[0] for p in pts], [p[1] for p in pts], "k.", ms=3, label=name)
+    ax.set_xlabel("x (m)")
+    ax.set_ylabel("deposit height h (m)")
+    ax.set_ylim(bottom=0)
+    ax.legend(fontsize=7)
+    ax.grid(alpha=0.3)
+    fig.tight_layout()
+    tmp = a.out + ".tmp.png"
+    fig.savefig(tmp)
+    os.replace(tmp, a.out)
+    print(a.out)
+
+
+if __name__ == "__main__":
+    main()
