@@ -7,12 +7,12 @@ set(MIXSPH_TEST_DEFS MIXSPH_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
 add_executable(unit_tests
   unit/test_kernel.cpp unit/test_neighbours.cpp unit/test_eos.cpp unit/test_water_rates.cpp
   unit/test_config.cpp unit/test_determinism.cpp unit/test_drucker_prager.cpp
-  unit/test_coupling.cpp)
-target_link_libraries(unit_tests PRIVATE mixsph_runtime GTest::gtest_main)
+  unit/test_coupling.cpp unit/test_deposit.cpp)
+target_link_libraries(unit_tests PRIVATE mixsph_runtime mixsph_tools GTest::gtest_main)
 target_compile_definitions(unit_tests PRIVATE ${MIXSPH_TEST_DEFS})
 # ctest -j2 runs two tests at once: one OpenMP thread each, so two tests do not put
 # four spinning threads on two cores. The determinism tests set their own counts.
-gtest_discover_tests(unit_tests PROPERTIES LABELS unit DISCOVERY_TIMEOUT 60 ENVIRONMENT OMP_NUM_THREADS=1)
+gtest_discover_tests(unit_tests DISCOVERY_TIMEOUT 60 PROPERTIES LABELS unit ENVIRONMENT OMP_NUM_THREADS=1)
 
 add_executable(validation_tests validation/test_hydrostatic.cpp validation/test_dam_break.cpp
   validation/test_soil_layer.cpp validation/test_dry_collapse.cpp
@@ -20,7 +20,9 @@ add_executable(validation_tests validation/test_hydrostatic.cpp validation/test_
   validation/test_submerged_collapse.cpp)
 target_link_libraries(validation_tests PRIVATE mixsph_runtime GTest::gtest_main)
 target_compile_definitions(validation_tests PRIVATE ${MIXSPH_TEST_DEFS})
-gtest_discover_tests(validation_tests PROPERTIES LABELS validation TIMEOUT 900 DISCOVERY_TIMEOUT 60
+# (DISCOVERY_TIMEOUT before PROPERTIES: after it, it ends the property list and the
+# ENVIRONMENT that follows is lost)
+gtest_discover_tests(validation_tests DISCOVERY_TIMEOUT 60 PROPERTIES LABELS validation TIMEOUT 900
   ENVIRONMENT OMP_NUM_THREADS=1)
 
 # The binary as users run it (exit codes, run directory, frame schema read by h5py).

@@ -126,28 +126,44 @@ class Restart(unittest.TestCase):
             self.assertSameRun(out, self.ref[1])
         self.assertGreaterEqual(between, 2, "the stops should fall between output frames")
 
-    def test_dry_soil_column_stop_and_resume_is_bit_identical(self):
-        dry = [os.path.join(SRC, "configs", "dry_column.yaml"), "--set", "resolution.dx=0.003", "--set",
-               "numerics.dt=5e-6", "--set", "time.end=0.06", "--set", "output.every=0.01", "--set",
-               "checkpoint.every=0.02"]
-        ref, out = self.out + "_dry_ref", self.out + "_dry"
-        r = subprocess.run([BIN, "run", *dry[:1], "--out", ref, "--threads", "1", *dry[1:]], capture_output=True,
+    def assertStopResumeMatches(self, args, name, stop_step):
+        """A straight run on 1 thread against one stopped by SIGTERM on 2 and resumed on 1."""
+        ref, out = self.out + "_%s_ref" % name, self.out + "_" + name
+        r = subprocess.run([BIN, "run", args[0], "--out", ref, "--threads", "1", *args[1:]], capture_output=True,
                            text=True, timeout=600)
         self.assertEqual(r.returncode, 0, r.stderr)
-        p = subprocess.Popen([BIN, "run", dry[0], "--out", out, "--threads", "2", *dry[1:]],
+        p = subprocess.Popen([BIN, "run", args[0], "--out", out, "--threads", "2", *args[1:]],
                              stdout=subprocess.DEVNULL, stderr=subprocess.PIPE, text=True)
-        wait_for_step(out, 4000)
+        wait_for_step(out, stop_step)
         time.sleep(random.uniform(0.02, 0.1))
         p.send_signal(signal.SIGTERM)
         _, err = p.communicate(timeout=60)
         p.stderr.close()
         self.assertEqual(p.returncode, 3, err)
-        r = subprocess.run([BIN, "run", dry[0], "--out", out, "--threads", "1", *dry[1:]], capture_output=True,
+        r = subprocess.run([BIN, "run", args[0], "--out", out, "--threads", "1", *args[1:]], capture_output=True,
                            text=True, timeout=600)
         self.assertEqual(r.returncode, 0, r.stderr)
         self.assertSameRun(out, ref)
+        return out
+
+    def test_dry_soil_column_stop_and_resume_is_bit_identical(self):
+        dry = [os.path.join(SRC, "configs", "dry_column.yaml"), "--set", "resolution.dx=0.003", "--set",
+               "numerics.dt=5e-6", "--set", "time.end=0.06", "--set", "output.every=0.01", "--set",
+               "checkpoint.every=0.02"]
+        out = self.assertStopResumeMatches(dry, "dry", 4000)
         with h5py.File(last_checkpoint(out), "r") as f:
             self.assertGreater(f["soil"]["plastic_strain"][...].max(), 0.0)  # the plastic path was exercised
+
+    def test_submerged_collapse_stop_and_resume_is_bit_identical(self):
+        # the coupled step: volume fraction, pore pressure, the split implicit drag (whose
+        # cached stiffness a restart recomputes) and the P-19 re-initialisation schedule
+        wet = [os.path.join(SRC, "configs", "submerged_loose.yaml"), "--set", "resolution.dx=0.005", "--set",
+               "numerics.dt=1e-5", "--set", "time.end=0.05", "--set", "output.every=0.01", "--set",
+               "checkpoint.every=0.02"]
+        out = self.assertStopResumeMatches(wet, "wet", 2500)
+        with h5py.File(last_checkpoint(out), "r") as f:
+            self.assertLess(f["water"]["volume_fraction"][...].min(), 0.6)  # the mixture is there
+            self.assertGreater(np.abs(f["soil"]["velocity"][...]).max(), 0.01)  # and collapsing
 
     def test_kill_9_at_random_moments_always_resumes_to_the_same_end(self):
         random.seed(12345)

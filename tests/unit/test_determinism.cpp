@@ -71,3 +71,31 @@ TEST(Determinism, OneAndTwoThreadsGiveBitIdenticalState) {
         vmax = std::max(vmax, std::abs(a.water.vx[i]));
     EXPECT_GT(vmax, 0.1);
 }
+
+TEST(Determinism, CoupledStepOnOneAndTwoThreadsIsBitIdentical) {
+    // the two-fluid step: volume fraction, pore pressure, implicit drag, P-19 schedule
+    const auto steps = [](int threads) {
+        const auto cc = test::shipped_config("submerged_loose.yaml",
+                                             {"resolution.dx=0.005", "numerics.dt=1e-5"});
+        omp_set_num_threads(threads);
+        auto sim = test::make_simulation(cc.sim);
+        for (int s = 0; s < 300; ++s)
+            EXPECT_TRUE(sim->step().ok());
+        omp_set_num_threads(omp_get_num_procs());
+        return sim->state();
+    };
+    SimulationState a = steps(1), b = steps(2);
+    for (auto [pa, pb] : {std::pair{a.water.registry(), b.water.registry()},
+                          std::pair{a.soil.registry(), b.soil.registry()}}) {
+        const std::size_t n = pa.index.front().column->size() - kLanes;
+        for (std::size_t f = 0; f < pa.real.size(); ++f)
+            for (std::size_t c = 0; c < pa.real[f].columns.size(); ++c)
+                EXPECT_EQ(0, std::memcmp(pa.real[f].columns[c]->data(),
+                                         pb.real[f].columns[c]->data(), n * sizeof(double)))
+                    << pa.real[f].name << " component " << c;
+    }
+    double vmax = 0;
+    for (std::size_t i = 0; i < a.soil.n; ++i)
+        vmax = std::max(vmax, std::abs(a.soil.vx[i]));
+    EXPECT_GT(vmax, 1e-3); // the column has started to move
+}
