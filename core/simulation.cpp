@@ -61,6 +61,10 @@ Simulation::Simulation(const SimulationParams& params, SimulationState state, co
     sort_phase(grid_, w, wall_cells_, order_, permute_scratch_, permute_index_scratch_);
     wsc_.resize(state_.water.n);
     wlsc_.resize(w.n);
+    // a wall particle's volume is fixed (Adami et al. 2012); set here, not by the first
+    // wall pass, because the drag that opens a step reads it before any pass has run
+    std::fill(wlsc_.vol.begin(), wlsc_.vol.begin() + static_cast<long>(w.n),
+              params.wall_particle_volume());
     ssc_.resize(state_.soil.n);
     wssc_.resize(w.n);
     water_drag_.resize(state_.water.n);
@@ -180,7 +184,6 @@ void Simulation::wall_extrapolation() {
         // Fixed volume (the lattice cell), mass from the extrapolated density, as in
         // Adami et al. (2012): a wall particle then pushes exactly as the water it
         // replaces would. (A fixed mass instead made water creep up the side walls.)
-        wlsc_.vol[k] = params_.wall_particle_volume();
         wlsc_.mass[k] = rho * wlsc_.vol[k];
         wlsc_.vx[k] = vx;
         wlsc_.vy[k] = vy;

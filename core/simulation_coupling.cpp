@@ -59,8 +59,6 @@ void Simulation::initial_mixture() {
     // Fresh start (FORMULATION.md §3, §6): phi_a from P-19, then the hydrostatic partial
     // density phi_a rho~^H(y) and the mass that goes with the lattice volume dx^2.
     auto& wp = state_.water;
-    std::fill(wlsc_.vol.begin(), wlsc_.vol.begin() + static_cast<long>(state_.walls.n),
-              params_.wall_particle_volume());
     reinitialise_volume_fraction();
     const double v0 = params_.resolution.dx * params_.resolution.dx;
     for (std::size_t a = 0; a < wp.n; ++a) {

@@ -7,18 +7,35 @@
 #include "runtime/checkpoint_store.hpp"
 #include "runtime/runner.hpp"
 
+#include <cstdio>
 #include <filesystem>
 #include <iostream>
 
 namespace mixsph::runtime {
 
 namespace {
+/// Text read from a file may be anything (a damaged or hostile file): printed with
+/// every byte outside printable ASCII escaped as \xNN, never raw.
+std::string printable(const std::string& text) {
+    std::string out;
+    for (const unsigned char c : text) {
+        if (c >= 0x20 && c < 0x7f) {
+            out += static_cast<char>(c);
+        } else {
+            char buf[8];
+            std::snprintf(buf, sizeof buf, "\\x%02x", c);
+            out += buf;
+        }
+    }
+    return out;
+}
+
 int inspect_checkpoint(const std::string& path) {
     if (std::filesystem::exists(path + ".sha256")) {
         const CheckpointStore store(std::filesystem::path(path).parent_path().string(), 1000);
         const std::string why = store.check_sum(path);
         if (!why.empty()) {
-            std::cerr << "mixsph inspect: " << path << ": " << why << "\n";
+            std::cerr << "mixsph inspect: " << path << ": " << printable(why) << "\n";
             return kBadInput;
         }
     }
@@ -30,8 +47,8 @@ int inspect_checkpoint(const std::string& path) {
               << "  step " << m.step << ", time " << m.time << " s, dt " << m.dt << " s, restarts "
               << m.restarts << "\n  frames written " << m.frames_written << ", next output at "
               << m.next_output_time << " s, next checkpoint at " << m.next_checkpoint_time << " s\n"
-              << "  written by mixsph " << m.version << " (" << m.git_revision
-              << "), config sha256 " << m.config_sha256 << "\n";
+              << "  written by mixsph " << printable(m.version) << " (" << printable(m.git_revision)
+              << "), config sha256 " << printable(m.config_sha256) << "\n";
     for (const auto& p : phases) {
         std::cout << "  /" << p.name << ": " << p.count << " particles:";
         for (const auto& f : p.registry.real)
@@ -73,7 +90,7 @@ int inspect_command(const std::string& path) {
         }
         return is_checkpoint ? inspect_checkpoint(path) : inspect_frame(path);
     } catch (const std::exception& e) {
-        std::cerr << "mixsph inspect: " << path << ": " << e.what() << "\n";
+        std::cerr << "mixsph inspect: " << path << ": " << printable(e.what()) << "\n";
         return kBadInput;
     }
 }

@@ -49,9 +49,20 @@ def main(frame_path, name, out):
         t = float(f.attrs["time"])
         others = [f[p]["position"][:] for p in ("water", "soil") if p in f]
     fig, ax = plt.subplots(figsize=(10, 3.6), dpi=120)
+    allpos = np.vstack(others)
+    xr = allpos[:, 0].max() - allpos[:, 0].min()
+    # a marker about one particle spacing across, so the field reads as a surface
+    spacing = np.sqrt(xr * (allpos[:, 1].max() - allpos[:, 1].min()) / len(allpos))
+    size = (0.75 * 10 * 72 * spacing / xr) ** 2
     for o in others:  # context: every particle in light grey
-        ax.scatter(o[:, 0], o[:, 1], s=0.5, c="0.85", linewidths=0)
-    sc = ax.scatter(pos[:, 0], pos[:, 1], c=val, s=2.5, cmap="viridis", linewidths=0)
+        ax.scatter(o[:, 0], o[:, 1], s=0.3 * size, c="0.85", linewidths=0)
+    # colour limits from the 1st-99th percentiles: a few outliers do not wash it out
+    lo, hi = np.percentile(val, [1, 99]) if len(val) else (0, 1)
+    cmap = "viridis"
+    if name == "pressure_excess":  # signed: diverging, centred on zero
+        lim = max(abs(lo), abs(hi), 1e-12)
+        lo, hi, cmap = -lim, lim, "RdBu_r"
+    sc = ax.scatter(pos[:, 0], pos[:, 1], c=val, s=size, cmap=cmap, vmin=lo, vmax=hi, linewidths=0)
     fig.colorbar(sc, ax=ax, label=label)
     ax.set_xlabel("x (m)")
     ax.set_ylabel("y (m)")
