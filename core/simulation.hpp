@@ -74,6 +74,8 @@ class Simulation {
     // coupling passes (simulation_coupling.cpp)
     void volume_fraction_rate();
     void reinitialise_volume_fraction();
+    /// 1 - the part of the kernel support at (x, y) the walls take (docs/coupling.md).
+    double support_inside_tank(double x, double y) const;
     void initial_mixture();
     void pore_pressure_gradient();
     void drag_stiffness(double tau);

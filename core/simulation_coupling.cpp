@@ -29,28 +29,31 @@ void Simulation::volume_fraction_rate() {
     }
 }
 
+double Simulation::support_inside_tank(double x, double y) const {
+    // the walls are a fixed lattice of volume V0: what they take of the support at (x, y)
+    // is sum_w V0 W; exactly 0 away from walls. Floored at 1/4 (a point deep in a corner).
+    const auto& w = state_.walls;
+    const auto acc = gather(wall_cells_.rows_around(grid_, x, y),
+                            KernelSumEval{kernel_, w.x.data(), w.y.data(), wlsc_.vol.data(), x, y});
+    return std::max(1.0 - acc.total(0), 0.25);
+}
+
 void Simulation::reinitialise_volume_fraction() {
     // P-19 with the wall correction: near a wall the soil sum sees only the part of the
     // kernel support inside the tank, 1 - sum_w V0 W_aw (walls are a fixed lattice), so
     // the sum is divided by it. Away from walls the divisor is exactly 1.
     auto& wp = state_.water;
     const auto& s = state_.soil;
-    const auto& w = state_.walls;
     const double inv_rho_s = 1.0 / params_.soil.density;
     const double phi_min = params_.coupling.phi_min;
     const long n = static_cast<long>(wp.n);
-    const RealColumn& wall_volume = wlsc_.vol; // V0 for every wall particle
 #pragma omp parallel for schedule(dynamic, kChunk)
     for (long a = 0; a < n; ++a) {
         const double xa = wp.x[a], ya = wp.y[a];
         const auto soil =
             gather(soil_cells_.rows_around(grid_, xa, ya),
                    KernelSumEval{kernel_, s.x.data(), s.y.data(), s.mass.data(), xa, ya});
-        const auto wall =
-            gather(wall_cells_.rows_around(grid_, xa, ya),
-                   KernelSumEval{kernel_, w.x.data(), w.y.data(), wall_volume.data(), xa, ya});
-        const double inside = std::max(1.0 - wall.total(0), 0.25);
-        const double phi_s = inv_rho_s * soil.total(0) / inside;
+        const double phi_s = inv_rho_s * soil.total(0) / support_inside_tank(xa, ya);
         wp.phi[a] = std::clamp(1.0 - phi_s, phi_min, 1.0);
     }
 }
@@ -112,12 +115,8 @@ void Simulation::drag_stiffness(double tau) {
     // share: water would slip past a layer along the walls. Each weight is divided by
     // sqrt(s), so K_ai gains 1 / sqrt(s_a s_i), symmetric in the pair and exactly 1 away
     // from walls.
-    const auto& wl = state_.walls;
     const auto wall_share = [&](double x, double y) {
-        const auto acc =
-            gather(wall_cells_.rows_around(grid_, x, y),
-                   KernelSumEval{kernel_, wl.x.data(), wl.y.data(), wlsc_.vol.data(), x, y});
-        return 1.0 / std::sqrt(std::max(1.0 - acc.total(0), 0.25));
+        return 1.0 / std::sqrt(support_inside_tank(x, y));
     };
 #pragma omp parallel for schedule(dynamic, kChunk)
     for (long a = 0; a < nw; ++a) {

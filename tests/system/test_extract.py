@@ -107,6 +107,12 @@ class Extract(unittest.TestCase):
                            capture_output=True, text=True, env={**os.environ, "MIXSPH_BIN": BIN})
         self.assertEqual(r.returncode, 0, r.stderr)
         valid_png(self, fig, 960, 420)
+        fig10 = os.path.join(self.tmp.name, "fig10.png")
+        r = subprocess.run(["/usr/bin/python3", os.path.join(SRC, "tools", "plot_fig10.py"), "--series", "loose",
+                            self.rundir, "--series", "again", self.rundir, "--out", fig10],
+                           capture_output=True, text=True, env={**os.environ, "MIXSPH_BIN": BIN})
+        self.assertEqual(r.returncode, 0, r.stderr)
+        valid_png(self, fig10, 660, 480)
 
     def test_bad_input_exits_2_and_writes_nothing(self):
         out = os.path.join(self.tmp.name, "never.csv")

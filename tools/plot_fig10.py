@@ -1,0 +1,74 @@
+#!/usr/bin/python3
+"""The paper's Fig. 10: final deposit slope H_f/L_f against the initial aspect ratio
+H_i/L_i, one series per packing (dry, loose, dense).
+
+  plot_fig10.py --series dry runs/dry_a0.25 runs/dry_a0.5 ... --series loose runs/... --out fig10.png
+
+Each run's numbers come from `mixsph extract runout --json` (its last frame, docs/tools.md)
+and its H_i, L_i from its resolved config. A run that has not stopped is drawn hollow.
+"""
+import argparse
+import json
+import os
+import subprocess
+import sys
+
+import matplotlib
+
+matplotlib.use("Agg")
+import matplotlib.pyplot as plt  # noqa: E402
+
+HERE = os.path.dirname(os.path.abspath(__file__))
+BIN = os.environ.get("MIXSPH_BIN", os.path.join(HERE, "..", "build", "mixsph"))
+
+
+def column(run):
+    """(L_i, H_i) from the run's resolved config."""
+    values, section = {}, None
+    with open(os.path.join(run, "config.yaml")) as f:
+        for line in f:
+            if not line.startswith(" ") and line.rstrip().endswith(":"):
+                section = line.strip()[:-1]
+            elif section == "column" and ":" in line:
+                k, v = line.strip().split(":", 1)
+                values[k] = float(v)
+    return values["length"], values["height"]
+
+
+def main():
+    ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    ap.add_argument("--series", nargs="+", action="append", required=True, metavar=("NAME", "RUN"),
+                    help="a series name followed by its run directories")
+    ap.add_argument("--out", required=True)
+    a = ap.parse_args()
+    fig, ax = plt.subplots(figsize=(5.5, 4), dpi=120)
+    for name, *runs in a.series:
+        xs, ys, stopped = [], [], []
+        for run in runs:
+            r = subprocess.run([BIN, "extract", "runout", run, "--json"], capture_output=True, text=True)
+            if r.returncode != 0:
+                sys.exit(r.stderr.strip() or "mixsph extract failed on " + run)
+            d = json.loads(r.stdout)
+            L, H = column(run)
+            xs.append(H / L)
+            ys.append(d["slope"])
+            stopped.append(d["stopped"])
+        order = sorted(range(len(xs)), key=lambda i: xs[i])
+        line, = ax.plot([xs[i] for i in order], [ys[i] for i in order], "-", label=name)
+        for i in order:
+            ax.plot(xs[i], ys[i], "o", color=line.get_color(), mfc=line.get_color() if stopped[i] else "none")
+    ax.set_xlabel("initial aspect ratio $H_i/L_i$")
+    ax.set_ylabel("deposit slope $H_f/L_f$")
+    ax.set_xlim(left=0)
+    ax.set_ylim(bottom=0)
+    ax.grid(alpha=0.3)
+    ax.legend(title="filled: stopped", fontsize=8)
+    fig.tight_layout()
+    tmp = a.out + ".tmp.png"
+    fig.savefig(tmp)
+    os.replace(tmp, a.out)
+    print(a.out)
+
+
+if __name__ == "__main__":
+    main()
