@@ -11,6 +11,62 @@ namespace mixsph {
 
 namespace {
 constexpr int kChunk = 256;
+
+/// One phase's side of the drag: its particles, their drag scratch, their cells. The
+/// passes below are written once and run for water-from-soil and soil-from-water.
+template <class Phase> struct DragSide {
+    Phase& p;
+    DragScratch& d;
+    const CellTable& cells;
+};
+
+/// Lambda = w sum_j w_j W / m of every particle of `self` over `other`, and its decay
+/// exp(-Lambda tau).
+template <class A, class B>
+void stiffness_from(const WendlandQuintic2D& kernel, const CellGrid& grid, DragSide<A> self,
+                    DragSide<B> other, double tau) {
+    const long n = static_cast<long>(self.p.n);
+#pragma omp parallel for schedule(dynamic, kChunk)
+    for (long a = 0; a < n; ++a) {
+        const double x = self.p.x[a], y = self.p.y[a];
+        const auto acc = gather(
+            other.cells.rows_around(grid, x, y),
+            KernelSumEval{kernel, other.p.x.data(), other.p.y.data(), other.d.weight.data(), x, y});
+        self.d.lambda[a] = self.d.weight[a] * acc.total(0) / self.p.mass[a];
+        self.d.decay[a] = std::exp(-self.d.lambda[a] * tau);
+    }
+}
+
+/// dv = -(1/m) sum K f(lambda) (v_self - v_other) for every particle of `self`: the same
+/// expression for both phases, so each pair's impulses are equal and opposite.
+template <class A, class B>
+void impulses_from(const WendlandQuintic2D& kernel, const CellGrid& grid, DragSide<A> self,
+                   DragSide<B> other, double tau) {
+    const long n = static_cast<long>(self.p.n);
+    const auto& o = other.p;
+#pragma omp parallel for schedule(dynamic, kChunk)
+    for (long a = 0; a < n; ++a) {
+        const double x = self.p.x[a], y = self.p.y[a];
+        const auto acc =
+            gather(other.cells.rows_around(grid, x, y),
+                   DragImpulseEval{kernel, o.x.data(), o.y.data(), other.d.weight.data(),
+                                   other.d.lambda.data(), other.d.decay.data(), o.vx.data(),
+                                   o.vy.data(), x, y, self.d.weight[a], self.d.lambda[a],
+                                   self.d.decay[a], self.p.vx[a], self.p.vy[a], tau});
+        self.d.dvx[a] = -acc.total(0) / self.p.mass[a];
+        self.d.dvy[a] = -acc.total(1) / self.p.mass[a];
+    }
+}
+
+/// Jacobi: the changes were all computed from the old velocities; now applied.
+template <class A> void apply_impulses(DragSide<A> self) {
+    const long n = static_cast<long>(self.p.n);
+#pragma omp parallel for schedule(static)
+    for (long a = 0; a < n; ++a) {
+        self.p.vx[a] += self.d.dvx[a];
+        self.p.vy[a] += self.d.dvy[a];
+    }
+}
 } // namespace
 
 void Simulation::volume_fraction_rate() {
@@ -127,24 +183,10 @@ void Simulation::drag_stiffness(double tau) {
 #pragma omp parallel for schedule(dynamic, kChunk)
     for (long i = 0; i < ns; ++i)
         ds.weight[i] = s.mass[i] / s.rho[i] * wall_share(s.x[i], s.y[i]);
-#pragma omp parallel for schedule(dynamic, kChunk)
-    for (long a = 0; a < nw; ++a) {
-        const double xa = wp.x[a], ya = wp.y[a];
-        const auto acc =
-            gather(soil_cells_.rows_around(grid_, xa, ya),
-                   KernelSumEval{kernel_, s.x.data(), s.y.data(), ds.weight.data(), xa, ya});
-        dw.lambda[a] = dw.weight[a] * acc.total(0) / wp.mass[a];
-        dw.decay[a] = std::exp(-dw.lambda[a] * tau);
-    }
-#pragma omp parallel for schedule(dynamic, kChunk)
-    for (long i = 0; i < ns; ++i) {
-        const double xi = s.x[i], yi = s.y[i];
-        const auto acc =
-            gather(water_cells_.rows_around(grid_, xi, yi),
-                   KernelSumEval{kernel_, wp.x.data(), wp.y.data(), dw.weight.data(), xi, yi});
-        ds.lambda[i] = ds.weight[i] * acc.total(0) / s.mass[i];
-        ds.decay[i] = std::exp(-ds.lambda[i] * tau);
-    }
+    const DragSide<WaterParticles> water{wp, dw, water_cells_};
+    const DragSide<SoilParticles> soil{s, ds, soil_cells_};
+    stiffness_from(kernel_, grid_, water, soil, tau);
+    stiffness_from(kernel_, grid_, soil, water, tau);
 }
 
 void Simulation::drag_step(double tau) {
@@ -154,45 +196,13 @@ void Simulation::drag_step(double tau) {
     // analytic solution, a uniform mixture relaxes its mean relative velocity exactly, and
     // no k, however small, makes the step overshoot. Jacobi: all changes from the old
     // velocities, then applied.
-    auto& wp = state_.water;
-    auto& s = state_.soil;
-    const long nw = static_cast<long>(wp.n), ns = static_cast<long>(s.n);
-    auto& dw = water_drag_;
-    auto& ds = soil_drag_;
     if (!drag_stiffness_current_) drag_stiffness(tau);
-        // dv = -(1/m) sum K f(lambda) (v_self - v_other), the same expression for both phases
-#pragma omp parallel for schedule(dynamic, kChunk)
-    for (long a = 0; a < nw; ++a) {
-        const double xa = wp.x[a], ya = wp.y[a];
-        const auto acc = gather(soil_cells_.rows_around(grid_, xa, ya),
-                                DragImpulseEval{kernel_, s.x.data(), s.y.data(), ds.weight.data(),
-                                                ds.lambda.data(), ds.decay.data(), s.vx.data(),
-                                                s.vy.data(), xa, ya, dw.weight[a], dw.lambda[a],
-                                                dw.decay[a], wp.vx[a], wp.vy[a], tau});
-        dw.dvx[a] = -acc.total(0) / wp.mass[a];
-        dw.dvy[a] = -acc.total(1) / wp.mass[a];
-    }
-#pragma omp parallel for schedule(dynamic, kChunk)
-    for (long i = 0; i < ns; ++i) {
-        const double xi = s.x[i], yi = s.y[i];
-        const auto acc = gather(water_cells_.rows_around(grid_, xi, yi),
-                                DragImpulseEval{kernel_, wp.x.data(), wp.y.data(), dw.weight.data(),
-                                                dw.lambda.data(), dw.decay.data(), wp.vx.data(),
-                                                wp.vy.data(), xi, yi, ds.weight[i], ds.lambda[i],
-                                                ds.decay[i], s.vx[i], s.vy[i], tau});
-        ds.dvx[i] = -acc.total(0) / s.mass[i];
-        ds.dvy[i] = -acc.total(1) / s.mass[i];
-    }
-#pragma omp parallel for schedule(static)
-    for (long a = 0; a < nw; ++a) {
-        wp.vx[a] += dw.dvx[a];
-        wp.vy[a] += dw.dvy[a];
-    }
-#pragma omp parallel for schedule(static)
-    for (long i = 0; i < ns; ++i) {
-        s.vx[i] += ds.dvx[i];
-        s.vy[i] += ds.dvy[i];
-    }
+    const DragSide<WaterParticles> water{state_.water, water_drag_, water_cells_};
+    const DragSide<SoilParticles> soil{state_.soil, soil_drag_, soil_cells_};
+    impulses_from(kernel_, grid_, water, soil, tau);
+    impulses_from(kernel_, grid_, soil, water, tau);
+    apply_impulses(water);
+    apply_impulses(soil);
 }
 
 } // namespace mixsph

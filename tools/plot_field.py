@@ -13,6 +13,8 @@ import matplotlib
 
 matplotlib.use("Agg")
 import matplotlib.pyplot as plt  # noqa: E402
+
+from figure_common import save_atomically  # noqa: E402
 import numpy as np  # noqa: E402
 
 
@@ -69,9 +71,7 @@ def main(frame_path, name, out):
     ax.set_aspect("equal")
     ax.set_title("%s, t = %.3f s" % (os.path.basename(os.path.dirname(os.path.dirname(os.path.abspath(frame_path)))), t))
     fig.tight_layout()
-    tmp = out + ".tmp.png"
-    fig.savefig(tmp)
-    os.replace(tmp, out)  # never a half-written picture
+    save_atomically(fig, out)
 
 
 if __name__ == "__main__":

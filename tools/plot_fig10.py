@@ -10,16 +10,14 @@ and its H_i, L_i from its resolved config. A run that has not stopped is drawn h
 import argparse
 import json
 import os
-import subprocess
-import sys
 
 import matplotlib
 
 matplotlib.use("Agg")
 import matplotlib.pyplot as plt  # noqa: E402
 
-HERE = os.path.dirname(os.path.abspath(__file__))
-BIN = os.environ.get("MIXSPH_BIN", os.path.join(HERE, "..", "build", "mixsph"))
+from figure_common import mixsph_extract, save_atomically  # noqa: E402
+
 
 
 def column(run):
@@ -45,10 +43,7 @@ def main():
     for name, *runs in a.series:
         xs, ys, stopped = [], [], []
         for run in runs:
-            r = subprocess.run([BIN, "extract", "runout", run, "--json"], capture_output=True, text=True)
-            if r.returncode != 0:
-                sys.exit(r.stderr.strip() or "mixsph extract failed on " + run)
-            d = json.loads(r.stdout)
+            d = json.loads(mixsph_extract("runout", run, "--json"))
             L, H = column(run)
             xs.append(H / L)
             ys.append(d["slope"])
@@ -64,9 +59,7 @@ def main():
     ax.grid(alpha=0.3)
     ax.legend(title="filled: stopped", fontsize=8)
     fig.tight_layout()
-    tmp = a.out + ".tmp.png"
-    fig.savefig(tmp)
-    os.replace(tmp, a.out)
+    save_atomically(fig, a.out)
     print(a.out)
 
 

@@ -13,23 +13,18 @@ import argparse
 import csv
 import io
 import os
-import subprocess
-import sys
 
 import matplotlib
 
 matplotlib.use("Agg")
 import matplotlib.pyplot as plt  # noqa: E402
 
-HERE = os.path.dirname(os.path.abspath(__file__))
-BIN = os.environ.get("MIXSPH_BIN", os.path.join(HERE, "..", "build", "mixsph"))
+from figure_common import mixsph_extract, save_atomically  # noqa: E402
+
 
 
 def profile(run, t):
-    r = subprocess.run([BIN, "extract", "profile", run, "--time", str(t)], capture_output=True, text=True)
-    if r.returncode != 0:
-        sys.exit(r.stderr.strip() or "mixsph extract failed")
-    rows = list(csv.DictReader(io.StringIO(r.stdout)))
+    rows = list(csv.DictReader(io.StringIO(mixsph_extract("profile", run, "--time", str(t)))))
     return float(rows[0]["time"]), [float(x["x"]) for x in rows], [float(x["height"]) for x in rows]
 
 
@@ -82,9 +77,7 @@ def main():
     ax.legend(fontsize=7)
     ax.grid(alpha=0.3)
     fig.tight_layout()
-    tmp = a.out + ".tmp.png"
-    fig.savefig(tmp)
-    os.replace(tmp, a.out)
+    save_atomically(fig, a.out)
     print(a.out)
 
 

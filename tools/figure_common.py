@@ -1,0 +1,22 @@
+"""What the figure scripts share: the mixsph binary they ask for numbers, and saving a
+figure so that a crash never leaves a half-written PNG."""
+import os
+import subprocess
+import sys
+
+HERE = os.path.dirname(os.path.abspath(__file__))
+BIN = os.environ.get("MIXSPH_BIN", os.path.join(HERE, "..", "build", "mixsph"))
+
+
+def mixsph_extract(*args):
+    """stdout of `mixsph extract ARGS`; exits with its message when it fails."""
+    r = subprocess.run([BIN, "extract", *args], capture_output=True, text=True)
+    if r.returncode != 0:
+        sys.exit(r.stderr.strip() or "mixsph extract %s failed" % " ".join(args))
+    return r.stdout
+
+
+def save_atomically(fig, out):
+    tmp = out + ".tmp.png"
+    fig.savefig(tmp)
+    os.replace(tmp, out)
