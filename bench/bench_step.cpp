@@ -24,6 +24,20 @@ void report_per_particle(benchmark::State& state, double particles, double threa
     state.counters["threads"] = threads;
 }
 
+/// Builds the case, lets it run `warmup` steps, then times whole steps on `threads`
+/// threads; ns per particle-step counts the particles of every phase.
+void time_steps(benchmark::State& state, const SimulationParams& p, int warmup, int threads) {
+    omp_set_num_threads(threads);
+    Simulation sim(p, build_case(p), domain_grid(p));
+    sim.prepare();
+    for (int s = 0; s < warmup; ++s)
+        sim.step();
+    for (auto _ : state)
+        benchmark::DoNotOptimize(sim.step());
+    const auto& st = sim.state();
+    report_per_particle(state, static_cast<double>(st.water.n + st.soil.n), threads);
+}
+
 /// Martin & Moyce geometry (a x 2a column) with dx chosen for ~n water particles.
 SimulationParams dam_break(long n) {
     SimulationParams p;
@@ -39,26 +53,13 @@ SimulationParams dam_break(long n) {
 }
 
 void DamBreak(benchmark::State& state) {
-    const long n = state.range(0);
-    const int threads = static_cast<int>(state.range(1));
-    omp_set_num_threads(threads);
-    const SimulationParams p = dam_break(n);
-    Simulation sim(p, build_case(p), domain_grid(p));
-    sim.prepare();
-    for (int s = 0; s < 100; ++s)
-        sim.step(); // let the column start to move
-    for (auto _ : state) {
-        const StepHealth h = sim.step();
-        benchmark::DoNotOptimize(h);
-    }
-    const double particles = static_cast<double>(sim.state().water.n);
-    report_per_particle(state, particles, threads);
+    // 100 warm-up steps: the column starts to move
+    time_steps(state, dam_break(state.range(0)), 100, static_cast<int>(state.range(1)));
 }
 
 /// Dry soil column (Table 1 soil, theta = 25 deg), aspect ratio 0.8, ~n soil particles.
 void DryColumn(benchmark::State& state) {
     const long n = state.range(0);
-    omp_set_num_threads(static_cast<int>(state.range(1)));
     SimulationParams p;
     p.kind = CaseKind::ColumnCollapse;
     const double L = 0.06, H = 0.048;
@@ -66,14 +67,7 @@ void DryColumn(benchmark::State& state) {
     p.tank = {5 * L, 1.5 * H, 0.0};
     p.resolution.dx = std::sqrt(L * H / n);
     p.numerics.dt = 0.3 * p.h() / (p.soil.sound_speed + 1.0) * 0.99;
-    Simulation sim(p, build_case(p), domain_grid(p));
-    sim.prepare();
-    for (int s = 0; s < 100; ++s)
-        sim.step();
-    for (auto _ : state)
-        benchmark::DoNotOptimize(sim.step());
-    const double particles = static_cast<double>(sim.state().soil.n);
-    report_per_particle(state, particles, static_cast<double>(state.range(1)));
+    time_steps(state, p, 100, static_cast<int>(state.range(1)));
 }
 
 /// The paper's loose submerged collapse at its resolution (dx = 1.25 mm: 15,360 water
@@ -93,31 +87,15 @@ SimulationParams submerged_loose() {
 }
 
 void SubmergedLoose(benchmark::State& state) {
-    omp_set_num_threads(static_cast<int>(state.range(0)));
-    const SimulationParams p = submerged_loose();
-    Simulation sim(p, build_case(p), domain_grid(p));
-    sim.prepare();
-    for (int s = 0; s < 2000; ++s)
-        sim.step(); // 5 ms: the column is moving
-    for (auto _ : state)
-        benchmark::DoNotOptimize(sim.step());
-    const double particles = static_cast<double>(sim.state().soil.n + sim.state().water.n);
-    report_per_particle(state, particles, static_cast<double>(state.range(0)));
+    // 2000 warm-up steps (5 ms): the column is moving
+    time_steps(state, submerged_loose(), 2000, static_cast<int>(state.range(0)));
 }
 
 /// The same tank with water only (no column): the reference for the coupling's cost.
 void WaterTank(benchmark::State& state) {
-    omp_set_num_threads(static_cast<int>(state.range(0)));
     SimulationParams p = submerged_loose();
     p.kind = CaseKind::HydrostaticTank;
-    Simulation sim(p, build_case(p), domain_grid(p));
-    sim.prepare();
-    for (int s = 0; s < 2000; ++s)
-        sim.step();
-    for (auto _ : state)
-        benchmark::DoNotOptimize(sim.step());
-    const double particles = static_cast<double>(sim.state().water.n);
-    report_per_particle(state, particles, static_cast<double>(state.range(0)));
+    time_steps(state, p, 2000, static_cast<int>(state.range(0)));
 }
 
 } // namespace

@@ -61,12 +61,14 @@ Simulation::Simulation(const SimulationParams& params, SimulationState state, co
     sort_phase(grid_, w, wall_cells_, order_, permute_scratch_, permute_index_scratch_);
     wsc_.resize(state_.water.n);
     wlsc_.resize(w.n);
-    // a wall particle's volume is fixed (Adami et al. 2012); set here, not by the first
-    // wall pass, because the drag that opens a step reads it before any pass has run
-    std::fill(wlsc_.vol.begin(), wlsc_.vol.begin() + static_cast<long>(w.n),
-              params.wall_particle_volume());
     ssc_.resize(state_.soil.n);
     wssc_.resize(w.n);
+    // a wall particle's volume is fixed (Adami et al. 2012), for both phases' views of
+    // it; set here, not by the wall passes, because the drag that opens a step reads it
+    // before any pass of the step has run
+    for (auto* vol : {&wlsc_.vol, &wssc_.vol})
+        std::fill(vol->begin(), vol->begin() + static_cast<long>(w.n),
+                  params.wall_particle_volume());
     water_drag_.resize(state_.water.n);
     soil_drag_.resize(state_.soil.n);
     const CouplingParams& cp = params.coupling;

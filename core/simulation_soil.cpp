@@ -99,7 +99,6 @@ void Simulation::soil_wall_extrapolation() {
             vy = slip * acc.total(7) / sw;
         }
         wssc_.rho[k] = rho;
-        wssc_.vol[k] = params_.wall_particle_volume();
         wssc_.mass[k] = rho * wssc_.vol[k];
         wssc_.sxx[k] = sxx;
         wssc_.syy[k] = syy;
