@@ -46,6 +46,7 @@ add_subdirectory(core)
 add_subdirectory(io)
 add_subdirectory(tools/extract)
 add_subdirectory(runtime)
+add_subdirectory(jobs)
 
 if(MIXSPH_BUILD_BENCH)
   find_package(benchmark QUIET)

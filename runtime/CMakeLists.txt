@@ -5,6 +5,6 @@ target_include_directories(mixsph_runtime PUBLIC ${CMAKE_SOURCE_DIR} ${CMAKE_BIN
 target_link_libraries(mixsph_runtime PUBLIC mixsph_io mixsph_core spdlog::spdlog)
 
 add_executable(mixsph main.cpp)
-target_link_libraries(mixsph PRIVATE mixsph_runtime mixsph_tools CLI11::CLI11)
+target_link_libraries(mixsph PRIVATE mixsph_runtime mixsph_tools mixsph_jobs CLI11::CLI11)
 # the binary is build/mixsph (CLI.md), whatever the generator
 set_target_properties(mixsph PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR})

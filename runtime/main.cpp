@@ -3,6 +3,7 @@
 #include "io/case_config.hpp"
 #include "io/config_schema.hpp"
 #include "io/hdf5_handle.hpp"
+#include "jobs/jobs_command.hpp"
 #include "mixsph/build_info.hpp"
 #include "runtime/inspect.hpp"
 #include "runtime/runner.hpp"
@@ -96,6 +97,26 @@ int main(int argc, char** argv) {
     extract_cmd->add_option("--field", extract.field, "field: which field to draw");
     extract_cmd->add_option("--png", extract.png, "field: the PNG to write");
 
+    jobs::JobsOptions jobs_opt;
+    auto* jobs_cmd = app.add_subcommand(
+        "jobs", "campaigns of cases as a queue, locally or on SLURM (docs/jobs.md)");
+    jobs_cmd->add_option("action", jobs_opt.action, "run, status, slurm or worker")
+        ->required()
+        ->check(CLI::IsMember({"run", "status", "slurm", "worker"}));
+    jobs_cmd->add_option("manifest", jobs_opt.manifest, "campaign manifest (YAML)")->required();
+    jobs_cmd->add_option("--workers", jobs_opt.workers, "run: cases at once")
+        ->check(CLI::Range(1, 4096));
+    jobs_cmd->add_flag("--oversubscribe", jobs_opt.oversubscribe,
+                       "run: allow workers x threads above the number of cores");
+    jobs_cmd
+        ->add_option("--backoff", jobs_opt.backoff_seconds,
+                     "run: seconds before the first retry of a failed case (doubles)")
+        ->check(CLI::NonNegativeNumber);
+    jobs_cmd->add_option("--root", jobs_opt.root, "campaign root instead of the manifest's");
+    jobs_cmd->add_flag("--json", jobs_opt.json, "status: as JSON");
+    jobs_cmd->add_flag("--submit", jobs_opt.submit, "slurm: submit the script with sbatch");
+    jobs_cmd->add_option("--index", jobs_opt.index, "worker: the case to run (0-based)");
+
     try {
         app.parse(argc, argv);
     } catch (const CLI::CallForHelp& e) {
@@ -112,6 +133,7 @@ int main(int argc, char** argv) {
         if (*run_cmd) return runtime::run_command(run);
         if (*inspect_cmd) return runtime::inspect_command(inspect_path);
         if (*extract_cmd) return tools::extract_command(extract);
+        if (*jobs_cmd) return jobs::jobs_command(jobs_opt);
         if (*check_cmd) {
             if (reference) {
                 std::cout << io::config_reference_markdown();

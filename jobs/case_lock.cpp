@@ -1,0 +1,130 @@
+#include "jobs/case_lock.hpp"
+
+#include "io/atomic_file.hpp"
+
+#include <nlohmann/json.hpp>
+
+#include <cerrno>
+#include <chrono>
+#include <csignal>
+#include <fcntl.h>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+#include <stdexcept>
+#include <sys/file.h>
+#include <unistd.h>
+
+namespace fs = std::filesystem;
+
+namespace mixsph::jobs {
+
+std::string this_host() {
+    char b[256] = {};
+    ::gethostname(b, sizeof b - 1);
+    return b;
+}
+
+double epoch_seconds() {
+    using namespace std::chrono;
+    return duration<double>(system_clock::now().time_since_epoch()).count();
+}
+
+namespace {
+
+std::string lock_path(const std::string& case_dir) {
+    return (fs::path(case_dir) / "lock").string();
+}
+
+void write_lock(const std::string& case_dir, const LockInfo& l) {
+    const nlohmann::json j = {{"host", l.host},           {"pid", l.pid},
+                              {"child_pid", l.child_pid}, {"start", l.start},
+                              {"heartbeat", l.heartbeat}, {"holder", l.holder}};
+    io::write_file_atomically(lock_path(case_dir), j.dump(2) + "\n");
+}
+
+bool same_holder(const LockInfo& a, const LockInfo& b) {
+    return a.host == b.host && a.pid == b.pid && a.start == b.start;
+}
+
+bool pid_alive(long pid) {
+    return pid > 0 && (::kill(static_cast<pid_t>(pid), 0) == 0 || errno == EPERM);
+}
+
+} // namespace
+
+std::optional<LockInfo> read_lock(const std::string& case_dir) {
+    std::ifstream in(lock_path(case_dir));
+    if (!in) return std::nullopt;
+    std::ostringstream ss;
+    ss << in.rdbuf();
+    LockInfo l;
+    try {
+        const auto j = nlohmann::json::parse(ss.str());
+        l.host = j.at("host").get<std::string>();
+        l.pid = j.at("pid").get<long>();
+        l.child_pid = j.value("child_pid", 0L);
+        l.start = j.at("start").get<double>();
+        l.heartbeat = j.at("heartbeat").get<double>();
+        l.holder = j.value("holder", std::string());
+    } catch (const std::exception&) {
+        // unreadable (a torn write cannot happen: it is replaced atomically): treat as
+        // a lock with no live holder so the case is not blocked forever
+        l.host = "?";
+    }
+    return l;
+}
+
+bool lock_is_live(const LockInfo& l, double now, double stale_seconds) {
+    if (now - l.heartbeat > stale_seconds) return false;
+    if (l.host != this_host()) return true;
+    return pid_alive(l.pid) || pid_alive(l.child_pid);
+}
+
+QueueMutex::QueueMutex(const std::string& root) {
+    fs::create_directories(root);
+    const std::string p = (fs::path(root) / ".queue.lock").string();
+    fd_ = ::open(p.c_str(), O_RDWR | O_CREAT | O_CLOEXEC, 0644);
+    if (fd_ < 0) throw std::runtime_error("cannot open " + p + ": " + std::strerror(errno));
+    while (::flock(fd_, LOCK_EX) != 0)
+        if (errno != EINTR)
+            throw std::runtime_error("cannot lock " + p + ": " + std::strerror(errno));
+}
+
+QueueMutex::~QueueMutex() {
+    if (fd_ >= 0) ::close(fd_); // closing releases the flock
+}
+
+Claim claim_lock(const std::string& case_dir, const LockInfo& me, double stale_seconds) {
+    Claim c;
+    fs::create_directories(case_dir);
+    if (const auto held = read_lock(case_dir)) {
+        if (same_holder(*held, me)) {
+            c.won = true;
+            return c;
+        }
+        if (lock_is_live(*held, epoch_seconds(), stale_seconds)) {
+            c.holder = held;
+            return c;
+        }
+        c.previous = held;
+    }
+    write_lock(case_dir, me);
+    c.won = true;
+    return c;
+}
+
+bool refresh_lock(const std::string& case_dir, LockInfo& me) {
+    const auto held = read_lock(case_dir);
+    if (!held || !same_holder(*held, me)) return false;
+    me.heartbeat = epoch_seconds();
+    write_lock(case_dir, me);
+    return true;
+}
+
+void release_lock(const std::string& case_dir, const LockInfo& me) {
+    const auto held = read_lock(case_dir);
+    if (held && same_holder(*held, me)) fs::remove(lock_path(case_dir));
+}
+
+} // namespace mixsph::jobs

@@ -1,0 +1,109 @@
+#include "jobs/case_state.hpp"
+
+#include <nlohmann/json.hpp>
+
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+
+namespace fs = std::filesystem;
+
+namespace mixsph::jobs {
+
+std::string case_config_path(const ResolvedCase& c) {
+    return (fs::path(c.dir) / "case.yaml").string();
+}
+std::string case_run_dir(const ResolvedCase& c) {
+    return (fs::path(c.dir) / "run").string();
+}
+
+namespace {
+
+std::optional<nlohmann::json> read_json(const std::string& path) {
+    std::ifstream in(path);
+    if (!in) return std::nullopt;
+    std::ostringstream ss;
+    ss << in.rdbuf();
+    try {
+        return nlohmann::json::parse(ss.str());
+    } catch (const std::exception&) {
+        return std::nullopt;
+    }
+}
+
+double file_age(const std::string& path, double now) {
+    std::error_code ec;
+    const auto t = fs::last_write_time(path, ec);
+    if (ec) return -1;
+    // file_clock and system_clock share the epoch on libstdc++ only after conversion
+    const auto sys = std::chrono::time_point_cast<std::chrono::system_clock::duration>(
+        t - fs::file_time_type::clock::now() + std::chrono::system_clock::now());
+    return now - std::chrono::duration<double>(sys.time_since_epoch()).count();
+}
+
+std::optional<nlohmann::json> read_run_status(const ResolvedCase& c) {
+    return read_json((fs::path(case_run_dir(c)) / "status.json").string());
+}
+
+} // namespace
+
+std::string run_message(const ResolvedCase& c) {
+    const auto s = read_run_status(c);
+    return s ? s->value("message", std::string()) : std::string();
+}
+
+CaseView inspect_case(const ResolvedCase& c, double now) {
+    CaseView v;
+    v.end_time = c.end_time;
+    v.has_record = read_record(c.dir, v.record);
+    v.attempts = static_cast<int>(v.record.attempts.size());
+    std::string run_state, run_message;
+    if (const auto s = read_run_status(c)) {
+        v.time = s->value("time", 0.0);
+        v.restarts = s->value("restarts", 0L);
+        run_state = s->value("state", "");
+        run_message = s->value("message", "");
+        if ((*s)["eta_seconds"].is_number()) v.eta = (*s)["eta_seconds"].get<double>();
+        if ((*s)["last_checkpoint"].is_string())
+            v.checkpoint_age = file_age((*s)["last_checkpoint"].get<std::string>(), now);
+    }
+    v.lock = read_lock(c.dir);
+    const bool live = v.lock && lock_is_live(*v.lock, now, kStaleLockSeconds);
+    if (live) {
+        v.state = "running";
+        v.message =
+            "by " + v.lock->holder + ", pid " + std::to_string(v.lock->pid) + " on " + v.lock->host;
+        return v;
+    }
+    if (v.has_record && v.record.final_state == "done") {
+        v.state = "done";
+        v.eta = 0;
+        return v;
+    }
+    if (v.has_record && v.record.final_state == "failed") {
+        v.state = "failed";
+        v.eta = -1;
+        v.message = v.record.message;
+        return v;
+    }
+    v.eta = -1;
+    const bool died =
+        v.has_record && !v.record.attempts.empty() && v.record.attempts.back().end == 0;
+    if (v.lock || died) {
+        v.state = "lost";
+        v.message = v.lock ? "its runner (pid " + std::to_string(v.lock->pid) + " on " +
+                                 v.lock->host + ") is gone; the next runner takes it over"
+                           : "its runner died; the next runner resumes it";
+        return v;
+    }
+    if (run_state == "interrupted") {
+        v.state = "interrupted";
+        v.message = run_message;
+        return v;
+    }
+    v.state = "pending";
+    if (v.has_record && !v.record.message.empty()) v.message = v.record.message;
+    return v;
+}
+
+} // namespace mixsph::jobs

@@ -1,0 +1,37 @@
+#pragma once
+// What a case is doing, read from its directory alone (lock, job.json, run/status.json),
+// so `jobs status` works while runners run, after they died, and on another machine.
+#include "jobs/case_lock.hpp"
+#include "jobs/case_record.hpp"
+#include "jobs/manifest.hpp"
+
+#include <optional>
+#include <string>
+
+namespace mixsph::jobs {
+
+/// A case lock is stale when its heartbeat is older than this (heartbeats come every 5 s).
+inline constexpr double kStaleLockSeconds = 120;
+
+std::string case_config_path(const ResolvedCase& c); ///< CASE/case.yaml: what is run
+std::string case_run_dir(const ResolvedCase& c);     ///< CASE/run: the mixsph run directory
+
+/// The `message` of CASE/run/status.json (why a run failed, in the run's words).
+std::string run_message(const ResolvedCase& c);
+
+struct CaseView {
+    std::string state; ///< pending | running | done | failed | interrupted | lost
+    double time = 0, end_time = 0;
+    long restarts = 0;            ///< resumes from a checkpoint (run/status.json)
+    int attempts = 0;             ///< `mixsph run` processes started by the queue
+    double checkpoint_age = -1;   ///< s since the last checkpoint; < 0 none
+    double eta = -1;              ///< s; < 0 unknown
+    std::string message;          ///< failure reason, or what the case waits for
+    std::optional<LockInfo> lock; ///< who holds it (running) or held it (lost)
+    bool has_record = false;
+    CaseRecord record;
+};
+
+CaseView inspect_case(const ResolvedCase& c, double now);
+
+} // namespace mixsph::jobs

@@ -1,0 +1,96 @@
+#include "jobs/jobs_command.hpp"
+
+#include "io/atomic_file.hpp"
+#include "jobs/manifest.hpp"
+#include "jobs/queue_runner.hpp"
+#include "jobs/slurm_script.hpp"
+#include "jobs/status_report.hpp"
+
+#include <sys/stat.h>
+#include <unistd.h>
+
+#include <cstdio>
+#include <cstdlib>
+#include <filesystem>
+#include <iostream>
+
+namespace fs = std::filesystem;
+
+namespace mixsph::jobs {
+
+namespace {
+
+std::string slurm_holder() {
+    const char* job = std::getenv("SLURM_ARRAY_JOB_ID");
+    const char* task = std::getenv("SLURM_ARRAY_TASK_ID");
+    if (job && task) return std::string("slurm job ") + job + "_" + task;
+    if (const char* j = std::getenv("SLURM_JOB_ID")) return std::string("slurm job ") + j;
+    return "worker";
+}
+
+int slurm_command(const Manifest& m, const JobsOptions& opt) {
+    const SlurmScript s = make_slurm_script(m, mixsph_binary(), opt.root);
+    if (s.indices.empty()) {
+        std::cout << "nothing to submit: every case of " << m.campaign << " is done or failed\n";
+        return 0;
+    }
+    fs::create_directories(fs::path(s.path).parent_path());
+    io::write_file_atomically(s.path, s.text);
+    ::chmod(s.path.c_str(), 0755);
+    std::cout << s.path << ": " << s.indices.size() << " array task(s)\n";
+    if (!opt.submit) return 0;
+    const std::string cmd = "sbatch --parsable '" + s.path + "' 2>&1";
+    FILE* p = ::popen(cmd.c_str(), "r");
+    if (!p) {
+        std::cerr << "mixsph jobs slurm: cannot run sbatch\n";
+        return 2;
+    }
+    std::string out;
+    char buf[256];
+    while (std::fgets(buf, sizeof buf, p))
+        out += buf;
+    const int rc = ::pclose(p);
+    if (rc != 0) {
+        std::cerr << "mixsph jobs slurm: sbatch failed: " << out;
+        return 2;
+    }
+    std::cout << "submitted job " << out;
+    return 0;
+}
+
+} // namespace
+
+int jobs_command(const JobsOptions& opt) {
+    Manifest m;
+    try {
+        m = load_manifest(opt.manifest, opt.root);
+    } catch (const io::ConfigErrors& e) {
+        std::cerr << e.format() << "mixsph jobs: " << e.errors.size() << " error(s) in "
+                  << opt.manifest << "; nothing was run or changed\n";
+        return 2;
+    }
+    if (opt.action == "status") {
+        std::cout << (opt.json ? status_json(m) : status_table(m));
+        return 0;
+    }
+    if (opt.action == "slurm") return slurm_command(m, opt);
+    QueueOptions q;
+    q.backoff_seconds = opt.backoff_seconds;
+    if (opt.action == "worker") {
+        if (opt.index < 0 || opt.index >= static_cast<long>(m.cases.size())) {
+            std::cerr << "mixsph jobs worker: --index " << opt.index << " is not a case of "
+                      << opt.manifest << " (0.." << m.cases.size() - 1 << ")\n";
+            return 2;
+        }
+        q.only = {static_cast<std::size_t>(opt.index)};
+        q.holder = slurm_holder();
+        q.oversubscribe = true; // the scheduler gave this task its CPUs
+        q.wait_for_others = false;
+        return run_queue(m, q);
+    }
+    q.workers = opt.workers;
+    q.oversubscribe = opt.oversubscribe;
+    return run_queue(m, q);
+}
+
+} // namespace mixsph::jobs

@@ -1,0 +1,21 @@
+#pragma once
+// `mixsph jobs run|status|slurm|worker MANIFEST` (CLI.md, docs/jobs.md).
+#include <string>
+
+namespace mixsph::jobs {
+
+struct JobsOptions {
+    std::string action; ///< run | status | slurm | worker
+    std::string manifest;
+    std::string root; ///< overrides the manifest's root
+    int workers = 1;  ///< run: cases at once
+    bool oversubscribe = false;
+    double backoff_seconds = 10;
+    bool json = false;   ///< status
+    bool submit = false; ///< slurm: also sbatch the script
+    long index = -1;     ///< worker: which case
+};
+
+int jobs_command(const JobsOptions& opt);
+
+} // namespace mixsph::jobs

@@ -1,0 +1,417 @@
+#include "jobs/queue_runner.hpp"
+
+#include "io/atomic_file.hpp"
+#include "jobs/case_lock.hpp"
+#include "jobs/case_record.hpp"
+#include "jobs/case_state.hpp"
+#include "runtime/signals.hpp"
+
+#include <spdlog/sinks/basic_file_sink.h>
+#include <spdlog/sinks/stdout_color_sinks.h>
+#include <spdlog/spdlog.h>
+
+#include <algorithm>
+#include <cerrno>
+#include <csignal>
+#include <cstdlib>
+#include <fcntl.h>
+#include <filesystem>
+#include <fstream>
+#include <map>
+#include <set>
+#include <sys/prctl.h>
+#include <sys/wait.h>
+#include <thread>
+#include <unistd.h>
+
+namespace fs = std::filesystem;
+
+namespace mixsph::jobs {
+
+std::string mixsph_binary() {
+    char buf[4096];
+    const ssize_t n = ::readlink("/proc/self/exe", buf, sizeof buf - 1);
+    if (n <= 0) throw std::runtime_error("cannot find the mixsph binary (/proc/self/exe)");
+    return std::string(buf, static_cast<std::size_t>(n));
+}
+
+namespace {
+
+constexpr double kHeartbeatSeconds = 5;
+constexpr double kRescanSeconds = 2;
+constexpr int kMaxSelfStopsPerSession = 20; ///< a case that keeps stopping itself (--max-wall)
+
+/// The last few non-empty lines of a case's output: why it failed, in its own words.
+std::string tail_lines(const std::string& path, std::size_t count) {
+    std::ifstream in(path);
+    std::vector<std::string> lines;
+    for (std::string l; std::getline(in, l);)
+        if (!l.empty() && l.rfind("=== ", 0) != 0) lines.push_back(l);
+    std::string out;
+    for (std::size_t k = lines.size() > count ? lines.size() - count : 0; k < lines.size(); ++k)
+        out += (out.empty() ? "" : " | ") + lines[k];
+    return out;
+}
+
+struct Running {
+    std::size_t index = 0;
+    pid_t pid = 0;
+    LockInfo lock;
+    bool stop_sent = false; ///< the queue asked it to stop
+    bool lock_lost = false; ///< another runner took the case over: not ours to record
+};
+
+enum class StartResult { Started, Finished, Backoff, HeldByOther };
+
+class Queue {
+  public:
+    Queue(const Manifest& m, const QueueOptions& o) : m_(m), o_(o), exe_(mixsph_binary()) {
+        fs::create_directories(m.root);
+        auto console = std::make_shared<spdlog::sinks::stderr_color_sink_mt>();
+        auto file = std::make_shared<spdlog::sinks::basic_file_sink_mt>(
+            (fs::path(m.root) / "queue.log").string(), false);
+        log_ = std::make_shared<spdlog::logger>("queue", spdlog::sinks_init_list{console, file});
+        log_->set_pattern("[%Y-%m-%d %H:%M:%S] [%l] %v");
+        log_->flush_on(spdlog::level::info);
+        if (o.only.empty())
+            for (std::size_t i = 0; i < m.cases.size(); ++i)
+                todo_.push_back(i);
+        else
+            todo_ = o.only;
+    }
+
+    int run() {
+        runtime::install_stop_signal_handlers();
+        log_->info("campaign {}: {} case(s) in {}, {} worker(s), pid {} on {}", m_.campaign,
+                   todo_.size(), m_.root, o_.workers, ::getpid(), this_host());
+        for (const auto& d : m_.duplicates)
+            log_->warn("{}", d);
+        double last_scan = -1e300, last_beat = epoch_seconds();
+        bool stopping = false, escalated = false, held_elsewhere = false;
+        while (true) {
+            const bool freed = reap(stopping);
+            const double now = epoch_seconds();
+            if (!stopping && runtime::stop_requested()) {
+                stopping = true;
+                // the same signal goes on (SLURM's USR1 shows as USR1 in the case's log)
+                const int sig = runtime::stop_requested();
+                log_->warn("signal {}: asking {} running case(s) to checkpoint and stop", sig,
+                           running_.size());
+                for (auto& r : running_)
+                    signal_case(r, sig);
+            }
+            if (stopping) {
+                if (!escalated && runtime::interrupt_count() >= 2) {
+                    escalated = true; // a second Ctrl-C: the cases stop without a new checkpoint
+                    for (auto& r : running_)
+                        for (int k = 0; k < 2; ++k)
+                            ::kill(r.pid, SIGINT);
+                }
+                if (running_.empty()) break;
+                pause_briefly();
+                continue;
+            }
+            if (now - last_beat >= kHeartbeatSeconds) {
+                heartbeat();
+                last_beat = now;
+            }
+            if (freed || now - last_scan >= kRescanSeconds) {
+                last_scan = now;
+                held_elsewhere = false;
+                bool remaining = false;
+                for (const std::size_t i : todo_) {
+                    if (finished_.count(i) || is_running(i)) continue;
+                    if (static_cast<int>(running_.size()) >= o_.workers) {
+                        remaining = true;
+                        break;
+                    }
+                    switch (try_start(i)) {
+                    case StartResult::Finished:
+                        finished_.insert(i);
+                        break;
+                    case StartResult::HeldByOther:
+                        held_elsewhere = true;
+                        remaining = true;
+                        break;
+                    case StartResult::Backoff:
+                    case StartResult::Started:
+                        remaining = true;
+                        break;
+                    }
+                }
+                if (running_.empty() &&
+                    (!remaining || (held_elsewhere && !o_.wait_for_others && only_others_remain())))
+                    break;
+            }
+            pause_briefly();
+        }
+        return summary(stopping, held_elsewhere);
+    }
+
+  private:
+    bool is_running(std::size_t i) const {
+        return std::any_of(running_.begin(), running_.end(),
+                           [&](const Running& r) { return r.index == i; });
+    }
+
+    bool only_others_remain() const {
+        const double now = epoch_seconds();
+        for (const std::size_t i : todo_) {
+            if (finished_.count(i)) continue;
+            const auto l = read_lock(m_.cases[i].dir);
+            if (!l || !lock_is_live(*l, now, kStaleLockSeconds)) return false;
+        }
+        return true;
+    }
+
+    static void pause_briefly() {
+        // a signal cuts the sleep short; the loop looks at the flag right after
+        ::usleep(200000);
+    }
+
+    void signal_case(Running& r, int sig) {
+        r.stop_sent = true;
+        ::kill(r.pid, sig);
+    }
+
+    StartResult try_start(std::size_t i) {
+        const ResolvedCase& c = m_.cases[i];
+        QueueMutex mutex(m_.root);
+        CaseRecord rec;
+        if (!read_record(c.dir, rec)) rec = new_record(m_, c);
+        if (!rec.final_state.empty()) return StartResult::Finished;
+        const double now = epoch_seconds();
+        if (rec.not_before > now) return StartResult::Backoff;
+        if (self_stops_[i] >= kMaxSelfStopsPerSession) return StartResult::Finished;
+        LockInfo me{this_host(), static_cast<long>(::getpid()), 0, now, now, o_.holder};
+        const Claim claim = claim_lock(c.dir, me, kStaleLockSeconds);
+        if (!claim.won) {
+            if (!reported_holder_.count(i)) {
+                log_->info("case {}: run by {} (pid {} on {}); not starting it here", c.spec.name,
+                           claim.holder->holder, claim.holder->pid, claim.holder->host);
+                reported_holder_.insert(i);
+            }
+            return StartResult::HeldByOther;
+        }
+        if (claim.previous)
+            log_->warn("case {}: took over the lock of {} (pid {} on {}, heartbeat {:.0f} s ago): "
+                       "its holder is gone",
+                       c.spec.name, claim.previous->holder, claim.previous->pid,
+                       claim.previous->host, now - claim.previous->heartbeat);
+        if (!rec.attempts.empty() && rec.attempts.back().end == 0 &&
+            rec.attempts.back().outcome.empty())
+            rec.attempts.back().outcome = "lost";
+        if (!fs::exists(case_config_path(c)))
+            io::write_file_atomically(case_config_path(c), c.config_yaml);
+        Attempt a;
+        a.host = me.host;
+        a.holder = o_.holder;
+        a.start = now;
+        if (const char* rc = std::getenv("SLURM_RESTART_COUNT")) a.slurm_restart_count = rc;
+        rec.attempts.push_back(a);
+        Running r;
+        r.index = i;
+        r.lock = me;
+        r.pid = spawn(c, static_cast<int>(rec.attempts.size()));
+        rec.attempts.back().pid = r.pid;
+        rec.message.clear();
+        write_record(c.dir, rec);
+        r.lock.child_pid = r.pid;
+        refresh_lock(c.dir, r.lock);
+        log_->info("case {}: started (attempt {}, pid {}, {} thread(s)) in {}", c.spec.name,
+                   rec.attempts.size(), r.pid, c.spec.policy.threads, c.dir);
+        running_.push_back(r);
+        return StartResult::Started;
+    }
+
+    pid_t spawn(const ResolvedCase& c, int attempt) {
+        const std::string out = (fs::path(c.dir) / "output.txt").string();
+        {
+            std::ofstream o(out, std::ios::app);
+            o << "=== attempt " << attempt << " on " << this_host() << " by " << o_.holder << " at "
+              << static_cast<long>(epoch_seconds()) << " ===\n";
+        }
+        const std::string threads = std::to_string(c.spec.policy.threads);
+        const std::string config = case_config_path(c), run_dir = case_run_dir(c);
+        std::vector<const char*> argv = {"mixsph",        "run",       config.c_str(),  "--out",
+                                         run_dir.c_str(), "--threads", threads.c_str(), nullptr};
+        const pid_t parent = ::getpid();
+        const pid_t pid = ::fork();
+        if (pid < 0) throw std::runtime_error(std::string("fork: ") + std::strerror(errno));
+        if (pid == 0) {
+            // its own process group: a Ctrl-C in the runner's terminal reaches the runner,
+            // which stops the cases itself; and if the runner dies, the case is told to stop
+            ::setpgid(0, 0);
+            ::prctl(PR_SET_PDEATHSIG, SIGTERM);
+            if (::getppid() != parent) ::_exit(3);
+            const int fd = ::open(out.c_str(), O_WRONLY | O_CREAT | O_APPEND, 0644);
+            if (fd >= 0) {
+                ::dup2(fd, 1);
+                ::dup2(fd, 2);
+                ::close(fd);
+            }
+            struct sigaction dfl {};
+            dfl.sa_handler = SIG_DFL;
+            for (int s : {SIGINT, SIGTERM, SIGUSR1})
+                ::sigaction(s, &dfl, nullptr);
+            ::execv(exe_.c_str(), const_cast<char* const*>(argv.data()));
+            ::_exit(127);
+        }
+        return pid;
+    }
+
+    /// Collects every case process that ended. True if a slot was freed.
+    bool reap(bool stopping) {
+        bool any = false;
+        for (auto it = running_.begin(); it != running_.end();) {
+            int status = 0;
+            const pid_t p = ::waitpid(it->pid, &status, WNOHANG);
+            if (p == it->pid) {
+                finish(*it, status, stopping);
+                it = running_.erase(it);
+                any = true;
+            } else {
+                ++it;
+            }
+        }
+        return any;
+    }
+
+    double backoff(int n) const {
+        return std::min(600.0, o_.backoff_seconds * static_cast<double>(1 << std::min(n - 1, 16)));
+    }
+
+    void finish(const Running& r, int status, bool stopping) {
+        const ResolvedCase& c = m_.cases[r.index];
+        if (r.lock_lost) {
+            log_->warn("case {}: our process ended after another runner took the case over",
+                       c.spec.name);
+            return;
+        }
+        QueueMutex mutex(m_.root);
+        CaseRecord rec;
+        if (!read_record(c.dir, rec)) rec = new_record(m_, c);
+        const double now = epoch_seconds();
+        const Outcome outcome = classify_exit(status, r.stop_sent);
+        if (!rec.attempts.empty()) {
+            Attempt& a = rec.attempts.back();
+            a.end = now;
+            a.exit_code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+            a.signal = WIFSIGNALED(status) ? WTERMSIG(status) : 0;
+            a.outcome = outcome_name(outcome);
+        }
+        const CasePolicy& p = c.spec.policy;
+        const std::string out = (fs::path(c.dir) / "output.txt").string();
+        auto retry_or_fail = [&](const std::string& what, bool allowed) {
+            if (allowed && rec.retries_used < p.retries) {
+                ++rec.retries_used;
+                const double wait = backoff(rec.retries_used);
+                rec.not_before = now + wait;
+                rec.message = what + "; retry " + std::to_string(rec.retries_used) + " of " +
+                              std::to_string(p.retries) + " in " + std::to_string(int(wait)) + " s";
+                log_->warn("case {}: {}", c.spec.name, rec.message);
+            } else {
+                rec.final_state = "failed";
+                rec.message = what;
+                log_->error("case {}: failed: {}", c.spec.name, what);
+            }
+        };
+        switch (outcome) {
+        case Outcome::Done:
+            rec.final_state = "done";
+            rec.message.clear();
+            log_->info("case {}: done", c.spec.name);
+            break;
+        case Outcome::BadInput:
+            rec.final_state = "failed";
+            rec.message = "bad input (not retried): " + tail_lines(out, 3);
+            log_->error("case {}: {}", c.spec.name, rec.message);
+            break;
+        case Outcome::PhysicsFailure:
+            retry_or_fail("physics failure (exit 4): " + run_message(c), p.retry_physics);
+            break;
+        case Outcome::Interrupted:
+            rec.message = "interrupted: resumes from its last checkpoint";
+            if (!stopping) ++self_stops_[r.index];
+            log_->info("case {}: stopped after a checkpoint", c.spec.name);
+            break;
+        case Outcome::InternalError:
+            retry_or_fail("internal error (" +
+                              (WIFSIGNALED(status)
+                                   ? "signal " + std::to_string(WTERMSIG(status))
+                                   : "exit " + std::to_string(WEXITSTATUS(status))) +
+                              "): " + tail_lines(out, 2),
+                          true);
+            break;
+        case Outcome::Killed:
+            retry_or_fail("killed by signal " + std::to_string(WTERMSIG(status)) +
+                              " from outside the queue; resumes from its last checkpoint",
+                          true);
+            break;
+        }
+        write_record(c.dir, rec);
+        release_lock(c.dir, r.lock);
+        if (!rec.final_state.empty()) finished_.insert(r.index);
+    }
+
+    void heartbeat() {
+        for (auto& r : running_) {
+            if (r.lock_lost) continue;
+            if (!refresh_lock(m_.cases[r.index].dir, r.lock)) {
+                log_->error("case {}: another runner took over its lock; stopping our process",
+                            m_.cases[r.index].spec.name);
+                r.lock_lost = true;
+                signal_case(r, SIGTERM);
+            }
+        }
+    }
+
+    int summary(bool stopping, bool held_elsewhere) {
+        const double now = epoch_seconds();
+        int done = 0, failed = 0, other = 0;
+        for (const std::size_t i : todo_) {
+            const std::string s = inspect_case(m_.cases[i], now).state;
+            done += s == "done";
+            failed += s == "failed";
+            other += s != "done" && s != "failed";
+        }
+        log_->info("campaign {}: {} done, {} failed, {} not finished{}", m_.campaign, done, failed,
+                   other,
+                   stopping         ? " (stopped: run the same command to resume)"
+                   : held_elsewhere ? " (run by another runner)"
+                                    : "");
+        if (stopping) return 3;
+        if (failed > 0) return 4;
+        return other > 0 && !held_elsewhere ? 3 : 0;
+    }
+
+    const Manifest& m_;
+    QueueOptions o_;
+    std::string exe_;
+    std::shared_ptr<spdlog::logger> log_;
+    std::vector<std::size_t> todo_;
+    std::vector<Running> running_;
+    std::set<std::size_t> finished_, reported_holder_;
+    std::map<std::size_t, int> self_stops_;
+};
+
+} // namespace
+
+int run_queue(const Manifest& m, const QueueOptions& opt) {
+    const unsigned cores = std::max(1u, std::thread::hardware_concurrency());
+    int threads = 1;
+    for (const auto& c : m.cases)
+        threads = std::max(threads, c.spec.policy.threads);
+    const int workers = std::max(1, opt.workers);
+    if (!opt.oversubscribe && static_cast<unsigned>(workers * threads) > cores) {
+        std::fprintf(stderr,
+                     "mixsph jobs: %d worker(s) x %d thread(s) = %d > %u cores; lower --workers "
+                     "or the cases' threads, or pass --oversubscribe\n",
+                     workers, threads, workers * threads, cores);
+        return 2;
+    }
+    Queue q(m, opt);
+    return q.run();
+}
+
+} // namespace mixsph::jobs

@@ -1,0 +1,87 @@
+#include "jobs/slurm_script.hpp"
+
+#include "jobs/case_lock.hpp"
+#include "jobs/case_state.hpp"
+
+#include <algorithm>
+#include <filesystem>
+
+namespace fs = std::filesystem;
+
+namespace mixsph::jobs {
+
+namespace {
+
+/// Single-quoted for bash.
+std::string quoted(const std::string& s) {
+    std::string q = "'";
+    for (const char c : s)
+        q += c == '\'' ? std::string("'\\''") : std::string(1, c);
+    return q + "'";
+}
+
+std::string index_list(const std::vector<std::size_t>& idx) {
+    std::string s;
+    for (const auto i : idx)
+        s += (s.empty() ? "" : ",") + std::to_string(i);
+    return s;
+}
+
+} // namespace
+
+SlurmScript make_slurm_script(const Manifest& m, const std::string& binary,
+                              const std::string& root_override) {
+    SlurmScript out;
+    const double now = epoch_seconds();
+    int threads = 1;
+    for (std::size_t i = 0; i < m.cases.size(); ++i) {
+        const std::string s = inspect_case(m.cases[i], now).state;
+        if (s == "done" || s == "failed") continue;
+        out.indices.push_back(i);
+        threads = std::max(threads, m.cases[i].spec.policy.threads);
+    }
+    const fs::path dir = fs::path(m.root) / "slurm";
+    out.path = (dir / (m.campaign + ".sbatch")).string();
+    const std::string manifest = fs::absolute(m.path).string();
+    std::string worker =
+        quoted(binary) + " jobs worker " + quoted(manifest) + " --index \"$SLURM_ARRAY_TASK_ID\"";
+    if (!root_override.empty()) worker += " --root " + quoted(fs::absolute(root_override).string());
+    std::string t;
+    t += "#!/bin/bash\n";
+    t += "# Written by `mixsph jobs slurm` for campaign " + m.campaign + " (manifest sha256 " +
+         m.sha256.substr(0, 12) + "). One array task per unfinished case.\n";
+    t += "#SBATCH --job-name=" + m.campaign + "\n";
+    t += "#SBATCH --array=" + index_list(out.indices) + "%" + std::to_string(m.slurm.throttle) +
+         "\n";
+    t += "#SBATCH --ntasks=1\n";
+    t += "#SBATCH --cpus-per-task=" + std::to_string(threads) + "\n";
+    t += "#SBATCH --time=" + std::to_string(m.slurm.time_minutes) + "\n";
+    t += "#SBATCH --signal=B:USR1@" + std::to_string(m.slurm.signal_seconds) + "\n";
+    t += "#SBATCH --requeue\n";
+    t += "#SBATCH --open-mode=append\n";
+    t += "#SBATCH --output=" + (dir / "%A_%a.out").string() + "\n";
+    if (!m.slurm.partition.empty()) t += "#SBATCH --partition=" + m.slurm.partition + "\n";
+    t += R"SH(
+echo "task ${SLURM_ARRAY_TASK_ID} of job ${SLURM_ARRAY_JOB_ID} (job ${SLURM_JOB_ID}), restart ${SLURM_RESTART_COUNT:-0}, on $(hostname) at $(date -Is)"
+# The worker runs in the background so this shell can take SLURM's signal and pass it on.
+)SH";
+    t += worker + " &\n";
+    t += R"SH(child=$!
+trap 'echo "forwarding USR1 (time limit near)"; kill -USR1 "$child" 2>/dev/null' USR1
+trap 'kill -TERM "$child" 2>/dev/null' TERM
+while kill -0 "$child" 2>/dev/null; do wait "$child"; done
+wait "$child"
+rc=$?
+echo "worker exit ${rc} at $(date -Is)"
+if [ "$rc" -eq 3 ]; then
+    # stopped after a checkpoint (time limit): run again and resume from it
+    echo "requeueing ${SLURM_JOB_ID}"
+    scontrol requeue "${SLURM_JOB_ID}"
+fi
+exit "$rc"
+)SH";
+    out.text = t;
+    return out;
+}
+
+} // namespace mixsph::jobs
