@@ -48,7 +48,17 @@ bool same_holder(const LockInfo& a, const LockInfo& b) {
 }
 
 bool pid_alive(long pid) {
-    return pid > 0 && (::kill(static_cast<pid_t>(pid), 0) == 0 || errno == EPERM);
+    if (pid <= 0) return false;
+    // a zombie is dead: where nothing reaps orphans (containers), kill(pid, 0) still succeeds
+    std::ifstream stat("/proc/" + std::to_string(pid) + "/stat");
+    if (stat) {
+        std::string line;
+        std::getline(stat, line);
+        const auto close = line.rfind(')');
+        return close != std::string::npos && close + 2 < line.size() && line[close + 2] != 'Z' &&
+               line[close + 2] != 'X';
+    }
+    return ::kill(static_cast<pid_t>(pid), 0) == 0 || errno == EPERM;
 }
 
 } // namespace

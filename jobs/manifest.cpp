@@ -353,7 +353,7 @@ Manifest load_manifest(const std::string& path, const std::string& root_override
             r.errors.push_back(
                 {s.override_where.empty() ? SourceLocation{path, 1, 1} : s.override_where.back(),
                  "name", "two cases are named '" + s.name + "'"});
-    if (!r.errors.empty() || m.base_path.empty()) {
+    if (m.base_path.empty() || !fs::is_regular_file(m.base_path)) {
         io::sort_errors(r.errors);
         throw io::ConfigErrors(r.errors);
     }

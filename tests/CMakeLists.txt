@@ -40,3 +40,8 @@ add_test(NAME system.extract COMMAND /usr/bin/python3 -m unittest -v test_extrac
          WORKING_DIRECTORY ${CMAKE_CURRENT_SOURCE_DIR}/system)
 set_tests_properties(system.extract PROPERTIES LABELS system TIMEOUT 900
   ENVIRONMENT "MIXSPH_BIN=$<TARGET_FILE:mixsph>;MIXSPH_SOURCE_DIR=${CMAKE_SOURCE_DIR}")
+
+add_test(NAME system.jobs COMMAND /usr/bin/python3 -m unittest -v test_jobs
+         WORKING_DIRECTORY ${CMAKE_CURRENT_SOURCE_DIR}/system)
+set_tests_properties(system.jobs PROPERTIES LABELS system TIMEOUT 900
+  ENVIRONMENT "MIXSPH_BIN=$<TARGET_FILE:mixsph>;MIXSPH_SOURCE_DIR=${CMAKE_SOURCE_DIR}")

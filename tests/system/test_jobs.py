@@ -1,0 +1,237 @@
+"""The campaign queue as users meet it (issue 6): a strict manifest, cases run W at a
+time, SIGTERM and kill -9 of the runner with exact resume, two runners on one manifest,
+stale locks, failures classified, and `jobs status` for people and scripts."""
+import glob
+import json
+import os
+import shutil
+import signal
+import socket
+import subprocess
+import tempfile
+import time
+import unittest
+
+import numpy as np
+import h5py
+
+from support import BIN, SRC, slurp, spit
+
+DAM = os.path.join(SRC, "configs", "dam_break.yaml")
+# ~800 water particles; 0.16 s is 4000 steps, about 2 s a case on one thread
+SMALL = {"resolution.dx": 0.0028575, "numerics.dt": 4e-5, "time.end": 0.16, "output.every": 0.02,
+         "checkpoint.every": 0.02}
+
+
+def manifest_text(cases="", sweep="", defaults_extra="", end=None, root="camp"):
+    s = dict(SMALL)
+    if end is not None:
+        s["time.end"] = end
+    sets = ", ".join("%s: %r" % kv for kv in s.items())
+    return ("campaign: test\nroot: %s\nbase: %s\ndefaults:\n  set: {%s}\n  threads: 1\n  retries: 1\n%s"
+            "%s%s" % (root, DAM, sets, defaults_extra, cases, sweep))
+
+
+THREE = "sweep:\n  water.viscosity: [0.001, 0.002, 0.004]\n"
+
+
+def jobs(*args, timeout=600):
+    return subprocess.run([BIN, "jobs", *args], capture_output=True, text=True, timeout=timeout)
+
+
+def status(manifest):
+    r = jobs("status", manifest, "--json")
+    assert r.returncode == 0, r.stderr
+    return json.loads(r.stdout)
+
+
+def wait_until(pred, timeout=120, what="condition"):
+    deadline = time.time() + timeout
+    while time.time() < deadline:
+        if pred():
+            return
+        time.sleep(0.1)
+    raise AssertionError("timed out waiting for " + what)
+
+
+def frame_bytes(run_dir):
+    out = {}
+    for f in sorted(glob.glob(os.path.join(run_dir, "frames", "frame_*.h5"))):
+        with h5py.File(f, "r") as h:
+            out[os.path.basename(f)] = {k: h["water"][k][...].tobytes() for k in h["water"]}
+    return out
+
+
+class Jobs(unittest.TestCase):
+    def setUp(self):
+        self.tmp = tempfile.mkdtemp()
+        self.manifest = os.path.join(self.tmp, "campaign.yaml")
+
+    def tearDown(self):
+        shutil.rmtree(self.tmp)
+
+    def write(self, text):
+        spit(self.manifest, text)
+
+    def start_runner(self, *extra):
+        return subprocess.Popen([BIN, "jobs", "run", self.manifest, *extra], stdout=subprocess.DEVNULL,
+                                stderr=subprocess.PIPE, text=True)
+
+    def assertMatchesStraightRun(self, case):
+        """A case's frames equal those of one uninterrupted run of its resolved config."""
+        ref = os.path.join(self.tmp, "straight_" + case["name"])
+        r = subprocess.run([BIN, "run", os.path.join(case["dir"], "case.yaml"), "--out", ref, "--threads", "1"],
+                           capture_output=True, text=True, timeout=300)
+        self.assertEqual(r.returncode, 0, r.stderr)
+        a, b = frame_bytes(os.path.join(case["dir"], "run")), frame_bytes(ref)
+        self.assertEqual(sorted(a), sorted(b))
+        for f in b:
+            self.assertEqual(a[f], b[f], "%s: frame %s differs from the straight run" % (case["name"], f))
+
+    def test_bad_manifest_lists_every_error_and_writes_nothing(self):
+        self.write("campaign: test\nroot: camp\nbase: %s\nworkers: 3\n"
+                   "cases:\n  - name: ../evil\n    set: {water.viscosity: 1}\n"
+                   "  - name: ok\n    set: {water.viscosity: -1, water.visc: 2}\n"
+                   "zip:\n  water.viscosity: [0.001, 0.002]\n  water.density: [1000]\n" % DAM)
+        r = jobs("run", self.manifest)
+        self.assertEqual(r.returncode, 2, r.stderr)
+        m = self.manifest
+        self.assertIn(m + ":4:1: workers: unknown key", r.stderr)
+        self.assertIn(m + ":6:11: cases[0].name: '../evil' is not a safe name", r.stderr)
+        self.assertIn(m + ":9:32: cases[1].set.water.visc: unknown config key", r.stderr)
+        self.assertIn(m + ":9:28: water.viscosity: case ok: value -1 out of range", r.stderr)
+        self.assertIn(m + ":12:18: zip.water.density: has 1 values", r.stderr)
+        self.assertFalse(os.path.exists(os.path.join(self.tmp, "camp")))
+        # a value the config schema refuses points at the manifest line that set it
+        self.write(manifest_text(cases="cases:\n  - name: ok\n    set: {water.viscosity: -1}\n"))
+        r = jobs("run", self.manifest)
+        self.assertEqual(r.returncode, 2)
+        self.assertIn(m + ":10:28: water.viscosity: case ok: value -1 out of range", r.stderr)
+        for root in ("/tmp/elsewhere", "../up", "a/../../b"):
+            self.write(manifest_text(sweep=THREE, root=root))
+            r = jobs("status", self.manifest)
+            self.assertEqual(r.returncode, 2, root)
+            self.assertIn(m + ":2:7: root:", r.stderr)
+        self.assertFalse(os.path.exists(os.path.join(self.tmp, "camp")))
+
+    def test_ids_are_stable_names_readable_duplicates_run_once(self):
+        self.write(manifest_text(cases="cases:\n  - name: same_as_sweep\n    set: {water.viscosity: 0.002}\n",
+                                 sweep=THREE))
+        a, b = status(self.manifest), status(self.manifest)
+        self.assertEqual([c["id"] for c in a["cases"]], [c["id"] for c in b["cases"]])
+        self.assertEqual([c["name"] for c in a["cases"]], ["same_as_sweep", "viscosity_0.001", "viscosity_0.004"])
+        for c in a["cases"]:
+            self.assertEqual(os.path.basename(c["dir"]), c["name"] + "-" + c["id"][:8])
+            self.assertEqual(c["state"], "pending")
+        self.assertEqual(len(a["duplicates"]), 1)
+        self.assertIn("viscosity_0.002 resolves to the same config as case same_as_sweep", a["duplicates"][0])
+        over = str((os.cpu_count() or 1) + 1)  # more workers x threads than cores is refused
+        self.assertEqual(jobs("run", self.manifest, "--workers", over).returncode, 2)
+
+    def test_sigterm_then_kill_9_of_the_runner_resume_exactly(self):
+        self.write(manifest_text(sweep=THREE, end=0.4))
+        p = self.start_runner("--workers", "2")
+        wait_until(lambda: sum(c["state"] == "running" and c["time"] > 0.05 for c in status(self.manifest)["cases"]) == 2,
+                   what="two cases running")
+        p.send_signal(signal.SIGTERM)
+        _, err = p.communicate(timeout=120)
+        self.assertEqual(p.returncode, 3, err)
+        states = [c["state"] for c in status(self.manifest)["cases"]]
+        self.assertEqual(sorted(states), ["interrupted", "interrupted", "pending"], err)
+        # kill -9: the runner cannot tell anyone; its cases see it die and stop after a checkpoint
+        p = self.start_runner("--workers", "2")
+        wait_until(lambda: any(c["state"] == "running" and c["restarts"] >= 1
+                               for c in status(self.manifest)["cases"]), what="a resumed case")
+        time.sleep(1.0)
+        p.kill()
+        p.communicate()
+        wait_until(lambda: not subprocess.run(["pgrep", "-f", "run.*" + self.tmp], capture_output=True).stdout,
+                   what="the cases to stop")
+        self.assertIn("lost", [c["state"] for c in status(self.manifest)["cases"]])
+        r = jobs("run", self.manifest, "--workers", "2")
+        self.assertEqual(r.returncode, 0, r.stderr)
+        self.assertIn("took over the lock", r.stderr)
+        final = status(self.manifest)["cases"]
+        self.assertEqual([c["state"] for c in final], ["done"] * 3)
+        self.assertGreaterEqual(max(c["restarts"] for c in final), 2)
+        for c in final:
+            self.assertMatchesStraightRun(c)
+        # finished cases are never run again
+        attempts = [c["attempts"] for c in final]
+        self.assertEqual(jobs("run", self.manifest).returncode, 0)
+        self.assertEqual([c["attempts"] for c in status(self.manifest)["cases"]], attempts)
+        rec = json.loads(slurp(os.path.join(final[0]["dir"], "job.json")))
+        for key in ("manifest_path", "manifest_sha256", "config_sha256", "version", "git_revision"):
+            self.assertTrue(rec[key], key)
+        self.assertTrue(all(a["host"] and a["start"] > 0 for a in rec["attempts"]))
+
+    def test_two_runners_never_run_a_case_twice(self):
+        self.write(manifest_text(sweep="sweep:\n  water.viscosity: [0.001, 0.002, 0.003, 0.004]\n"))
+        a, b = self.start_runner(), self.start_runner()
+        _, ea = a.communicate(timeout=300)
+        _, eb = b.communicate(timeout=300)
+        self.assertEqual((a.returncode, b.returncode), (0, 0), ea + eb)
+        cases = status(self.manifest)["cases"]
+        self.assertEqual([c["state"] for c in cases], ["done"] * 4)
+        self.assertEqual([c["attempts"] for c in cases], [1] * 4, ea + eb)
+        holders = {json.loads(slurp(os.path.join(c["dir"], "job.json")))["attempts"][0]["pid"] for c in cases}
+        self.assertEqual(len(holders), 4)
+
+    def test_stale_and_dead_locks_are_taken_over_a_live_one_is_not(self):
+        self.write(manifest_text(sweep=THREE))
+        cases = status(self.manifest)["cases"]
+        now = time.time()
+        p = subprocess.Popen(["true"])  # its PID is free once it exited
+        p.wait()
+        locks = [{"host": socket.gethostname(), "pid": p.pid, "child_pid": 0, "start": now - 50, "heartbeat": now - 1,
+                  "holder": "local runner"},
+                 {"host": "other-node", "pid": 1, "child_pid": 0, "start": now - 900, "heartbeat": now - 600,
+                  "holder": "slurm job 7_1"},
+                 {"host": "other-node", "pid": 1, "child_pid": 0, "start": now, "heartbeat": now + 3600,
+                  "holder": "slurm job 7_2"}]
+        for c, lock in zip(cases, locks):
+            os.makedirs(c["dir"])
+            spit(os.path.join(c["dir"], "lock"), json.dumps(lock))
+        st = [c["state"] for c in status(self.manifest)["cases"]]
+        self.assertEqual(st, ["lost", "lost", "running"])
+        r = jobs("worker", self.manifest, "--index", "2")  # the live holder keeps its case
+        self.assertEqual(r.returncode, 0, r.stderr)
+        self.assertIn("run by slurm job 7_2", r.stderr)
+        for i in (0, 1):
+            r = jobs("worker", self.manifest, "--index", str(i))
+            self.assertEqual(r.returncode, 0, r.stderr)
+            self.assertIn("took over the lock of " + locks[i]["holder"], r.stderr)
+        self.assertEqual([c["state"] for c in status(self.manifest)["cases"]], ["done", "done", "running"])
+        self.assertIn("took over the lock", slurp(os.path.join(self.tmp, "camp", "queue.log")))
+
+    def test_failures_are_classified_and_do_not_stop_the_others(self):
+        blowup = ("cases:\n  - name: blows_up\n    set: {water.sound_speed: 0.3, numerics.dt: 2.0e-4, numerics.cfl: 1,"
+                  " time.end: 2, tank.height: 0.115}\n    retries: 3\n"
+                  "  - name: killed\n    set: {time.end: 1.0}\n    retries: 1\n"
+                  "  - name: fine\n")
+        self.write(manifest_text(cases=blowup))
+        p = self.start_runner("--workers", "2", "--backoff", "0.5")
+        killed_dir = [c["dir"] for c in status(self.manifest)["cases"] if c["name"] == "killed"][0]
+        wait_until(lambda: os.path.isfile(os.path.join(killed_dir, "run", "status.json")) and
+                   json.loads(slurp(os.path.join(killed_dir, "run", "status.json"))).get("time", 0) > 0.1,
+                   what="the case to kill")
+        os.kill(json.loads(slurp(os.path.join(killed_dir, "run", "status.json")))["pid"], signal.SIGKILL)
+        _, err = p.communicate(timeout=300)
+        self.assertEqual(p.returncode, 4, err)  # a case failed
+        cases = {c["name"]: c for c in status(self.manifest)["cases"]}
+        self.assertEqual(cases["blows_up"]["state"], "failed")
+        self.assertEqual(cases["blows_up"]["attempts"], 1)  # physics failures are not retried unless asked
+        self.assertIn("physics failure", cases["blows_up"]["message"])
+        self.assertEqual(cases["killed"]["state"], "done")  # killed from outside: resumed
+        self.assertEqual(cases["killed"]["attempts"], 2)
+        self.assertEqual(cases["killed"]["restarts"], 1)
+        self.assertEqual(cases["fine"]["state"], "done")
+        rec = json.loads(slurp(os.path.join(killed_dir, "job.json")))
+        self.assertEqual([a["outcome"] for a in rec["attempts"]], ["killed", "done"])
+        table = jobs("status", self.manifest)
+        self.assertEqual(table.returncode, 0)
+        self.assertRegex(table.stdout, r"blows_up-\w+\s+failed .*physics failure")
+
+
+if __name__ == "__main__":
+    unittest.main()
