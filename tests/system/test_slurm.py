@@ -1,0 +1,114 @@
+"""`mixsph jobs slurm` against a real single-node SLURM started by this test: a job
+array of small cases completes; a task sent USR1 (SLURM's time-limit warning)
+checkpoints, requeues itself and ends with the same frames as an uninterrupted run."""
+import json
+import os
+import shutil
+import subprocess
+import tempfile
+import time
+import unittest
+
+from slurm_cluster import SlurmCluster
+from support import BIN, slurp, spit
+from test_jobs import SMALL, THREE, frame_bytes, manifest_text, status
+
+
+def wait_until(pred, timeout, what):
+    deadline = time.time() + timeout
+    while time.time() < deadline:
+        if pred():
+            return
+        time.sleep(0.5)
+    raise AssertionError("timed out waiting for " + what)
+
+
+class Slurm(unittest.TestCase):
+    @classmethod
+    def setUpClass(cls):
+        cls.tmp = tempfile.mkdtemp()
+        cls.cluster = SlurmCluster(cls.tmp)
+        try:
+            cls.cluster.start()
+        except BaseException:
+            shutil.rmtree(cls.tmp, ignore_errors=True)
+            raise
+
+    @classmethod
+    def tearDownClass(cls):
+        cls.cluster.stop()
+        shutil.rmtree(cls.tmp, ignore_errors=True)
+
+    def submit(self, manifest):
+        r = subprocess.run([BIN, "jobs", "slurm", manifest, "--submit"], capture_output=True, text=True,
+                           env=self.cluster.env, timeout=60)
+        self.assertEqual(r.returncode, 0, r.stdout + r.stderr)
+        return r.stdout.split("submitted job")[-1].strip()
+
+    def diagnostics(self, root):
+        out = ""
+        for f in sorted(os.listdir(os.path.join(root, "slurm"))):
+            if f.endswith(".out"):
+                out += "\n--- %s ---\n%s" % (f, slurp(os.path.join(root, "slurm", f))[-1500:])
+        return out + self.cluster.run("/usr/bin/scontrol", "show", "job", check=False).stdout[-3000:]
+
+    def test_array_of_three_cases_completes(self):
+        d = os.path.join(self.tmp, "array")
+        os.makedirs(d)
+        manifest = os.path.join(d, "campaign.yaml")
+        spit(manifest, manifest_text(sweep=THREE) + "slurm: {time_minutes: 5, signal_seconds: 60, throttle: 2}\n")
+        job = self.submit(manifest)
+        script = slurp(os.path.join(d, "camp", "slurm", "test.sbatch"))
+        self.assertIn("#SBATCH --array=0,1,2%2", script)
+        self.assertIn("#SBATCH --signal=B:USR1@60", script)
+        self.assertIn("#SBATCH --cpus-per-task=1", script)
+        try:
+            wait_until(lambda: [c["state"] for c in status(manifest)["cases"]] == ["done"] * 3, 240, "three cases")
+        except AssertionError:
+            raise AssertionError("job %s: %s" % (job, self.diagnostics(os.path.join(d, "camp"))))
+        for c in status(manifest)["cases"]:
+            rec = json.loads(slurp(os.path.join(c["dir"], "job.json")))
+            self.assertTrue(rec["attempts"][0]["holder"].startswith("slurm job " + job + "_"), rec["attempts"])
+        # nothing left to do: no script, no submission
+        r = subprocess.run([BIN, "jobs", "slurm", manifest], capture_output=True, text=True, env=self.cluster.env)
+        self.assertEqual(r.returncode, 0)
+        self.assertIn("nothing to submit", r.stdout)
+
+    def test_usr1_checkpoints_requeues_and_matches_an_uninterrupted_run(self):
+        d = os.path.join(self.tmp, "requeue")
+        os.makedirs(d)
+        manifest = os.path.join(d, "campaign.yaml")
+        spit(manifest, manifest_text(cases="cases:\n  - name: long\n", end=0.8) +
+             "slurm: {time_minutes: 10, signal_seconds: 60, throttle: 1}\n")
+        job = self.submit(manifest)
+        case = status(manifest)["cases"][0]
+        run_status = os.path.join(case["dir"], "run", "status.json")
+
+        def progressed():
+            try:
+                return json.loads(slurp(run_status))["time"] > 0.1
+            except (OSError, ValueError):
+                return False
+        wait_until(progressed, 120, "the case to start")
+        self.cluster.run("/usr/bin/scancel", "--signal=USR1", "--batch", job + "_0")
+        try:
+            wait_until(lambda: status(manifest)["cases"][0]["state"] == "done", 300, "the requeued case")
+        except AssertionError:
+            raise AssertionError(self.diagnostics(os.path.join(d, "camp")))
+        rec = json.loads(slurp(os.path.join(case["dir"], "job.json")))
+        self.assertEqual([a["outcome"] for a in rec["attempts"]], ["interrupted", "done"], rec["attempts"])
+        self.assertEqual([a["slurm_restart_count"] for a in rec["attempts"]], ["", "1"])
+        self.assertIn("SLURM_RESTART_COUNT=1", slurp(os.path.join(case["dir"], "run", "log.txt")))
+        self.assertEqual(status(manifest)["cases"][0]["restarts"], 1)
+        ref = os.path.join(d, "straight")
+        r = subprocess.run([BIN, "run", os.path.join(case["dir"], "case.yaml"), "--out", ref, "--threads", "1"],
+                           capture_output=True, text=True, timeout=300)
+        self.assertEqual(r.returncode, 0, r.stderr)
+        a, b = frame_bytes(os.path.join(case["dir"], "run")), frame_bytes(ref)
+        self.assertEqual(sorted(a), sorted(b))
+        for f in b:
+            self.assertEqual(a[f], b[f], "frame %s differs from the uninterrupted run" % f)
+
+
+if __name__ == "__main__":
+    unittest.main()
