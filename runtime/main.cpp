@@ -90,7 +90,9 @@ int main(int argc, char** argv) {
     extract_cmd->add_option("what", extract.what, "profile, runout, series or field")
         ->required()
         ->check(CLI::IsMember({"profile", "runout", "series", "field"}));
-    extract_cmd->add_option("run_dir", extract.run_dir, "run directory")->required();
+    extract_cmd->add_option("run_dir", extract.run_dir, "run directory");
+    extract_cmd->add_option("--campaign", extract.campaign,
+                            "runout: one row per case of this campaign manifest");
     extract_cmd->add_option("--time", extract.time, "frame nearest this time (default: last)");
     extract_cmd->add_flag("--json", extract.json, "runout: as JSON");
     extract_cmd->add_option("--out", extract.out, "write to this file instead of stdout");

@@ -45,3 +45,10 @@ add_test(NAME system.jobs COMMAND /usr/bin/python3 -m unittest -v test_jobs
          WORKING_DIRECTORY ${CMAKE_CURRENT_SOURCE_DIR}/system)
 set_tests_properties(system.jobs PROPERTIES LABELS system TIMEOUT 900
   ENVIRONMENT "MIXSPH_BIN=$<TARGET_FILE:mixsph>;MIXSPH_SOURCE_DIR=${CMAKE_SOURCE_DIR}")
+
+# starts its own one-node SLURM (needs root and tools/bootstrap.sh --tests; skips and
+# says why otherwise)
+add_test(NAME system.slurm COMMAND /usr/bin/python3 -m unittest -v test_slurm
+         WORKING_DIRECTORY ${CMAKE_CURRENT_SOURCE_DIR}/system)
+set_tests_properties(system.slurm PROPERTIES LABELS system TIMEOUT 900 RUN_SERIAL TRUE
+  ENVIRONMENT "MIXSPH_BIN=$<TARGET_FILE:mixsph>;MIXSPH_SOURCE_DIR=${CMAKE_SOURCE_DIR}")

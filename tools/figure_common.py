@@ -1,5 +1,6 @@
 """What the figure scripts share: the mixsph binary they ask for numbers, and saving a
 figure so that a crash never leaves a half-written PNG."""
+import json
 import os
 import subprocess
 import sys
@@ -20,3 +21,12 @@ def save_atomically(fig, out):
     tmp = out + ".tmp.png"
     fig.savefig(tmp)
     os.replace(tmp, out)
+
+
+def campaign_cases(manifest):
+    """The cases of a campaign manifest (`mixsph jobs status --json`): dicts with name,
+    dir, state and parameters; a case's run directory is dir/run."""
+    r = subprocess.run([BIN, "jobs", "status", manifest, "--json"], capture_output=True, text=True)
+    if r.returncode != 0:
+        sys.exit(r.stderr.strip() or "mixsph jobs status %s failed" % manifest)
+    return json.loads(r.stdout)["cases"]

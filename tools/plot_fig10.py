@@ -3,6 +3,7 @@
 H_i/L_i, one series per packing (dry, loose, dense).
 
   plot_fig10.py --series dry runs/dry_a0.25 runs/dry_a0.5 ... --series loose runs/... --out fig10.png
+  plot_fig10.py --campaign dry fig10_dry.yaml --campaign loose fig10_loose.yaml --out fig10.png
 
 Each run's numbers come from `mixsph extract runout --json` (its last frame, docs/tools.md)
 and its H_i, L_i from its resolved config. A run that has not stopped is drawn hollow.
@@ -35,19 +36,28 @@ def column(run):
 
 def main():
     ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
-    ap.add_argument("--series", nargs="+", action="append", required=True, metavar=("NAME", "RUN"),
+    ap.add_argument("--series", nargs="+", action="append", default=[], metavar=("NAME", "RUN"),
                     help="a series name followed by its run directories")
+    ap.add_argument("--campaign", nargs=2, action="append", default=[], metavar=("NAME", "MANIFEST"),
+                    help="a series name and a campaign manifest (`extract runout --campaign`)")
     ap.add_argument("--out", required=True)
     a = ap.parse_args()
-    fig, ax = plt.subplots(figsize=(5.5, 4), dpi=120)
+    if not a.series and not a.campaign:
+        ap.error("give at least one --series or --campaign")
+    series = []
     for name, *runs in a.series:
-        xs, ys, stopped = [], [], []
+        points = []
         for run in runs:
             d = json.loads(mixsph_extract("runout", run, "--json"))
             L, H = column(run)
-            xs.append(H / L)
-            ys.append(d["slope"])
-            stopped.append(d["stopped"])
+            points.append((H / L, d["slope"], d["stopped"]))
+        series.append((name, points))
+    for name, manifest in a.campaign:
+        rows = json.loads(mixsph_extract("runout", "--campaign", manifest, "--json"))["cases"]
+        series.append((name, [(r["aspect_ratio"], r["slope"], r["stopped"]) for r in rows if "slope" in r]))
+    fig, ax = plt.subplots(figsize=(5.5, 4), dpi=120)
+    for name, points in series:
+        xs, ys, stopped = [p[0] for p in points], [p[1] for p in points], [p[2] for p in points]
         order = sorted(range(len(xs)), key=lambda i: xs[i])
         line, = ax.plot([xs[i] for i in order], [ys[i] for i in order], "-", label=name)
         for i in order:

@@ -4,6 +4,7 @@ of several runs at one time (Fig. 7), optionally over a reference CSV of the use
 
   plot_profiles.py RUN_DIR [RUN_DIR...] --times 0,0.5,1 --out profiles.png
                    [--reference digitised.csv] [--label-key coupling.conductivity]
+  plot_profiles.py --campaign fig7.yaml --times 2 --out fig7.png   (one curve per case)
 
 The numbers come from `mixsph extract profile` (one definition of the surface, see
 docs/tools.md); the binary is $MIXSPH_BIN or build/mixsph next to this script. A
@@ -19,7 +20,7 @@ import matplotlib
 matplotlib.use("Agg")
 import matplotlib.pyplot as plt  # noqa: E402
 
-from figure_common import mixsph_extract, save_atomically  # noqa: E402
+from figure_common import campaign_cases, mixsph_extract, save_atomically  # noqa: E402
 
 
 
@@ -43,19 +44,31 @@ def config_value(run, key):
 
 def main():
     ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
-    ap.add_argument("runs", nargs="+")
+    ap.add_argument("runs", nargs="*")
+    ap.add_argument("--campaign", help="a campaign manifest: every case that has frames, labelled by its parameters")
     ap.add_argument("--times", default="", help="comma-separated times, s (default: last frame)")
     ap.add_argument("--out", required=True)
     ap.add_argument("--reference", help="CSV x,height[,label] to overlay")
     ap.add_argument("--label-key", help="label each run by this config key (e.g. coupling.conductivity)")
     a = ap.parse_args()
     times = [float(t) for t in a.times.split(",") if t] or [1e300]
+    labels = {}
+    if a.campaign:
+        for c in campaign_cases(a.campaign):
+            run = os.path.join(c["dir"], "run")
+            if os.path.isdir(os.path.join(run, "frames")):
+                a.runs.append(run)
+                labels[run] = ", ".join("%s = %s" % kv for kv in sorted(c["parameters"].items())) or c["name"]
+    if not a.runs:
+        ap.error("no run to draw (give run directories or a campaign with frames)")
     fig, ax = plt.subplots(figsize=(8, 3.5), dpi=120)
     for run in a.runs:
         for t in times:
             tt, x, h = profile(run, t if t < 1e299 else "")
             parts = []
-            if len(a.runs) > 1:
+            if run in labels:
+                parts.append(labels[run])
+            elif len(a.runs) > 1:
                 parts.append(("%s = %s" % (a.label_key, config_value(run, a.label_key))) if a.label_key
                              else os.path.basename(os.path.normpath(run)))
             parts.append("t = %.2f s" % tt)

@@ -136,5 +136,70 @@ class Extract(unittest.TestCase):
         self.assertFalse(os.path.exists(out))
 
 
+DRY = os.path.join(SRC, "configs", "dry_column.yaml")
+
+
+class CampaignExtract(unittest.TestCase):
+    """A two-case dry aspect-ratio campaign run by the queue, summarised per case."""
+
+    @classmethod
+    def setUpClass(cls):
+        cls.tmp = tempfile.TemporaryDirectory()
+        cls.manifest = os.path.join(cls.tmp.name, "fig10_dry.yaml")
+        with open(cls.manifest, "w") as f:
+            f.write("campaign: fig10_dry\nroot: runs\nbase: %s\n"
+                    "defaults:\n  set: {resolution.dx: 0.005, numerics.dt: 1.0e-5, time.end: 0.3, output.every: 0.05}\n"
+                    "sweep:\n  column.height: [0.03, 0.06]\n" % DRY)
+        r = subprocess.run([BIN, "jobs", "run", cls.manifest, "--workers", "2", "--oversubscribe"],
+                           capture_output=True, text=True, timeout=600)
+        assert r.returncode == 0, r.stderr
+
+    @classmethod
+    def tearDownClass(cls):
+        cls.tmp.cleanup()
+
+    def test_one_row_per_case_with_its_parameters(self):
+        r = mixsph("extract", "runout", "--campaign", self.manifest)
+        self.assertEqual(r.returncode, 0, r.stderr)
+        table = rows(r.stdout)
+        self.assertEqual([t["case"] for t in table], ["height_0.03", "height_0.06"])
+        self.assertEqual([t["column.height"] for t in table], ["0.03", "0.06"])
+        self.assertEqual([t["state"] for t in table], ["done", "done"])
+        for t, aspect in zip(table, (0.5, 1.0)):
+            self.assertAlmostEqual(float(t["aspect_ratio"]), aspect, places=12)
+            self.assertAlmostEqual(float(t["time"]), 0.3, places=9)
+            # the column has spread: its front is past L_i, its top below H_i + dx
+            self.assertGreater(float(t["front"]), LI + DX)
+            self.assertLess(float(t["height"]), aspect * LI + DX)
+            each = json.loads(mixsph("extract", "runout", os.path.join(self.tmp.name, "runs",
+                                     [d for d in os.listdir(os.path.join(self.tmp.name, "runs"))
+                                      if d.startswith(t["case"] + "-")][0], "run"), "--json").stdout)
+            self.assertAlmostEqual(each["slope"], float(t["slope"]), places=5)
+        # the taller column runs further (the trend of the paper's Fig. 10)
+        self.assertGreater(float(table[1]["runout"]), float(table[0]["runout"]))
+
+    def test_campaign_figures(self):
+        env = {**os.environ, "MIXSPH_BIN": BIN}
+        fig10 = os.path.join(self.tmp.name, "fig10.png")
+        r = subprocess.run(["/usr/bin/python3", os.path.join(SRC, "tools", "plot_fig10.py"), "--campaign", "dry",
+                            self.manifest, "--out", fig10], capture_output=True, text=True, env=env)
+        self.assertEqual(r.returncode, 0, r.stderr)
+        valid_png(self, fig10, 660, 480)
+        fig7 = os.path.join(self.tmp.name, "fig7.png")
+        r = subprocess.run(["/usr/bin/python3", os.path.join(SRC, "tools", "plot_profiles.py"), "--campaign",
+                            self.manifest, "--times", "0.3", "--out", fig7], capture_output=True, text=True, env=env)
+        self.assertEqual(r.returncode, 0, r.stderr)
+        valid_png(self, fig7, 960, 420)
+
+    def test_bad_campaign_exits_2(self):
+        bad = os.path.join(self.tmp.name, "bad.yaml")
+        with open(bad, "w") as f:
+            f.write("campaign: x\nbase: nowhere.yaml\n")
+        r = mixsph("extract", "runout", "--campaign", bad)
+        self.assertEqual(r.returncode, 2)
+        self.assertIn(bad + ":2:7: base: no such config", r.stderr)
+        self.assertEqual(mixsph("extract", "profile", "--campaign", self.manifest).returncode, 2)
+
+
 if __name__ == "__main__":
     unittest.main()

@@ -1,4 +1,6 @@
 #include "tools/extract/extract_command.hpp"
+#include "tools/extract/campaign_runout.hpp"
+#include "tools/extract/runout.hpp"
 
 #include "io/atomic_file.hpp"
 #include "tools/extract/deposit.hpp"
@@ -14,27 +16,6 @@
 namespace mixsph::tools {
 
 namespace {
-
-DepositGrid grid_of(const RunFrames& r) {
-    const auto& p = r.config.sim;
-    const double dx = p.resolution.dx;
-    return {dx, p.h(), p.tank.length, p.soil.volume_fraction * dx * dx, p.soil.volume_fraction};
-}
-
-struct SoilXY {
-    std::vector<double> x, y;
-};
-
-SoilXY soil_positions(const io::FrameData& f, const std::string& file) {
-    const auto it = f.phases.find("soil");
-    if (it == f.phases.end()) throw ExtractError(file + ": the run has no soil phase");
-    SoilXY s;
-    for (std::size_t i = 0; i < it->second.count; ++i) {
-        s.x.push_back(it->second.at("position", i, 0));
-        s.y.push_back(it->second.at("position", i, 1));
-    }
-    return s;
-}
 
 std::size_t pick(const RunFrames& r, double t) {
     return std::isnan(t) ? r.times.size() - 1 : r.nearest(t);
@@ -64,23 +45,7 @@ std::string profile_csv(const RunFrames& r, std::size_t k) {
 }
 
 std::string runout_text(const RunFrames& r, std::size_t k, bool json) {
-    const auto f = r.read(k);
-    const auto s = soil_positions(f, r.files[k]);
-    const DepositGrid g = grid_of(r);
-    const DepositShape d = deposit_shape(g, surface_profile(g, s.x, s.y));
-    const double Li = r.config.sim.column.length;
-    // stopped: soil kinetic energy below 1e-4 of its peak so far (series.csv)
-    const auto series = read_series(r.dir);
-    double ke = std::nan(""), peak = 0;
-    if (series.count("kinetic_energy_soil") && series.count("time")) {
-        const auto& t = series.at("time");
-        const auto& e = series.at("kinetic_energy_soil");
-        for (std::size_t i = 0; i < t.size() && t[i] <= f.time + 1e-12; ++i) {
-            peak = std::max(peak, e[i]);
-            ke = e[i];
-        }
-    }
-    const bool stopped = !std::isnan(ke) && peak > 0 && ke < 1e-4 * peak;
+    const Runout d = compute_runout(r, k);
     std::ostringstream o;
     const auto row = [&](const char* key, const std::string& v, bool last = false) {
         if (json)
@@ -89,14 +54,15 @@ std::string runout_text(const RunFrames& r, std::size_t k, bool json) {
             o << key << ": " << v << "\n";
     };
     if (json) o << "{\n";
-    row("time", num(f.time));
+    row("time", num(d.time));
     row("front", num(d.front));
     row("height", num(d.height));
-    row("slope", num(d.front > 0 ? d.height / d.front : 0));
-    row("initial_length", num(Li));
-    row("runout", num((d.front - Li) / Li));
-    row("kinetic_energy_soil", std::isnan(ke) ? (json ? "null" : "unknown") : num(ke));
-    row("stopped", stopped ? "true" : "false", true);
+    row("slope", num(d.slope));
+    row("initial_length", num(d.initial_length));
+    row("runout", num(d.runout));
+    row("kinetic_energy_soil", std::isnan(d.kinetic_energy_soil) ? (json ? "null" : "unknown")
+                                                                 : num(d.kinetic_energy_soil));
+    row("stopped", d.stopped ? "true" : "false", true);
     if (json) o << "}\n";
     return o.str();
 }
@@ -159,6 +125,25 @@ int field_png(const ExtractOptions& o, const RunFrames& r, std::size_t k) {
 } // namespace
 
 int extract_command(const ExtractOptions& o) {
+    if (!o.campaign.empty()) {
+        if (o.what != "runout" || !o.run_dir.empty()) {
+            std::cerr << "mixsph extract: --campaign goes with runout and no run directory\n";
+            return 2;
+        }
+        try {
+            emit(o, campaign_runout(o.campaign, o.time, o.json));
+            return 0;
+        } catch (const io::ConfigErrors& e) {
+            std::cerr << e.format() << "mixsph extract: " << e.errors.size() << " error(s) in "
+                      << o.campaign << "\n";
+            return 2;
+        }
+    }
+    if (o.run_dir.empty()) {
+        std::cerr
+            << "mixsph extract: a run directory (or runout --campaign MANIFEST) is required\n";
+        return 2;
+    }
     try {
         const RunFrames r = open_run(o.run_dir);
         if (o.what == "profile")

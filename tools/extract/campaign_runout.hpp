@@ -1,0 +1,12 @@
+#pragma once
+// `mixsph extract runout --campaign MANIFEST`: the runout of every case of a campaign,
+// one row per case with the case's swept parameters as columns (Fig. 7 / Fig. 10 input).
+#include <string>
+
+namespace mixsph::tools {
+
+/// CSV (or JSON) text. Cases with no frame yet, or not reaching `time`, get empty
+/// numbers and a note. Throws io::ConfigErrors for a bad manifest.
+std::string campaign_runout(const std::string& manifest, double time, bool json);
+
+} // namespace mixsph::tools

@@ -1,0 +1,34 @@
+#pragma once
+// The deposit of one frame of a run: its grid, its soil positions, and the runout
+// numbers (front, height, slope, stopped) that `extract runout` prints for one run and
+// `extract runout --campaign` for every case of a campaign.
+#include "tools/extract/deposit.hpp"
+#include "tools/extract/run_reader.hpp"
+
+#include <cmath>
+#include <string>
+#include <vector>
+
+namespace mixsph::tools {
+
+/// The surface grid of a run (spacing dx, support h, the soil's bulk fraction).
+DepositGrid grid_of(const RunFrames& r);
+
+struct SoilXY {
+    std::vector<double> x, y;
+};
+/// ExtractError if the frame has no soil.
+SoilXY soil_positions(const io::FrameData& f, const std::string& file);
+
+struct Runout {
+    double time = 0;
+    double front = 0, height = 0, slope = 0; ///< L_f, H_f, H_f/L_f
+    double initial_length = 0, initial_height = 0;
+    double runout = 0;                         ///< (L_f - L_i) / L_i
+    double kinetic_energy_soil = std::nan(""); ///< at that frame, from series.csv
+    bool stopped = false; ///< soil kinetic energy below 1e-4 of its peak so far
+};
+
+Runout compute_runout(const RunFrames& r, std::size_t frame);
+
+} // namespace mixsph::tools
