@@ -310,7 +310,9 @@ Manifest load_manifest(const std::string& path, const std::string& root_override
             for (std::size_t c = 0; c < combos; ++c) {
                 CaseSpec s = defaults;
                 std::vector<std::pair<std::string, std::string>> combo;
-                std::size_t rest = c;
+                // the zipped row varies fastest, then the sweep's last axis, ... its first
+                const std::size_t row = c % zip_rows;
+                std::size_t rest = c / zip_rows;
                 for (auto a = sweep_axes.rbegin(); a != sweep_axes.rend(); ++a) {
                     const std::size_t k = rest % a->second.size();
                     rest /= a->second.size();
@@ -318,8 +320,8 @@ Manifest load_manifest(const std::string& path, const std::string& root_override
                     Reader::add_override(s, a->first, a->second[k].Scalar(), r.at(a->second[k]));
                 }
                 for (const auto& [key, values] : zip_axes) {
-                    combo.emplace_back(key, values[rest].Scalar());
-                    Reader::add_override(s, key, values[rest].Scalar(), r.at(values[rest]));
+                    combo.emplace_back(key, values[row].Scalar());
+                    Reader::add_override(s, key, values[row].Scalar(), r.at(values[row]));
                 }
                 s.name = sweep_case_name(combo);
                 specs.push_back(std::move(s));

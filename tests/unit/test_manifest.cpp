@@ -1,0 +1,69 @@
+// The manifest's resolution into cases (docs/jobs.md): sweep x zip products in the
+// order written, ids that follow the resolved config, duplicates run once, names that
+// cannot escape the campaign root.
+#include "jobs/manifest.hpp"
+
+#include <gtest/gtest.h>
+
+#include <filesystem>
+#include <fstream>
+
+namespace fs = std::filesystem;
+using namespace mixsph;
+
+namespace {
+
+std::string write_manifest(const std::string& body) {
+    const fs::path dir =
+        fs::temp_directory_path() / ("mixsph_manifest_" + std::to_string(::getpid()));
+    fs::create_directories(dir);
+    const fs::path p = dir / "m.yaml";
+    std::ofstream(p) << "campaign: t\nroot: camp\nbase: " << MIXSPH_SOURCE_DIR
+                     << "/configs/dam_break.yaml\n"
+                     << body;
+    return p.string();
+}
+
+} // namespace
+
+TEST(Manifest, SweepTimesZipInTheOrderWritten) {
+    const auto m = jobs::load_manifest(
+        write_manifest("sweep:\n  water.viscosity: [0.001, 0.002]\n  water.density: [1000, 1010]\n"
+                       "zip:\n  time.end: [0.1, 0.2]\n  output.every: [0.01, 0.02]\n"));
+    ASSERT_EQ(m.cases.size(), 8u); // 2 x 2 sweep x 2 zipped rows
+    EXPECT_EQ(m.cases[0].spec.name, "viscosity_0.001_density_1000_end_0.1_every_0.01");
+    EXPECT_EQ(m.cases[1].spec.name, "viscosity_0.001_density_1000_end_0.2_every_0.02");
+    EXPECT_EQ(m.cases[2].spec.name, "viscosity_0.001_density_1010_end_0.1_every_0.01");
+    EXPECT_EQ(m.cases[7].spec.parameters.at("water.viscosity"), "0.002");
+    EXPECT_DOUBLE_EQ(m.cases[1].end_time, 0.2);
+    for (const auto& c : m.cases) {
+        EXPECT_EQ(c.id.size(), 12u);
+        EXPECT_EQ(fs::path(c.dir).parent_path(), fs::path(m.root));
+        EXPECT_EQ(fs::path(c.dir).filename().string(), c.spec.name + "-" + c.id.substr(0, 8));
+    }
+}
+
+TEST(Manifest, IdFollowsTheResolvedConfigNotTheSpelling) {
+    // 1.0e-3 and 0.001 are the same value: the same resolved config, one case
+    const auto m = jobs::load_manifest(
+        write_manifest("cases:\n  - name: a\n    set: {water.viscosity: 1.0e-3}\n  - name: b\n    "
+                       "set: {water.viscosity: "
+                       "0.001}\n  - name: c\n    set: {water.viscosity: 0.002}\n"));
+    ASSERT_EQ(m.cases.size(), 2u);
+    EXPECT_EQ(m.cases[0].spec.name, "a");
+    EXPECT_EQ(m.cases[1].spec.name, "c");
+    ASSERT_EQ(m.duplicates.size(), 1u);
+    EXPECT_NE(m.duplicates[0].find("case b resolves to the same config as case a"),
+              std::string::npos);
+    const auto again = jobs::load_manifest(
+        write_manifest("cases:\n  - name: c\n    set: {water.viscosity: 0.002}\n"));
+    EXPECT_EQ(again.cases[0].id, m.cases[1].id);
+}
+
+TEST(Manifest, UnsafeNamesAreRefused) {
+    for (const char* name : {"../x", "/abs", "a/b", ".hidden", "-opt", "sp ace", ""})
+        EXPECT_FALSE(jobs::is_safe_name(name)) << name;
+    EXPECT_TRUE(jobs::is_safe_name("k_5.0e-3"));
+    EXPECT_THROW(jobs::load_manifest(write_manifest("cases:\n  - name: ../../etc\n")),
+                 io::ConfigErrors);
+}
