@@ -122,17 +122,28 @@ StepHealth Simulation::resume() {
 void Simulation::evaluate_rates() {
     const bool coupled = state_.water.n > 0 && state_.soil.n > 0;
     if (state_.water.n > 0) {
-        water_equation_of_state();
-        wall_extrapolation();
-        viscous_stresses();
-        water_rates();
+        {
+            PartTimer t(timings_, StepPart::Water);
+            water_equation_of_state();
+            wall_extrapolation();
+            viscous_stresses();
+            water_rates();
+        }
+        PartTimer t(timings_, StepPart::Coupling);
         if (coupled) volume_fraction_rate();
     }
     if (state_.soil.n > 0) {
-        soil_wall_extrapolation();
-        soil_velocity_gradient();
-        soil_stress_rates();
-        if (coupled) pore_pressure_gradient();
+        {
+            PartTimer t(timings_, StepPart::Soil);
+            soil_wall_extrapolation();
+            soil_velocity_gradient();
+            soil_stress_rates();
+        }
+        if (coupled) {
+            PartTimer t(timings_, StepPart::Coupling);
+            pore_pressure_gradient();
+        }
+        PartTimer t(timings_, StepPart::Soil);
         soil_rates();
     }
 }
@@ -347,34 +358,57 @@ StepHealth Simulation::step() {
     const bool coupled = state_.water.n > 0 && state_.soil.n > 0;
     // The drag is split off (Strang): half a step of implicit drag on either side of
     // the kick-drift-kick, so that it is stable for any conductivity (docs/coupling.md).
-    if (coupled) drag_step(0.5 * dt);
+    if (coupled) {
+        PartTimer t(timings_, StepPart::Coupling);
+        drag_step(0.5 * dt);
+    }
     drag_stiffness_current_ = false; // the drift moves the particles
     // Kick (half) and drift. v, rho (and stress) hold their half-step values until the
     // closing kick.
-    water_kick(0.5 * dt);
-    soil_kick(0.5 * dt);
-    drift(state_.water, dt);
-    drift(state_.soil, dt);
-    StepHealth escaped = sort_particles();
-    // Rates are evaluated at x_{n+1} with velocity, density and stress predicted to n+1.
-    water_predict(0.5 * dt);
-    soil_predict(0.5 * dt);
+    {
+        PartTimer t(timings_, StepPart::Update);
+        water_kick(0.5 * dt);
+        soil_kick(0.5 * dt);
+        drift(state_.water, dt);
+        drift(state_.soil, dt);
+    }
+    StepHealth escaped;
+    {
+        PartTimer t(timings_, StepPart::Sort);
+        escaped = sort_particles();
+    }
+    {
+        // Rates are evaluated at x_{n+1} with velocity, density and stress predicted to n+1.
+        PartTimer t(timings_, StepPart::Update);
+        water_predict(0.5 * dt);
+        soil_predict(0.5 * dt);
+    }
     evaluate_rates();
-    // Closing kick with the new rates.
-    water_kick(0.5 * dt);
-    soil_kick(0.5 * dt);
+    {
+        // Closing kick with the new rates.
+        PartTimer t(timings_, StepPart::Update);
+        water_kick(0.5 * dt);
+        soil_kick(0.5 * dt);
+    }
     // stress regularisation on a fixed step schedule (a function of the step count only,
     // so a restart reproduces it)
     const int every = params_.soil.stress_smoothing_every;
-    if (state_.soil.n > 0 && every > 0 && (it.step + 1) % every == 0) soil_smooth_stress();
+    if (state_.soil.n > 0 && every > 0 && (it.step + 1) % every == 0) {
+        PartTimer t(timings_, StepPart::Soil);
+        soil_smooth_stress();
+    }
     const int reinit = params_.coupling.phi_reinit_every;
-    if (coupled && reinit > 0 && (it.step + 1) % reinit == 0) reinitialise_volume_fraction();
-    if (coupled) {
-        drag_step(0.5 * dt);
-        drag_stiffness_current_ = true; // positions, phi and rho stay until the next drift
+    {
+        PartTimer t(timings_, StepPart::Coupling);
+        if (coupled && reinit > 0 && (it.step + 1) % reinit == 0) reinitialise_volume_fraction();
+        if (coupled) {
+            drag_step(0.5 * dt);
+            drag_stiffness_current_ = true; // positions, phi and rho stay until the next drift
+        }
     }
     it.time = static_cast<double>(it.step + 1) * dt;
     ++it.step;
+    PartTimer t(timings_, StepPart::Update);
     StepHealth h = health();
     h.escaped = escaped.escaped;
     return h;

@@ -10,6 +10,7 @@
 #include "core/scratch.hpp"
 #include "core/simulation_state.hpp"
 #include "core/soil_rates.hpp"
+#include "core/step_timings.hpp"
 #include "core/water_rates.hpp"
 
 #include <cstddef>
@@ -41,6 +42,8 @@ class Simulation {
     const WendlandQuintic2D& kernel() const { return kernel_; }
     const WaterScratch& water_scratch() const { return wsc_; }
     const DruckerPrager& soil_model() const { return soil_model_; }
+    /// Per-part wall time of the steps taken since timings were enabled (benchmarks).
+    StepTimings& timings() { return timings_; }
 
     /// Hydrostatic intrinsic density at height y (reference surface of the case).
     double hydrostatic_density(double y) const;
@@ -107,6 +110,7 @@ class Simulation {
     /// between the drag that closes a step and the one that opens the next: the second
     /// reuses it (bit-identical to recomputing, so a restart, which recomputes, agrees).
     bool drag_stiffness_current_ = false;
+    StepTimings timings_;
     double soil_delta_coeff_ = 0;
     double soil_weight_density_ =
         0; ///< rho~_s (dry) or rho~_s - rho~_w: the geostatic gradient / g

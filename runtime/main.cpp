@@ -5,6 +5,7 @@
 #include "io/hdf5_handle.hpp"
 #include "jobs/jobs_command.hpp"
 #include "mixsph/build_info.hpp"
+#include "runtime/bench_command.hpp"
 #include "runtime/inspect.hpp"
 #include "runtime/runner.hpp"
 #include "tools/extract/extract_command.hpp"
@@ -99,6 +100,22 @@ int main(int argc, char** argv) {
     extract_cmd->add_option("--field", extract.field, "field: which field to draw");
     extract_cmd->add_option("--png", extract.png, "field: the PNG to write");
 
+    runtime::BenchOptions bench;
+    auto* bench_cmd = app.add_subcommand(
+        "bench", "ns per particle-step of a case, per part and thread count (docs/performance.md)");
+    bench_cmd->add_option("config", bench.config_path, "case config (YAML)")->required();
+    bench_cmd->add_option("--set", bench.overrides, "override a config key")->take_all();
+    bench_cmd
+        ->add_option("--particles", bench.particles,
+                     "scale dx (and dt) to about this many particles")
+        ->check(CLI::Range(100L, 100000000L));
+    bench_cmd->add_option("--steps", bench.steps, "timed steps")->check(CLI::Range(1L, 100000000L));
+    bench_cmd->add_option("--warmup", bench.warmup, "untimed steps first")
+        ->check(CLI::Range(0L, 100000000L));
+    bench_cmd->add_option("--threads", bench.threads, "thread counts, e.g. --threads 1 2")
+        ->check(CLI::Range(1, 4096));
+    bench_cmd->add_flag("--json", bench.json, "as JSON");
+
     jobs::JobsOptions jobs_opt;
     auto* jobs_cmd = app.add_subcommand(
         "jobs", "campaigns of cases as a queue, locally or on SLURM (docs/jobs.md)");
@@ -136,6 +153,7 @@ int main(int argc, char** argv) {
         if (*inspect_cmd) return runtime::inspect_command(inspect_path);
         if (*extract_cmd) return tools::extract_command(extract);
         if (*jobs_cmd) return jobs::jobs_command(jobs_opt);
+        if (*bench_cmd) return runtime::bench_command(bench);
         if (*check_cmd) {
             if (reference) {
                 std::cout << io::config_reference_markdown();

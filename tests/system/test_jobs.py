@@ -208,14 +208,22 @@ class Jobs(unittest.TestCase):
         blowup = ("cases:\n  - name: blows_up\n    set: {water.sound_speed: 0.3, numerics.dt: 2.0e-4, numerics.cfl: 1,"
                   " time.end: 2, tank.height: 0.115}\n    retries: 3\n"
                   "  - name: killed\n    set: {time.end: 1.0}\n    retries: 1\n"
+                  "  - name: crashed\n    set: {time.end: 0.9}\n    retries: 0\n"
                   "  - name: fine\n")
         self.write(manifest_text(cases=blowup))
-        p = self.start_runner("--workers", "2", "--backoff", "0.5")
-        killed_dir = [c["dir"] for c in status(self.manifest)["cases"] if c["name"] == "killed"][0]
-        wait_until(lambda: os.path.isfile(os.path.join(killed_dir, "run", "status.json")) and
-                   json.loads(slurp(os.path.join(killed_dir, "run", "status.json"))).get("time", 0) > 0.1,
-                   what="the case to kill")
-        os.kill(json.loads(slurp(os.path.join(killed_dir, "run", "status.json")))["pid"], signal.SIGKILL)
+        p = self.start_runner("--workers", "2", "--backoff", "0.5", "--oversubscribe")
+        dirs = {c["name"]: c["dir"] for c in status(self.manifest)["cases"]}
+
+        def run_status(name):
+            try:
+                return json.loads(slurp(os.path.join(dirs[name], "run", "status.json")))
+            except (OSError, ValueError):
+                return {}
+        for name, sig in (("killed", signal.SIGKILL), ("crashed", signal.SIGSEGV)):
+            # a kill from outside (resumed, counted as a retry), a crash (internal error)
+            wait_until(lambda: run_status(name).get("time", 0) > 0.1, what="the case to " + name)
+            os.kill(run_status(name)["pid"], sig)
+        killed_dir = dirs["killed"]
         _, err = p.communicate(timeout=300)
         self.assertEqual(p.returncode, 4, err)  # a case failed
         cases = {c["name"]: c for c in status(self.manifest)["cases"]}
@@ -226,6 +234,8 @@ class Jobs(unittest.TestCase):
         self.assertEqual(cases["killed"]["attempts"], 2)
         self.assertEqual(cases["killed"]["restarts"], 1)
         self.assertEqual(cases["fine"]["state"], "done")
+        self.assertEqual(cases["crashed"]["state"], "failed")  # retries: 0
+        self.assertIn("internal error (signal 11)", cases["crashed"]["message"])
         rec = json.loads(slurp(os.path.join(killed_dir, "job.json")))
         self.assertEqual([a["outcome"] for a in rec["attempts"]], ["killed", "done"])
         table = jobs("status", self.manifest)

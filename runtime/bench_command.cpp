@@ -1,0 +1,141 @@
+#include "runtime/bench_command.hpp"
+
+#include "core/case_builder.hpp"
+#include "core/simulation.hpp"
+#include "io/case_config.hpp"
+#include "runtime/runner.hpp"
+
+#include <nlohmann/json.hpp>
+#include <omp.h>
+
+#include <sys/resource.h>
+
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <iostream>
+
+namespace mixsph::runtime {
+
+namespace {
+
+constexpr int kParts = static_cast<int>(StepPart::Count);
+
+struct BenchResult {
+    int threads = 1;
+    double ns_per_particle_step = 0, steps_per_second = 0;
+    double part_ns[kParts] = {};
+};
+
+double peak_rss_bytes() {
+    struct rusage u {};
+    ::getrusage(RUSAGE_SELF, &u);
+    return static_cast<double>(u.ru_maxrss) * 1024.0; // Linux: kilobytes
+}
+
+std::string shortest(double v) {
+    char b[40];
+    std::snprintf(b, sizeof b, "%.9g", v);
+    return b;
+}
+
+BenchResult time_case(const io::CaseConfig& cc, int threads, long warmup, long steps) {
+    omp_set_num_threads(threads);
+    Simulation sim(cc.sim, build_case(cc.sim), domain_grid(cc.sim));
+    sim.prepare();
+    for (long s = 0; s < warmup; ++s)
+        sim.step();
+    sim.timings().reset();
+    sim.timings().enabled = true;
+    const double n = static_cast<double>(sim.state().water.n + sim.state().soil.n);
+    const auto t0 = std::chrono::steady_clock::now();
+    for (long s = 0; s < steps; ++s)
+        if (!sim.step().ok()) throw std::runtime_error("the case failed while being timed");
+    const double wall =
+        std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+    BenchResult r;
+    r.threads = threads;
+    r.ns_per_particle_step = wall * 1e9 / (static_cast<double>(steps) * n);
+    r.steps_per_second = static_cast<double>(steps) / wall;
+    for (int p = 0; p < kParts; ++p)
+        r.part_ns[p] = sim.timings().seconds[p] * 1e9 / (static_cast<double>(steps) * n);
+    return r;
+}
+
+} // namespace
+
+int bench_command(const BenchOptions& opt) {
+    io::CaseConfig cc;
+    std::vector<std::string> overrides = opt.overrides;
+    try {
+        cc = io::load_case_config(opt.config_path, overrides);
+        if (opt.particles > 0) {
+            // dx scales as 1/sqrt(N) in 2D; dt with dx keeps the acoustic CFL number
+            const SimulationState s = build_case(cc.sim);
+            const double n0 = static_cast<double>(s.water.n + s.soil.n);
+            const double f = std::sqrt(n0 / static_cast<double>(opt.particles));
+            overrides.push_back("resolution.dx=" + shortest(cc.sim.resolution.dx * f));
+            overrides.push_back("numerics.dt=" + shortest(cc.sim.numerics.dt * f));
+            cc = io::load_case_config(opt.config_path, overrides);
+        }
+    } catch (const io::ConfigErrors& e) {
+        std::cerr << e.format() << "mixsph bench: invalid configuration\n";
+        return kBadInput;
+    }
+    std::vector<BenchResult> results;
+    std::size_t nw = 0, ns = 0, nwall = 0;
+    {
+        const SimulationState s = build_case(cc.sim);
+        nw = s.water.n;
+        ns = s.soil.n;
+        nwall = s.walls.n;
+    }
+    for (const int t : opt.threads)
+        results.push_back(time_case(cc, t, opt.warmup, opt.steps));
+    const double rss = peak_rss_bytes();
+    const double n = static_cast<double>(nw + ns);
+    if (opt.json) {
+        nlohmann::ordered_json j;
+        j["case"] = cc.run.name;
+        j["dx"] = cc.sim.resolution.dx;
+        j["water_particles"] = nw;
+        j["soil_particles"] = ns;
+        j["wall_particles"] = nwall;
+        j["steps"] = opt.steps;
+        j["peak_rss_bytes"] = rss;
+        j["bytes_per_particle"] = rss / n;
+        for (const auto& r : results) {
+            nlohmann::ordered_json e;
+            e["threads"] = r.threads;
+            e["ns_per_particle_step"] = r.ns_per_particle_step;
+            e["steps_per_second"] = r.steps_per_second;
+            e["speed_up"] = results.front().ns_per_particle_step / r.ns_per_particle_step;
+            for (int p = 0; p < kParts; ++p)
+                e["parts_ns"][step_part_name(static_cast<StepPart>(p))] = r.part_ns[p];
+            j["results"].push_back(e);
+        }
+        std::cout << j.dump(2) << "\n";
+        return kDone;
+    }
+    std::printf(
+        "case %s: %zu water + %zu soil = %zu particles (+ %zu wall), dx = %.4g m, %ld steps "
+        "after %ld warm-up\n",
+        cc.run.name.c_str(), nw, ns, nw + ns, nwall, cc.sim.resolution.dx, opt.steps, opt.warmup);
+    std::printf("%7s %12s %9s %8s |", "threads", "ns/part-step", "steps/s", "speed-up");
+    for (int p = 0; p < kParts; ++p)
+        std::printf(" %8s", step_part_name(static_cast<StepPart>(p)));
+    std::printf("   (ns per particle-step)\n");
+    for (const auto& r : results) {
+        std::printf("%7d %12.1f %9.1f %8.2f |", r.threads, r.ns_per_particle_step,
+                    r.steps_per_second,
+                    results.front().ns_per_particle_step / r.ns_per_particle_step);
+        for (int p = 0; p < kParts; ++p)
+            std::printf(" %8.1f", r.part_ns[p]);
+        std::printf("\n");
+    }
+    std::printf("peak resident memory %.1f MB, %.0f bytes per particle\n", rss / 1048576.0,
+                rss / n);
+    return kDone;
+}
+
+} // namespace mixsph::runtime

@@ -1,0 +1,22 @@
+#pragma once
+// `mixsph bench CONFIG`: the cost of a case's step, in ns per particle-step in total and
+// per part (sort, water, soil, coupling, update), steps per second and peak memory, for
+// each thread count asked (docs/performance.md). Measures; asserts nothing.
+#include <string>
+#include <vector>
+
+namespace mixsph::runtime {
+
+struct BenchOptions {
+    std::string config_path;
+    std::vector<std::string> overrides;
+    long particles = 0; ///< > 0: scale dx (and dt with it) to about this many particles
+    long steps = 200;
+    long warmup = 50;
+    std::vector<int> threads = {1, 2};
+    bool json = false;
+};
+
+int bench_command(const BenchOptions& opt);
+
+} // namespace mixsph::runtime
