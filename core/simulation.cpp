@@ -6,6 +6,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <omp.h>
 
 namespace mixsph {
 
@@ -17,14 +18,22 @@ constexpr int kChunk = 256;
 } // namespace
 
 namespace {
-/// Sorts one phase by cell, permuting every array of its registry together.
+/// Sorts one phase by cell, permuting every array of its registry together. The
+/// columns are permuted in parallel, one whole column per thread at a time (a pure
+/// copy: no result depends on which thread moves which column).
 template <class Phase>
 std::size_t sort_phase(const CellGrid& grid, Phase& p, CellTable& table, std::vector<int>& order,
-                       RealColumn& scratch, IndexColumn& index_scratch) {
+                       std::vector<RealColumn>& scratch, IndexColumn& index_scratch) {
     const std::size_t escaped = sort_by_cell(grid, p.x.data(), p.y.data(), p.n, table, order);
+    std::vector<RealColumn*> columns;
     for (auto& f : p.registry().real)
         for (auto* c : f.columns)
-            permute(*c, order, scratch);
+            columns.push_back(c);
+    scratch.resize(static_cast<std::size_t>(omp_get_max_threads()));
+    const long nc = static_cast<long>(columns.size());
+#pragma omp parallel for schedule(dynamic, 1)
+    for (long k = 0; k < nc; ++k)
+        permute(*columns[k], order, scratch[static_cast<std::size_t>(omp_get_thread_num())]);
     for (auto& f : p.registry().index)
         permute(*f.column, order, index_scratch);
     return escaped;
@@ -292,25 +301,45 @@ void Simulation::water_rates() {
 
 StepHealth Simulation::health() const {
     // every state field of every moving phase, through the registry: a field a phase
-    // adds is checked without code here
+    // adds is checked without code here. In parallel, with reductions that do not
+    // depend on the threads: a count, and the smallest bad index.
     StepHealth h;
     for (const auto& ph : const_cast<SimulationState&>(state_).phases()) {
         if (ph.name == "walls") continue; // fixed geometry
-        const IndexColumn& id = *ph.registry.index.front().column;
-        for (std::size_t i = 0; i < ph.count; ++i)
+        std::vector<const RealColumn*> columns;
+        for (const auto& f : ph.registry.real)
+            if (f.role == FieldRole::State)
+                for (const auto* c : f.columns)
+                    columns.push_back(c);
+        const long n = static_cast<long>(ph.count);
+        std::size_t bad_count = 0;
+        long first = n;
+#pragma omp parallel for schedule(static) reduction(+ : bad_count) reduction(min : first)
+        for (long i = 0; i < n; ++i) {
+            bool bad = false;
+            for (const auto* c : columns)
+                bad = bad || !std::isfinite((*c)[static_cast<std::size_t>(i)]);
+            if (bad) {
+                ++bad_count;
+                first = std::min(first, i);
+            }
+        }
+        if (bad_count == 0) continue;
+        if (h.non_finite == 0) {
+            const auto i = static_cast<std::size_t>(first);
+            h.first_bad_id = (*ph.registry.index.front().column)[i];
             for (const auto& f : ph.registry.real) {
                 if (f.role != FieldRole::State) continue;
                 bool bad = false;
                 for (const auto* c : f.columns)
                     bad = bad || !std::isfinite((*c)[i]);
-                if (!bad) continue;
-                if (h.non_finite == 0) {
-                    h.first_bad_id = id[i];
+                if (bad) {
                     h.first_bad_field = ph.name + " " + f.name;
+                    break;
                 }
-                ++h.non_finite;
-                break;
             }
+        }
+        h.non_finite += bad_count;
     }
     return h;
 }

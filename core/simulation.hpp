@@ -96,7 +96,7 @@ class Simulation {
 
     CellTable water_cells_, soil_cells_, wall_cells_;
     std::vector<int> order_;
-    RealColumn permute_scratch_;
+    std::vector<RealColumn> permute_scratch_; ///< one per thread
     IndexColumn permute_index_scratch_;
     WaterScratch wsc_;
     WallScratch wlsc_;
