@@ -105,6 +105,7 @@ class Simulation {
     SoilRateConstants soil_constants_;
     DruckerPrager soil_model_;
     DragScratch water_drag_, soil_drag_;
+    std::vector<int> drag_water_; ///< water particles with soil in their support (drag)
     Conductivity conductivity_;
     /// The drag stiffness depends on positions, phi and rho only, which do not change
     /// between the drag that closes a step and the one that opens the next: the second

@@ -37,15 +37,22 @@ void stiffness_from(const WendlandQuintic2D& kernel, const CellGrid& grid, DragS
     }
 }
 
+/// The particles a pass runs over: all of a phase, or a listed subset (in order).
+struct Targets {
+    long count;
+    const int* list; ///< nullptr: 0 .. count-1
+    long operator[](long k) const { return list ? list[k] : k; }
+};
+
 /// dv = -(1/m) sum K f(lambda) (v_self - v_other) for every particle of `self`: the same
 /// expression for both phases, so each pair's impulses are equal and opposite.
 template <class A, class B>
 void impulses_from(const WendlandQuintic2D& kernel, const CellGrid& grid, DragSide<A> self,
-                   DragSide<B> other, double tau) {
-    const long n = static_cast<long>(self.p.n);
+                   DragSide<B> other, double tau, Targets targets) {
     const auto& o = other.p;
 #pragma omp parallel for schedule(dynamic, kChunk)
-    for (long a = 0; a < n; ++a) {
+    for (long k = 0; k < targets.count; ++k) {
+        const long a = targets[k];
         const double x = self.p.x[a], y = self.p.y[a];
         const auto acc =
             gather(other.cells.rows_around(grid, x, y),
@@ -59,10 +66,10 @@ void impulses_from(const WendlandQuintic2D& kernel, const CellGrid& grid, DragSi
 }
 
 /// Jacobi: the changes were all computed from the old velocities; now applied.
-template <class A> void apply_impulses(DragSide<A> self) {
-    const long n = static_cast<long>(self.p.n);
+template <class A> void apply_impulses(DragSide<A> self, Targets targets) {
 #pragma omp parallel for schedule(static)
-    for (long a = 0; a < n; ++a) {
+    for (long k = 0; k < targets.count; ++k) {
+        const long a = targets[k];
         self.p.vx[a] += self.d.dvx[a];
         self.p.vy[a] += self.d.dvy[a];
     }
@@ -175,17 +182,36 @@ void Simulation::drag_stiffness(double tau) {
         return 1.0 / std::sqrt(support_inside_tank(x, y));
     };
 #pragma omp parallel for schedule(dynamic, kChunk)
-    for (long a = 0; a < nw; ++a) {
-        const double phi = wp.phi[a];
-        dw.weight[a] = drag_coefficient(phi, rho_f, gravity_, conductivity_(phi)) *
-                       (wp.mass[a] / wp.rho[a]) * wall_share(wp.x[a], wp.y[a]);
-    }
-#pragma omp parallel for schedule(dynamic, kChunk)
     for (long i = 0; i < ns; ++i)
         ds.weight[i] = s.mass[i] / s.rho[i] * wall_share(s.x[i], s.y[i]);
+        // Water first gathers the soil (its Lambda needs only the soil's weights); most water
+        // particles have no soil in their support: Lambda = 0, no impulse, and no weight
+        // needed (no soil particle's sum sees them with W > 0), so they are skipped below.
+#pragma omp parallel for schedule(dynamic, kChunk)
+    for (long a = 0; a < nw; ++a) {
+        const double x = wp.x[a], y = wp.y[a];
+        const auto acc =
+            gather(soil_cells_.rows_around(grid_, x, y),
+                   KernelSumEval{kernel_, s.x.data(), s.y.data(), ds.weight.data(), x, y});
+        const double sum = acc.total(0);
+        if (sum > 0) {
+            const double phi = wp.phi[a];
+            dw.weight[a] = drag_coefficient(phi, rho_f, gravity_, conductivity_(phi)) *
+                           (wp.mass[a] / wp.rho[a]) * wall_share(x, y);
+            dw.lambda[a] = dw.weight[a] * sum / wp.mass[a];
+            dw.decay[a] = std::exp(-dw.lambda[a] * tau);
+        } else {
+            dw.weight[a] = 0;
+            dw.lambda[a] = 0;
+            dw.decay[a] = 1;
+        }
+    }
+    // the water particles in contact with soil, in index order (deterministic)
+    drag_water_.clear();
+    for (long a = 0; a < nw; ++a)
+        if (dw.lambda[a] > 0) drag_water_.push_back(static_cast<int>(a));
     const DragSide<WaterParticles> water{wp, dw, water_cells_};
     const DragSide<SoilParticles> soil{s, ds, soil_cells_};
-    stiffness_from(kernel_, grid_, water, soil, tau);
     stiffness_from(kernel_, grid_, soil, water, tau);
 }
 
@@ -199,10 +225,12 @@ void Simulation::drag_step(double tau) {
     if (!drag_stiffness_current_) drag_stiffness(tau);
     const DragSide<WaterParticles> water{state_.water, water_drag_, water_cells_};
     const DragSide<SoilParticles> soil{state_.soil, soil_drag_, soil_cells_};
-    impulses_from(kernel_, grid_, water, soil, tau);
-    impulses_from(kernel_, grid_, soil, water, tau);
-    apply_impulses(water);
-    apply_impulses(soil);
+    const Targets contact{static_cast<long>(drag_water_.size()), drag_water_.data()};
+    const Targets all_soil{static_cast<long>(state_.soil.n), nullptr};
+    impulses_from(kernel_, grid_, water, soil, tau, contact);
+    impulses_from(kernel_, grid_, soil, water, tau, all_soil);
+    apply_impulses(water, contact);
+    apply_impulses(soil, all_soil);
 }
 
 } // namespace mixsph
