@@ -82,6 +82,15 @@ int jobs_command(const JobsOptions& opt) {
                       << opt.manifest << " (0.." << m.cases.size() - 1 << ")\n";
             return 2;
         }
+        const ResolvedCase& c = m.cases[static_cast<std::size_t>(opt.index)];
+        if (!opt.id.empty() && c.id != opt.id) {
+            // the manifest was edited after the script was written: indices moved
+            std::cerr << "mixsph jobs worker: case " << opt.index << " of " << opt.manifest
+                      << " is now " << c.spec.name << " (id " << c.id << "), not id " << opt.id
+                      << ": the manifest changed since the sbatch script was written; run "
+                         "`mixsph jobs slurm` again\n";
+            return 2;
+        }
         q.only = {static_cast<std::size_t>(opt.index)};
         q.holder = slurm_holder();
         q.oversubscribe = true; // the scheduler gave this task its CPUs

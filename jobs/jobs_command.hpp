@@ -14,6 +14,7 @@ struct JobsOptions {
     bool json = false;   ///< status
     bool submit = false; ///< slurm: also sbatch the script
     long index = -1;     ///< worker: which case
+    std::string id;      ///< worker: the id the case at --index must still have
 };
 
 int jobs_command(const JobsOptions& opt);

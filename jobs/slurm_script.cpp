@@ -43,8 +43,14 @@ SlurmScript make_slurm_script(const Manifest& m, const std::string& binary,
     const fs::path dir = fs::path(m.root) / "slurm";
     out.path = (dir / (m.campaign + ".sbatch")).string();
     const std::string manifest = fs::absolute(m.path).string();
-    std::string worker =
-        quoted(binary) + " jobs worker " + quoted(manifest) + " --index \"$SLURM_ARRAY_TASK_ID\"";
+    // the ids pin each index to its case: if the manifest is edited while the array
+    // waits, a task refuses instead of running whatever case moved to its index
+    std::string ids = "ids=(";
+    for (std::size_t k = 0; k < m.cases.size(); ++k)
+        ids += (k ? " " : "") + m.cases[k].id;
+    ids += ")\n";
+    std::string worker = quoted(binary) + " jobs worker " + quoted(manifest) +
+                         " --index \"$SLURM_ARRAY_TASK_ID\" --id \"${ids[$SLURM_ARRAY_TASK_ID]}\"";
     if (!root_override.empty()) worker += " --root " + quoted(fs::absolute(root_override).string());
     std::string t;
     t += "#!/bin/bash\n";
@@ -65,6 +71,7 @@ SlurmScript make_slurm_script(const Manifest& m, const std::string& binary,
 echo "task ${SLURM_ARRAY_TASK_ID} of job ${SLURM_ARRAY_JOB_ID} (job ${SLURM_JOB_ID}), restart ${SLURM_RESTART_COUNT:-0}, on $(hostname) at $(date -Is)"
 # The worker runs in the background so this shell can take SLURM's signal and pass it on.
 )SH";
+    t += ids;
     t += worker + " &\n";
     t += R"SH(child=$!
 trap 'echo "forwarding USR1 (time limit near)"; kill -USR1 "$child" 2>/dev/null' USR1

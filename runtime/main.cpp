@@ -135,6 +135,7 @@ int main(int argc, char** argv) {
     jobs_cmd->add_flag("--json", jobs_opt.json, "status: as JSON");
     jobs_cmd->add_flag("--submit", jobs_opt.submit, "slurm: submit the script with sbatch");
     jobs_cmd->add_option("--index", jobs_opt.index, "worker: the case to run (0-based)");
+    jobs_cmd->add_option("--id", jobs_opt.id, "worker: refuse unless case --index has this id");
 
     try {
         app.parse(argc, argv);

@@ -125,6 +125,10 @@ class Jobs(unittest.TestCase):
             self.assertEqual(c["state"], "pending")
         self.assertEqual(len(a["duplicates"]), 1)
         self.assertIn("viscosity_0.002 resolves to the same config as case same_as_sweep", a["duplicates"][0])
+        # a SLURM task pinned to an id refuses a case that moved to its index
+        r = jobs("worker", self.manifest, "--index", "0", "--id", a["cases"][1]["id"])
+        self.assertEqual(r.returncode, 2)
+        self.assertIn("the manifest changed since the sbatch script was written", r.stderr)
         over = str((os.cpu_count() or 1) + 1)  # more workers x threads than cores is refused
         self.assertEqual(jobs("run", self.manifest, "--workers", over).returncode, 2)
 
