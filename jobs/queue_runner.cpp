@@ -13,6 +13,7 @@
 #include <algorithm>
 #include <cerrno>
 #include <csignal>
+#include <cstdio>
 #include <cstdlib>
 #include <fcntl.h>
 #include <filesystem>
@@ -39,6 +40,7 @@ namespace {
 
 constexpr double kHeartbeatSeconds = 5;
 constexpr double kRescanSeconds = 2;
+constexpr double kProgressSeconds = 60;     ///< a one-line campaign summary in the log
 constexpr int kMaxSelfStopsPerSession = 20; ///< a case that keeps stopping itself (--max-wall)
 
 /// The last few non-empty lines of a case's output: why it failed, in its own words.
@@ -86,7 +88,7 @@ class Queue {
                    todo_.size(), m_.root, o_.workers, ::getpid(), this_host());
         for (const auto& d : m_.duplicates)
             log_->warn("{}", d);
-        double last_scan = -1e300, last_beat = epoch_seconds();
+        double last_scan = -1e300, last_beat = epoch_seconds(), last_progress = last_beat;
         bool stopping = false, escalated = false, held_elsewhere = false;
         while (true) {
             const bool freed = reap(stopping);
@@ -114,6 +116,10 @@ class Queue {
             if (now - last_beat >= kHeartbeatSeconds) {
                 heartbeat();
                 last_beat = now;
+            }
+            if (now - last_progress >= kProgressSeconds) {
+                log_->info("{}", progress_line(now));
+                last_progress = now;
             }
             if (freed || now - last_scan >= kRescanSeconds) {
                 last_scan = now;
@@ -152,6 +158,30 @@ class Queue {
     bool is_running(std::size_t i) const {
         return std::any_of(running_.begin(), running_.end(),
                            [&](const Running& r) { return r.index == i; });
+    }
+
+    /// "campaign X: 3 done, 2 running (0.41/2 s, 0.38/2 s), 5 pending"
+    std::string progress_line(double now) const {
+        std::map<std::string, int> counts;
+        std::string running;
+        for (const std::size_t i : todo_) {
+            const CaseView v = inspect_case(m_.cases[i], now);
+            ++counts[v.state];
+            if (v.state == "running") {
+                char b[64];
+                std::snprintf(b, sizeof b, "%s%.3g/%.3g s", running.empty() ? "" : ", ", v.time,
+                              v.end_time);
+                running += b;
+            }
+        }
+        std::string line = "campaign " + m_.campaign + ":";
+        bool first = true;
+        for (const auto& [state, n] : counts) {
+            line += (first ? " " : ", ") + std::to_string(n) + " " + state;
+            if (state == "running") line += " (" + running + ")";
+            first = false;
+        }
+        return line;
     }
 
     bool only_others_remain() const {
