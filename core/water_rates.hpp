@@ -27,7 +27,8 @@ struct WaterRateConstants {
     double repulsion_D = 0, repulsion_r0 = 0;
 };
 
-/// Accumulators: 0,1 pressure+AV; 2,3 viscous; 4 continuity; 5 delta; 6,7 wall repulsion.
+/// Accumulators: 0,1 pressure+AV; 2,3 viscous; 4 continuity; 5 delta; 6,7 wall repulsion
+/// (wall sources only).
 template <bool WithDelta, bool WithRepulsion> struct WaterRateEval {
     WaterRateConstants c;
     WaterSourceView s;
@@ -35,7 +36,9 @@ template <bool WithDelta, bool WithRepulsion> struct WaterRateEval {
     double pa_rho;        ///< p_a / rho_a
     double inv_rho_a;     ///< 1 / rho_a
     double sxx, sxy, syy; ///< phi_a tau_a / rho_a^2
-    static constexpr int kSums = 8;
+    /// Water sources carry no wall repulsion: two fewer accumulators (no adds of zero,
+    /// fewer registers) for the pass that costs most.
+    static constexpr int kSums = WithRepulsion ? 8 : 6;
 
     inline void pair(int j, bool valid, double (&out)[kSums]) const {
         const PairGeometry g = pair_geometry(c.kernel, xa, ya, s.x[j], s.y[j], valid);
@@ -55,8 +58,6 @@ template <bool WithDelta, bool WithRepulsion> struct WaterRateEval {
         out[3] = mF * (Txy * g.rx + Tyy * g.ry);
         out[4] = mF * vr;
         out[5] = 0.0;
-        out[6] = 0.0;
-        out[7] = 0.0;
         if constexpr (WithDelta) {
             const double drt = (rho_ta - s.rho_t[j]) - (rho_ha - s.rho_h[j]);
             out[5] = s.vol[j] * drt * g.r2 * g.F * inv_r2e;
