@@ -25,6 +25,9 @@ template <class T, std::size_t Alignment = 64> struct AlignedAllocator {
 };
 
 using RealColumn = std::vector<double, AlignedAllocator<double>>;
+/// Single-precision mirrors of state, for the passes whose accuracy allows it
+/// (docs/performance.md lists which).
+using FloatColumn = std::vector<float, AlignedAllocator<float>>;
 using IndexColumn = std::vector<std::int64_t, AlignedAllocator<std::int64_t>>;
 
 /// Lanes per block in the neighbour loops; also the padding every gathered array

@@ -9,13 +9,14 @@
 #include "core/kernel.hpp"
 
 #include <cmath>
+#include <type_traits>
 
 namespace mixsph {
 
-template <int K> struct LaneSums {
-    double s[K][kLanes] = {};
-    double total(int k) const {
-        double t = 0;
+template <int K, class Real = double> struct LaneSums {
+    Real s[K][kLanes] = {};
+    Real total(int k) const {
+        Real t = 0;
         for (int l = 0; l < kLanes; ++l)
             t += s[k][l];
         return t;
@@ -48,28 +49,37 @@ inline PairGeometry pair_geometry(const WendlandQuintic2D& k, double xa, double 
     return g;
 }
 
+/// The arithmetic type of an evaluator: its `Real` if it declares one, else double.
+template <class E, class = void> struct real_of { using type = double; };
+template <class E> struct real_of<E, std::void_t<typename E::Real>> {
+    using type = typename E::Real;
+};
+
 /// Runs a pair evaluator over the kRows row ranges and returns its lane-reduced sums.
 /// Eval provides `static constexpr int kSums` and a const
 /// `void pair(int j, bool valid, double (&out)[kSums])` that writes one pair's terms.
 /// The sums live in a local array so the compiler can prove they alias nothing.
-template <class Eval> inline LaneSums<Eval::kSums> gather(const RowRanges& rr, const Eval& ev) {
+template <class Eval>
+inline LaneSums<Eval::kSums, typename real_of<Eval>::type> gather(const RowRanges& rr,
+                                                                  const Eval& ev) {
     constexpr int K = Eval::kSums;
-    double acc[K][kLanes] = {}; // local, not the return slot: provably unaliased
-    const Eval e = ev;          // local copy: its pointers are loop invariants
+    using Real = typename real_of<Eval>::type;
+    Real acc[K][kLanes] = {}; // local, not the return slot: provably unaliased
+    const Eval e = ev;        // local copy: its pointers are loop invariants
     for (int k = 0; k < kRows; ++k) {
         const int end = rr.end[k];
         for (int jb = rr.begin[k]; jb < end; jb += kLanes) {
             const int rem = end - jb;
 #pragma omp simd
             for (int l = 0; l < kLanes; ++l) {
-                double out[K];
+                Real out[K];
                 e.pair(jb + l, l < rem, out);
                 for (int q = 0; q < K; ++q)
                     acc[q][l] += out[q];
             }
         }
     }
-    LaneSums<K> result;
+    LaneSums<K, Real> result;
     for (int q = 0; q < K; ++q)
         for (int l = 0; l < kLanes; ++l)
             result.s[q][l] = acc[q][l];

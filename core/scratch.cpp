@@ -6,6 +6,9 @@ namespace {
 void fit(RealColumn& c, std::size_t n, double pad) {
     c.assign(n + kLanes, pad);
 }
+void fit(FloatColumn& c, std::size_t n) {
+    c.assign(n + kLanes, 0.0f);
+}
 } // namespace
 
 void WaterScratch::resize(std::size_t n) {
@@ -13,6 +16,8 @@ void WaterScratch::resize(std::size_t n) {
         fit(*c, n, 0.0);
     for (auto* c : {&rho, &rho_t, &rho_h, &phi})
         fit(*c, n, 1.0);
+    for (auto* c : {&xf, &yf, &volf, &vxf, &vyf})
+        fit(*c, n);
 }
 
 void DragScratch::resize(std::size_t n) {
@@ -26,6 +31,8 @@ void WallScratch::resize(std::size_t n) {
         fit(*c, n, 0.0);
     for (auto* c : {&rho, &phi})
         fit(*c, n, 1.0);
+    for (auto* c : {&xf, &yf, &volf, &vxf, &vyf})
+        fit(*c, n);
 }
 
 void SoilScratch::resize(std::size_t n) {

@@ -17,6 +17,7 @@ struct WaterScratch {
     RealColumn p_rho, inv_rho, phi_rho2, vol; ///< p/rho, 1/rho, phi/rho^2, m/rho: no
                                               ///< divisions in pair loops
     RealColumn phi;                           ///< volume fraction the rates are evaluated with
+    FloatColumn xf, yf, volf, vxf, vyf;       ///< float mirrors for the viscous pass
     void resize(std::size_t n);
 };
 
@@ -39,6 +40,7 @@ struct WallScratch {
     RealColumn txx, txy, tyy; ///< viscous stress from the extrapolated velocities
     RealColumn p_rho, inv_rho, phi_rho2, vol;
     RealColumn mass; ///< rho * V0: the wall's volume is fixed, its mass follows rho
+    FloatColumn xf, yf, volf, vxf, vyf; ///< float mirrors for the viscous pass
     void resize(std::size_t n);
 };
 

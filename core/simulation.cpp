@@ -213,45 +213,67 @@ void Simulation::wall_extrapolation() {
 }
 
 namespace {
+/// Single-precision copies of what the viscous pass reads (positions, volume, velocity).
+void mirror_in_float(long n, const double* x, const double* y, const double* vol, const double* vx,
+                     const double* vy, float* xf, float* yf, float* volf, float* vxf, float* vyf) {
+#pragma omp parallel for schedule(static)
+    for (long i = 0; i < n; ++i) {
+        xf[i] = static_cast<float>(x[i]);
+        yf[i] = static_cast<float>(y[i]);
+        volf[i] = static_cast<float>(vol[i]);
+        vxf[i] = static_cast<float>(vx[i]);
+        vyf[i] = static_cast<float>(vy[i]);
+    }
+}
+
 template <class Targets>
 void velocity_gradient_into(const WendlandQuintic2D& kernel, const CellGrid& grid, long n,
-                            const double* x, const double* y, const double* vx, const double* vy,
-                            const CellTable& water_cells, const VelocitySourceView& water,
-                            const CellTable& wall_cells, const VelocitySourceView& walls, double mu,
-                            Targets&& store) {
+                            const double* x, const double* y, const VelocitySourceViewF& self,
+                            const CellTable& water_cells, const VelocitySourceViewF& water,
+                            const CellTable& wall_cells, const VelocitySourceViewF& walls,
+                            double mu, Targets&& store) {
 #pragma omp parallel for schedule(dynamic, kChunk)
     for (long a = 0; a < n; ++a) {
+        const float xa = self.x[a], ya = self.y[a], vxa = self.vx[a], vya = self.vy[a];
         const auto ew = gather(water_cells.rows_around(grid, x[a], y[a]),
-                               VelocityGradientEval{kernel, water, x[a], y[a], vx[a], vy[a]});
+                               VelocityGradientEvalF{kernel, water, xa, ya, vxa, vya});
         const auto ek = gather(wall_cells.rows_around(grid, x[a], y[a]),
-                               VelocityGradientEval{kernel, walls, x[a], y[a], vx[a], vy[a]});
-        const ViscousStress t =
-            viscous_stress(mu, ew.total(0) + ek.total(0), ew.total(1) + ek.total(1),
-                           ew.total(2) + ek.total(2), ew.total(3) + ek.total(3));
-        store(a, t);
+                               VelocityGradientEvalF{kernel, walls, xa, ya, vxa, vya});
+        const auto sum = [&](int k) {
+            return static_cast<double>(ew.total(k)) + static_cast<double>(ek.total(k));
+        };
+        store(a, viscous_stress(mu, sum(0), sum(1), sum(2), sum(3)));
     }
 }
 } // namespace
 
 void Simulation::viscous_stresses() {
+    // In single precision (docs/performance.md): a viscous stress good to about 1e-5 of
+    // itself, for half the arithmetic of the pass.
     const double mu = params_.water.viscosity;
     const auto& wp = state_.water;
     const auto& w = state_.walls;
-    const VelocitySourceView water{wp.x.data(), wp.y.data(), wsc_.vol.data(), wsc_.vx.data(),
-                                   wsc_.vy.data()};
-    const VelocitySourceView walls{w.x.data(), w.y.data(), wlsc_.vol.data(), wlsc_.vx.data(),
-                                   wlsc_.vy.data()};
     if (mu == 0.0) return; // scratch stays zero
-    velocity_gradient_into(kernel_, grid_, static_cast<long>(wp.n), wp.x.data(), wp.y.data(),
-                           wsc_.vx.data(), wsc_.vy.data(), water_cells_, water, wall_cells_, walls,
-                           mu, [&](long a, const ViscousStress& t) {
+    mirror_in_float(static_cast<long>(wp.n), wp.x.data(), wp.y.data(), wsc_.vol.data(),
+                    wsc_.vx.data(), wsc_.vy.data(), wsc_.xf.data(), wsc_.yf.data(),
+                    wsc_.volf.data(), wsc_.vxf.data(), wsc_.vyf.data());
+    mirror_in_float(static_cast<long>(w.n), w.x.data(), w.y.data(), wlsc_.vol.data(),
+                    wlsc_.vx.data(), wlsc_.vy.data(), wlsc_.xf.data(), wlsc_.yf.data(),
+                    wlsc_.volf.data(), wlsc_.vxf.data(), wlsc_.vyf.data());
+    const VelocitySourceViewF water{wsc_.xf.data(), wsc_.yf.data(), wsc_.volf.data(),
+                                    wsc_.vxf.data(), wsc_.vyf.data()};
+    const VelocitySourceViewF walls{wlsc_.xf.data(), wlsc_.yf.data(), wlsc_.volf.data(),
+                                    wlsc_.vxf.data(), wlsc_.vyf.data()};
+    velocity_gradient_into(kernel_, grid_, static_cast<long>(wp.n), wp.x.data(), wp.y.data(), water,
+                           water_cells_, water, wall_cells_, walls, mu,
+                           [&](long a, const ViscousStress& t) {
                                wsc_.txx[a] = t.xx;
                                wsc_.txy[a] = t.xy;
                                wsc_.tyy[a] = t.yy;
                            });
-    velocity_gradient_into(kernel_, grid_, static_cast<long>(w.n), w.x.data(), w.y.data(),
-                           wlsc_.vx.data(), wlsc_.vy.data(), water_cells_, water, wall_cells_,
-                           walls, mu, [&](long k, const ViscousStress& t) {
+    velocity_gradient_into(kernel_, grid_, static_cast<long>(w.n), w.x.data(), w.y.data(), walls,
+                           water_cells_, water, wall_cells_, walls, mu,
+                           [&](long k, const ViscousStress& t) {
                                wlsc_.txx[k] = t.xx;
                                wlsc_.txy[k] = t.xy;
                                wlsc_.tyy[k] = t.yy;

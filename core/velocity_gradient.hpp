@@ -27,6 +27,42 @@ struct VelocityGradientEval {
     }
 };
 
+/// The same sums in single precision, on float mirrors of the state (the water's viscous
+/// stress, docs/performance.md): the relative difference from the double pass is about
+/// 1e-5 (tests/unit/test_water_rates.cpp), far below the discretisation error.
+struct VelocitySourceViewF {
+    const float *x, *y, *vol, *vx, *vy;
+};
+
+struct VelocityGradientEvalF {
+    using Real = float;
+    float support2, inv_h, f_scale; ///< f_scale = -5 alpha_d / h^2
+    VelocitySourceViewF s;
+    float xa, ya, vxa, vya;
+    static constexpr int kSums = 4;
+
+    VelocityGradientEvalF(const WendlandQuintic2D& k, const VelocitySourceViewF& src, float x,
+                          float y, float vx, float vy)
+        : support2(static_cast<float>(k.support2)), inv_h(static_cast<float>(k.inv_h)),
+          f_scale(static_cast<float>(-5.0 * k.alpha_d * k.inv_h * k.inv_h)), s(src), xa(x), ya(y),
+          vxa(vx), vya(vy) {}
+
+    inline void pair(int j, bool valid, float (&out)[kSums]) const {
+        const float rx = xa - s.x[j], ry = ya - s.y[j];
+        const float r2 = rx * rx + ry * ry;
+        const float on = (valid && r2 < support2) ? 1.0f : 0.0f;
+        float q = std::sqrt(r2) * inv_h;
+        q = q < 2.0f ? q : 2.0f;
+        const float t = 1.0f - 0.5f * q;
+        const float VF = s.vol[j] * f_scale * t * t * t * on;
+        const float dvx = s.vx[j] - vxa, dvy = s.vy[j] - vya;
+        out[0] = VF * dvx * rx;
+        out[1] = VF * dvx * ry;
+        out[2] = VF * dvy * rx;
+        out[3] = VF * dvy * ry;
+    }
+};
+
 struct ViscousStress {
     double xx, xy, yy;
 };

@@ -1,5 +1,6 @@
 // Signs and balances of the water rate equations (FORMULATION.md §3).
 #include "../test_support.hpp"
+#include "core/velocity_gradient.hpp"
 
 #include <gtest/gtest.h>
 
@@ -83,4 +84,57 @@ TEST(Momentum, StillWaterIsInBalanceAwayFromTheSurface) {
         ++checked;
     }
     EXPECT_GT(checked, 100);
+}
+
+TEST(ViscousPass, SinglePrecisionAgreesWithDoubleToTheFloatResolution) {
+    // A jittered lattice at the far end of the paper's tank (x near 0.3 m, where a float
+    // resolves positions to 3e-8 m, 2.4e-5 of the spacing) in a shear plus a random
+    // velocity field. The float pass must give the velocity gradient to 1e-4 of its
+    // largest component: the position resolution (2.4e-5 dx) with a factor 4 of room.
+    const double dx = 0.00125;
+    const WendlandQuintic2D kernel(1.5 * dx);
+    const CellGrid grid(0.25, 0.0, 0.31, 0.06, kernel.support / kReach);
+    std::vector<double> x, y, vx, vy, vol;
+    unsigned seed = 12345;
+    const auto jitter = [&] {
+        seed = seed * 1103515245u + 12345u;
+        return (static_cast<double>(seed >> 8 & 0xffff) / 65535.0 - 0.5);
+    };
+    for (int i = 0; i < 40; ++i)
+        for (int j = 0; j < 40; ++j) {
+            x.push_back(0.255 + (i + 0.5) * dx + 0.1 * dx * jitter());
+            y.push_back(0.005 + (j + 0.5) * dx + 0.1 * dx * jitter());
+            vx.push_back(2.0 * y.back() + 0.01 * jitter());
+            vy.push_back(-0.5 * x.back() + 0.01 * jitter());
+            vol.push_back(dx * dx);
+        }
+    CellTable table;
+    std::vector<int> order;
+    ASSERT_EQ(sort_by_cell(grid, x.data(), y.data(), x.size(), table, order), 0u);
+    const std::size_t n = x.size();
+    std::vector<double> xs(n + kLanes), ys(n + kLanes), us(n + kLanes), ws(n + kLanes),
+        vs(n + kLanes);
+    std::vector<float> xf(n + kLanes), yf(n + kLanes), uf(n + kLanes), wf(n + kLanes),
+        vf(n + kLanes);
+    for (std::size_t k = 0; k < n; ++k) {
+        xs[k] = x[order[k]], ys[k] = y[order[k]], us[k] = vx[order[k]], ws[k] = vy[order[k]];
+        vs[k] = vol[order[k]];
+        xf[k] = static_cast<float>(xs[k]), yf[k] = static_cast<float>(ys[k]);
+        uf[k] = static_cast<float>(us[k]), wf[k] = static_cast<float>(ws[k]);
+        vf[k] = static_cast<float>(vs[k]);
+    }
+    const VelocitySourceView dsrc{xs.data(), ys.data(), vs.data(), us.data(), ws.data()};
+    const VelocitySourceViewF fsrc{xf.data(), yf.data(), vf.data(), uf.data(), wf.data()};
+    double max_l = 0, max_err = 0;
+    for (std::size_t a = 0; a < n; ++a) {
+        const RowRanges rr = table.rows_around(grid, xs[a], ys[a]);
+        const auto d = gather(rr, VelocityGradientEval{kernel, dsrc, xs[a], ys[a], us[a], ws[a]});
+        const auto f = gather(rr, VelocityGradientEvalF{kernel, fsrc, xf[a], yf[a], uf[a], wf[a]});
+        for (int k = 0; k < 4; ++k) {
+            max_l = std::max(max_l, std::abs(d.total(k)));
+            max_err = std::max(max_err, std::abs(d.total(k) - static_cast<double>(f.total(k))));
+        }
+    }
+    EXPECT_GT(max_l, 1.0); // the shear is there (2 1/s)
+    EXPECT_LT(max_err, 1e-4 * max_l) << "max error " << max_err << " of " << max_l;
 }
