@@ -25,30 +25,20 @@ target_compile_definitions(validation_tests PRIVATE ${MIXSPH_TEST_DEFS})
 gtest_discover_tests(validation_tests DISCOVERY_TIMEOUT 60 PROPERTIES LABELS validation TIMEOUT 900
   ENVIRONMENT OMP_NUM_THREADS=1)
 
-# The binary as users run it (exit codes, run directory, frame schema read by h5py).
-add_test(NAME system.cli COMMAND /usr/bin/python3 -m unittest -v test_cli
-         WORKING_DIRECTORY ${CMAKE_CURRENT_SOURCE_DIR}/system)
-set_tests_properties(system.cli PROPERTIES LABELS system TIMEOUT 600
-  ENVIRONMENT "MIXSPH_BIN=$<TARGET_FILE:mixsph>;MIXSPH_SOURCE_DIR=${CMAKE_SOURCE_DIR}")
+# System tests: tests/system/test_<name>.py run by Debian's python3 against the built
+# binary, as users run it. Extra arguments are further test properties.
+function(add_system_test name timeout)
+  add_test(NAME system.${name} COMMAND /usr/bin/python3 -m unittest -v test_${name}
+           WORKING_DIRECTORY ${CMAKE_CURRENT_SOURCE_DIR}/system)
+  set_tests_properties(system.${name} PROPERTIES LABELS system TIMEOUT ${timeout} ${ARGN}
+    ENVIRONMENT "MIXSPH_BIN=$<TARGET_FILE:mixsph>;MIXSPH_SOURCE_DIR=${CMAKE_SOURCE_DIR}")
+endfunction()
 
-add_test(NAME system.restart COMMAND /usr/bin/python3 -m unittest -v test_restart
-         WORKING_DIRECTORY ${CMAKE_CURRENT_SOURCE_DIR}/system)
-set_tests_properties(system.restart PROPERTIES LABELS system TIMEOUT 1200
-  ENVIRONMENT "MIXSPH_BIN=$<TARGET_FILE:mixsph>;MIXSPH_SOURCE_DIR=${CMAKE_SOURCE_DIR}")
-
-add_test(NAME system.extract COMMAND /usr/bin/python3 -m unittest -v test_extract
-         WORKING_DIRECTORY ${CMAKE_CURRENT_SOURCE_DIR}/system)
-set_tests_properties(system.extract PROPERTIES LABELS system TIMEOUT 900
-  ENVIRONMENT "MIXSPH_BIN=$<TARGET_FILE:mixsph>;MIXSPH_SOURCE_DIR=${CMAKE_SOURCE_DIR}")
-
-add_test(NAME system.jobs COMMAND /usr/bin/python3 -m unittest -v test_jobs
-         WORKING_DIRECTORY ${CMAKE_CURRENT_SOURCE_DIR}/system)
-set_tests_properties(system.jobs PROPERTIES LABELS system TIMEOUT 900
-  ENVIRONMENT "MIXSPH_BIN=$<TARGET_FILE:mixsph>;MIXSPH_SOURCE_DIR=${CMAKE_SOURCE_DIR}")
-
+# exit codes, run directory, frame schema read by h5py
+add_system_test(cli 600)
+add_system_test(restart 1200)
+add_system_test(extract 900)
+add_system_test(jobs 900)
 # starts its own one-node SLURM (needs root and tools/bootstrap.sh --tests; skips and
 # says why otherwise)
-add_test(NAME system.slurm COMMAND /usr/bin/python3 -m unittest -v test_slurm
-         WORKING_DIRECTORY ${CMAKE_CURRENT_SOURCE_DIR}/system)
-set_tests_properties(system.slurm PROPERTIES LABELS system TIMEOUT 900 RUN_SERIAL TRUE
-  ENVIRONMENT "MIXSPH_BIN=$<TARGET_FILE:mixsph>;MIXSPH_SOURCE_DIR=${CMAKE_SOURCE_DIR}")
+add_system_test(slurm 900 RUN_SERIAL TRUE)

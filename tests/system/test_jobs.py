@@ -45,12 +45,12 @@ def status(manifest):
     return json.loads(r.stdout)
 
 
-def wait_until(pred, timeout=120, what="condition"):
+def wait_until(pred, timeout=120, what="condition", interval=0.1):
     deadline = time.time() + timeout
     while time.time() < deadline:
         if pred():
             return
-        time.sleep(0.1)
+        time.sleep(interval)
     raise AssertionError("timed out waiting for " + what)
 
 

@@ -6,21 +6,11 @@ import os
 import shutil
 import subprocess
 import tempfile
-import time
 import unittest
 
 from slurm_cluster import SlurmCluster
 from support import BIN, slurp, spit
-from test_jobs import SMALL, THREE, frame_bytes, manifest_text, status
-
-
-def wait_until(pred, timeout, what):
-    deadline = time.time() + timeout
-    while time.time() < deadline:
-        if pred():
-            return
-        time.sleep(0.5)
-    raise AssertionError("timed out waiting for " + what)
+from test_jobs import THREE, frame_bytes, manifest_text, status, wait_until
 
 
 class Slurm(unittest.TestCase):
@@ -63,7 +53,7 @@ class Slurm(unittest.TestCase):
         self.assertIn("#SBATCH --signal=B:USR1@60", script)
         self.assertIn("#SBATCH --cpus-per-task=1", script)
         try:
-            wait_until(lambda: [c["state"] for c in status(manifest)["cases"]] == ["done"] * 3, 240, "three cases")
+            wait_until(lambda: [c["state"] for c in status(manifest)["cases"]] == ["done"] * 3, 240, "three cases", 0.5)
         except AssertionError:
             raise AssertionError("job %s: %s" % (job, self.diagnostics(os.path.join(d, "camp"))))
         for c in status(manifest)["cases"]:
@@ -89,10 +79,10 @@ class Slurm(unittest.TestCase):
                 return json.loads(slurp(run_status))["time"] > 0.1
             except (OSError, ValueError):
                 return False
-        wait_until(progressed, 120, "the case to start")
+        wait_until(progressed, 120, "the case to start", 0.5)
         self.cluster.run("/usr/bin/scancel", "--signal=USR1", "--batch", job + "_0")
         try:
-            wait_until(lambda: status(manifest)["cases"][0]["state"] == "done", 300, "the requeued case")
+            wait_until(lambda: status(manifest)["cases"][0]["state"] == "done", 300, "the requeued case", 0.5)
         except AssertionError:
             raise AssertionError(self.diagnostics(os.path.join(d, "camp")))
         rec = json.loads(slurp(os.path.join(case["dir"], "job.json")))
