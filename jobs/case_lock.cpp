@@ -1,6 +1,6 @@
 #include "jobs/case_lock.hpp"
 
-#include "io/atomic_file.hpp"
+#include "jobs/json_file.hpp"
 
 #include <nlohmann/json.hpp>
 
@@ -10,7 +10,6 @@
 #include <fcntl.h>
 #include <filesystem>
 #include <fstream>
-#include <sstream>
 #include <stdexcept>
 #include <sys/file.h>
 #include <unistd.h>
@@ -40,7 +39,7 @@ void write_lock(const std::string& case_dir, const LockInfo& l) {
     const nlohmann::json j = {{"host", l.host},           {"pid", l.pid},
                               {"child_pid", l.child_pid}, {"start", l.start},
                               {"heartbeat", l.heartbeat}, {"holder", l.holder}};
-    io::write_file_atomically(lock_path(case_dir), j.dump(2) + "\n");
+    write_json_file(lock_path(case_dir), j);
 }
 
 bool same_holder(const LockInfo& a, const LockInfo& b) {
@@ -64,13 +63,13 @@ bool pid_alive(long pid) {
 } // namespace
 
 std::optional<LockInfo> read_lock(const std::string& case_dir) {
-    std::ifstream in(lock_path(case_dir));
-    if (!in) return std::nullopt;
-    std::ostringstream ss;
-    ss << in.rdbuf();
+    const std::string path = lock_path(case_dir);
+    if (!fs::exists(path)) return std::nullopt;
     LockInfo l;
     try {
-        const auto j = nlohmann::json::parse(ss.str());
+        const auto parsed = read_json_file(path);
+        if (!parsed) throw std::runtime_error("unreadable lock");
+        const auto& j = *parsed;
         l.host = j.at("host").get<std::string>();
         l.pid = j.at("pid").get<long>();
         l.child_pid = j.value("child_pid", 0L);

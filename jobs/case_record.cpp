@@ -1,15 +1,13 @@
 #include "jobs/case_record.hpp"
 
-#include "io/atomic_file.hpp"
 #include "io/sha256.hpp"
+#include "jobs/json_file.hpp"
 #include "mixsph/build_info.hpp"
 
 #include <nlohmann/json.hpp>
 
 #include <csignal>
 #include <filesystem>
-#include <fstream>
-#include <sstream>
 #include <sys/wait.h>
 
 namespace fs = std::filesystem;
@@ -79,12 +77,10 @@ std::string record_path(const std::string& case_dir) {
 } // namespace
 
 bool read_record(const std::string& case_dir, CaseRecord& r) {
-    std::ifstream in(record_path(case_dir));
-    if (!in) return false;
-    std::ostringstream ss;
-    ss << in.rdbuf();
+    const auto parsed = read_json_file(record_path(case_dir));
+    if (!parsed) return false;
     try {
-        const auto j = nlohmann::json::parse(ss.str());
+        const auto& j = *parsed;
         r.campaign = j.at("campaign");
         r.name = j.at("name");
         r.id = j.at("id");
@@ -144,7 +140,7 @@ void write_record(const std::string& case_dir, const CaseRecord& r) {
                               {"message", r.message},
                               {"not_before", r.not_before},
                               {"attempts", attempts}};
-    io::write_file_atomically(record_path(case_dir), j.dump(2) + "\n");
+    write_json_file(record_path(case_dir), j);
 }
 
 } // namespace mixsph::jobs

@@ -1,5 +1,7 @@
 #include "jobs/case_state.hpp"
 
+#include "jobs/json_file.hpp"
+
 #include <nlohmann/json.hpp>
 
 #include <filesystem>
@@ -19,18 +21,6 @@ std::string case_run_dir(const ResolvedCase& c) {
 
 namespace {
 
-std::optional<nlohmann::json> read_json(const std::string& path) {
-    std::ifstream in(path);
-    if (!in) return std::nullopt;
-    std::ostringstream ss;
-    ss << in.rdbuf();
-    try {
-        return nlohmann::json::parse(ss.str());
-    } catch (const std::exception&) {
-        return std::nullopt;
-    }
-}
-
 double file_age(const std::string& path, double now) {
     std::error_code ec;
     const auto t = fs::last_write_time(path, ec);
@@ -42,7 +32,7 @@ double file_age(const std::string& path, double now) {
 }
 
 std::optional<nlohmann::json> read_run_status(const ResolvedCase& c) {
-    return read_json((fs::path(case_run_dir(c)) / "status.json").string());
+    return read_json_file((fs::path(case_run_dir(c)) / "status.json").string());
 }
 
 } // namespace

@@ -349,9 +349,9 @@ Manifest load_manifest(const std::string& path, const std::string& root_override
         r.errors.push_back(
             {{path, 1, 1}, "cases", "the manifest defines no case (cases: or sweep:)"});
 
-    std::map<std::string, std::string> first_of_name;
+    std::set<std::string> names;
     for (const auto& s : specs)
-        if (!first_of_name.emplace(s.name, s.name).second)
+        if (!names.insert(s.name).second)
             r.errors.push_back(
                 {s.override_where.empty() ? SourceLocation{path, 1, 1} : s.override_where.back(),
                  "name", "two cases are named '" + s.name + "'"});

@@ -2,6 +2,7 @@
 
 #include "jobs/case_lock.hpp"
 #include "jobs/case_state.hpp"
+#include "runtime/progress.hpp"
 
 #include <nlohmann/json.hpp>
 
@@ -15,16 +16,9 @@ namespace mixsph::jobs {
 
 namespace {
 
+/// h:mm:ss as the run's own progress line prints it; "-" when unknown.
 std::string duration(double s) {
-    if (s < 0) return "-";
-    char b[32];
-    if (s < 60)
-        std::snprintf(b, sizeof b, "%.0fs", s);
-    else if (s < 3600)
-        std::snprintf(b, sizeof b, "%.0fm%02.0fs", std::floor(s / 60), std::fmod(s, 60));
-    else
-        std::snprintf(b, sizeof b, "%.0fh%02.0fm", std::floor(s / 3600), std::fmod(s / 60, 60));
-    return b;
+    return s < 0 ? "-" : runtime::format_duration(s);
 }
 
 } // namespace

@@ -62,6 +62,19 @@ def frame_bytes(run_dir):
     return out
 
 
+def assert_matches_straight_run(test, case, scratch):
+    """A case's frames equal, byte for byte, those of one uninterrupted run of its
+    resolved config (CASE/case.yaml), made in `scratch`."""
+    ref = os.path.join(scratch, "straight_" + case["name"])
+    r = subprocess.run([BIN, "run", os.path.join(case["dir"], "case.yaml"), "--out", ref, "--threads", "1"],
+                       capture_output=True, text=True, timeout=300)
+    test.assertEqual(r.returncode, 0, r.stderr)
+    a, b = frame_bytes(os.path.join(case["dir"], "run")), frame_bytes(ref)
+    test.assertEqual(sorted(a), sorted(b))
+    for f in b:
+        test.assertEqual(a[f], b[f], "%s: frame %s differs from the uninterrupted run" % (case["name"], f))
+
+
 class Jobs(unittest.TestCase):
     def setUp(self):
         self.tmp = tempfile.mkdtemp()
@@ -78,15 +91,7 @@ class Jobs(unittest.TestCase):
                                 stderr=subprocess.PIPE, text=True)
 
     def assertMatchesStraightRun(self, case):
-        """A case's frames equal those of one uninterrupted run of its resolved config."""
-        ref = os.path.join(self.tmp, "straight_" + case["name"])
-        r = subprocess.run([BIN, "run", os.path.join(case["dir"], "case.yaml"), "--out", ref, "--threads", "1"],
-                           capture_output=True, text=True, timeout=300)
-        self.assertEqual(r.returncode, 0, r.stderr)
-        a, b = frame_bytes(os.path.join(case["dir"], "run")), frame_bytes(ref)
-        self.assertEqual(sorted(a), sorted(b))
-        for f in b:
-            self.assertEqual(a[f], b[f], "%s: frame %s differs from the straight run" % (case["name"], f))
+        assert_matches_straight_run(self, case, self.tmp)
 
     def test_bad_manifest_lists_every_error_and_writes_nothing(self):
         self.write("campaign: test\nroot: camp\nbase: %s\nworkers: 3\n"

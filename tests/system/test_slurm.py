@@ -10,7 +10,7 @@ import unittest
 
 from slurm_cluster import SlurmCluster
 from support import BIN, slurp, spit
-from test_jobs import THREE, frame_bytes, manifest_text, status, wait_until
+from test_jobs import THREE, assert_matches_straight_run, manifest_text, status, wait_until
 
 
 class Slurm(unittest.TestCase):
@@ -90,14 +90,7 @@ class Slurm(unittest.TestCase):
         self.assertEqual([a["slurm_restart_count"] for a in rec["attempts"]], ["", "1"])
         self.assertIn("SLURM_RESTART_COUNT=1", slurp(os.path.join(case["dir"], "run", "log.txt")))
         self.assertEqual(status(manifest)["cases"][0]["restarts"], 1)
-        ref = os.path.join(d, "straight")
-        r = subprocess.run([BIN, "run", os.path.join(case["dir"], "case.yaml"), "--out", ref, "--threads", "1"],
-                           capture_output=True, text=True, timeout=300)
-        self.assertEqual(r.returncode, 0, r.stderr)
-        a, b = frame_bytes(os.path.join(case["dir"], "run")), frame_bytes(ref)
-        self.assertEqual(sorted(a), sorted(b))
-        for f in b:
-            self.assertEqual(a[f], b[f], "frame %s differs from the uninterrupted run" % f)
+        assert_matches_straight_run(self, case, d)
 
 
 if __name__ == "__main__":
