@@ -12,6 +12,11 @@ double SoilParams::lateral_coefficient() const {
     return k0 > 0 ? k0 : 1.0 - std::sin(friction_angle_deg * M_PI / 180.0);
 }
 
+double SoilParams::surcharge_factor(double t) const {
+    if (t >= surcharge_ramp) return 1.0;
+    return 0.5 * (1.0 - std::cos(M_PI * t / surcharge_ramp));
+}
+
 int SimulationParams::wall_layers() const {
     if (resolution.wall_layers > 0) return resolution.wall_layers;
     return static_cast<int>(std::ceil(2.0 * h() / resolution.dx - 1e-9));

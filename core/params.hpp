@@ -54,6 +54,7 @@ struct SoilParams {
     double av_alpha = 0.1, av_beta = 0.0, delta = 0.1;
     double k0 = 0;               ///< lateral earth pressure coefficient; 0 = 1 - sin(theta)
     double surcharge = 0;        ///< load on the top of the soil, Pa (a consolidation test's q)
+    double surcharge_ramp = 0;   ///< time over which the surcharge rises smoothly to q, s
     bool geostatic_start = true; ///< initial stress geostatic (FORMULATION §6) or zero
     /// Critical-state dilatancy (P-21..P-23): tan psi = K3 (phi_s - phi_eq), per particle
     /// from its own phi_s, in place of the constant psi.
@@ -66,6 +67,9 @@ struct SoilParams {
     WallSlip side_walls = WallSlip::FreeSlip;
 
     double lateral_coefficient() const;
+    /// The fraction of the surcharge applied at time t: (1 - cos(pi t / t_r)) / 2 up to
+    /// the ramp's end, so the load and its rate both start from zero (no acoustic shock).
+    double surcharge_factor(double t) const;
 };
 
 enum class ConductivityModel { Constant, KozenyCarman };

@@ -174,6 +174,9 @@ void Simulation::soil_rates() {
     const long n = static_cast<long>(s.n);
     const double g = gravity_;
     const double inv_rho_s = 1.0 / params_.soil.density;
+    // rates are evaluated at t_{n+1}
+    const double load = params_.soil.surcharge_factor(
+        static_cast<double>(state_.integrator.step + 1) * state_.integrator.dt);
 #pragma omp parallel for schedule(dynamic, kChunk)
     for (long i = 0; i < n; ++i) {
         const double x = s.x[i], y = s.y[i];
@@ -187,7 +190,8 @@ void Simulation::soil_rates() {
                                              ssc_.rho[i], ssc_.Sxx[i], ssc_.Syy[i], ssc_.Sxy[i]});
         // buoyancy -(1/rho~_s) grad p (zero without water), and any surcharge
         s.ax[i] = a.total(0) + b.total(0) + b.total(4) - inv_rho_s * ssc_.gpx[i];
-        s.ay[i] = a.total(1) + b.total(1) + b.total(5) - g - inv_rho_s * ssc_.gpy[i] + s.load_ay[i];
+        s.ay[i] = a.total(1) + b.total(1) + b.total(5) - g - inv_rho_s * ssc_.gpy[i] +
+                  load * s.load_ay[i];
         s.drho[i] = a.total(2) + b.total(2) + soil_delta_coeff_ * a.total(3);
     }
 }

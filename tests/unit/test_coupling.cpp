@@ -182,3 +182,19 @@ TEST(Coupling, WallCorrectedVolumeFractionHasNoRiseAtTheFloor) {
     EXPECT_NEAR(phi_mid, 1.0 - cc.sim.soil.volume_fraction, 0.01);
     EXPECT_NEAR(phi_floor, phi_mid, 2e-3);
 }
+
+TEST(Surcharge, RampRisesSmoothlyFromZeroToTheFullLoad) {
+    // (1 - cos(pi t / t_r)) / 2: zero load and zero loading rate at t = 0 (no pressure
+    // wave from a jump), half the load at t_r / 2, all of it from t_r on.
+    SoilParams sp;
+    sp.surcharge_ramp = 0.01;
+    EXPECT_DOUBLE_EQ(sp.surcharge_factor(0.0), 0.0);
+    EXPECT_NEAR(sp.surcharge_factor(0.005), 0.5, 1e-15);
+    EXPECT_DOUBLE_EQ(sp.surcharge_factor(0.01), 1.0);
+    EXPECT_DOUBLE_EQ(sp.surcharge_factor(0.5), 1.0);
+    // the rate starts from zero: (pi t / t_r)^2 / 4 to leading order
+    const double t = 1e-5, lead = 0.25 * std::pow(M_PI * t / 0.01, 2);
+    EXPECT_NEAR(sp.surcharge_factor(t), lead, 1e-3 * lead);
+    sp.surcharge_ramp = 0.0; // no ramp: the whole load from the first step
+    EXPECT_DOUBLE_EQ(sp.surcharge_factor(0.0), 1.0);
+}
