@@ -5,9 +5,10 @@
 // c_f = 0.04 s) has decayed, to 0.16 s. Tolerance 5%: the layer's top and bottom rows,
 // 4 of its 12, sit where the water's volume fraction is smoothed over a kernel support,
 // and their drag differs from the bulk's by up to a third.
-// This holds at this k (1e-3 m/s) with the paper's delta = 0.1 only: at other k the
-// layer settles at 0.35-3.6 times k i (docs/coupling.md, open findings), the delta
-// term's numerical drainage and a drag error cancelling here.
+// Caveat (docs/coupling.md, open findings): the window is not yet steady, because
+// the compressible water under the layer is still taking up its weight. At this k
+// the measured speed moves from 0.64 to 1.51 k i as delta goes from 0 to 0.5, so
+// this agreement is not yet evidence of Darcy's law.
 #include "../test_support.hpp"
 
 #include <gtest/gtest.h>
