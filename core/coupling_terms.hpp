@@ -69,23 +69,41 @@ inline double drag_relaxation(double lambda, double tau, double e_a, double e_b)
     return x < 1e-4 ? series : (1.0 - e_a * e_b) / lam;
 }
 
+/// The lead c = tau / (1 - exp(-x)) - 1 / lambda, x = lambda tau, at which the drag
+/// must see the other forces' acceleration a for a kick a tau and a drag over tau to
+/// give the exact solution of dw/dt = a - lambda w:
+/// w' = w exp(-x) + a (1 - exp(-x)) / lambda = w + a tau - (1 - exp(-x)) (w + a c).
+/// Without it a stiff drag leaves the slip a tau / 2 of the kick, whatever k is, in
+/// place of the terminal a / lambda (docs/coupling.md). Tends to tau / 2 for a weak
+/// drag and to tau - 1 / lambda for a stiff one; below x = 1e-3 the series, whose next
+/// term is x^3 / 720.
+inline double drag_forcing_lead(double lambda, double tau, double e_a, double e_b) {
+    const double x = lambda * tau;
+    if (x < 1e-3) return tau * (0.5 + x * (1.0 / 12.0));
+    return tau / (1.0 - e_a * e_b) - 1.0 / lambda;
+}
+
 /// The drag impulse a particle receives from the other phase in an implicit step of
-/// length tau: 0,1 sum K_ab f(lambda_ab) (v_a - v_b), K_ab = w_a w_b W_ab and lambda_ab
-/// = Lambda_a + Lambda_b. Both phases use this one evaluator, and K, lambda and so each
+/// length tau: 0,1 sum K_ab f(lambda_ab) (u_a - u_b), K_ab = w_a w_b W_ab and lambda_ab
+/// = Lambda_a + Lambda_b, on the velocities led by the other forces' accelerations,
+/// u = v + a (c - shift): shift = 0 when the kick by a comes after the drag, tau when
+/// it came before. Both phases use this one evaluator, and K, lambda, c and so each
 /// pair's impulse are the same floating-point products seen from either side: the
 /// exchange is equal and opposite pair by pair.
 struct DragImpulseEval {
     WendlandQuintic2D kernel;
-    const double *x, *y, *w, *lambda, *decay, *vx, *vy; ///< the other phase
-    double xa, ya, wa, lambda_a, decay_a, vxa, vya, tau;
+    const double *x, *y, *w, *lambda, *decay, *vx, *vy, *ax, *ay; ///< the other phase
+    double xa, ya, wa, lambda_a, decay_a, vxa, vya, axa, aya, tau, shift;
     static constexpr int kSums = 2;
 
     inline void pair(int j, bool valid, double (&out)[kSums]) const {
         const PairGeometry g = pair_geometry(kernel, xa, ya, x[j], y[j], valid);
         const double K = (wa * w[j]) * g.W;
-        const double f = K * drag_relaxation(lambda_a + lambda[j], tau, decay_a, decay[j]);
-        out[0] = f * (vxa - vx[j]);
-        out[1] = f * (vya - vy[j]);
+        const double lam = lambda_a + lambda[j];
+        const double f = K * drag_relaxation(lam, tau, decay_a, decay[j]);
+        const double c = drag_forcing_lead(lam, tau, decay_a, decay[j]) - shift;
+        out[0] = f * ((vxa + c * axa) - (vx[j] + c * ax[j]));
+        out[1] = f * ((vya + c * aya) - (vy[j] + c * ay[j]));
     }
 };
 

@@ -411,7 +411,7 @@ StepHealth Simulation::step() {
     // the kick-drift-kick, so that it is stable for any conductivity (docs/coupling.md).
     if (coupled) {
         PartTimer t(timings_, StepPart::Coupling);
-        drag_step(0.5 * dt);
+        drag_step(0.5 * dt, DragPlacement::BeforeKick);
     }
     drag_stiffness_current_ = false; // the drift moves the particles
     // Kick (half) and drift. v, rho (and stress) hold their half-step values until the
@@ -453,7 +453,7 @@ StepHealth Simulation::step() {
         PartTimer t(timings_, StepPart::Coupling);
         if (coupled && reinit > 0 && (it.step + 1) % reinit == 0) reinitialise_volume_fraction();
         if (coupled) {
-            drag_step(0.5 * dt);
+            drag_step(0.5 * dt, DragPlacement::AfterKick);
             drag_stiffness_current_ = true; // positions, phi and rho stay until the next drift
         }
     }

@@ -82,7 +82,9 @@ class Simulation {
     void initial_mixture();
     void pore_pressure_gradient();
     void drag_stiffness(double tau);
-    void drag_step(double tau);
+    /// Where the half-step of drag sits against the kick by the other forces.
+    enum class DragPlacement { BeforeKick, AfterKick };
+    void drag_step(double tau, DragPlacement placement);
     StepHealth health() const;
 
     SimulationParams params_;

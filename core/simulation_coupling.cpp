@@ -48,18 +48,34 @@ struct Targets {
 /// expression for both phases, so each pair's impulses are equal and opposite.
 template <class A, class B>
 void impulses_from(const WendlandQuintic2D& kernel, const CellGrid& grid, DragSide<A> self,
-                   DragSide<B> other, double tau, Targets targets) {
+                   DragSide<B> other, double tau, double shift, Targets targets) {
     const auto& o = other.p;
 #pragma omp parallel for schedule(dynamic, kChunk)
     for (long k = 0; k < targets.count; ++k) {
         const long a = targets[k];
         const double x = self.p.x[a], y = self.p.y[a];
         const auto acc =
-            gather(other.cells.rows_around(grid, x, y),
-                   DragImpulseEval{kernel, o.x.data(), o.y.data(), other.d.weight.data(),
-                                   other.d.lambda.data(), other.d.decay.data(), o.vx.data(),
-                                   o.vy.data(), x, y, self.d.weight[a], self.d.lambda[a],
-                                   self.d.decay[a], self.p.vx[a], self.p.vy[a], tau});
+            gather(other.cells.rows_around(grid, x, y), DragImpulseEval{kernel,
+                                                                        o.x.data(),
+                                                                        o.y.data(),
+                                                                        other.d.weight.data(),
+                                                                        other.d.lambda.data(),
+                                                                        other.d.decay.data(),
+                                                                        o.vx.data(),
+                                                                        o.vy.data(),
+                                                                        o.ax.data(),
+                                                                        o.ay.data(),
+                                                                        x,
+                                                                        y,
+                                                                        self.d.weight[a],
+                                                                        self.d.lambda[a],
+                                                                        self.d.decay[a],
+                                                                        self.p.vx[a],
+                                                                        self.p.vy[a],
+                                                                        self.p.ax[a],
+                                                                        self.p.ay[a],
+                                                                        tau,
+                                                                        shift});
         self.d.dvx[a] = -acc.total(0) / self.p.mass[a];
         self.d.dvy[a] = -acc.total(1) / self.p.mass[a];
     }
@@ -215,7 +231,7 @@ void Simulation::drag_stiffness(double tau) {
     stiffness_from(kernel_, grid_, soil, water, tau);
 }
 
-void Simulation::drag_step(double tau) {
+void Simulation::drag_step(double tau, DragPlacement placement) {
     // Implicit Darcy drag over tau (docs/coupling.md): every pair's relative velocity is
     // relaxed with the exact exponential of its stiffness lambda_ai = Lambda_a + Lambda_i,
     // Lambda = sum K / m the particle's own. A two-body pair then relaxes exactly as the
@@ -227,8 +243,11 @@ void Simulation::drag_step(double tau) {
     const DragSide<SoilParticles> soil{state_.soil, soil_drag_, soil_cells_};
     const Targets contact{static_cast<long>(drag_water_.size()), drag_water_.data()};
     const Targets all_soil{static_cast<long>(state_.soil.n), nullptr};
-    impulses_from(kernel_, grid_, water, soil, tau, contact);
-    impulses_from(kernel_, grid_, soil, water, tau, all_soil);
+    // the rates' accelerations a lead the relative velocity (drag_forcing_lead); a kick
+    // by a that already happened is taken back out of it
+    const double shift = placement == DragPlacement::AfterKick ? tau : 0.0;
+    impulses_from(kernel_, grid_, water, soil, tau, shift, contact);
+    impulses_from(kernel_, grid_, soil, water, tau, shift, all_soil);
     apply_impulses(water, contact);
     apply_impulses(soil, all_soil);
 }

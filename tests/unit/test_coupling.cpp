@@ -17,7 +17,7 @@ namespace {
 /// One water and one soil particle at the same point, free of walls: gravity moves
 /// both alike and the water's pressure is zero (intrinsic density rho0), so only the
 /// drag changes their relative velocity.
-std::unique_ptr<Simulation> two_body(double k, double dt, double w0) {
+std::unique_ptr<Simulation> two_body(double k, double dt, double w0, double soil_load = 0) {
     SimulationParams p;
     p.kind = CaseKind::ColumnCollapse;
     p.coupling.conductivity = k;
@@ -41,6 +41,7 @@ std::unique_ptr<Simulation> two_body(double k, double dt, double w0) {
     g.rho[0] = 0.55 * p.soil.density;
     g.mass[0] = g.rho[0] * dx * dx;
     g.vx[0] = g.vy[0] = 0;
+    g.load_ay[0] = soil_load; // an external force on the soil alone, per unit mass
     g.id[0] = 0;
     s.integrator.dt = dt;
     auto sim = std::make_unique<Simulation>(p, s, CellGrid(0, 0, 0.1, 0.1, p.h()));
@@ -86,6 +87,31 @@ TEST(Drag, TwoBodiesRelaxAsTheAnalyticSolution) {
     }
 }
 
+TEST(Drag, ForcedPairSlipsAtItsTerminalVelocity) {
+    // A force A on the soil alone: the relative velocity w obeys dw/dt = A - lambda w,
+    // whose solution w = (A / lambda)(1 - exp(-lambda t)) the step must follow for any
+    // stiffness. A drag split from the kicks without the forcing lead ends each step
+    // near 0 for a stiff pair and drifts at A dt / 2 whatever k is (60 times the Darcy
+    // slip in the k = 5e-7 m/s consolidation run, docs/coupling.md).
+    for (double k : {5e-3, 5e-6, 5e-8}) {
+        const double dt = 2.5e-6, A = 1.0;
+        auto sim = two_body(k, dt, 0.0, -A);
+        const double lambda = pair_stiffness(*sim);
+        const auto& w = sim->state().water;
+        const auto& s = sim->state().soil;
+        for (int n = 1; n <= 40; ++n) {
+            ASSERT_TRUE(sim->step().ok());
+            const double rel = w.vy[0] - s.vy[0];
+            const double exact = A / lambda * -std::expm1(-lambda * n * dt);
+            // exact for a force constant over the step: only round-off separates them
+            ASSERT_NEAR(rel, exact, 1e-9 * exact) << "k " << k << " step " << n;
+        }
+        if (k == 5e-8) {
+            EXPECT_GT(lambda * dt, 50.0); // far stiffer than the step
+        }
+    }
+}
+
 TEST(Drag, TinyConductivityStaysStableInAMixture) {
     // k = 5e-6 m/s at the paper's dt: the relaxation time (~1e-6 s) is below dt. The
     // submerged layer must stay at rest (no growth of any velocity).
@@ -107,6 +133,9 @@ TEST(Drag, ExchangeCancelsPairByPair) {
     const int nw = 60, ns = 50;
     std::vector<double> wx(nw), wy(nw), wvx(nw), wvy(nw), ww(nw), wl(nw), we(nw), wm(nw);
     std::vector<double> sx(ns), sy(ns), svx(ns), svy(ns), sw(ns), sl(ns), se(ns), sm(ns);
+    std::vector<double> wax(nw), way(nw), sax(ns), say(ns); // the other forces' accelerations
+    std::uniform_real_distribution<double> acc(-20.0, 20.0);
+    const double shift = 0.6e-6;
     const double tau = 1.25e-6;
     for (int a = 0; a < nw; ++a) {
         wx[a] = pos(rng), wy[a] = pos(rng), wvx[a] = vel(rng), wvy[a] = vel(rng);
@@ -115,6 +144,7 @@ TEST(Drag, ExchangeCancelsPairByPair) {
         ww[a] = drag_coefficient(phi, 1000, 9.81, 5e-5) * 1.5625e-6;
         wl[a] = 1e5 * frac(rng);
         we[a] = std::exp(-wl[a] * tau);
+        wax[a] = acc(rng), way[a] = acc(rng);
     }
     for (int i = 0; i < ns; ++i) {
         sx[i] = pos(rng), sy[i] = pos(rng), svx[i] = vel(rng), svy[i] = vel(rng);
@@ -122,20 +152,23 @@ TEST(Drag, ExchangeCancelsPairByPair) {
         sw[i] = 1.5625e-6;
         sl[i] = 1e5 * frac(rng);
         se[i] = std::exp(-sl[i] * tau);
+        sax[i] = acc(rng), say[i] = acc(rng);
     }
     double px = 0, py = 0, scale = 0;
     for (int a = 0; a < nw; ++a)
         for (int i = 0; i < ns; ++i) {
             double out[2];
-            DragImpulseEval{kernel,     sx.data(),  sy.data(), sw.data(), sl.data(), se.data(),
-                            svx.data(), svy.data(), wx[a],     wy[a],     ww[a],     wl[a],
-                            we[a],      wvx[a],     wvy[a],    tau}
+            DragImpulseEval{kernel,     sx.data(),  sy.data(),  sw.data(),  sl.data(), se.data(),
+                            svx.data(), svy.data(), sax.data(), say.data(), wx[a],     wy[a],
+                            ww[a],      wl[a],      we[a],      wvx[a],     wvy[a],    wax[a],
+                            way[a],     tau,        shift}
                 .pair(i, true, out);
             px -= out[0], py -= out[1];
             scale += std::abs(out[0]);
-            DragImpulseEval{kernel,     wx.data(),  wy.data(), ww.data(), wl.data(), we.data(),
-                            wvx.data(), wvy.data(), sx[i],     sy[i],     sw[i],     sl[i],
-                            se[i],      svx[i],     svy[i],    tau}
+            DragImpulseEval{kernel,     wx.data(),  wy.data(),  ww.data(),  wl.data(), we.data(),
+                            wvx.data(), wvy.data(), wax.data(), way.data(), sx[i],     sy[i],
+                            sw[i],      sl[i],      se[i],      svx[i],     svy[i],    sax[i],
+                            say[i],     tau,        shift}
                 .pair(a, true, out);
             px -= out[0], py -= out[1];
         }
