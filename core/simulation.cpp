@@ -434,6 +434,15 @@ StepHealth Simulation::step() {
         water_predict(0.5 * dt);
         soil_predict(0.5 * dt);
     }
+    if (coupled) {
+        // The predicted velocities must carry the drag too: without it the continuity
+        // and the soil's strain rate see the kick's slip a dt / 2 between the phases,
+        // a drainage the positions never make (docs/coupling.md). The stiffness is
+        // computed again at the end of the step, from the state a restart also has.
+        PartTimer t(timings_, StepPart::Coupling);
+        drag_step(0.5 * dt, DragPlacement::OnPrediction);
+        drag_stiffness_current_ = false;
+    }
     evaluate_rates();
     {
         // Closing kick with the new rates.

@@ -82,8 +82,9 @@ class Simulation {
     void initial_mixture();
     void pore_pressure_gradient();
     void drag_stiffness(double tau);
-    /// Where the half-step of drag sits against the kick by the other forces.
-    enum class DragPlacement { BeforeKick, AfterKick };
+    /// Where the half-step of drag sits against the kick by the other forces; on the
+    /// prediction it acts on the predicted velocities the rates are evaluated with.
+    enum class DragPlacement { BeforeKick, AfterKick, OnPrediction };
     void drag_step(double tau, DragPlacement placement);
     StepHealth health() const;
 

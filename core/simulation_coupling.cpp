@@ -12,12 +12,16 @@ namespace mixsph {
 namespace {
 constexpr int kChunk = 256;
 
-/// One phase's side of the drag: its particles, their drag scratch, their cells. The
-/// passes below are written once and run for water-from-soil and soil-from-water.
+/// One phase's side of the drag: its particles, their drag scratch, their cells, and
+/// the velocities the drag acts on (the state's, or the predicted ones the rates are
+/// evaluated with). The passes below are written once and run for water-from-soil and
+/// soil-from-water.
 template <class Phase> struct DragSide {
     Phase& p;
     DragScratch& d;
     const CellTable& cells;
+    double* vx;
+    double* vy;
 };
 
 /// Lambda = w sum_j w_j W / m of every particle of `self` over `other`, and its decay
@@ -61,8 +65,8 @@ void impulses_from(const WendlandQuintic2D& kernel, const CellGrid& grid, DragSi
                                                                         other.d.weight.data(),
                                                                         other.d.lambda.data(),
                                                                         other.d.decay.data(),
-                                                                        o.vx.data(),
-                                                                        o.vy.data(),
+                                                                        other.vx,
+                                                                        other.vy,
                                                                         o.ax.data(),
                                                                         o.ay.data(),
                                                                         x,
@@ -70,8 +74,8 @@ void impulses_from(const WendlandQuintic2D& kernel, const CellGrid& grid, DragSi
                                                                         self.d.weight[a],
                                                                         self.d.lambda[a],
                                                                         self.d.decay[a],
-                                                                        self.p.vx[a],
-                                                                        self.p.vy[a],
+                                                                        self.vx[a],
+                                                                        self.vy[a],
                                                                         self.p.ax[a],
                                                                         self.p.ay[a],
                                                                         tau,
@@ -86,8 +90,8 @@ template <class A> void apply_impulses(DragSide<A> self, Targets targets) {
 #pragma omp parallel for schedule(static)
     for (long k = 0; k < targets.count; ++k) {
         const long a = targets[k];
-        self.p.vx[a] += self.d.dvx[a];
-        self.p.vy[a] += self.d.dvy[a];
+        self.vx[a] += self.d.dvx[a];
+        self.vy[a] += self.d.dvy[a];
     }
 }
 } // namespace
@@ -226,8 +230,8 @@ void Simulation::drag_stiffness(double tau) {
     drag_water_.clear();
     for (long a = 0; a < nw; ++a)
         if (dw.lambda[a] > 0) drag_water_.push_back(static_cast<int>(a));
-    const DragSide<WaterParticles> water{wp, dw, water_cells_};
-    const DragSide<SoilParticles> soil{s, ds, soil_cells_};
+    const DragSide<WaterParticles> water{wp, dw, water_cells_, wp.vx.data(), wp.vy.data()};
+    const DragSide<SoilParticles> soil{s, ds, soil_cells_, s.vx.data(), s.vy.data()};
     stiffness_from(kernel_, grid_, soil, water, tau);
 }
 
@@ -239,13 +243,21 @@ void Simulation::drag_step(double tau, DragPlacement placement) {
     // no k, however small, makes the step overshoot. Jacobi: all changes from the old
     // velocities, then applied.
     if (!drag_stiffness_current_) drag_stiffness(tau);
-    const DragSide<WaterParticles> water{state_.water, water_drag_, water_cells_};
-    const DragSide<SoilParticles> soil{state_.soil, soil_drag_, soil_cells_};
+    auto& wp = state_.water;
+    auto& s = state_.soil;
+    const bool predicted = placement == DragPlacement::OnPrediction;
+    const DragSide<WaterParticles> water{wp, water_drag_, water_cells_,
+                                         predicted ? wsc_.vx.data() : wp.vx.data(),
+                                         predicted ? wsc_.vy.data() : wp.vy.data()};
+    const DragSide<SoilParticles> soil{s, soil_drag_, soil_cells_,
+                                       predicted ? ssc_.vx.data() : s.vx.data(),
+                                       predicted ? ssc_.vy.data() : s.vy.data()};
     const Targets contact{static_cast<long>(drag_water_.size()), drag_water_.data()};
-    const Targets all_soil{static_cast<long>(state_.soil.n), nullptr};
+    const Targets all_soil{static_cast<long>(s.n), nullptr};
     // the rates' accelerations a lead the relative velocity (drag_forcing_lead); a kick
-    // by a that already happened is taken back out of it
-    const double shift = placement == DragPlacement::AfterKick ? tau : 0.0;
+    // by a that already happened (the closing kick, or the prediction's) is taken back
+    // out of it
+    const double shift = placement == DragPlacement::BeforeKick ? 0.0 : tau;
     impulses_from(kernel_, grid_, water, soil, tau, shift, contact);
     impulses_from(kernel_, grid_, soil, water, tau, shift, all_soil);
     apply_impulses(water, contact);
