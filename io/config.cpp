@@ -90,7 +90,8 @@ bool check_value(const KeySpec& k, const std::string& raw, std::string& canonica
             why = "expected a whole number (decimal), got '" + raw + "'";
             return false;
         }
-        if (v < k.min || v > k.max) {
+        const double x = static_cast<double>(v);
+        if ((k.min_open ? x <= k.min : x < k.min) || (k.max_open ? x >= k.max : x > k.max)) {
             why = "value " + raw + " out of range (must be " + describe_range(k) + ")";
             return false;
         }

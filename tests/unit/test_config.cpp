@@ -76,6 +76,10 @@ TEST(Config, WrongTypesAndRanges) {
                     "out of range"));
     EXPECT_TRUE(has(errors_of(std::string(kValid), {"water.delta=nan"}), "water.delta",
                     "expected a number"));
+    // an open bound holds for whole numbers too: "> 0" refuses 0
+    EXPECT_TRUE(has(errors_of(std::string(kValid), {"soil.surcharge_rows=0"}),
+                    "soil.surcharge_rows", "out of range"));
+    EXPECT_TRUE(errors_of(std::string(kValid), {"soil.surcharge_rows=4"}).empty());
 }
 
 TEST(Config, MissingRequiredKeys) {
