@@ -1,24 +1,24 @@
-# NOT VALIDATED: this case reproduces the open finding of docs/coupling.md
-# ("Terzaghi consolidation"); the drainage runs 1.5-2x faster than the series below
-# and the top corners slide down the walls. It is shipped so that the finding can be
-# rerun: `mixsph run configs/terzaghi_consolidation.yaml --out runs/terzaghi`.
-#
-# One-dimensional consolidation (Terzaghi; issue 4): a saturated soil column on an
-# impermeable floor between frictionless walls, 4 rows of free water above it (the
-# drained top), loaded suddenly at t = 0 by a surcharge q on its top. The pore water
-# first carries B q, then drains upwards; the excess pore pressure and the settlement
-# follow Terzaghi's series with
+# One-dimensional consolidation (Terzaghi; issue 4; tests/validation/test_consolidation.cpp).
+# A saturated soil column stands on an impermeable floor between frictionless walls,
+# with 4 rows of free water above it (the drained top). At t = 0 it is loaded by a
+# surcharge q on its top. The pore water first carries B q, then drains upwards. The
+# excess pore pressure follows Terzaghi's series with
 #   c_v = (k / gamma_w) / (1 / M' + phi_f / K_w),  B = 1 / (1 + phi_f M' / K_w),
-# M' = phi_s (K + 4 G / 3) the skeleton's constrained modulus (the partial stress
-# phi_s sigma~ is the effective stress), K_w = rho_w c_f^2 the numerical water's bulk
-# modulus. Here M' = 1.0e6 Pa, K_w = 2.5e6 Pa: B = 0.847, c_v = 4.32e-3 m^2/s, so
-# T_v = c_v t / H^2 = 1 at t = 0.58 s. The water is stiffer than in the paper's cases
-# (c_f = 50 m/s, not 10) so that it, not the skeleton, takes most of the load, and
-# the skeleton is soft and cohesive so that it stays elastic (docs/coupling.md).
+# where M' = phi_s (K + 4 G / 3) is the skeleton's constrained modulus (the partial
+# stress phi_s sigma~ is the effective stress) and K_w = rho_w c_f^2 is the numerical
+# water's bulk modulus. Here M' = 1.0e6 Pa and K_w = 2.5e6 Pa, so B = 0.847 and
+# c_v = 4.32e-3 m^2/s: T_v = c_v t / H^2 = 1 at t = 0.58 s.
+# The water is stiffer than in the paper's cases (c_f = 50 m/s, not 10), so that it,
+# not the skeleton, takes most of the load. The skeleton is soft and cohesive, so that
+# it stays elastic.
+# VALIDATED TO T_v = 0.25 ONLY: the base pressure follows the series within 0.02 B q from
+# T_v = 0.05 to 0.25 (the test asserts 0.03). From T_v = 0.3 it stops falling, and by
+# T_v = 1 it has recovered to about 0.6 B q while the top swells: an open finding
+# (docs/coupling.md).
 case: soil_layer
 name: terzaghi_consolidation
 tank:
-  length: 0.02
+  length: 0.05           # 20 columns: the frictionless side walls disturb the top corners
   height: 0.08
   water_depth: 0.06
 column:
@@ -37,10 +37,15 @@ soil:
   sound_speed: 26        # sqrt(M / rho~_s)
   surcharge: 10000       # q, Pa: 1% strain at the end
   surcharge_ramp: 0.01   # a smooth rise over 10 ms (3 periods of the undrained wave), T_v = 0.017
+  surcharge_rows: 4      # shared by the top 4 rows (a kernel support): on one row the top
+                         # rows overturn within 0.1 s
   side_walls: free_slip
   floor: smooth
 water:
   sound_speed: 50
+  delta: 0               # the delta term drains the pore water numerically (about
+                         # phi_f delta h g / c_f = 3.3e-5 m/s at delta = 0.1, 2/3 of k);
+                         # at 0.1 the base pressure is 0.74 B q at T_v = 0.13 (series: 0.90)
   viscosity: 0.012
 walls:
   water_slip: free_slip

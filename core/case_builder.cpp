@@ -134,9 +134,12 @@ void build_soil(const SimulationParams& p, double x0, double x1, double y0, doub
         s.sxx[i] = s.szz[i] = K0 * s.syy[i];
         s.sxy[i] = 0.0;
         s.eps_p[i] = 0.0;
-        // a surcharge q acts on the top row: force q dx per particle (per unit depth)
-        const bool top = y0 + height - pts[i].y < dx;
-        s.load_ay[i] = top ? -sp.surcharge / (s.rho[i] * dx) : 0.0;
+        // a surcharge q shared by the top N rows: force q dx / N per particle (per unit
+        // depth). Carried by one row, the load is a stress jump of q over one spacing,
+        // which the top rows do not hold (docs/coupling.md)
+        const int rows = sp.surcharge_rows;
+        const bool top = y0 + height - pts[i].y < rows * dx;
+        s.load_ay[i] = top ? -sp.surcharge / (s.rho[i] * dx * rows) : 0.0;
         s.ax[i] = s.ay[i] = s.drho[i] = s.dsxx[i] = s.dsyy[i] = s.dsxy[i] = s.dszz[i] =
             s.deps_p[i] = 0.0;
         s.id[i] = static_cast<std::int64_t>(i);

@@ -55,6 +55,7 @@ struct SoilParams {
     double k0 = 0;               ///< lateral earth pressure coefficient; 0 = 1 - sin(theta)
     double surcharge = 0;        ///< load on the top of the soil, Pa (a consolidation test's q)
     double surcharge_ramp = 0;   ///< time over which the surcharge rises smoothly to q, s
+    int surcharge_rows = 1;      ///< top rows of particles that share the surcharge
     bool geostatic_start = true; ///< initial stress geostatic (FORMULATION §6) or zero
     /// Critical-state dilatancy (P-21..P-23): tan psi = K3 (phi_s - phi_eq), per particle
     /// from its own phi_s, in place of the constant psi.

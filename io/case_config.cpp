@@ -40,6 +40,7 @@ CaseConfig to_case_config(const Config& c) {
     sp.stress_smoothing_every = static_cast<int>(c.integer("soil.stress_smoothing_every"));
     sp.surcharge = c.real("soil.surcharge");
     sp.surcharge_ramp = c.real("soil.surcharge_ramp");
+    sp.surcharge_rows = static_cast<int>(c.integer("soil.surcharge_rows"));
     sp.geostatic_start = c.text("soil.initial_stress") == "geostatic";
     sp.critical_state = c.text("soil.dilatancy_model") == "critical_state";
     sp.critical_state_k3 = c.real("soil.critical_state_k3");

@@ -141,6 +141,16 @@ std::vector<KeySpec> build_schema() {
     s.push_back(non_negative("soil.surcharge_ramp", "0", "s",
                              "Time over which the surcharge rises to q as (1 - cos(pi t / t_r)) / "
                              "2; 0 = applied at once. A smooth rise sends no pressure wave."));
+    {
+        KeySpec k = positive("soil.surcharge_rows", "1", "1",
+                             "Top rows of soil particles that share the surcharge equally. One "
+                             "row makes a stress jump of q over one spacing that the top of a "
+                             "soft layer does not hold; spread over a kernel support (4 rows at "
+                             "h = 1.5 dx) it does (docs/coupling.md).");
+        k.type = ValueType::Integer;
+        k.max = 100;
+        s.push_back(k);
+    }
     s.push_back(choice("soil.initial_stress", "geostatic", {"geostatic", "zero"},
                        "Initial effective stress: geostatic from the (submerged) weight with K0, "
                        "or zero (a suspension, e.g. a settling layer)."));

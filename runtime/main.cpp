@@ -88,9 +88,9 @@ int main(int argc, char** argv) {
     tools::ExtractOptions extract;
     auto* extract_cmd =
         app.add_subcommand("extract", "numbers and pictures from a run's frames (docs/tools.md)");
-    extract_cmd->add_option("what", extract.what, "profile, runout, series or field")
+    extract_cmd->add_option("what", extract.what, "profile, runout, series, field or consolidation")
         ->required()
-        ->check(CLI::IsMember({"profile", "runout", "series", "field"}));
+        ->check(CLI::IsMember({"profile", "runout", "series", "field", "consolidation"}));
     extract_cmd->add_option("run_dir", extract.run_dir, "run directory");
     extract_cmd->add_option("--campaign", extract.campaign,
                             "runout: one row per case of this campaign manifest");

@@ -136,6 +136,60 @@ class Extract(unittest.TestCase):
         self.assertFalse(os.path.exists(out))
 
 
+TERZAGHI = os.path.join(SRC, "configs", "terzaghi_consolidation.yaml")
+
+
+class ConsolidationExtract(unittest.TestCase):
+    """`extract consolidation` and its figure on the first 0.04 s of the Terzaghi case;
+    the long-time comparison is the validation test's."""
+
+    @classmethod
+    def setUpClass(cls):
+        cls.tmp = tempfile.TemporaryDirectory()
+        cls.rundir = os.path.join(cls.tmp.name, "terzaghi")
+        r = mixsph("run", TERZAGHI, "--out", cls.rundir, "--set", "time.end=0.04",
+                   "--set", "output.every=0.02", "--threads", "1")
+        assert r.returncode == 0, r.stderr
+
+    @classmethod
+    def tearDownClass(cls):
+        cls.tmp.cleanup()
+
+    def test_a_row_per_frame_beside_the_series(self):
+        r = mixsph("extract", "consolidation", self.rundir)
+        self.assertEqual(r.returncode, 0, r.stderr)
+        t = rows(r.stdout)
+        self.assertEqual([float(x["time"]) for x in t], [0.0, 0.02, 0.04])
+        # T_v = c_v t / H^2 with c_v = 4.318e-3 m^2/s, H = 0.05 m (the config's header)
+        self.assertAlmostEqual(float(t[2]["time_factor"]), 4.318e-3 * 0.04 / 0.05**2, 3)
+        # before the load nothing is in excess; once it is on (10 ms) the base carries
+        # about B q, as the series says at this early T_v (within its ripple, 0.03 B q)
+        self.assertLess(abs(float(t[0]["base_excess"])), 0.01)
+        def series(z, tv, H=0.05):  # Terzaghi's u / (B q), computed here independently
+            return sum(4 / ((2 * m + 1) * np.pi) * np.sin((2 * m + 1) * np.pi * z / (2 * H))
+                       * np.exp(-((2 * m + 1) * np.pi / 2) ** 2 * tv) for m in range(200))
+        tv = float(t[2]["time_factor"])
+        # the bottom two rows of water, at dx / 2 and 3 dx / 2 (moved by < 0.01 dx)
+        expected = 0.5 * (series(0.05 - 0.00125, tv) + series(0.05 - 0.00375, tv))
+        self.assertAlmostEqual(float(t[2]["base_series"]), expected, 3)
+        self.assertLess(abs(float(t[2]["base_excess"]) - float(t[2]["base_series"])), 0.05)
+        out = os.path.join(self.tmp.name, "terzaghi.png")
+        p = subprocess.run(["/usr/bin/python3", os.path.join(SRC, "tools", "plot_consolidation.py"),
+                            self.rundir, "--out", out], capture_output=True, text=True,
+                           env=dict(os.environ, MIXSPH_BIN=BIN))
+        self.assertEqual(p.returncode, 0, p.stderr)
+        valid_png(self, out, 640, 420)
+
+    def test_a_run_without_a_surcharge_exits_2(self):
+        plain = os.path.join(self.tmp.name, "plain")
+        r = mixsph("run", TERZAGHI, "--out", plain, "--set", "soil.surcharge=0",
+                   "--set", "time.end=0.01", "--threads", "1")
+        self.assertEqual(r.returncode, 0, r.stderr)
+        r = mixsph("extract", "consolidation", plain)
+        self.assertEqual(r.returncode, 2)
+        self.assertIn("not a consolidation run", r.stderr)
+
+
 DRY = os.path.join(SRC, "configs", "dry_column.yaml")
 
 

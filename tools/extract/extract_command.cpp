@@ -1,5 +1,6 @@
 #include "tools/extract/extract_command.hpp"
 #include "tools/extract/campaign_runout.hpp"
+#include "tools/extract/consolidation.hpp"
 #include "tools/extract/runout.hpp"
 
 #include "io/atomic_file.hpp"
@@ -154,9 +155,11 @@ int extract_command(const ExtractOptions& o) {
             emit(o, series_csv(r));
         else if (o.what == "field")
             return field_png(o, r, pick(r, o.time));
+        else if (o.what == "consolidation")
+            emit(o, consolidation_csv(r));
         else
             throw ExtractError("unknown extraction '" + o.what +
-                               "' (profile, runout, series, field)");
+                               "' (profile, runout, series, field, consolidation)");
         return 0;
     } catch (const ExtractError& e) {
         std::cerr << "mixsph extract: " << e.what() << "\n";

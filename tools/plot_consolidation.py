@@ -1,0 +1,48 @@
+#!/usr/bin/python3
+"""Terzaghi consolidation: a run's excess pore pressure against the series.
+
+usage: tools/plot_consolidation.py RUN_DIR --out OUT.png
+
+The numbers come from `mixsph extract consolidation RUN_DIR` (docs/tools.md): the
+base excess pore pressure (bottom two rows of water) and the column's mean, over B q,
+against the time factor T_v, each beside Terzaghi's series.
+"""
+import argparse
+import csv
+import io
+
+import matplotlib
+
+matplotlib.use("Agg")
+import matplotlib.pyplot as plt
+
+from figure_common import mixsph_extract, save_atomically
+
+
+def main():
+    ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    ap.add_argument("run_dir")
+    ap.add_argument("--out", required=True)
+    a = ap.parse_args()
+    rows = list(csv.DictReader(io.StringIO(mixsph_extract("consolidation", a.run_dir))))
+    col = lambda k: [float(r[k]) for r in rows]
+    tv = col("time_factor")
+    fig, ax = plt.subplots(figsize=(6.4, 4.2))
+    ax.plot(tv, col("base_excess"), "o", ms=4, color="C0", label="base, mixsph")
+    ax.plot(tv, col("base_series"), "-", color="C0", label="base, Terzaghi")
+    ax.plot(tv, col("mean_excess"), "s", ms=4, color="C1", label="column mean, mixsph")
+    ax.plot(tv, col("mean_series"), "-", color="C1", label="column mean (1 - U), Terzaghi")
+    ax.axvspan(0.05, 0.25, color="0.9", zorder=0, label="asserted by the test")
+    ax.set_xlabel(r"time factor $T_v = c_v t / H^2$")
+    ax.set_ylabel(r"excess pore pressure / $B q$")
+    ax.set_xlim(0, max(tv))
+    ax.set_ylim(-0.1, 1.15)
+    ax.legend(fontsize=8)
+    ax.set_title("one-dimensional consolidation (%s)" % a.run_dir.rstrip("/").split("/")[-1])
+    fig.tight_layout()
+    save_atomically(fig, a.out)
+    print(a.out)
+
+
+if __name__ == "__main__":
+    main()
