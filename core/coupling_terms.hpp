@@ -90,20 +90,37 @@ inline double drag_forcing_lead(double lambda, double tau, double e_a, double e_
 /// it came before. Both phases use this one evaluator, and K, lambda, c and so each
 /// pair's impulse are the same floating-point products seen from either side: the
 /// exchange is equal and opposite pair by pair.
+/// One phase as the drag sees it: positions, drag weights w, stiffness Lambda and its
+/// decay exp(-Lambda tau), the velocities the drag acts on, the other forces'
+/// accelerations.
+struct DragPhaseView {
+    const double *x, *y, *w, *lambda, *decay, *vx, *vy, *ax, *ay;
+};
+
+/// One particle of a DragPhaseView, as the target of a pair loop.
+struct DragParticle {
+    double x, y, w, lambda, decay, vx, vy, ax, ay;
+    static DragParticle of(const DragPhaseView& v, long a) {
+        return {v.x[a],  v.y[a],  v.w[a],  v.lambda[a], v.decay[a],
+                v.vx[a], v.vy[a], v.ax[a], v.ay[a]};
+    }
+};
+
 struct DragImpulseEval {
     WendlandQuintic2D kernel;
-    const double *x, *y, *w, *lambda, *decay, *vx, *vy, *ax, *ay; ///< the other phase
-    double xa, ya, wa, lambda_a, decay_a, vxa, vya, axa, aya, tau, shift;
+    DragPhaseView o; ///< the other phase
+    DragParticle a;  ///< the target
+    double tau, shift;
     static constexpr int kSums = 2;
 
     inline void pair(int j, bool valid, double (&out)[kSums]) const {
-        const PairGeometry g = pair_geometry(kernel, xa, ya, x[j], y[j], valid);
-        const double K = (wa * w[j]) * g.W;
-        const double lam = lambda_a + lambda[j];
-        const double f = K * drag_relaxation(lam, tau, decay_a, decay[j]);
-        const double c = drag_forcing_lead(lam, tau, decay_a, decay[j]) - shift;
-        out[0] = f * ((vxa + c * axa) - (vx[j] + c * ax[j]));
-        out[1] = f * ((vya + c * aya) - (vy[j] + c * ay[j]));
+        const PairGeometry g = pair_geometry(kernel, a.x, a.y, o.x[j], o.y[j], valid);
+        const double K = (a.w * o.w[j]) * g.W;
+        const double lam = a.lambda + o.lambda[j];
+        const double f = K * drag_relaxation(lam, tau, a.decay, o.decay[j]);
+        const double c = drag_forcing_lead(lam, tau, a.decay, o.decay[j]) - shift;
+        out[0] = f * ((a.vx + c * a.ax) - (o.vx[j] + c * o.ax[j]));
+        out[1] = f * ((a.vy + c * a.ay) - (o.vy[j] + c * o.ay[j]));
     }
 };
 

@@ -22,6 +22,11 @@ template <class Phase> struct DragSide {
     const CellTable& cells;
     double* vx;
     double* vy;
+
+    DragPhaseView view() const {
+        return {p.x.data(), p.y.data(), d.weight.data(), d.lambda.data(), d.decay.data(),
+                vx,         vy,         p.ax.data(),     p.ay.data()};
+    }
 };
 
 /// Lambda = w sum_j w_j W / m of every particle of `self` over `other`, and its decay
@@ -53,33 +58,13 @@ struct Targets {
 template <class A, class B>
 void impulses_from(const WendlandQuintic2D& kernel, const CellGrid& grid, DragSide<A> self,
                    DragSide<B> other, double tau, double shift, Targets targets) {
-    const auto& o = other.p;
+    const DragPhaseView mine = self.view(), theirs = other.view();
 #pragma omp parallel for schedule(dynamic, kChunk)
     for (long k = 0; k < targets.count; ++k) {
         const long a = targets[k];
-        const double x = self.p.x[a], y = self.p.y[a];
         const auto acc =
-            gather(other.cells.rows_around(grid, x, y), DragImpulseEval{kernel,
-                                                                        o.x.data(),
-                                                                        o.y.data(),
-                                                                        other.d.weight.data(),
-                                                                        other.d.lambda.data(),
-                                                                        other.d.decay.data(),
-                                                                        other.vx,
-                                                                        other.vy,
-                                                                        o.ax.data(),
-                                                                        o.ay.data(),
-                                                                        x,
-                                                                        y,
-                                                                        self.d.weight[a],
-                                                                        self.d.lambda[a],
-                                                                        self.d.decay[a],
-                                                                        self.vx[a],
-                                                                        self.vy[a],
-                                                                        self.p.ax[a],
-                                                                        self.p.ay[a],
-                                                                        tau,
-                                                                        shift});
+            gather(other.cells.rows_around(grid, self.p.x[a], self.p.y[a]),
+                   DragImpulseEval{kernel, theirs, DragParticle::of(mine, a), tau, shift});
         self.d.dvx[a] = -acc.total(0) / self.p.mass[a];
         self.d.dvy[a] = -acc.total(1) / self.p.mass[a];
     }

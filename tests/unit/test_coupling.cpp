@@ -154,22 +154,20 @@ TEST(Drag, ExchangeCancelsPairByPair) {
         se[i] = std::exp(-sl[i] * tau);
         sax[i] = acc(rng), say[i] = acc(rng);
     }
+    const DragPhaseView water{wx.data(),  wy.data(),  ww.data(),  wl.data(), we.data(),
+                              wvx.data(), wvy.data(), wax.data(), way.data()};
+    const DragPhaseView soil{sx.data(),  sy.data(),  sw.data(),  sl.data(), se.data(),
+                             svx.data(), svy.data(), sax.data(), say.data()};
     double px = 0, py = 0, scale = 0;
     for (int a = 0; a < nw; ++a)
         for (int i = 0; i < ns; ++i) {
             double out[2];
-            DragImpulseEval{kernel,     sx.data(),  sy.data(),  sw.data(),  sl.data(), se.data(),
-                            svx.data(), svy.data(), sax.data(), say.data(), wx[a],     wy[a],
-                            ww[a],      wl[a],      we[a],      wvx[a],     wvy[a],    wax[a],
-                            way[a],     tau,        shift}
-                .pair(i, true, out);
+            DragImpulseEval{kernel, soil, DragParticle::of(water, a), tau, shift}.pair(i, true,
+                                                                                       out);
             px -= out[0], py -= out[1];
             scale += std::abs(out[0]);
-            DragImpulseEval{kernel,     wx.data(),  wy.data(),  ww.data(),  wl.data(), we.data(),
-                            wvx.data(), wvy.data(), wax.data(), way.data(), sx[i],     sy[i],
-                            sw[i],      sl[i],      se[i],      svx[i],     svy[i],    sax[i],
-                            say[i],     tau,        shift}
-                .pair(a, true, out);
+            DragImpulseEval{kernel, water, DragParticle::of(soil, i), tau, shift}.pair(a, true,
+                                                                                       out);
             px -= out[0], py -= out[1];
         }
     ASSERT_GT(scale, 0.0);
