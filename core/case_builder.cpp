@@ -37,6 +37,9 @@ double reference_water_surface(const SimulationParams& p) {
 CellGrid domain_grid(const SimulationParams& p) {
     const double wall = p.wall_layers() * p.resolution.dx;
     const double margin = 2.0 * p.h();
+    if (p.tank.periodic_x)
+        return CellGrid::periodic_in_x(p.tank.length, -wall - margin, p.tank.height + margin,
+                                       2.0 * p.h() / kReach);
     return CellGrid(-wall - margin, -wall - margin, p.tank.length + wall + margin,
                     p.tank.height + margin, 2.0 * p.h() / kReach);
 }
@@ -62,9 +65,13 @@ void build_walls(const SimulationParams& p, WallParticles& w) {
     const double L = p.tank.length, H = p.tank.height;
     const double t = layers * dx;
     std::vector<Point> pts;
-    lattice(-t, L + t, -t, 0.0, dx, pts); // floor, corners included
-    lattice(-t, 0.0, 0.0, H, dx, pts);    // left wall
-    lattice(L, L + t, 0.0, H, dx, pts);   // right wall
+    if (p.tank.periodic_x) {
+        lattice(0.0, L, -t, 0.0, dx, pts); // the floor only, itself periodic
+    } else {
+        lattice(-t, L + t, -t, 0.0, dx, pts); // floor, corners included
+        lattice(-t, 0.0, 0.0, H, dx, pts);    // left wall
+        lattice(L, L + t, 0.0, H, dx, pts);   // right wall
+    }
     w.resize(pts.size());
     const double m = p.water.density * dx * dx;
     for (std::size_t k = 0; k < pts.size(); ++k) {

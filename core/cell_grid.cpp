@@ -1,6 +1,8 @@
 #include "core/cell_grid.hpp"
 
 #include <cmath>
+#include <stdexcept>
+#include <string>
 
 namespace mixsph {
 
@@ -8,6 +10,18 @@ CellGrid::CellGrid(double xmin, double ymin, double xmax, double ymax, double ce
     : x0(xmin), y0(ymin), cell(cell_size), inv_cell(1.0 / cell_size) {
     nx = std::max(1, static_cast<int>(std::ceil((xmax - xmin) / cell_size)));
     ny = std::max(1, static_cast<int>(std::ceil((ymax - ymin) / cell_size)));
+}
+
+CellGrid CellGrid::periodic_in_x(double length, double ymin, double ymax, double min_cell) {
+    const int n = static_cast<int>(std::floor(length / min_cell * (1 + 1e-12)));
+    if (n < kRows)
+        throw std::invalid_argument("a periodic length of " + std::to_string(length) +
+                                    " m holds fewer than " + std::to_string(kRows) + " cells of " +
+                                    std::to_string(min_cell) + " m");
+    CellGrid g(0.0, ymin, length, ymax, length / n);
+    g.nx = n;
+    g.period_x = length;
+    return g;
 }
 
 std::size_t sort_by_cell(const CellGrid& grid, const double* x, const double* y, std::size_t n,

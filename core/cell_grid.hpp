@@ -18,9 +18,15 @@ namespace mixsph {
 inline constexpr int kReach = 2;
 inline constexpr int kRows = 2 * kReach + 1;
 
+/// The source index ranges around one target: one contiguous range per cell row, and,
+/// next to a periodic edge, the rows' part across the edge, whose sources sit one period
+/// away: the loop sees them with the target moved by `wrap_shift` (pair_loop.hpp).
 struct RowRanges {
     int begin[kRows];
     int end[kRows];
+    int wrap_begin[kRows];
+    int wrap_end[kRows];
+    double wrap_shift = 0; ///< 0: no part across an edge
 };
 
 /// Grid geometry shared by every particle set (water, soil, walls).
@@ -29,9 +35,16 @@ struct CellGrid {
     double cell = 1;       ///< cell edge, >= kernel support / kReach
     double inv_cell = 1;
     int nx = 1, ny = 1;
+    /// Periodic in x with this period (= nx cell, the domain's length), or 0: bounded.
+    double period_x = 0;
 
     CellGrid() = default;
     CellGrid(double xmin, double ymin, double xmax, double ymax, double cell_size);
+    /// x in [0, length) periodic, y bounded: cells of at least `min_cell` that tile the
+    /// period exactly. Throws if the period holds fewer than 2 kReach + 1 cells (a row
+    /// would then meet the same source twice).
+    static CellGrid periodic_in_x(double length, double ymin, double ymax, double min_cell);
+    bool periodic() const { return period_x > 0; }
 
     double xmax() const { return x0 + nx * cell; }
     double ymax() const { return y0 + ny * cell; }
@@ -58,7 +71,7 @@ struct CellTable {
         const int cx = c % g.nx, cy = c / g.nx;
         const int lo = cx >= kReach ? cx - kReach : 0;
         const int hi = cx < g.nx - kReach ? cx + kReach : g.nx - 1;
-        RowRanges r;
+        RowRanges r; // the wrap ranges are set only when wrap_shift says they are used
         for (int k = 0; k < kRows; ++k) {
             const int row = cy - kReach + k;
             if (row < 0 || row >= g.ny) {
@@ -68,7 +81,28 @@ struct CellTable {
             r.begin[k] = start[row * g.nx + lo];
             r.end[k] = start[row * g.nx + hi + 1];
         }
+        if (g.periodic() && (cx < kReach || cx >= g.nx - kReach)) add_wrap(g, cx, cy, r);
         return r;
+    }
+
+  private:
+    /// The cells [wlo, whi] at the other end of each row, across the periodic edge.
+    void add_wrap(const CellGrid& g, int cx, int cy, RowRanges& r) const {
+        int wlo, whi;
+        if (cx < kReach) { // left edge: sources near x = L, seen from x + L
+            wlo = g.nx + cx - kReach, whi = g.nx - 1;
+            r.wrap_shift = g.period_x;
+        } else { // right edge: sources near 0, seen from x - L
+            wlo = 0, whi = cx + kReach - g.nx;
+            r.wrap_shift = -g.period_x;
+        }
+        for (int k = 0; k < kRows; ++k) {
+            const int row = cy - kReach + k;
+            r.wrap_begin[k] = r.wrap_end[k] = 0;
+            if (row < 0 || row >= g.ny) continue;
+            r.wrap_begin[k] = start[row * g.nx + wlo];
+            r.wrap_end[k] = start[row * g.nx + whi + 1];
+        }
     }
 };
 

@@ -15,6 +15,7 @@ struct VolumeFractionRateEval {
     const double *x, *y, *m, *vx, *vy; ///< soil
     double xa, ya, vxa, vya;
     static constexpr int kSums = 1;
+    double& target_x() { return xa; }
 
     inline void pair(int j, bool valid, double (&out)[kSums]) const {
         const PairGeometry g = pair_geometry(kernel, xa, ya, x[j], y[j], valid);
@@ -29,6 +30,7 @@ struct KernelSumEval {
     const double *x, *y, *w;
     double xa, ya;
     static constexpr int kSums = 1;
+    double& target_x() { return xa; }
 
     inline void pair(int j, bool valid, double (&out)[kSums]) const {
         const PairGeometry g = pair_geometry(kernel, xa, ya, x[j], y[j], valid);
@@ -44,6 +46,7 @@ struct PorePressureEval {
     const double *x, *y, *vol, *p;
     double xi, yi;
     static constexpr int kSums = 6;
+    double& target_x() { return xi; }
 
     inline void pair(int j, bool valid, double (&out)[kSums]) const {
         const PairGeometry g = pair_geometry(kernel, xi, yi, x[j], y[j], valid);
@@ -112,6 +115,7 @@ struct DragImpulseEval {
     DragParticle a;  ///< the target
     double tau, shift;
     static constexpr int kSums = 2;
+    double& target_x() { return a.x; }
 
     inline void pair(int j, bool valid, double (&out)[kSums]) const {
         const PairGeometry g = pair_geometry(kernel, a.x, a.y, o.x[j], o.y[j], valid);

@@ -55,20 +55,13 @@ template <class E> struct real_of<E, std::void_t<typename E::Real>> {
     using type = typename E::Real;
 };
 
-/// Runs a pair evaluator over the kRows row ranges and returns its lane-reduced sums.
-/// Eval provides `static constexpr int kSums` and a const
-/// `void pair(int j, bool valid, double (&out)[kSums])` that writes one pair's terms.
-/// The sums live in a local array so the compiler can prove they alias nothing.
-template <class Eval>
-inline LaneSums<Eval::kSums, typename real_of<Eval>::type> gather(const RowRanges& rr,
-                                                                  const Eval& ev) {
-    constexpr int K = Eval::kSums;
-    using Real = typename real_of<Eval>::type;
-    Real acc[K][kLanes] = {}; // local, not the return slot: provably unaliased
-    const Eval e = ev;        // local copy: its pointers are loop invariants
+namespace detail {
+template <class Eval, class Real, int K>
+inline void accumulate_rows(const int* begin, const int* end_of, const Eval& e,
+                            Real (&acc)[K][kLanes]) {
     for (int k = 0; k < kRows; ++k) {
-        const int end = rr.end[k];
-        for (int jb = rr.begin[k]; jb < end; jb += kLanes) {
+        const int end = end_of[k];
+        for (int jb = begin[k]; jb < end; jb += kLanes) {
             const int rem = end - jb;
 #pragma omp simd
             for (int l = 0; l < kLanes; ++l) {
@@ -78,6 +71,29 @@ inline LaneSums<Eval::kSums, typename real_of<Eval>::type> gather(const RowRange
                     acc[q][l] += out[q];
             }
         }
+    }
+}
+} // namespace detail
+
+/// Runs a pair evaluator over the kRows row ranges and returns its lane-reduced sums.
+/// Eval provides `static constexpr int kSums`, a const
+/// `void pair(int j, bool valid, double (&out)[kSums])` that writes one pair's terms,
+/// and `target_x()`, the target's x, which the loop moves by one period for the
+/// sources across a periodic edge (the pair terms see only x_a - x_b).
+/// The sums live in a local array so the compiler can prove they alias nothing.
+template <class Eval>
+inline LaneSums<Eval::kSums, typename real_of<Eval>::type> gather(const RowRanges& rr,
+                                                                  const Eval& ev) {
+    constexpr int K = Eval::kSums;
+    using Real = typename real_of<Eval>::type;
+    Real acc[K][kLanes] = {}; // local, not the return slot: provably unaliased
+    const Eval e = ev;        // local copy: its pointers are loop invariants
+    detail::accumulate_rows(rr.begin, rr.end, e, acc);
+    if (rr.wrap_shift != 0) [[unlikely]] {
+        // the rows' parts across a periodic edge, seen from the target one period away
+        Eval across = ev;
+        across.target_x() += static_cast<Real>(rr.wrap_shift);
+        detail::accumulate_rows(rr.wrap_begin, rr.wrap_end, across, acc);
     }
     LaneSums<K, Real> result;
     for (int q = 0; q < K; ++q)

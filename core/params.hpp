@@ -17,6 +17,11 @@ struct TankParams {
     double length = 0.30;      ///< inner length, m
     double height = 0.12;      ///< inner height (walls reach this high), m
     double water_depth = 0.08; ///< ambient water depth, m (0 = dry)
+    /// No side walls: x is periodic with period `length` (soil_layer, hydrostatic_tank).
+    bool periodic_x = false;
+    /// A head drop i per unit length along +x, applied as a body force i g on the water:
+    /// what drives a flow through a periodic tank, where no pressure gradient can.
+    double hydraulic_gradient = 0;
 };
 
 struct ColumnParams {

@@ -297,6 +297,7 @@ void Simulation::water_rates() {
     const auto& c = rate_constants_;
     const long n = static_cast<long>(wp.n);
     const double g = gravity_;
+    const double gx = params_.tank.hydraulic_gradient * gravity_;
 #pragma omp parallel for schedule(dynamic, kChunk)
     for (long a = 0; a < n; ++a) {
         const double ra = wsc_.rho[a];
@@ -314,7 +315,7 @@ void Simulation::water_rates() {
                                        fa * wsc_.txx[a], fa * wsc_.txy[a], fa * wsc_.tyy[a]});
         const auto tot = [&](int k) { return ew.total(k) + ek.total(k); };
         const double phi_a = wsc_.phi[a];
-        wp.ax[a] = -phi_a * tot(0) + tot(2) + ek.total(6);
+        wp.ax[a] = -phi_a * tot(0) + tot(2) + ek.total(6) + gx;
         wp.ay[a] = -phi_a * tot(1) + tot(3) + ek.total(7) - g;
         wp.drho[a] = tot(4) + c.delta_coeff * phi_a * ew.total(5);
         wp.dphi[a] = 0.0; // volume_fraction_rate() sets it when there is soil
@@ -367,13 +368,20 @@ StepHealth Simulation::health() const {
 }
 
 namespace {
-/// x += dt v for every particle of a phase (velocities already at the half step).
-template <class Phase> void drift(Phase& p, double dt) {
+/// x += dt v for every particle of a phase (velocities already at the half step); in a
+/// periodic grid x is brought back into [0, period).
+template <class Phase> void drift(Phase& p, double dt, double period) {
     const long n = static_cast<long>(p.n);
 #pragma omp parallel for schedule(static)
     for (long i = 0; i < n; ++i) {
         p.x[i] += dt * p.vx[i];
         p.y[i] += dt * p.vy[i];
+    }
+    if (period <= 0) return;
+#pragma omp parallel for schedule(static)
+    for (long i = 0; i < n; ++i) {
+        if (p.x[i] < 0) p.x[i] += period;
+        if (p.x[i] >= period) p.x[i] -= period; // also catches x + period rounding up to it
     }
 }
 } // namespace
@@ -420,8 +428,8 @@ StepHealth Simulation::step() {
         PartTimer t(timings_, StepPart::Update);
         water_kick(0.5 * dt);
         soil_kick(0.5 * dt);
-        drift(state_.water, dt);
-        drift(state_.soil, dt);
+        drift(state_.water, dt, grid_.period_x);
+        drift(state_.soil, dt, grid_.period_x);
     }
     StepHealth escaped;
     {

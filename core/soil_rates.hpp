@@ -27,6 +27,7 @@ template <bool WithDelta, bool WithRepulsion> struct SoilRateEval {
     double xa, ya, vxa, vya, rho_a;
     double Sxx, Syy, Sxy; ///< target's phi sigma / rho^2
     static constexpr int kSums = 6;
+    double& target_x() { return xa; }
 
     inline void pair(int j, bool valid, double (&out)[kSums]) const {
         const PairGeometry g = pair_geometry(c.kernel, xa, ya, s.x[j], s.y[j], valid);
@@ -59,6 +60,7 @@ struct WallSoilExtrapolationEval {
     const double *x, *y, *rho, *sxx, *syy, *sxy, *szz, *vx, *vy;
     double xw, yw, gx, gy;
     static constexpr int kSums = 9;
+    double& target_x() { return xw; }
 
     inline void pair(int j, bool valid, double (&out)[kSums]) const {
         const PairGeometry g = pair_geometry(kernel, xw, yw, x[j], y[j], valid);
@@ -81,6 +83,7 @@ struct StressSmoothingEval {
     const double *x, *y, *vol, *sxx, *syy, *sxy, *szz;
     double xa, ya;
     static constexpr int kSums = 5;
+    double& target_x() { return xa; }
 
     inline void pair(int j, bool valid, double (&out)[kSums]) const {
         const PairGeometry g = pair_geometry(kernel, xa, ya, x[j], y[j], valid);

@@ -15,6 +15,7 @@ struct VelocityGradientEval {
     VelocitySourceView s;
     double xa, ya, vxa, vya;
     static constexpr int kSums = 4;
+    double& target_x() { return xa; }
 
     inline void pair(int j, bool valid, double (&out)[kSums]) const {
         const PairGeometry g = pair_geometry(kernel, xa, ya, s.x[j], s.y[j], valid);
@@ -40,6 +41,7 @@ struct VelocityGradientEvalF {
     VelocitySourceViewF s;
     float xa, ya, vxa, vya;
     static constexpr int kSums = 4;
+    float& target_x() { return xa; }
 
     VelocityGradientEvalF(const WendlandQuintic2D& k, const VelocitySourceViewF& src, float x,
                           float y, float vx, float vy)

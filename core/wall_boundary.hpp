@@ -19,6 +19,7 @@ struct WallExtrapolationEval {
     WallExtrapolationSource s;
     double xw, yw, gx, gy;
     static constexpr int kSums = 6;
+    double& target_x() { return xw; }
 
     inline void pair(int j, bool valid, double (&out)[kSums]) const {
         const PairGeometry g = pair_geometry(kernel, xw, yw, s.x[j], s.y[j], valid);

@@ -39,6 +39,7 @@ template <bool WithDelta, bool WithRepulsion> struct WaterRateEval {
     /// Water sources carry no wall repulsion: two fewer accumulators (no adds of zero,
     /// fewer registers) for the pass that costs most.
     static constexpr int kSums = WithRepulsion ? 8 : 6;
+    double& target_x() { return xa; }
 
     inline void pair(int j, bool valid, double (&out)[kSums]) const {
         const PairGeometry g = pair_geometry(c.kernel, xa, ya, s.x[j], s.y[j], valid);

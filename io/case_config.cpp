@@ -1,9 +1,12 @@
 #include "io/case_config.hpp"
 
+#include "core/cell_grid.hpp"
 #include "core/stability.hpp"
 #include "io/config_schema.hpp"
 
+#include <cmath>
 #include <cstdio>
+#include <string>
 
 namespace mixsph::io {
 
@@ -55,7 +58,8 @@ CaseConfig to_case_config(const Config& c) {
     cp.grain_diameter = c.real("coupling.grain_diameter");
     sp.floor = c.text("soil.floor") == "rough" ? WallSlip::NoSlip : WallSlip::FreeSlip;
     sp.side_walls = c.text("soil.side_walls") == "no_slip" ? WallSlip::NoSlip : WallSlip::FreeSlip;
-    p.tank = {c.real("tank.length"), c.real("tank.height"), c.real("tank.water_depth")};
+    p.tank = {c.real("tank.length"), c.real("tank.height"), c.real("tank.water_depth"),
+              c.text("tank.x_boundary") == "periodic", c.real("tank.hydraulic_gradient")};
     p.column = {c.real("column.length"), c.real("column.height"), c.real("column.base")};
     p.resolution = {c.real("resolution.dx"), c.real("resolution.h_over_dx"),
                     static_cast<int>(c.integer("resolution.wall_layers"))};
@@ -147,6 +151,31 @@ CaseConfig to_case_config(const Config& c) {
              "resolution.dx");
     if (p.tank.length < 4 * dx)
         fail("resolution.dx", "dx = " + num(dx) + " m is too coarse for the tank");
+    if (p.tank.periodic_x) {
+        if (p.kind != CaseKind::SoilLayer && p.kind != CaseKind::HydrostaticTank)
+            fail("tank.x_boundary",
+                 "a periodic tank has no side walls; only soil_layer and hydrostatic_tank, "
+                 "which fill the tank's length, can use it",
+                 "case");
+        // the lattice must close across the edge at the same spacing dx
+        const double columns = p.tank.length / dx;
+        if (std::fabs(columns - std::round(columns)) > 1e-6 * columns)
+            fail("tank.length",
+                 "a periodic tank must be a whole number of dx long (tank.length / dx = " +
+                     num(columns) + ")",
+                 "resolution.dx");
+        const double min_cell = 2.0 * p.h() / kReach;
+        if (p.tank.length < kRows * min_cell * (1 + 1e-12))
+            fail("tank.length",
+                 "a periodic tank must be at least " + num(kRows * min_cell) + " m long (" +
+                     std::to_string(kRows) + " cells of half the kernel support)",
+                 "resolution.dx");
+    }
+    if (p.tank.hydraulic_gradient != 0 && !p.tank.periodic_x)
+        fail("tank.hydraulic_gradient",
+             "a hydraulic gradient drives flow only through a periodic tank; between walls it "
+             "would only tilt the water; set tank.x_boundary: periodic",
+             "tank.x_boundary");
     for (const auto& lim : time_step_limits(p))
         if (p.numerics.dt > lim.limit)
             fail("numerics.dt", "dt = " + num(p.numerics.dt) + " s exceeds the " + lim.name +

@@ -68,6 +68,14 @@ std::vector<KeySpec> build_schema() {
                  "Inner height of the tank walls; particles above it may leave the domain."));
     s.push_back(
         non_negative("tank.water_depth", "0.08", "m", "Depth of the ambient water (0 = none)."));
+    s.push_back(choice("tank.x_boundary", "walls", {"walls", "periodic"},
+                       "walls: side walls at x = 0 and x = tank.length; periodic: no side "
+                       "walls, a particle leaving at one end enters at the other (soil_layer "
+                       "and hydrostatic_tank only; tank.length a whole number of dx)."));
+    s.push_back(real("tank.hydraulic_gradient", "0", -1.0, false, 1.0, false, "1",
+                     "Head drop i per unit length along +x, applied to the water as a body "
+                     "force i g: drives seepage or channel flow through a periodic tank "
+                     "(needs tank.x_boundary: periodic)."));
     s.push_back(positive("column.length", "0.06", "m",
                          "Length of the column at the left wall (dam_break: the water column)."));
     s.push_back(positive("column.height", "0.048", "m", "Height of the column."));

@@ -98,6 +98,27 @@ TEST(Config, CrossKeyChecks) {
                     "exceeds tank.height"));
 }
 
+TEST(Config, APeriodicTankIsCheckedAgainstItsCaseAndLattice) {
+    // a dam break needs its left wall
+    EXPECT_TRUE(
+        has(errors_of(kValid, {"tank.x_boundary=periodic"}), "tank.x_boundary", "no side walls"));
+    const std::vector<std::string> layer = {"case=hydrostatic_tank", "tank.water_depth=0.05",
+                                            "tank.x_boundary=periodic"};
+    EXPECT_TRUE(errors_of(kValid, layer).empty());
+    auto off_lattice = layer;
+    off_lattice.push_back("tank.length=0.4013"); // 160.52 dx: the lattice would not close
+    EXPECT_TRUE(has(errors_of(kValid, off_lattice), "tank.length", "whole number of dx"));
+    auto short_tank = layer;
+    short_tank.push_back("tank.length=0.01"); // 4 dx: fewer than 5 cells of h
+    EXPECT_TRUE(has(errors_of(kValid, short_tank), "tank.length", "at least"));
+    // a gradient between walls would only tilt the water
+    EXPECT_TRUE(has(errors_of(kValid, {"tank.hydraulic_gradient=0.1"}), "tank.hydraulic_gradient",
+                    "periodic"));
+    auto driven = layer;
+    driven.push_back("tank.hydraulic_gradient=0.1");
+    EXPECT_TRUE(errors_of(kValid, driven).empty());
+}
+
 TEST(Config, AllErrorsAtOnceSortedByLine) {
     const auto es = errors_of(
         "case: dam_break\ntank:\n  length: -1\n  bogus: 2\nnumerics: {dt: 1}\ntime: {end: 0}\n");

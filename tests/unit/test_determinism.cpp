@@ -99,3 +99,38 @@ TEST(Determinism, CoupledStepOnOneAndTwoThreadsIsBitIdentical) {
         vmax = std::max(vmax, std::abs(a.soil.vx[i]));
     EXPECT_GT(vmax, 1e-3); // the column has started to move
 }
+
+// Across a periodic edge (tank.x_boundary: periodic): water driven along a periodic
+// open channel wraps from x = L to 0 within the run, and the state is still
+// bit-identical on 1 and 2 threads.
+TEST(Determinism, PeriodicChannelOnOneAndTwoThreadsIsBitIdentical) {
+    const auto steps = [](int threads) {
+        const auto cc = test::shipped_config("hydrostatic_tank.yaml",
+                                             {"tank.x_boundary=periodic", "tank.length=0.05",
+                                              "tank.water_depth=0.03", "resolution.dx=0.0025",
+                                              "numerics.dt=5e-5", "tank.hydraulic_gradient=0.5"});
+        omp_set_num_threads(threads);
+        auto sim = test::make_simulation(cc.sim);
+        const WaterParticles start = sim->state().water;
+        for (int s = 0; s < 800; ++s)
+            EXPECT_TRUE(sim->step().ok());
+        omp_set_num_threads(omp_get_num_procs());
+        // particles that wrapped: their x fell by more than half the period
+        std::vector<double> x0(start.n);
+        for (std::size_t a = 0; a < start.n; ++a)
+            x0[static_cast<std::size_t>(start.id[a])] = start.x[a];
+        const auto& w = sim->state().water;
+        std::size_t wrapped = 0;
+        for (std::size_t a = 0; a < w.n; ++a)
+            wrapped += w.x[a] < x0[static_cast<std::size_t>(w.id[a])] - 0.025;
+        EXPECT_GT(wrapped, 10u) << "the flow must carry particles across the edge";
+        return sim->state();
+    };
+    SimulationState a = steps(1), b = steps(2);
+    auto pa = a.water.registry(), pb = b.water.registry();
+    for (std::size_t f = 0; f < pa.real.size(); ++f)
+        for (std::size_t c = 0; c < pa.real[f].columns.size(); ++c)
+            EXPECT_EQ(0, std::memcmp(pa.real[f].columns[c]->data(), pb.real[f].columns[c]->data(),
+                                     a.water.n * sizeof(double)))
+                << pa.real[f].name << " component " << c;
+}

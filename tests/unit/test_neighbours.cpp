@@ -2,9 +2,11 @@
 // and the sort is stable (a re-sort of sorted data is the identity).
 #include "core/cell_grid.hpp"
 #include "core/kernel.hpp"
+#include "core/pair_loop.hpp"
 
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <random>
 #include <set>
 
@@ -80,4 +82,65 @@ TEST(Neighbours, SortIsStableAndReportsEscapes) {
     sort_by_cell(grid, xs.data(), ys.data(), xs.size(), table, again);
     for (std::size_t i = 0; i < again.size(); ++i)
         ASSERT_EQ(again[i], static_cast<int>(i));
+}
+
+namespace {
+/// Counts the sources inside the support and sums their separation, through the
+/// production loop: what a periodic image gets wrong shows in either sum.
+struct PairCountEval {
+    const double *x, *y;
+    double xa, ya, support2;
+    static constexpr int kSums = 3;
+    double& target_x() { return xa; }
+    void pair(int j, bool valid, double (&out)[kSums]) const {
+        const double rx = xa - x[j], ry = ya - y[j];
+        const double on = (valid && rx * rx + ry * ry < support2) ? 1.0 : 0.0;
+        out[0] = on;
+        out[1] = on * rx;
+        out[2] = on * ry;
+    }
+};
+} // namespace
+
+// Across a periodic edge the loop finds the minimum-image neighbours, with their
+// separation measured across the edge, for periods of 5 cells (the fewest allowed) and more.
+TEST(Neighbours, PeriodicSearchFindsTheMinimumImagePairs) {
+    const double support = 0.03;
+    for (const double period : {0.075, 0.17}) {
+        Cloud c = random_cloud(2000, 0.2, 11);
+        for (auto& x : c.x)
+            x = std::fmod(x, period);
+        const CellGrid grid = CellGrid::periodic_in_x(period, 0.0, 0.2, support / kReach);
+        ASSERT_GE(grid.nx, kRows);
+        ASSERT_DOUBLE_EQ(grid.nx * grid.cell, period);
+        CellTable table;
+        std::vector<int> order;
+        ASSERT_EQ(sort_by_cell(grid, c.x.data(), c.y.data(), c.x.size(), table, order), 0u);
+        std::vector<double> xs(c.x.size()), ys(c.x.size());
+        for (std::size_t i = 0; i < order.size(); ++i) {
+            xs[i] = c.x[order[i]];
+            ys[i] = c.y[order[i]];
+        }
+        std::size_t across = 0;
+        for (std::size_t a = 0; a < xs.size(); a += 3) {
+            double n = 0, sx = 0, sy = 0;
+            for (std::size_t j = 0; j < xs.size(); ++j) {
+                double rx = xs[a] - xs[j];
+                rx -= period * std::round(rx / period); // minimum image
+                const double ry = ys[a] - ys[j];
+                if (rx * rx + ry * ry < support * support) {
+                    n += 1, sx += rx, sy += ry;
+                    across += std::fabs(xs[a] - xs[j]) > support;
+                }
+            }
+            const auto acc =
+                gather(table.rows_around(grid, xs[a], ys[a]),
+                       PairCountEval{xs.data(), ys.data(), xs[a], ys[a], support * support});
+            ASSERT_EQ(acc.total(0), n) << "period " << period << ", particle " << a;
+            ASSERT_NEAR(acc.total(1), sx, 1e-12) << "period " << period << ", particle " << a;
+            ASSERT_NEAR(acc.total(2), sy, 1e-12) << "period " << period << ", particle " << a;
+        }
+        EXPECT_GT(across, 100u) << "the cloud must have pairs across the edge";
+    }
+    EXPECT_THROW(CellGrid::periodic_in_x(0.05, 0.0, 0.2, support / kReach), std::invalid_argument);
 }

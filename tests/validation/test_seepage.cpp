@@ -5,13 +5,16 @@
 // c_f = 0.04 s) has decayed, to 0.16 s. Tolerance 5%: the layer's top and bottom rows,
 // 4 of its 12, sit where the water's volume fraction is smoothed over a kernel support,
 // and their drag differs from the bulk's by up to a third.
-// Caveat (docs/coupling.md, open findings): the window is not yet steady, because
-// the compressible water under the layer is still taking up its weight. At this k
-// the measured speed moves from 0.64 to 1.51 k i as delta goes from 0 to 0.5, so
-// this agreement is not yet evidence of Darcy's law.
+// Caveat (docs/coupling.md): the window is not steady, because the compressible water
+// under the layer is still taking up its weight; at this k the measured speed moves
+// from 0.64 to 1.51 k i as delta goes from 0 to 0.5. Darcy's law itself is established
+// by the steady test below, SteadyFluxThroughALayerIsKTimesI.
 #include "../test_support.hpp"
 
 #include <gtest/gtest.h>
+
+#include <cmath>
+#include <string>
 
 using namespace mixsph;
 
@@ -39,4 +42,67 @@ TEST(Seepage, LayerSettlesAtTheDarcyFlux) {
     const double settling = -sum / static_cast<double>(samples);
     std::printf("settling speed %.4e m/s, Darcy k i = %.4e m/s\n", settling, darcy);
     EXPECT_NEAR(settling, darcy, 0.05 * darcy);
+}
+
+namespace {
+/// Superficial velocity phi_f (v_f - v_s) along x, averaged over the water of the layer's
+/// interior: clear of the floor's kernel support (3 dx) and of the free top (4 dx).
+struct InteriorFlux {
+    double q = 0;      ///< mean phi_f v_f - mean v_s, m/s
+    double soil_v = 0; ///< mean soil velocity along x in the same band, m/s
+};
+
+InteriorFlux interior_flux(const Simulation& sim) {
+    const auto& p = sim.params();
+    const double dx = p.resolution.dx, top = p.column.height;
+    const auto in_band = [&](double y) { return y > 3 * dx && y < top - 4 * dx; };
+    const auto& w = sim.state().water;
+    const auto& s = sim.state().soil;
+    double qw = 0, vs = 0;
+    long nw = 0, ns = 0;
+    for (std::size_t a = 0; a < w.n; ++a)
+        if (in_band(w.y[a])) qw += w.phi[a] * w.vx[a], ++nw;
+    for (std::size_t i = 0; i < s.n; ++i)
+        if (in_band(s.y[i])) vs += s.vx[i], ++ns;
+    InteriorFlux f;
+    f.soil_v = vs / static_cast<double>(ns);
+    f.q = qw / static_cast<double>(nw) - (1.0 - p.soil.volume_fraction) * f.soil_v;
+    return f;
+}
+} // namespace
+
+// Darcy's law in the steady state (issue 4; configs/seepage_channel.yaml): water driven
+// by a hydraulic gradient i through a layer that fills a periodic tank flows, once
+// steady, at the superficial velocity q = k i, for k over two decades. The drag relaxes
+// the slip in k / (phi_f g) <= 2.5 ms, but the layer takes longer to take up the drag
+// the lower k is (measured at k = 1e-4: 0.84 k i at 0.01 s, 0.976 at 0.02, steady from
+// 0.03), so the flux is sampled at 0.04 and 0.05 s. Tolerance 2% of k i:
+// the drag's kernel sum over the soil lattice and the summed phi_f (0.397 against
+// 1 - phi_s0 = 0.40) each differ from their continuum values by under 1%.
+TEST(Seepage, SteadyFluxThroughALayerIsKTimesI) {
+    for (const double k : {1e-2, 1e-3, 1e-4}) {
+        const auto cc = test::shipped_config("seepage_channel.yaml",
+                                             {"coupling.conductivity=" + std::to_string(k)});
+        const auto& p = cc.sim;
+        ASSERT_TRUE(p.tank.periodic_x);
+        const double darcy = k * p.tank.hydraulic_gradient;
+        auto sim = test::make_simulation(p);
+        InteriorFlux at[2];
+        const long n1 = std::lround(0.04 / p.numerics.dt), n2 = std::lround(0.05 / p.numerics.dt);
+        for (long n = 0; n < n2; ++n) {
+            ASSERT_TRUE(sim->step().ok()) << "k = " << k << ", step " << n;
+            if (n + 1 == n1) at[0] = interior_flux(*sim);
+        }
+        at[1] = interior_flux(*sim);
+        std::printf("k = %.0e m/s: q = %.5e m/s at 0.04 s, %.5e at 0.05 s; k i = %.5e; "
+                    "soil %.2e m/s\n",
+                    k, at[0].q, at[1].q, darcy, at[1].soil_v);
+        EXPECT_NEAR(at[1].q, darcy, 0.02 * darcy) << "k = " << k;
+        // steady: the flux no longer changes (to 0.1%)
+        EXPECT_NEAR(at[1].q, at[0].q, 1e-3 * darcy) << "k = " << k;
+        // the layer holds: its interior moves at under 1% of the water's slip q / phi_f
+        // (measured 0.03-0.4%: the slow row-alternating creep of docs/coupling.md)
+        const double slip = darcy / (1.0 - p.soil.volume_fraction);
+        EXPECT_LT(std::fabs(at[1].soil_v), 0.01 * slip) << "k = " << k;
+    }
 }
