@@ -8,6 +8,15 @@ namespace mixsph {
 enum class CaseKind { DamBreak, HydrostaticTank, ColumnCollapse, SoilLayer };
 enum class WallSlip { NoSlip, FreeSlip };
 
+/// How the laminar viscous term of P-18 is discretised (docs/water.md):
+/// VelocityGradient: tau = mu (grad v + grad v^T - 2/3 div v I) from the SPH velocity
+///   gradient (a pass of its own), then its divergence, as FORMULATION.md writes it;
+/// Morris: Morris et al. (1997), sum m_b mu (phi_a + phi_b) / (rho_a rho_b)
+///   (r . grad W) / (r^2 + eta^2) v_ab in the rates pass. Gradient-then-divergence
+///   cannot see a velocity alternating from one particle row to the next (its SPH
+///   gradient vanishes), so it leaves that mode undamped; Morris's form damps it.
+enum class ViscousForm { VelocityGradient, Morris };
+
 /// True for the cases that have a soil phase.
 inline bool has_soil(CaseKind k) {
     return k == CaseKind::ColumnCollapse || k == CaseKind::SoilLayer;
@@ -44,6 +53,7 @@ struct WaterParams {
     double av_alpha = 0.1;    ///< Monaghan artificial viscosity alpha
     double av_beta = 0.0;     ///< Monaghan artificial viscosity beta
     double delta = 0.1;       ///< delta-SPH diffusion coefficient
+    ViscousForm viscous_form = ViscousForm::VelocityGradient;
 };
 
 struct SoilParams {

@@ -54,6 +54,7 @@ Simulation::Simulation(const SimulationParams& params, SimulationState state, co
     rc.delta_coeff = 2.0 * params.water.delta * kernel_.h * params.water.sound_speed;
     rc.repulsion_D = params.walls.repulsion_strength;
     rc.repulsion_r0 = params.repulsion_radius();
+    rc.viscosity = params.water.viscosity;
     state_.integrator.dt = params.numerics.dt;
     const SoilParams& sp = params.soil;
     soil_model_ = DruckerPrager::from_material(
@@ -135,7 +136,8 @@ void Simulation::evaluate_rates() {
             PartTimer t(timings_, StepPart::Water);
             water_equation_of_state();
             wall_extrapolation();
-            viscous_stresses();
+            // the Morris form sums its viscous term in the rates pass itself
+            if (params_.water.viscous_form == ViscousForm::VelocityGradient) viscous_stresses();
             water_rates();
         }
         PartTimer t(timings_, StepPart::Coupling);
@@ -281,19 +283,29 @@ void Simulation::viscous_stresses() {
 }
 
 void Simulation::water_rates() {
+    if (params_.water.viscous_form == ViscousForm::Morris)
+        water_rates_with<ViscousForm::Morris>();
+    else
+        water_rates_with<ViscousForm::VelocityGradient>();
+}
+
+template <ViscousForm Viscous> void Simulation::water_rates_with() {
     auto& wp = state_.water;
     const auto& w = state_.walls;
     const WaterSourceView water{wp.x.data(),       wp.y.data(),         wp.mass.data(),
                                 wsc_.rho.data(),   wsc_.rho_t.data(),   wsc_.rho_h.data(),
                                 wsc_.p_rho.data(), wsc_.inv_rho.data(), wsc_.phi_rho2.data(),
                                 wsc_.vol.data(),   wsc_.vx.data(),      wsc_.vy.data(),
-                                wsc_.txx.data(),   wsc_.txy.data(),     wsc_.tyy.data()};
-    // Walls: their own (zero) velocity for continuity and AV; delta term is water-water.
+                                wsc_.txx.data(),   wsc_.txy.data(),     wsc_.tyy.data(),
+                                wsc_.vx.data(),    wsc_.vy.data(),      wsc_.phi.data()};
+    // Walls: their own (zero) velocity for continuity and AV, the extrapolated one (no or
+    // free slip) for the viscous term; the delta term is water-water.
     const WaterSourceView walls{w.x.data(),         w.y.data(),           wlsc_.mass.data(),
                                 wlsc_.rho.data(),   wlsc_.rho.data(),     wlsc_.rho.data(),
                                 wlsc_.p_rho.data(), wlsc_.inv_rho.data(), wlsc_.phi_rho2.data(),
                                 wlsc_.vol.data(),   wlsc_.zero.data(),    wlsc_.zero.data(),
-                                wlsc_.txx.data(),   wlsc_.txy.data(),     wlsc_.tyy.data()};
+                                wlsc_.txx.data(),   wlsc_.txy.data(),     wlsc_.tyy.data(),
+                                wlsc_.vx.data(),    wlsc_.vy.data(),      wlsc_.phi.data()};
     const auto& c = rate_constants_;
     const long n = static_cast<long>(wp.n);
     const double g = gravity_;
@@ -303,18 +315,18 @@ void Simulation::water_rates() {
         const double ra = wsc_.rho[a];
         const double fa = wsc_.phi_rho2[a];
         const double xa = wp.x[a], ya = wp.y[a];
-        const auto ew = gather(
-            water_cells_.rows_around(grid_, xa, ya),
-            WaterRateEval<true, false>{c, water, xa, ya, wsc_.vx[a], wsc_.vy[a], ra, wsc_.rho_t[a],
-                                       wsc_.rho_h[a], wsc_.p_rho[a], wsc_.inv_rho[a],
-                                       fa * wsc_.txx[a], fa * wsc_.txy[a], fa * wsc_.tyy[a]});
-        const auto ek = gather(
-            wall_cells_.rows_around(grid_, xa, ya),
-            WaterRateEval<false, true>{c, walls, xa, ya, wsc_.vx[a], wsc_.vy[a], ra, wsc_.rho_t[a],
-                                       wsc_.rho_h[a], wsc_.p_rho[a], wsc_.inv_rho[a],
-                                       fa * wsc_.txx[a], fa * wsc_.txy[a], fa * wsc_.tyy[a]});
-        const auto tot = [&](int k) { return ew.total(k) + ek.total(k); };
         const double phi_a = wsc_.phi[a];
+        const auto ew = gather(water_cells_.rows_around(grid_, xa, ya),
+                               WaterRateEval<true, false, Viscous>{
+                                   c, water, xa, ya, wsc_.vx[a], wsc_.vy[a], ra, wsc_.rho_t[a],
+                                   wsc_.rho_h[a], wsc_.p_rho[a], wsc_.inv_rho[a], fa * wsc_.txx[a],
+                                   fa * wsc_.txy[a], fa * wsc_.tyy[a], phi_a});
+        const auto ek = gather(wall_cells_.rows_around(grid_, xa, ya),
+                               WaterRateEval<false, true, Viscous>{
+                                   c, walls, xa, ya, wsc_.vx[a], wsc_.vy[a], ra, wsc_.rho_t[a],
+                                   wsc_.rho_h[a], wsc_.p_rho[a], wsc_.inv_rho[a], fa * wsc_.txx[a],
+                                   fa * wsc_.txy[a], fa * wsc_.tyy[a], phi_a});
+        const auto tot = [&](int k) { return ew.total(k) + ek.total(k); };
         wp.ax[a] = -phi_a * tot(0) + tot(2) + ek.total(6) + gx;
         wp.ay[a] = -phi_a * tot(1) + tot(3) + ek.total(7) - g;
         wp.drho[a] = tot(4) + c.delta_coeff * phi_a * ew.total(5);

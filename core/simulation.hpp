@@ -64,6 +64,7 @@ class Simulation {
     void wall_extrapolation();
     void viscous_stresses();
     void water_rates();
+    template <ViscousForm Viscous> void water_rates_with();
     // soil passes (simulation_soil.cpp)
     void soil_wall_extrapolation();
     void soil_velocity_gradient();

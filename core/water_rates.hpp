@@ -3,6 +3,7 @@
 // the drag, which is a separate implicit step), FORMULATION.md §3, as one fused pair evaluator: one
 // neighbour pass feeds d(rho)/dt and dv/dt. Used for water and wall sources alike.
 #include "core/pair_terms.hpp"
+#include "core/params.hpp"
 
 namespace mixsph {
 
@@ -17,6 +18,8 @@ struct WaterSourceView {
     const double* vol;           ///< m / rho
     const double *vx, *vy;       ///< velocity for continuity and artificial viscosity
     const double *txx, *txy, *tyy;
+    const double *visc_vx, *visc_vy; ///< velocity the viscous term sees (walls: extrapolated)
+    const double* phi;               ///< volume fraction
 };
 
 struct WaterRateConstants {
@@ -25,17 +28,20 @@ struct WaterRateConstants {
     double av_alpha = 0, av_beta = 0, sound_speed = 0;
     double delta_coeff = 0; ///< 2 delta h c_f
     double repulsion_D = 0, repulsion_r0 = 0;
+    double viscosity = 0; ///< mu, for the Morris form
 };
 
 /// Accumulators: 0,1 pressure+AV; 2,3 viscous; 4 continuity; 5 delta; 6,7 wall repulsion
 /// (wall sources only).
-template <bool WithDelta, bool WithRepulsion> struct WaterRateEval {
+template <bool WithDelta, bool WithRepulsion, ViscousForm Viscous = ViscousForm::VelocityGradient>
+struct WaterRateEval {
     WaterRateConstants c;
     WaterSourceView s;
     double xa, ya, vxa, vya, rho_a, rho_ta, rho_ha;
     double pa_rho;        ///< p_a / rho_a
     double inv_rho_a;     ///< 1 / rho_a
-    double sxx, sxy, syy; ///< phi_a tau_a / rho_a^2
+    double sxx, sxy, syy; ///< phi_a tau_a / rho_a^2 (VelocityGradient form)
+    double phi_a = 0;     ///< Morris form
     /// Water sources carry no wall repulsion: two fewer accumulators (no adds of zero,
     /// fewer registers) for the pass that costs most.
     static constexpr int kSums = WithRepulsion ? 8 : 6;
@@ -52,11 +58,19 @@ template <bool WithDelta, bool WithRepulsion> struct WaterRateEval {
         const double pres = mF * (pa_rho * s.inv_rho[j] + s.p_rho[j] * inv_rho_a + pi_ab);
         out[0] = pres * g.rx;
         out[1] = pres * g.ry;
-        const double fb = s.phi_rho2[j];
-        const double Txx = sxx + fb * s.txx[j], Txy = sxy + fb * s.txy[j],
-                     Tyy = syy + fb * s.tyy[j];
-        out[2] = mF * (Txx * g.rx + Txy * g.ry);
-        out[3] = mF * (Txy * g.rx + Tyy * g.ry);
+        if constexpr (Viscous == ViscousForm::Morris) {
+            // (r . grad W) / (r^2 + eta^2) = r^2 F / (r^2 + eta^2)
+            const double k =
+                c.viscosity * mF * (phi_a + s.phi[j]) * inv_rho_a * s.inv_rho[j] * g.r2 * inv_r2e;
+            out[2] = k * (vxa - s.visc_vx[j]);
+            out[3] = k * (vya - s.visc_vy[j]);
+        } else {
+            const double fb = s.phi_rho2[j];
+            const double Txx = sxx + fb * s.txx[j], Txy = sxy + fb * s.txy[j],
+                         Tyy = syy + fb * s.tyy[j];
+            out[2] = mF * (Txx * g.rx + Txy * g.ry);
+            out[3] = mF * (Txy * g.rx + Tyy * g.ry);
+        }
         out[4] = mF * vr;
         out[5] = 0.0;
         if constexpr (WithDelta) {

@@ -69,7 +69,9 @@ CaseConfig to_case_config(const Config& c) {
                c.real("water.gamma"),
                c.real("water.artificial_viscosity_alpha"),
                c.real("water.artificial_viscosity_beta"),
-               c.real("water.delta")};
+               c.real("water.delta"),
+               c.text("water.viscous_form") == "morris" ? ViscousForm::Morris
+                                                        : ViscousForm::VelocityGradient};
     p.walls = {c.real("walls.repulsion_strength"), c.real("walls.repulsion_radius"),
                c.text("walls.water_slip") == "free_slip" ? WallSlip::FreeSlip : WallSlip::NoSlip};
     p.numerics = {c.real("numerics.dt"), c.real("numerics.cfl"), c.real("numerics.gravity")};

@@ -106,6 +106,11 @@ std::vector<KeySpec> build_schema() {
                              "Monaghan artificial viscosity beta."));
     s.push_back(real("water.delta", "0.1", 0.0, false, 1.0, false, "1",
                      "delta-SPH density diffusion coefficient (Fourtakas et al. 2019 form)."));
+    s.push_back(choice("water.viscous_form", "velocity_gradient", {"velocity_gradient", "morris"},
+                       "Laminar viscous term: velocity_gradient (P-18 as written: tau from the "
+                       "SPH velocity gradient, then its divergence; a pass of its own) or morris "
+                       "(Morris et al. 1997, in the rates pass; damps the row-to-row velocity "
+                       "mode the gradient form cannot see; docs/water.md)."));
     s.push_back(positive("soil.density", "2700", "kg/m^3",
                          "True (intrinsic) density of the grains, rho~_s."));
     s.push_back(positive("soil.youngs_modulus", "150.0e6", "Pa", "Young's modulus E."));

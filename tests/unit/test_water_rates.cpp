@@ -138,3 +138,46 @@ TEST(ViscousPass, SinglePrecisionAgreesWithDoubleToTheFloatResolution) {
     EXPECT_GT(max_l, 1.0); // the shear is there (2 1/s)
     EXPECT_LT(max_err, 1e-4 * max_l) << "max error " << max_err << " of " << max_l;
 }
+
+// Why the Morris form exists (docs/water.md): a velocity that alternates from one
+// particle row to the next has a vanishing SPH velocity gradient at every interior
+// particle, so the velocity-gradient form's stress vanishes and it hardly resists the
+// mode (measured: 3e-4 of the Morris form's deceleration, from the float pass's
+// rounding); the Morris form decelerates every particle against it (measured: 2.7
+// nu u / dx^2 at h = 1.5 dx).
+TEST(ViscousForm, OnlyMorrisSeesARowAlternatingVelocity) {
+    const double u = 1e-3;
+    const auto run = [&](ViscousForm form) {
+        SimulationParams p = still_tank(0.0);
+        p.water.viscosity = 1.0;
+        p.water.viscous_form = form;
+        p.tank.periodic_x = true;
+        SimulationState s = build_case(p);
+        for (std::size_t i = 0; i < s.water.n; ++i) {
+            const long row = std::lround(s.water.y[i] / p.resolution.dx - 0.5);
+            s.water.vx[i] = row % 2 == 0 ? u : -u;
+        }
+        auto sim = std::make_unique<Simulation>(p, std::move(s), domain_grid(p));
+        sim->prepare();
+        return sim;
+    };
+    const auto grad = run(ViscousForm::VelocityGradient);
+    const auto morris = run(ViscousForm::Morris);
+    const double dx = grad->params().resolution.dx, mu = 1.0, nu = mu / 1000.0;
+    const double support = 2 * grad->params().h();
+    const auto& wg = grad->state().water;
+    const auto& wm = morris->state().water;
+    ASSERT_EQ(wg.n, wm.n); // same build, same sort: index i is one particle in both
+    int checked = 0;
+    for (std::size_t i = 0; i < wg.n; ++i) {
+        if (wg.y[i] < support || wg.y[i] > 0.04 - support) continue; // interior only
+        ASSERT_EQ(wg.id[i], wm.id[i]);
+        // the mode's stress is zero to the float pass's resolution (1e-5)
+        EXPECT_LT(std::fabs(grad->water_scratch().txy[i]), 1e-5 * mu * u / dx);
+        EXPECT_LT(wm.ax[i] * wm.vx[i], 0.0); // Morris: against the particle's velocity
+        EXPECT_GT(std::fabs(wm.ax[i]), nu * u / (dx * dx));
+        EXPECT_LT(std::fabs(wg.ax[i]), 1e-3 * std::fabs(wm.ax[i]));
+        ++checked;
+    }
+    EXPECT_GT(checked, 50);
+}
