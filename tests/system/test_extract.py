@@ -190,6 +190,35 @@ class ConsolidationExtract(unittest.TestCase):
         self.assertIn("not a consolidation run", r.stderr)
 
 
+CHANNEL = os.path.join(SRC, "configs", "open_channel.yaml")
+
+
+class ChannelFlowFigure(unittest.TestCase):
+    """tools/plot_channel_flow.py on the first 0.1 s of the laminar channel; the
+    comparison with the series is the validation test's (ChannelFlow.*)."""
+
+    def test_the_figure_and_a_directory_without_frames(self):
+        with tempfile.TemporaryDirectory() as tmp:
+            run = os.path.join(tmp, "channel")
+            r = mixsph("run", CHANNEL, "--out", run, "--set", "time.end=0.1", "--threads", "1")
+            self.assertEqual(r.returncode, 0, r.stderr)
+            out = os.path.join(tmp, "channel.png")
+            script = os.path.join(SRC, "tools", "plot_channel_flow.py")
+            p = subprocess.run(["/usr/bin/python3", script, run, "--out", out, "--times", "0.05",
+                                "0.1"], capture_output=True, text=True)
+            self.assertEqual(p.returncode, 0, p.stderr)
+            valid_png(self, out, 640, 480)
+            empty = os.path.join(tmp, "empty")
+            os.makedirs(os.path.join(empty, "frames"))
+            shutil.copy(os.path.join(run, "config.yaml"), empty)
+            bad = os.path.join(tmp, "bad.png")
+            p = subprocess.run(["/usr/bin/python3", script, empty, "--out", bad],
+                               capture_output=True, text=True)
+            self.assertNotEqual(p.returncode, 0)
+            self.assertIn("no frames", p.stderr)
+            self.assertFalse(os.path.exists(bad))
+
+
 DRY = os.path.join(SRC, "configs", "dry_column.yaml")
 
 
