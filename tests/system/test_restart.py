@@ -165,6 +165,17 @@ class Restart(unittest.TestCase):
             self.assertLess(f["water"]["volume_fraction"][...].min(), 0.6)  # the mixture is there
             self.assertGreater(np.abs(f["soil"]["velocity"][...]).max(), 0.01)  # and collapsing
 
+    def test_periodic_seepage_stop_and_resume_is_bit_identical(self):
+        # a periodic tank driven by a hydraulic gradient, the water sped up so that
+        # particles cross the periodic edge before the stop and after the resume
+        seep = [os.path.join(SRC, "configs", "seepage_channel.yaml"), "--set",
+                "coupling.conductivity=0.05", "--set", "tank.hydraulic_gradient=1", "--set",
+                "time.end=0.03", "--set", "output.every=0.005", "--set", "checkpoint.every=0.01"]
+        out = self.assertStopResumeMatches(seep, "seep", 3000)
+        with h5py.File(last_checkpoint(out), "r") as f:
+            # k i = 0.05 m/s through phi_f = 0.4: 0.125 m/s, 1.5 dx per 0.03 s: wrapped
+            self.assertGreater(f["water"]["velocity"][...][:, 0].mean(), 0.05)
+
     def test_kill_9_at_random_moments_always_resumes_to_the_same_end(self):
         random.seed(12345)
         out = self.out
