@@ -16,6 +16,12 @@ std::string num(double v) {
     std::snprintf(b, sizeof b, "%.4g", v);
     return b;
 }
+/// For a value whose fractional part is the point (a count that should be whole).
+std::string precise(double v) {
+    char b[32];
+    std::snprintf(b, sizeof b, "%.8g", v);
+    return b;
+}
 } // namespace
 
 CaseConfig to_case_config(const Config& c) {
@@ -164,7 +170,7 @@ CaseConfig to_case_config(const Config& c) {
         if (std::fabs(columns - std::round(columns)) > 1e-6 * columns)
             fail("tank.length",
                  "a periodic tank must be a whole number of dx long (tank.length / dx = " +
-                     num(columns) + ")",
+                     precise(columns) + ")",
                  "resolution.dx");
         const double min_cell = 2.0 * p.h() / kReach;
         if (p.tank.length < kRows * min_cell * (1 + 1e-12))
