@@ -39,9 +39,12 @@ std::vector<TimeStepLimit> time_step_limits(const SimulationParams& p) {
                        fmt("cfl h / (c_s + v_max) = %.3g * %.3g m / (%.3g + %.3g m/s)",
                            p.numerics.cfl, h, p.soil.sound_speed, vs)});
     }
-    out.push_back(
-        {"force", 0.25 * std::sqrt(h / p.numerics.gravity),
-         fmt("0.25 sqrt(h / g) = 0.25 sqrt(%.3g m / %.3g m/s^2)%.0s", h, p.numerics.gravity, 0)});
+    // the body force per unit mass: gravity, and along x a hydraulic gradient's i g
+    const double i = p.tank.hydraulic_gradient;
+    const double f = p.numerics.gravity * std::sqrt(1.0 + i * i);
+    out.push_back({"force", 0.25 * std::sqrt(h / f),
+                   fmt("0.25 sqrt(h / f) = 0.25 sqrt(%.3g m / %.3g m/s^2), f = g sqrt(1 + i^2)%.0s",
+                       h, f, 0)});
     return out;
 }
 
