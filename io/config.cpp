@@ -303,13 +303,22 @@ const SourceLocation& Config::where(const std::string& key) const {
     return values.at(key).where;
 }
 
-std::string Config::canonical_yaml() const {
+namespace {
+/// The schema's default of a key in its canonical text (empty when it has none).
+std::string canonical_default(const KeySpec& k) {
+    if (k.required) return "";
+    std::string text, why;
+    return check_value(k, k.default_value, text, why) ? text : k.default_value;
+}
+} // namespace
+
+std::string Config::emit_yaml(bool only_non_default) const {
     std::ostringstream o;
-    o << "# mixsph resolved config: every key, defaults filled in.\n";
     std::string section;
     for (const auto& k : config_schema()) {
         auto it = values.find(k.key);
         if (it == values.end()) continue;
+        if (only_non_default && !k.required && it->second.text == canonical_default(k)) continue;
         const auto dot = k.key.find('.');
         std::string value = it->second.text;
         if (k.type == ValueType::String) value = YAML::Dump(YAML::Node(value));
@@ -325,6 +334,14 @@ std::string Config::canonical_yaml() const {
         o << "  " << k.key.substr(dot + 1) << ": " << value << "\n";
     }
     return o.str();
+}
+
+std::string Config::canonical_yaml() const {
+    return "# mixsph resolved config: every key, defaults filled in.\n" + emit_yaml(false);
+}
+
+std::string Config::identity_yaml() const {
+    return emit_yaml(true);
 }
 
 void sort_errors(std::vector<ConfigError>& errors) {

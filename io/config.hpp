@@ -54,6 +54,13 @@ class Config {
 
     /// Resolved config as YAML, sections in schema order: what DIR/config.yaml holds.
     std::string canonical_yaml() const;
+    /// The keys whose value differs from the schema's default, canonically: what makes
+    /// a case the case it is. A campaign's case id hashes this, so a mixsph that adds a
+    /// key with a default leaves every existing id as it was.
+    std::string identity_yaml() const;
+
+  private:
+    std::string emit_yaml(bool only_non_default) const;
 };
 
 /// Reads and validates CONFIG with `--set key=value` overrides applied on top.

@@ -391,7 +391,9 @@ Manifest load_manifest(const std::string& path, const std::string& root_override
         ResolvedCase rc;
         rc.spec = s;
         rc.config_yaml = cc.config.canonical_yaml();
-        rc.id = io::sha256_hex(rc.config_yaml).substr(0, 12);
+        // the id hashes only what differs from the defaults, so that a newer mixsph,
+        // which may add keys with defaults, still finds a campaign's finished cases
+        rc.id = io::sha256_hex(cc.config.identity_yaml()).substr(0, 12);
         rc.dir = (fs::path(m.root) / (s.name + "-" + rc.id.substr(0, 8))).string();
         rc.end_time = cc.run.end_time;
         const auto [it, fresh] = name_of_id.emplace(rc.id, s.name);

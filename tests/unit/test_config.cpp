@@ -98,6 +98,20 @@ TEST(Config, CrossKeyChecks) {
                     "exceeds tank.height"));
 }
 
+TEST(Config, IdentityHoldsOnlyWhatDiffersFromTheDefaults) {
+    // what a campaign's case id hashes: a key left at (or set to) its default is not in
+    // it, so a later mixsph that adds a key with a default leaves the id unchanged
+    const auto cfg = io::read_config_text(kValid, "case.yaml", {"water.viscosity=0.012"});
+    const std::string id = cfg.identity_yaml();
+    EXPECT_NE(id.find("  sound_speed: 25"), std::string::npos) << id; // set, not default
+    EXPECT_NE(id.find("case: dam_break"), std::string::npos) << id;   // required
+    EXPECT_EQ(id.find("viscosity"), std::string::npos) << id;         // set to its default
+    EXPECT_EQ(id.find("x_boundary"), std::string::npos) << id;        // left at default
+    EXPECT_NE(cfg.canonical_yaml().find("x_boundary: walls"), std::string::npos);
+    const auto other = io::read_config_text(kValid, "case.yaml", {"water.viscosity=0.013"});
+    EXPECT_NE(other.identity_yaml().find("  viscosity: 0.013"), std::string::npos);
+}
+
 TEST(Config, APeriodicTankIsCheckedAgainstItsCaseAndLattice) {
     // a dam break needs its left wall
     EXPECT_TRUE(
