@@ -79,6 +79,8 @@ struct SoilParams {
     double critical_state_phi_eq = 0.60;
     int stress_smoothing_every =
         20; ///< Shepard regularisation of the stress every N steps; 0 = off
+    /// zeta of the hourglass control (mu_hg = zeta rho~_s phi_s0 c_s h); 0 = off
+    double hourglass_viscosity = 0;
     WallSlip floor = WallSlip::NoSlip; ///< rough bed
     WallSlip side_walls = WallSlip::FreeSlip;
 

@@ -64,6 +64,9 @@ Simulation::Simulation(const SimulationParams& params, SimulationState state, co
                        sp.av_alpha,    sp.av_beta,     sp.sound_speed,
                        rc.repulsion_D, rc.repulsion_r0};
     soil_delta_coeff_ = 2.0 * sp.delta * kernel_.h * sp.sound_speed;
+    // mu_hg = zeta rho~_s phi_s0 c_s h: a viscosity of the artificial viscosity's scale
+    soil_constants_.hourglass_mu =
+        2.0 * sp.hourglass_viscosity * sp.density * sp.volume_fraction * sp.sound_speed * kernel_.h;
     soil_weight_density_ = params.soil_effective_density();
 
     // Walls never move: sort them once. Their order is part of the built geometry.

@@ -70,6 +70,7 @@ class Simulation {
     void soil_velocity_gradient();
     void soil_stress_rates();
     void soil_rates();
+    template <bool Hourglass> void soil_rates_with();
     void water_kick(double half_dt);
     void water_predict(double half_dt);
     void soil_kick(double half_dt);

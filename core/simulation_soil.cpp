@@ -161,16 +161,25 @@ void Simulation::soil_stress_rates() {
 }
 
 void Simulation::soil_rates() {
+    if (soil_constants_.hourglass_mu > 0)
+        soil_rates_with<true>();
+    else
+        soil_rates_with<false>();
+}
+
+template <bool Hourglass> void Simulation::soil_rates_with() {
     auto& s = state_.soil;
     const auto& w = state_.walls;
-    const SoilSourceView soil{s.x.data(),      s.y.data(),     s.mass.data(),  ssc_.rho.data(),
-                              ssc_.vol.data(), ssc_.vx.data(), ssc_.vy.data(), ssc_.Sxx.data(),
-                              ssc_.Syy.data(), ssc_.Sxy.data()};
-    // walls: their own (zero) velocity for continuity and AV; stress extrapolated
-    const SoilSourceView walls{w.x.data(),        w.y.data(),       wssc_.mass.data(),
-                               wssc_.rho.data(),  wssc_.vol.data(), wssc_.zero.data(),
-                               wssc_.zero.data(), wssc_.Sxx.data(), wssc_.Syy.data(),
-                               wssc_.Sxy.data()};
+    const SoilSourceView soil{s.x.data(),      s.y.data(),      s.mass.data(),   ssc_.rho.data(),
+                              ssc_.vol.data(), ssc_.vx.data(),  ssc_.vy.data(),  ssc_.Sxx.data(),
+                              ssc_.Syy.data(), ssc_.Sxy.data(), ssc_.Lxx.data(), ssc_.Lxy.data(),
+                              ssc_.Lyx.data(), ssc_.Lyy.data()};
+    // walls: their own (zero) velocity for continuity and AV; stress extrapolated; no
+    // hourglass term (they carry no velocity gradient)
+    const SoilSourceView walls{
+        w.x.data(),        w.y.data(),        wssc_.mass.data(), wssc_.rho.data(), wssc_.vol.data(),
+        wssc_.zero.data(), wssc_.zero.data(), wssc_.Sxx.data(),  wssc_.Syy.data(), wssc_.Sxy.data(),
+        nullptr,           nullptr,           nullptr,           nullptr};
     const long n = static_cast<long>(s.n);
     const double g = gravity_;
     const double inv_rho_s = 1.0 / params_.soil.density;
@@ -180,10 +189,11 @@ void Simulation::soil_rates() {
 #pragma omp parallel for schedule(dynamic, kChunk)
     for (long i = 0; i < n; ++i) {
         const double x = s.x[i], y = s.y[i];
-        const auto a =
-            gather(soil_cells_.rows_around(grid_, x, y),
-                   SoilRateEval<true, false>{soil_constants_, soil, x, y, ssc_.vx[i], ssc_.vy[i],
-                                             ssc_.rho[i], ssc_.Sxx[i], ssc_.Syy[i], ssc_.Sxy[i]});
+        const auto a = gather(soil_cells_.rows_around(grid_, x, y),
+                              SoilRateEval<true, false, Hourglass>{
+                                  soil_constants_, soil, x, y, ssc_.vx[i], ssc_.vy[i], ssc_.rho[i],
+                                  ssc_.Sxx[i], ssc_.Syy[i], ssc_.Sxy[i], ssc_.Lxx[i], ssc_.Lxy[i],
+                                  ssc_.Lyx[i], ssc_.Lyy[i]});
         const auto b =
             gather(wall_cells_.rows_around(grid_, x, y),
                    SoilRateEval<false, true>{soil_constants_, walls, x, y, ssc_.vx[i], ssc_.vy[i],

@@ -9,8 +9,9 @@ namespace mixsph {
 
 struct SoilSourceView {
     const double *x, *y, *m, *rho, *vol;
-    const double *vx, *vy;         ///< velocity for continuity and AV
-    const double *Sxx, *Syy, *Sxy; ///< phi sigma / rho^2
+    const double *vx, *vy;               ///< velocity for continuity and AV
+    const double *Sxx, *Syy, *Sxy;       ///< phi sigma / rho^2
+    const double *Lxx, *Lxy, *Lyx, *Lyy; ///< velocity gradient (hourglass control)
 };
 
 struct SoilRateConstants {
@@ -18,14 +19,20 @@ struct SoilRateConstants {
     double h = 0, eta2 = 0;
     double av_alpha = 0, av_beta = 0, sound_speed = 0;
     double repulsion_D = 0, repulsion_r0 = 0;
+    double hourglass_mu = 0; ///< 2 mu_hg of the hourglass control (soil.hourglass_viscosity)
 };
 
 /// Sums: 0,1 stress divergence and AV; 2 continuity; 3 delta; 4,5 wall repulsion.
-template <bool WithDelta, bool WithRepulsion> struct SoilRateEval {
+/// WithHourglass adds to 0,1 a viscous term on the part of a pair's relative velocity
+/// that the two particles' velocity gradients do not explain,
+/// e_ab = v_ab - (L_a + L_b) r_ab / 2: zero for any linear velocity field, it damps the
+/// row-alternating mode the SPH gradient cannot see (docs/soil.md).
+template <bool WithDelta, bool WithRepulsion, bool WithHourglass = false> struct SoilRateEval {
     SoilRateConstants c;
     SoilSourceView s;
     double xa, ya, vxa, vya, rho_a;
-    double Sxx, Syy, Sxy; ///< target's phi sigma / rho^2
+    double Sxx, Syy, Sxy;                      ///< target's phi sigma / rho^2
+    double Lxx = 0, Lxy = 0, Lyx = 0, Lyy = 0; ///< target's velocity gradient (hourglass)
     static constexpr int kSums = 6;
     double& target_x() { return xa; }
 
@@ -44,6 +51,15 @@ template <bool WithDelta, bool WithRepulsion> struct SoilRateEval {
         out[3] = 0.0;
         out[4] = 0.0;
         out[5] = 0.0;
+        if constexpr (WithHourglass) {
+            const double lxx = 0.5 * (Lxx + s.Lxx[j]), lxy = 0.5 * (Lxy + s.Lxy[j]),
+                         lyx = 0.5 * (Lyx + s.Lyx[j]), lyy = 0.5 * (Lyy + s.Lyy[j]);
+            const double ex = (vxa - s.vx[j]) - (lxx * g.rx + lxy * g.ry);
+            const double ey = (vya - s.vy[j]) - (lyx * g.rx + lyy * g.ry);
+            const double k = c.hourglass_mu * mF / (rho_a * rb) * g.r2 * inv_r2e;
+            out[0] += k * ex;
+            out[1] += k * ey;
+        }
         if constexpr (WithDelta) out[3] = s.vol[j] * (rho_a - rb) * g.r2 * g.F * inv_r2e;
         if constexpr (WithRepulsion) {
             const double f = wall_repulsion(g, valid, c.repulsion_D, c.repulsion_r0);

@@ -54,6 +54,7 @@ CaseConfig to_case_config(const Config& c) {
     sp.critical_state = c.text("soil.dilatancy_model") == "critical_state";
     sp.critical_state_k3 = c.real("soil.critical_state_k3");
     sp.critical_state_phi_eq = c.real("soil.critical_state_phi_eq");
+    sp.hourglass_viscosity = c.real("soil.hourglass_viscosity");
     CouplingParams& cp = p.coupling;
     cp.phi_reinit_every = static_cast<int>(c.integer("coupling.volume_fraction_reinit_every"));
     cp.phi_min = c.real("coupling.volume_fraction_min");

@@ -175,6 +175,11 @@ std::vector<KeySpec> build_schema() {
         non_negative("soil.critical_state_k3", "4.09", "1", "K3 of the critical-state dilatancy."));
     s.push_back(real("soil.critical_state_phi_eq", "0.60", 0.0, true, 1.0, true, "1",
                      "Equilibrium (critical-state) solid volume fraction phi_eq."));
+    s.push_back(non_negative(
+        "soil.hourglass_viscosity", "0", "1",
+        "zeta of the soil's hourglass control: a viscosity mu = zeta rho~_s phi_s0 c_s h on the "
+        "part of each pair's relative velocity its velocity gradients do not explain, which "
+        "damps the row-alternating mode the SPH gradient cannot see (docs/soil.md); 0 = off."));
     s.push_back(choice("soil.floor", "rough", {"rough", "smooth"},
                        "Floor condition for the soil: rough (no-slip) or smooth (free-slip)."));
     s.push_back(choice("soil.side_walls", "free_slip", {"free_slip", "no_slip"},
