@@ -27,6 +27,18 @@ Cloud random_cloud(std::size_t n, double size, unsigned seed) {
     }
     return c;
 }
+/// The cloud in the order the cell sort gives it, with the sort's table; no point may
+/// fall outside the grid.
+Cloud sorted_by_cell(const CellGrid& grid, const Cloud& c, CellTable& table) {
+    std::vector<int> order;
+    EXPECT_EQ(sort_by_cell(grid, c.x.data(), c.y.data(), c.x.size(), table, order), 0u);
+    Cloud s;
+    for (const int i : order) {
+        s.x.push_back(c.x[static_cast<std::size_t>(i)]);
+        s.y.push_back(c.y[static_cast<std::size_t>(i)]);
+    }
+    return s;
+}
 } // namespace
 
 TEST(Neighbours, CellSearchFindsExactlyTheBruteForcePairs) {
@@ -34,13 +46,8 @@ TEST(Neighbours, CellSearchFindsExactlyTheBruteForcePairs) {
     const Cloud c = random_cloud(3000, 0.5, 42);
     const CellGrid grid(0, 0, 0.5, 0.5, support / kReach);
     CellTable table;
-    std::vector<int> order;
-    ASSERT_EQ(sort_by_cell(grid, c.x.data(), c.y.data(), c.x.size(), table, order), 0u);
-    std::vector<double> xs(c.x.size()), ys(c.x.size());
-    for (std::size_t i = 0; i < order.size(); ++i) {
-        xs[i] = c.x[order[i]];
-        ys[i] = c.y[order[i]];
-    }
+    const Cloud sorted = sorted_by_cell(grid, c, table);
+    const auto &xs = sorted.x, &ys = sorted.y;
     for (std::size_t a = 0; a < xs.size(); a += 7) {
         std::set<int> found, expected;
         const RowRanges rr = table.rows_around(grid, xs[a], ys[a]);
@@ -114,13 +121,8 @@ TEST(Neighbours, PeriodicSearchFindsTheMinimumImagePairs) {
         ASSERT_GE(grid.nx, kRows);
         ASSERT_DOUBLE_EQ(grid.nx * grid.cell, period);
         CellTable table;
-        std::vector<int> order;
-        ASSERT_EQ(sort_by_cell(grid, c.x.data(), c.y.data(), c.x.size(), table, order), 0u);
-        std::vector<double> xs(c.x.size()), ys(c.x.size());
-        for (std::size_t i = 0; i < order.size(); ++i) {
-            xs[i] = c.x[order[i]];
-            ys[i] = c.y[order[i]];
-        }
+        const Cloud sorted = sorted_by_cell(grid, c, table);
+        const auto &xs = sorted.x, &ys = sorted.y;
         std::size_t across = 0;
         for (std::size_t a = 0; a < xs.size(); a += 3) {
             double n = 0, sx = 0, sy = 0;
