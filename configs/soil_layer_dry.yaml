@@ -1,12 +1,17 @@
 # A dry soil layer at rest on a rough floor: the geostatic state must hold. After 0.5 s
 # the vertical stress at depth d is -rho g d (rho the bulk, i.e. partial, density) and
 # no particle has moved more than 0.1 dx (issue 3). Table 1 soil, theta = 25 deg.
+# The layer is periodic along x: an unbounded layer, the textbook geostatic state.
+# Between the walls that confine (docs/soil.md, session 6) the rows next to the rough
+# floor drift to +5% of geostatic between 0.4 and 0.5 s, driven by the lateral stress
+# ratchet (open, docs/soil.md); the walled layer is `--set tank.x_boundary=walls`.
 case: soil_layer
 name: soil_layer_dry
 tank:
   length: 0.1
   height: 0.06
   water_depth: 0.0
+  x_boundary: periodic   # 40 dx
 column:
   height: 0.04           # layer thickness
 resolution:

@@ -61,8 +61,8 @@ void Simulation::soil_wall_extrapolation() {
     const auto& w = state_.walls;
     const auto& s = state_.soil;
     const double inv_rho_s = 1.0 / params_.soil.density;
-    const double floor_slip = params_.soil.floor == WallSlip::NoSlip ? -1.0 : 1.0;
-    const double side_slip = params_.soil.side_walls == WallSlip::NoSlip ? -1.0 : 1.0;
+    const bool floor_rough = params_.soil.floor == WallSlip::NoSlip;
+    const bool side_rough = params_.soil.side_walls == WallSlip::NoSlip;
     const double rho_default = params_.soil.volume_fraction * params_.soil.density;
     const long n = static_cast<long>(w.n);
 #pragma omp parallel for schedule(dynamic, kChunk)
@@ -93,10 +93,15 @@ void Simulation::soil_wall_extrapolation() {
             syy = yy + dyy;
             sxx = xx + (yy < 0.0 ? xx / yy : 0.0) * dyy;
             szz = zz + (yy < 0.0 ? zz / yy : 0.0) * dyy;
+            // a wall mirrors the soil's velocity normal to it (so that the soil's strain rate
+            // sees it confine); a rough wall mirrors the tangential part too, a smooth one
+            // copies it, and mirrors the shear stress, so that it carries none
+            const bool side = w.nx_out[k] != 0, below = w.ny_out[k] < 0;
             sxy = acc.total(4) / sw;
-            const double slip = w.ny_out[k] < 0 ? floor_slip : side_slip;
-            vx = slip * acc.total(6) / sw;
-            vy = slip * acc.total(7) / sw;
+            if (side && !side_rough) sxy = -sxy;
+            if (below && !floor_rough) sxy = -sxy;
+            vx = (side || (below && floor_rough) ? -1.0 : 1.0) * acc.total(6) / sw;
+            vy = (below || (side && side_rough) ? -1.0 : 1.0) * acc.total(7) / sw;
         }
         wssc_.rho[k] = rho;
         wssc_.mass[k] = rho * wssc_.vol[k];

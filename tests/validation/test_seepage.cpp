@@ -1,47 +1,64 @@
-// Seepage through a soil layer (issue 4; configs/settling_layer.yaml): a layer suspended
-// in a closed tank settles at the Darcy flux k i its submerged weight drives through it,
-// i = phi_s (rho~_s - rho~_w) / rho~_w. The settling speed is averaged over every step
-// from t = 0.08 s, after the tank's acoustic ringing from the release (period 4 H_w /
-// c_f = 0.04 s) has decayed, to 0.16 s. Tolerance 5%: the layer's top and bottom rows,
-// 4 of its 12, sit where the water's volume fraction is smoothed over a kernel support,
-// and their drag differs from the bulk's by up to a third.
-// Caveat (docs/coupling.md): the window is not steady, because the compressible water
-// under the layer is still taking up its weight; at this k the measured speed moves
-// from 0.64 to 1.51 k i as delta goes from 0 to 0.5. Darcy's law itself is established
-// by the steady test below, SteadyFluxThroughALayerIsKTimesI.
+// Seepage through a settling soil layer (issue 4; configs/settling_layer.yaml): a layer
+// suspended in a closed tank sinks, and the water it displaces passes up through it.
+// Relative to the layer, the water's superficial velocity phi_f (v_f - v_s) in the
+// layer's interior is the Darcy flux k i that the layer's submerged weight drives,
+// i = phi_s (rho~_s - rho~_w) / rho~_w. Sampled every 0.01 s from 0.1 to 0.2 s, in the
+// band 2.5 dx clear of the layer's top and bottom, and averaged.
+// The layer's own speed is not Darcy's: the compressible water under it is still taking
+// up its weight, so the plug rings (+-4 k i at 0.1 s) and then sinks at 1.3 k i while
+// the water below compresses; until session 6 this test averaged the plug's speed over
+// 0.08-0.16 s, which the walls' false friction (docs/soil.md, "Walls confine") had
+// damped to 0.98 k i. Measured: 0.944 k i (samples 0.92-0.97). Tolerance 10%: the band is 7 of the
+// layer's 12 rows, all within a kernel support of its smoothed edges; in the thick periodic layer
+// below the same flux is 0.997 k i.
 #include "../test_support.hpp"
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <string>
 
 using namespace mixsph;
 
-TEST(Seepage, LayerSettlesAtTheDarcyFlux) {
+TEST(Seepage, WaterPassesASettlingLayerAtTheDarcyFlux) {
     const auto cc = test::shipped_config("settling_layer.yaml");
     const auto& p = cc.sim;
     auto sim = test::make_simulation(p);
-    const double phi_s = p.soil.volume_fraction;
+    const double phi_s = p.soil.volume_fraction, dx = p.resolution.dx;
     const double i = phi_s * (p.soil.density - p.water.density) / p.water.density;
     const double darcy = p.coupling.conductivity * i;
     const double dt = p.numerics.dt;
     double sum = 0;
-    long samples = 0;
-    const auto begin = std::lround(0.08 / dt), end = std::lround(0.16 / dt);
-    for (long n = 0; n < end; ++n) {
-        ASSERT_TRUE(sim->step().ok()) << "step " << n;
-        if (n + 1 < begin) continue;
+    int samples = 0;
+    long n = 0;
+    for (int k = 10; k <= 20; ++k) {
+        for (const long until = std::lround(0.01 * k / dt); n < until; ++n)
+            ASSERT_TRUE(sim->step().ok()) << "step " << n;
         const auto& s = sim->state().soil;
-        double v = 0;
-        for (std::size_t k = 0; k < s.n; ++k)
-            v += s.vy[k];
-        sum += v / static_cast<double>(s.n);
+        const auto& w = sim->state().water;
+        double lo = 1e300, hi = -1e300;
+        for (std::size_t j = 0; j < s.n; ++j)
+            lo = std::min(lo, s.y[j]), hi = std::max(hi, s.y[j]);
+        lo += 2.5 * dx, hi -= 2.5 * dx;
+        double qw = 0, vs = 0;
+        long nw = 0, ns = 0;
+        for (std::size_t a = 0; a < w.n; ++a)
+            if (w.y[a] > lo && w.y[a] < hi) qw += w.phi[a] * w.vy[a], ++nw;
+        for (std::size_t j = 0; j < s.n; ++j)
+            if (s.y[j] > lo && s.y[j] < hi) vs += s.vy[j], ++ns;
+        ASSERT_GT(nw, 0);
+        ASSERT_GT(ns, 0);
+        // upward flux relative to the layer: phi_f v_f - phi_f v_s
+        const double q =
+            qw / static_cast<double>(nw) - (1.0 - phi_s) * vs / static_cast<double>(ns);
+        std::printf("t = %.2f s: phi_f (v_f - v_s) = %.3f k i\n", 0.01 * k, q / darcy);
+        sum += q;
         ++samples;
     }
-    const double settling = -sum / static_cast<double>(samples);
-    std::printf("settling speed %.4e m/s, Darcy k i = %.4e m/s\n", settling, darcy);
-    EXPECT_NEAR(settling, darcy, 0.05 * darcy);
+    const double flux = sum / samples;
+    std::printf("mean %.4e m/s, Darcy k i = %.4e m/s\n", flux, darcy);
+    EXPECT_NEAR(flux, darcy, 0.1 * darcy);
 }
 
 namespace {

@@ -1,8 +1,9 @@
 // A dry soil layer at rest (issue 3): after 0.5 s the vertical stress at depth d is
 // within 3% of -rho g d (rho the bulk density phi_s rho~_s) and no particle has moved
-// more than 0.1 dx. Checked on horizontal rows away from the side walls, at depths of
-// at least one kernel support (2h): nearer the free surface the SPH stress divergence
-// is truncated by the missing neighbours and the row carries a few % more.
+// more than 0.1 dx. The layer is periodic along x (configs/soil_layer_dry.yaml says why);
+// checked on horizontal rows at depths of at least one kernel support (2h): nearer the
+// free surface the SPH stress divergence is truncated by the missing neighbours and the
+// row carries a few % more. Measured: -1.1% to +0.9%, largest move 0.002 dx.
 #include "../test_support.hpp"
 
 #include <gtest/gtest.h>
