@@ -22,6 +22,11 @@ int SimulationParams::wall_layers() const {
     return static_cast<int>(std::ceil(2.0 * h() / resolution.dx - 1e-9));
 }
 
+int SimulationParams::platen_rows() const {
+    if (soil.surcharge_mode != SurchargeMode::Platen) return 0;
+    return static_cast<int>(std::ceil(2.0 * h() / resolution.dx - 1e-9));
+}
+
 double reference_water_surface(const SimulationParams& p) {
     switch (p.kind) {
     case CaseKind::DamBreak:
@@ -145,11 +150,29 @@ void build_soil(const SimulationParams& p, double x0, double x1, double y0, doub
         // depth). Carried by one row, the load is a stress jump of q over one spacing,
         // which the top rows do not hold (docs/coupling.md)
         const int rows = sp.surcharge_rows;
-        const bool top = y0 + height - pts[i].y < rows * dx;
+        const bool top =
+            sp.surcharge_mode == SurchargeMode::Rows && y0 + height - pts[i].y < rows * dx;
         s.load_ay[i] = top ? -sp.surcharge / (s.rho[i] * dx * rows) : 0.0;
         s.ax[i] = s.ay[i] = s.drho[i] = s.dsxx[i] = s.dsyy[i] = s.dsxy[i] = s.dszz[i] =
             s.deps_p[i] = 0.0;
         s.id[i] = static_cast<std::int64_t>(i);
+    }
+}
+
+/// The loading platen on the layer's top (soil.surcharge_mode: platen): the soil's
+/// lattice continued upwards for platen_rows() rows, each particle of the soil's mass.
+void build_platen(const SimulationParams& p, double top, PlatenParticles& pl) {
+    const double dx = p.resolution.dx;
+    std::vector<Point> pts;
+    lattice(0.0, p.tank.length, top, top + p.platen_rows() * dx, dx, pts);
+    pl.resize(pts.size());
+    const double mass = p.soil.volume_fraction * p.soil.density * dx * dx;
+    for (std::size_t i = 0; i < pts.size(); ++i) {
+        pl.x[i] = pts[i].x;
+        pl.y[i] = pts[i].y;
+        pl.vx[i] = pl.vy[i] = pl.ax[i] = pl.ay[i] = 0.0;
+        pl.mass[i] = mass;
+        pl.id[i] = static_cast<std::int64_t>(i);
     }
 }
 
@@ -182,6 +205,7 @@ SimulationState build_case(const SimulationParams& p) {
         break;
     case CaseKind::SoilLayer:
         build_soil(p, 0.0, L, p.column.base, p.column.height, s.soil);
+        if (p.platen_rows() > 0) build_platen(p, p.column.base + p.column.height, s.platen);
         if (d > 0) bodies.push_back({0.0, L, 0.0, d, d});
         break;
     }

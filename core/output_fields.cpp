@@ -81,6 +81,17 @@ std::vector<OutputGroup> output_groups(const Simulation& sim) {
             scalar_field("plastic_strain", "1", order, [&](std::size_t i) { return s.eps_p[i]; }));
         groups.push_back(std::move(g));
     }
+    const auto& pl = sim.state().platen;
+    if (pl.n > 0) { // the loading platen: where the load sits, and how fast it settles
+        const auto order = id_order(pl.id, pl.n);
+        OutputGroup g{"platen", pl.n, {}, {}};
+        g.ids.resize(pl.n);
+        for (std::size_t k = 0; k < pl.n; ++k)
+            g.ids[k] = pl.id[order[k]];
+        g.fields.push_back(vector_field("position", "m", pl.x, pl.y, order));
+        g.fields.push_back(vector_field("velocity", "m/s", pl.vx, pl.vy, order));
+        groups.push_back(std::move(g));
+    }
     return groups;
 }
 

@@ -16,6 +16,9 @@ enum class WallSlip { NoSlip, FreeSlip };
 ///   cannot see a velocity alternating from one particle row to the next (its SPH
 ///   gradient vanishes), so it leaves that mode undamped; Morris's form damps it.
 enum class ViscousForm { VelocityGradient, Morris };
+/// How a surcharge reaches the soil: as body forces on its top rows, or through a rigid
+/// loading platen resting on it (docs/coupling.md, "Terzaghi consolidation").
+enum class SurchargeMode { Rows, Platen };
 
 /// True for the cases that have a soil phase.
 inline bool has_soil(CaseKind k) {
@@ -67,10 +70,11 @@ struct SoilParams {
     double volume_fraction = 0.55;  ///< initial phi_s0
     double sound_speed = 215;       ///< c_s for AV, delta term and the time-step limit, m/s
     double av_alpha = 0.1, av_beta = 0.0, delta = 0.1;
-    double k0 = 0;               ///< lateral earth pressure coefficient; 0 = 1 - sin(theta)
-    double surcharge = 0;        ///< load on the top of the soil, Pa (a consolidation test's q)
-    double surcharge_ramp = 0;   ///< time over which the surcharge rises smoothly to q, s
-    int surcharge_rows = 1;      ///< top rows of particles that share the surcharge
+    double k0 = 0;             ///< lateral earth pressure coefficient; 0 = 1 - sin(theta)
+    double surcharge = 0;      ///< load on the top of the soil, Pa (a consolidation test's q)
+    double surcharge_ramp = 0; ///< time over which the surcharge rises smoothly to q, s
+    int surcharge_rows = 1;    ///< top rows of particles that share the surcharge
+    SurchargeMode surcharge_mode = SurchargeMode::Rows;
     bool geostatic_start = true; ///< initial stress geostatic (FORMULATION §6) or zero
     /// Critical-state dilatancy (P-21..P-23): tan psi = K3 (phi_s - phi_eq), per particle
     /// from its own phi_s, in place of the constant psi.
@@ -130,6 +134,9 @@ struct SimulationParams {
         return walls.repulsion_radius > 0 ? walls.repulsion_radius : resolution.dx;
     }
     int wall_layers() const;
+    /// Rows of a loading platen: ceil(2h / dx), a full kernel support above the soil's
+    /// top row; 0 without one.
+    int platen_rows() const;
     /// A wall particle's fixed volume: its lattice cell, dx^2 (Adami et al. 2012).
     double wall_particle_volume() const { return resolution.dx * resolution.dx; }
     /// Density behind the soil's geostatic stress gradient: rho~_s, or rho~_s - rho~_w

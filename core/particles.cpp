@@ -49,6 +49,23 @@ void WaterParticles::resize(std::size_t count) {
     resize_registry(registry(), count);
 }
 
+FieldRegistry PlatenParticles::registry() {
+    FieldRegistry r;
+    r.real = {
+        {"position", "m", FieldRole::State, {&x, &y}},
+        {"velocity", "m/s", FieldRole::State, {&vx, &vy}},
+        {"mass", "kg", FieldRole::State, {&mass}},
+        {"acceleration", "m/s^2", FieldRole::BetweenStep, {&ax, &ay}},
+    };
+    r.index = {{"id", &id}};
+    return r;
+}
+
+void PlatenParticles::resize(std::size_t count) {
+    n = count;
+    resize_registry(registry(), count);
+}
+
 FieldRegistry SoilParticles::registry() {
     FieldRegistry r;
     r.real = {

@@ -50,6 +50,20 @@ struct WallParticles {
     void resize(std::size_t count);
 };
 
+/// A rigid, frictionless, permeable loading platen resting on a soil layer's top
+/// (soil.surcharge_mode: platen): rows of particles above the soil that the soil sees
+/// as a source carrying the prescribed stress, and the water does not see at all. They
+/// move together, vertically only, with one acceleration (ay, the same in every entry).
+struct PlatenParticles {
+    std::size_t n = 0;
+    RealColumn x, y, vx, vy, mass;
+    RealColumn ax, ay; ///< between-step: the platen's acceleration (ax stays 0)
+    IndexColumn id;
+
+    FieldRegistry registry();
+    void resize(std::size_t count);
+};
+
 /// Resizes every column of a registry to count + kLanes, filling the padding.
 void resize_registry(FieldRegistry reg, std::size_t count);
 

@@ -76,6 +76,8 @@ Simulation::Simulation(const SimulationParams& params, SimulationState state, co
     wlsc_.resize(w.n);
     ssc_.resize(state_.soil.n);
     wssc_.resize(w.n);
+    psc_.resize(state_.platen.n);
+    platen_fy_.assign(state_.soil.n + kLanes, 0.0);
     // a wall particle's volume is fixed (Adami et al. 2012), for both phases' views of
     // it; set here, not by the wall passes, because the drag that opens a step reads it
     // before any pass of the step has run
@@ -105,6 +107,9 @@ StepHealth Simulation::sort_particles() {
                            permute_index_scratch_) +
                 sort_phase(grid_, state_.soil, soil_cells_, order_, permute_scratch_,
                            permute_index_scratch_);
+    if (has_platen())
+        h.escaped += sort_phase(grid_, state_.platen, platen_cells_, order_, permute_scratch_,
+                                permute_index_scratch_);
     return h;
 }
 
@@ -117,6 +122,7 @@ StepHealth Simulation::prepare() {
         initial_mixture();
     water_predict(0.0);
     soil_predict(0.0);
+    platen_predict(0.0);
     evaluate_rates();
     state_.integrator.rates_valid = true;
     if (h.escaped) return h;
@@ -150,6 +156,7 @@ void Simulation::evaluate_rates() {
         {
             PartTimer t(timings_, StepPart::Soil);
             soil_wall_extrapolation();
+            if (has_platen()) platen_sources();
             soil_velocity_gradient();
             soil_stress_rates();
         }
@@ -159,6 +166,7 @@ void Simulation::evaluate_rates() {
         }
         PartTimer t(timings_, StepPart::Soil);
         soil_rates();
+        if (has_platen()) platen_acceleration();
     }
 }
 
@@ -443,8 +451,10 @@ StepHealth Simulation::step() {
         PartTimer t(timings_, StepPart::Update);
         water_kick(0.5 * dt);
         soil_kick(0.5 * dt);
+        platen_kick(0.5 * dt);
         drift(state_.water, dt, grid_.period_x);
         drift(state_.soil, dt, grid_.period_x);
+        drift(state_.platen, dt, grid_.period_x);
     }
     StepHealth escaped;
     {
@@ -456,6 +466,7 @@ StepHealth Simulation::step() {
         PartTimer t(timings_, StepPart::Update);
         water_predict(0.5 * dt);
         soil_predict(0.5 * dt);
+        platen_predict(0.5 * dt);
     }
     if (coupled) {
         // The predicted velocities must carry the drag too: without it the continuity
@@ -472,6 +483,7 @@ StepHealth Simulation::step() {
         PartTimer t(timings_, StepPart::Update);
         water_kick(0.5 * dt);
         soil_kick(0.5 * dt);
+        platen_kick(0.5 * dt);
     }
     // stress regularisation on a fixed step schedule (a function of the step count only,
     // so a restart reproduces it)

@@ -76,6 +76,14 @@ class Simulation {
     void soil_kick(double half_dt);
     void soil_predict(double half_dt);
     void soil_smooth_stress();
+    // the loading platen (simulation_platen.cpp)
+    bool has_platen() const { return state_.platen.n > 0; }
+    /// The surcharge q f(t_{n+1}) at the time the rates are evaluated.
+    double surcharge_at_rates() const;
+    void platen_kick(double half_dt);
+    void platen_predict(double half_dt);
+    void platen_sources();
+    void platen_acceleration();
     // coupling passes (simulation_coupling.cpp)
     void volume_fraction_rate();
     void reinitialise_volume_fraction();
@@ -99,7 +107,7 @@ class Simulation {
     double gravity_ = 9.81;
     double reference_surface_ = 0;
 
-    CellTable water_cells_, soil_cells_, wall_cells_;
+    CellTable water_cells_, soil_cells_, wall_cells_, platen_cells_;
     std::vector<int> order_;
     std::vector<RealColumn> permute_scratch_; ///< one per thread
     IndexColumn permute_index_scratch_;
@@ -107,6 +115,8 @@ class Simulation {
     WallScratch wlsc_;
     SoilScratch ssc_;
     WallSoilScratch wssc_;
+    WallSoilScratch psc_;  ///< what the soil sees of the platen's particles
+    RealColumn platen_fy_; ///< per soil particle: m a_y from its platen neighbours
     SoilRateConstants soil_constants_;
     DruckerPrager soil_model_;
     DragScratch water_drag_, soil_drag_;

@@ -125,6 +125,10 @@ void Simulation::soil_velocity_gradient() {
                                   ssc_.vy.data()};
     const VelocitySourceView walls{w.x.data(), w.y.data(), wssc_.vol.data(), wssc_.vx.data(),
                                    wssc_.vy.data()};
+    const auto& pl = state_.platen;
+    const VelocitySourceView platen{pl.x.data(), pl.y.data(), psc_.vol.data(), psc_.vx.data(),
+                                    psc_.vy.data()};
+    const bool with_platen = has_platen();
     const long n = static_cast<long>(s.n);
 #pragma omp parallel for schedule(dynamic, kChunk)
     for (long i = 0; i < n; ++i) {
@@ -133,10 +137,19 @@ void Simulation::soil_velocity_gradient() {
                               VelocityGradientEval{kernel_, soil, x, y, ssc_.vx[i], ssc_.vy[i]});
         const auto b = gather(wall_cells_.rows_around(grid_, x, y),
                               VelocityGradientEval{kernel_, walls, x, y, ssc_.vx[i], ssc_.vy[i]});
-        ssc_.Lxx[i] = a.total(0) + b.total(0);
-        ssc_.Lxy[i] = a.total(1) + b.total(1);
-        ssc_.Lyx[i] = a.total(2) + b.total(2);
-        ssc_.Lyy[i] = a.total(3) + b.total(3);
+        double L[4] = {a.total(0) + b.total(0), a.total(1) + b.total(1), a.total(2) + b.total(2),
+                       a.total(3) + b.total(3)};
+        if (with_platen) {
+            const auto c =
+                gather(platen_cells_.rows_around(grid_, x, y),
+                       VelocityGradientEval{kernel_, platen, x, y, ssc_.vx[i], ssc_.vy[i]});
+            for (int k = 0; k < 4; ++k)
+                L[k] += c.total(k);
+        }
+        ssc_.Lxx[i] = L[0];
+        ssc_.Lxy[i] = L[1];
+        ssc_.Lyx[i] = L[2];
+        ssc_.Lyy[i] = L[3];
     }
 }
 
@@ -185,6 +198,13 @@ template <bool Hourglass> void Simulation::soil_rates_with() {
         w.x.data(),        w.y.data(),        wssc_.mass.data(), wssc_.rho.data(), wssc_.vol.data(),
         wssc_.zero.data(), wssc_.zero.data(), wssc_.Sxx.data(),  wssc_.Syy.data(), wssc_.Sxy.data(),
         nullptr,           nullptr,           nullptr,           nullptr};
+    // the platen: its prescribed stress, its velocity (docs/coupling.md)
+    const auto& pl = state_.platen;
+    const SoilSourceView platen{pl.x.data(),     pl.y.data(),     psc_.mass.data(), psc_.rho.data(),
+                                psc_.vol.data(), psc_.vx.data(),  psc_.vy.data(),   psc_.Sxx.data(),
+                                psc_.Syy.data(), psc_.Sxy.data(), nullptr,          nullptr,
+                                nullptr,         nullptr};
+    const bool with_platen = has_platen();
     const long n = static_cast<long>(s.n);
     const double g = gravity_;
     const double inv_rho_s = 1.0 / params_.soil.density;
@@ -208,12 +228,24 @@ template <bool Hourglass> void Simulation::soil_rates_with() {
         s.ay[i] = a.total(1) + b.total(1) + b.total(5) - g - inv_rho_s * ssc_.gpy[i] +
                   load * s.load_ay[i];
         s.drho[i] = a.total(2) + b.total(2) + soil_delta_coeff_ * a.total(3);
+        if (with_platen) {
+            const auto c = gather(
+                platen_cells_.rows_around(grid_, x, y),
+                SoilRateEval<false, false>{soil_constants_, platen, x, y, ssc_.vx[i], ssc_.vy[i],
+                                           ssc_.rho[i], ssc_.Sxx[i], ssc_.Syy[i], ssc_.Sxy[i]});
+            s.ax[i] += c.total(0);
+            s.ay[i] += c.total(1);
+            s.drho[i] += c.total(2);
+            platen_fy_[i] = s.mass[i] * c.total(1);
+        }
     }
 }
 
 void Simulation::soil_smooth_stress() {
     auto& s = state_.soil;
     const auto& w = state_.walls;
+    const auto& pl = state_.platen;
+    const bool with_platen = has_platen();
     const long n = static_cast<long>(s.n);
 #pragma omp parallel for schedule(dynamic, kChunk)
     for (long i = 0; i < n; ++i) {
@@ -227,9 +259,20 @@ void Simulation::soil_smooth_stress() {
                               StressSmoothingEval{kernel_, w.x.data(), w.y.data(), wssc_.vol.data(),
                                                   wssc_.sxx.data(), wssc_.syy.data(),
                                                   wssc_.sxy.data(), wssc_.szz.data(), x, y});
-        const double sum = a.total(0) + b.total(0);
-        Stress t{(a.total(1) + b.total(1)) / sum, (a.total(2) + b.total(2)) / sum,
-                 (a.total(3) + b.total(3)) / sum, (a.total(4) + b.total(4)) / sum};
+        double sums[5];
+        for (int k = 0; k < 5; ++k)
+            sums[k] = a.total(k) + b.total(k);
+        if (with_platen) { // the platen's prescribed stress, as the walls' extrapolated one
+            const auto c =
+                gather(platen_cells_.rows_around(grid_, x, y),
+                       StressSmoothingEval{kernel_, pl.x.data(), pl.y.data(), psc_.vol.data(),
+                                           psc_.sxx.data(), psc_.syy.data(), psc_.sxy.data(),
+                                           psc_.szz.data(), x, y});
+            for (int k = 0; k < 5; ++k)
+                sums[k] += c.total(k);
+        }
+        const double sum = sums[0];
+        Stress t{sums[1] / sum, sums[2] / sum, sums[3] / sum, sums[4] / sum};
         return_map(soil_model_, t);
         ssc_.smooth[0][i] = t.xx;
         ssc_.smooth[1][i] = t.yy;

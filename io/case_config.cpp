@@ -50,6 +50,8 @@ CaseConfig to_case_config(const Config& c) {
     sp.surcharge = c.real("soil.surcharge");
     sp.surcharge_ramp = c.real("soil.surcharge_ramp");
     sp.surcharge_rows = static_cast<int>(c.integer("soil.surcharge_rows"));
+    sp.surcharge_mode =
+        c.text("soil.surcharge_mode") == "platen" ? SurchargeMode::Platen : SurchargeMode::Rows;
     sp.geostatic_start = c.text("soil.initial_stress") == "geostatic";
     sp.critical_state = c.text("soil.dilatancy_model") == "critical_state";
     sp.critical_state_k3 = c.real("soil.critical_state_k3");
@@ -153,6 +155,21 @@ CaseConfig to_case_config(const Config& c) {
             fail("soil.dilatancy_angle_deg",
                  "the associated flow rule takes its dilatancy from the friction "
                  "angle; remove this key or use flow_rule: non_associated");
+    }
+    if (sp.surcharge_mode == SurchargeMode::Platen) {
+        if (p.kind != CaseKind::SoilLayer)
+            fail("soil.surcharge_mode",
+                 "a loading platen spans the tank; only a soil_layer can carry one", "case");
+        if (sp.surcharge_rows != 1)
+            fail("soil.surcharge_rows",
+                 "the platen carries the whole surcharge; surcharge_rows is for "
+                 "surcharge_mode: rows");
+        const double top = p.column.base + p.column.height + p.platen_rows() * dx;
+        if (top > p.tank.height)
+            fail("soil.surcharge_mode",
+                 "the platen (" + std::to_string(p.platen_rows()) + " rows, top at " + num(top) +
+                     " m) does not fit under tank.height " + num(p.tank.height) + " m",
+                 "tank.height");
     }
     if (p.kind == CaseKind::HydrostaticTank && p.tank.water_depth < 4 * dx)
         fail("tank.water_depth",

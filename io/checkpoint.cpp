@@ -176,6 +176,10 @@ CheckpointMeta CheckpointReader::meta() const {
     return m;
 }
 
+bool CheckpointReader::has_phase(const std::string& phase) const {
+    return H5Lexists(file_, phase.c_str(), H5P_DEFAULT) > 0;
+}
+
 std::size_t CheckpointReader::phase_count(const std::string& phase) const {
     if (H5Lexists(file_, phase.c_str(), H5P_DEFAULT) <= 0)
         bad(path_, "group '" + phase + "' is missing");

@@ -57,6 +57,7 @@ struct CheckpointReader {
     CheckpointReader(const CheckpointReader&) = delete;
     CheckpointReader& operator=(const CheckpointReader&) = delete;
     CheckpointMeta meta() const;
+    bool has_phase(const std::string& phase) const;
     std::size_t phase_count(const std::string& phase) const;
     void read_phase(const std::string& phase, const FieldRegistry& reg, std::size_t n) const;
 
@@ -71,6 +72,11 @@ CheckpointMeta read_checkpoint_file(const std::string& path, std::vector<PhaseRe
     CheckpointReader r(path);
     CheckpointMeta m = r.meta();
     for (auto& p : phases) {
+        if (p.optional && !r.has_phase(p.name)) {
+            p.count = 0;
+            resize(p.name, 0);
+            continue;
+        }
         p.count = r.phase_count(p.name);
         resize(p.name, p.count);
         r.read_phase(p.name, p.registry, p.count);

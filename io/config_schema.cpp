@@ -148,9 +148,9 @@ std::vector<KeySpec> build_schema() {
         s.push_back(k);
     }
     s.push_back(non_negative("soil.surcharge", "0", "Pa",
-                             "Load q on the top of the soil from t = 0 (see soil.surcharge_ramp), "
-                             "carried by the top row of particles (a consolidation test's "
-                             "loading)."));
+                             "Load q on the top of the soil from t = 0 (see soil.surcharge_ramp): "
+                             "a consolidation test's loading, carried as soil.surcharge_mode "
+                             "says."));
     s.push_back(non_negative("soil.surcharge_ramp", "0", "s",
                              "Time over which the surcharge rises to q as (1 - cos(pi t / t_r)) / "
                              "2; 0 = applied at once. A smooth rise sends no pressure wave."));
@@ -164,6 +164,11 @@ std::vector<KeySpec> build_schema() {
         k.max = 100;
         s.push_back(k);
     }
+    s.push_back(choice("soil.surcharge_mode", "rows", {"rows", "platen"},
+                       "How the surcharge reaches the soil: rows (body forces on the top "
+                       "soil.surcharge_rows rows) or platen (a rigid, frictionless loading plate "
+                       "on the top, carrying the stress -q, that the water passes through; "
+                       "soil_layer only; docs/coupling.md)."));
     s.push_back(choice("soil.initial_stress", "geostatic", {"geostatic", "zero"},
                        "Initial effective stress: geostatic from the (submerged) weight with K0, "
                        "or zero (a suspension, e.g. a settling layer)."));

@@ -176,6 +176,16 @@ class Restart(unittest.TestCase):
             # k i = 0.05 m/s through phi_f = 0.4: 0.125 m/s, 1.5 dx per 0.03 s: wrapped
             self.assertGreater(f["water"]["velocity"][...][:, 0].mean(), 0.05)
 
+    def test_platen_consolidation_stop_and_resume_is_bit_identical(self):
+        # the loading platen: a phase of its own, a rigid body whose force is a sum over
+        # the soil, stopped while the load still rises
+        tz = [os.path.join(SRC, "configs", "terzaghi_consolidation.yaml"), "--set", "time.end=0.03",
+              "--set", "output.every=0.005", "--set", "checkpoint.every=0.01"]
+        out = self.assertStopResumeMatches(tz, "platen", 1500)
+        with h5py.File(last_checkpoint(out), "r") as f:
+            self.assertEqual(f["platen"]["position"].shape[0], 60)  # 3 rows of 20
+            self.assertLess(f["platen"]["velocity"][...][:, 1].max(), -1e-4)  # settling
+
     def test_kill_9_at_random_moments_always_resumes_to_the_same_end(self):
         random.seed(12345)
         out = self.out

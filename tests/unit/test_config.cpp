@@ -133,6 +133,24 @@ TEST(Config, APeriodicTankIsCheckedAgainstItsCaseAndLattice) {
     EXPECT_TRUE(errors_of(kValid, driven).empty());
 }
 
+TEST(Config, ALoadingPlatenIsCheckedAgainstItsCaseAndTank) {
+    // a dam break has no soil layer to carry it
+    EXPECT_TRUE(has(errors_of(kValid, {"soil.surcharge_mode=platen"}), "soil.surcharge_mode",
+                    "soil_layer"));
+    const std::vector<std::string> layer = {"case=soil_layer", "column.height=0.1",
+                                            "soil.surcharge=1000", "soil.surcharge_mode=platen",
+                                            "numerics.dt=5e-6"};
+    EXPECT_TRUE(errors_of(kValid, layer).empty());
+    // the rows that share a body-force load mean nothing under a platen
+    auto rows = layer;
+    rows.push_back("soil.surcharge_rows=4");
+    EXPECT_TRUE(has(errors_of(kValid, rows), "soil.surcharge_rows", "platen carries"));
+    // the platen's rows (a kernel support) must fit under the tank's top
+    auto tall = layer;
+    tall.push_back("tank.height=0.101");
+    EXPECT_TRUE(has(errors_of(kValid, tall), "soil.surcharge_mode", "does not fit"));
+}
+
 TEST(Config, AllErrorsAtOnceSortedByLine) {
     const auto es = errors_of(
         "case: dam_break\ntank:\n  length: -1\n  bogus: 2\nnumerics: {dt: 1}\ntime: {end: 0}\n");
