@@ -11,10 +11,10 @@
 # The water is stiffer than in the paper's cases (c_f = 50 m/s, not 10), so that it,
 # not the skeleton, takes most of the load. The skeleton is soft and cohesive, so that
 # it stays elastic.
-# VALIDATED TO T_v = 0.25 ONLY: the base pressure follows the series within 0.02 B q from
-# T_v = 0.05 to 0.25 (the test asserts 0.03). From T_v = 0.3 it stops falling, and by
-# T_v = 1 it has recovered to about 0.6 B q while the top swells: an open finding
-# (docs/coupling.md).
+# The load sits on a rigid, frictionless loading platen (soil.surcharge_mode: platen),
+# which the water passes through: spread as body forces over the top rows, the heavy
+# rows sank into the layer and the base pressure stalled from T_v = 0.3
+# (docs/coupling.md). Validated from T_v = 0.05 to 1 (tests/validation/test_consolidation.cpp).
 case: soil_layer
 name: terzaghi_consolidation
 tank:
@@ -37,8 +37,11 @@ soil:
   sound_speed: 26        # sqrt(M / rho~_s)
   surcharge: 10000       # q, Pa: 1% strain at the end
   surcharge_ramp: 0.01   # a smooth rise over 10 ms (3 periods of the undrained wave), T_v = 0.017
-  surcharge_rows: 4      # shared by the top 4 rows (a kernel support): on one row the top
-                         # rows overturn within 0.1 s
+  surcharge_mode: platen # a rigid plate on the top carries q (docs/coupling.md)
+  stress_smoothing_every: 0 # each Shepard smoothing is a convolution of variance 0.28 h^2, a
+                         # stress diffusivity 0.28 h^2 / (2 N dt) = 1e-2 m^2/s every N = 20
+                         # steps, 2.3 c_v: the skeleton took the load faster than the water
+                         # drained; this elastic layer needs no smoothing
   side_walls: free_slip
   floor: smooth
 water:

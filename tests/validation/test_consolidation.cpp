@@ -1,15 +1,22 @@
 // One-dimensional consolidation (Terzaghi; issue 4; configs/terzaghi_consolidation.yaml):
-// a loaded saturated column drained at the top only. The excess pore pressure at the
-// base follows Terzaghi's series, with the compressible numerical water:
+// a saturated column loaded through a rigid, frictionless, permeable platen, drained at
+// the top only. The excess pore pressure at the base follows Terzaghi's series, with
+// the compressible numerical water:
 //   u(z, T_v) = B q sum_m (2 / M) sin(M z / H) exp(-M^2 T_v),  M = pi (2m + 1) / 2,
 // z measured down from the drained top, B and c_v as in the config's header.
-// Asserted from T_v = 0.05 to 0.25 within 0.03 B q. That allows for the load's 10 ms
-// rise, which shifts the time origin by about T_v = 0.009 (0.015 B q at most), and for
-// the row-to-row pressure ripple of the undamped water, measured 0.02 B q. Measured:
-// 0.019 B q above the series at T_v = 0.05, and within 0.012 B q from 0.1 to 0.25. At
-// 0.3 the pressure is already 0.030 B q above the series: there it starts to stop
-// falling (open finding, docs/coupling.md). The issue's range to T_v = 1 is therefore
-// not met, and not asserted.
+//
+// Asserted from T_v = 0.05 to 1:
+// - the base excess pore pressure within 0.05 B q of the series. Measured: at most
+//   0.044 B q (above the series at T_v 0.1-0.2, below it at 0.85-1). The series with its
+//   time origin moved by T_v = 0.03 (the load's 10 ms rise, T_v 0.017, and the ringing of
+//   the undamped pore water that follows it) comes within 0.02 B q of the run; 0.05 is
+//   that delay's 0.04 at T_v = 0.1 plus the row-to-row pressure ripple of 0.01.
+// - from T_v = 0.3, the degree of consolidation from the settlement of the top row,
+//   (s - s_0) / (s_inf - s_0), within 0.05 of the series' U. s_0 = (1 - B) q z_top / M'
+//   is the undrained settlement, s_inf = q z_top / M'. Measured: at most 0.039 (the same
+//   delay; before T_v = 0.3 it exceeds 0.05, and is not asserted there).
+// Not asserted: the same case at dx = 1.25 mm drains about 18% faster than the series
+// (a fit of c_v), up to 0.07 B q from it: an open finding (docs/coupling.md).
 #include "../test_support.hpp"
 
 #include "tools/extract/consolidation.hpp"
@@ -17,20 +24,56 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <set>
 
 using namespace mixsph;
 
-TEST(Consolidation, BasePressureFollowsTerzaghiToTv0p25) {
+namespace {
+
+/// Mean height of the soil particles whose ids are in `ids`.
+double mean_height(const SoilParticles& s, const std::set<std::int64_t>& ids) {
+    double sum = 0;
+    int count = 0;
+    for (std::size_t i = 0; i < s.n; ++i)
+        if (ids.count(s.id[i])) {
+            sum += s.y[i];
+            ++count;
+        }
+    return sum / count;
+}
+
+} // namespace
+
+TEST(Consolidation, BasePressureAndSettlementFollowTerzaghiToTv1) {
     const auto cc = test::shipped_config("terzaghi_consolidation.yaml");
     const auto& p = cc.sim;
+    ASSERT_EQ(p.soil.surcharge_mode, SurchargeMode::Platen);
     auto sim = test::make_simulation(p);
     const double H = p.column.height, dx = p.resolution.dx;
     const auto c = tools::TerzaghiColumn::of(p);
     const double Bq = c.B * c.surcharge;
     const double dt = p.numerics.dt;
-    int checked = 0;
+
+    // the top row, by id, and the settlements Terzaghi expects of it
+    std::set<std::int64_t> top_row;
+    double top = 0;
+    const auto& s = sim->state().soil;
+    for (std::size_t i = 0; i < s.n; ++i)
+        top = std::max(top, s.y[i]);
+    for (std::size_t i = 0; i < s.n; ++i)
+        if (s.y[i] > top - 0.1 * dx) top_row.insert(s.id[i]);
+    const double y_top = mean_height(s, top_row);
+    const SoilParams& sp = p.soil;
+    const double nu = sp.poisson_ratio;
+    const double M_skeleton = sp.volume_fraction * sp.youngs_modulus * (1 - nu) /
+                              ((1 + nu) * (1 - 2 * nu)); // M' = phi_s (K + 4G/3)
+    const double s_inf = c.surcharge * y_top / M_skeleton;
+    const double s_0 = (1 - c.B) * s_inf;
+
     long n = 0;
-    for (double Tv : {0.05, 0.1, 0.15, 0.2, 0.25}) {
+    int checked = 0;
+    for (int k = 1; k <= 20; ++k) {
+        const double Tv = 0.05 * k;
         const long until = std::lround(Tv * H * H / c.cv / dt);
         for (; n < until; ++n)
             ASSERT_TRUE(sim->step().ok()) << "step " << n;
@@ -49,10 +92,67 @@ TEST(Consolidation, BasePressureFollowsTerzaghiToTv0p25) {
         ASSERT_GT(count, 0);
         measured /= count;
         series /= count;
-        std::printf("T_v %.2f: base excess pore pressure %.3f B q, series %.3f\n", Tv, measured,
-                    series);
-        EXPECT_NEAR(measured, series, 0.03) << "T_v " << Tv;
+        const double settlement = y_top - mean_height(sim->state().soil, top_row);
+        const double U = (settlement - s_0) / (s_inf - s_0);
+        std::printf("T_v %.2f: base excess %.3f B q (series %.3f), U from settlement %.3f "
+                    "(series %.3f)\n",
+                    Tv, measured, series, U, c.degree(Tv));
+        EXPECT_NEAR(measured, series, 0.05) << "T_v " << Tv;
+        if (Tv > 0.3 - 1e-9) {
+            EXPECT_NEAR(U, c.degree(Tv), 0.05) << "T_v " << Tv;
+        }
         ++checked;
     }
-    EXPECT_EQ(checked, 5);
+    EXPECT_EQ(checked, 20);
+}
+
+// The platen on its own: the Terzaghi column without water, the load raised over 50 ms
+// (6 periods of the column's elastic wave; over 10 ms the dry column rings by 7% for
+// longer than 0.3 s). The skeleton carries all of the load at once, so every row's
+// vertical stress is the load plus the weight above it, and the top settles by
+// q z_top / M'. Asserted at 0.15 s: every row's stress within 3% of that (the tolerance
+// of the dry geostatic layer: on a lattice the SPH stress divergence transmits a force
+// with a stress 1-2% off; measured +0.9 to +2.8%) and the settlement within 5% of
+// q z_top / M' (measured 1.1%).
+TEST(Platen, DryLayerCarriesTheLoadAndSettlesAsItsModulusSays) {
+    const auto cc = test::shipped_config("terzaghi_consolidation.yaml",
+                                         {"tank.water_depth=0", "soil.surcharge_ramp=0.05"});
+    const auto& p = cc.sim;
+    auto sim = test::make_simulation(p);
+    const double dx = p.resolution.dx, q = p.soil.surcharge;
+    const auto& s0 = sim->state().soil;
+    double top = 0;
+    for (std::size_t i = 0; i < s0.n; ++i)
+        top = std::max(top, s0.y[i]);
+    std::set<std::int64_t> top_row;
+    for (std::size_t i = 0; i < s0.n; ++i)
+        if (s0.y[i] > top - 0.1 * dx) top_row.insert(s0.id[i]);
+    const double y_top = mean_height(s0, top_row);
+    const long steps = std::lround(0.15 / p.numerics.dt);
+    for (long n = 0; n < steps; ++n)
+        ASSERT_TRUE(sim->step().ok()) << "step " << n;
+    const auto& s = sim->state().soil;
+    const SoilParams& sp = p.soil;
+    const double nu = sp.poisson_ratio;
+    const double M_skeleton =
+        sp.volume_fraction * sp.youngs_modulus * (1 - nu) / ((1 + nu) * (1 - 2 * nu));
+    const double weight = sp.volume_fraction * sp.density * p.numerics.gravity;
+    for (int row = 0; row < 20; ++row) {
+        double stress = 0, depth = 0;
+        int count = 0;
+        for (std::size_t i = 0; i < s.n; ++i) {
+            if (std::fabs(s.y[i] - (row + 0.5) * dx) > 0.4 * dx) continue;
+            stress += sp.volume_fraction * s.syy[i];
+            depth += p.column.height - s.y[i];
+            ++count;
+        }
+        ASSERT_GT(count, 0) << "row " << row;
+        const double expected = -(q + weight * depth / count);
+        EXPECT_NEAR(stress / count, expected, 0.03 * q) << "row " << row;
+    }
+    const double settlement = y_top - mean_height(s, top_row);
+    const double expected_settlement = q * y_top / M_skeleton;
+    std::printf("top row settles %.1f um (q z / M' = %.1f um)\n", settlement * 1e6,
+                expected_settlement * 1e6);
+    EXPECT_NEAR(settlement, expected_settlement, 0.05 * expected_settlement);
 }
