@@ -6,15 +6,17 @@
 // z measured down from the drained top, B and c_v as in the config's header.
 //
 // Asserted from T_v = 0.05 to 1:
-// - the base excess pore pressure within 0.05 B q of the series. Measured: at most
-//   0.044 B q (above the series at T_v 0.1-0.2, below it at 0.85-1). The series with its
-//   time origin moved by T_v = 0.03 (the load's 10 ms rise, T_v 0.017, and the ringing of
-//   the undamped pore water that follows it) comes within 0.02 B q of the run; 0.05 is
-//   that delay's 0.04 at T_v = 0.1 plus the row-to-row pressure ripple of 0.01.
+// - the base excess pore pressure within 0.05 B q of the series: 0.015 for the load's
+//   10 ms rise (a series started half the rise later differs by that where it falls
+//   fastest), 0.02 for the row-to-row ripple of the undamped pore pressure, 0.015 for the
+//   ringing after the rise (the base pressure swings by up to 0.02 B q over 0.02-0.06 s).
+//   Measured: at most 0.044 B q (above the series at T_v 0.1-0.2, below it at 0.85-1);
+//   the series with c_v 6% larger and its origin moved by T_v = 0.03 comes within 0.022.
 // - from T_v = 0.3, the degree of consolidation from the settlement of the top row,
 //   (s - s_0) / (s_inf - s_0), within 0.05 of the series' U. s_0 = (1 - B) q z_top / M'
-//   is the undrained settlement, s_inf = q z_top / M'. Measured: at most 0.039 (the same
-//   delay; before T_v = 0.3 it exceeds 0.05, and is not asserted there).
+//   is the undrained settlement, s_inf = q z_top / M'. A start delayed by T_v = 0.03 (the
+//   fit above) moves U by up to 0.031 from T_v = 0.3 on. Measured: at most 0.039; before
+//   T_v = 0.3 the lag exceeds 0.05 (0.10 at T_v = 0.05) and is not asserted there.
 // Not asserted: the same case at dx = 1.25 mm drains about 18% faster than the series
 // (a fit of c_v), up to 0.07 B q from it: an open finding (docs/coupling.md).
 #include "../test_support.hpp"
