@@ -66,6 +66,8 @@ class Simulation {
     void water_rates();
     template <ViscousForm Viscous> void water_rates_with();
     // soil passes (simulation_soil.cpp)
+    /// The Shepard extrapolation of the (predicted) soil onto a point: walls, platen.
+    WallSoilExtrapolationEval soil_extrapolation_at(double x, double y) const;
     void soil_wall_extrapolation();
     void soil_velocity_gradient();
     void soil_stress_rates();
@@ -78,7 +80,8 @@ class Simulation {
     void soil_smooth_stress();
     // the loading platen (simulation_platen.cpp)
     bool has_platen() const { return state_.platen.n > 0; }
-    /// The surcharge q f(t_{n+1}) at the time the rates are evaluated.
+    /// The surcharge's rise f(t_{n+1}) at the time the rates are evaluated, and q f.
+    double surcharge_factor_at_rates() const;
     double surcharge_at_rates() const;
     void platen_kick(double half_dt);
     void platen_predict(double half_dt);

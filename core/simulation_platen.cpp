@@ -22,11 +22,14 @@
 
 namespace mixsph {
 
-double Simulation::surcharge_at_rates() const {
+double Simulation::surcharge_factor_at_rates() const {
     // rates are evaluated at t_{n+1}
     const auto& it = state_.integrator;
-    return params_.soil.surcharge *
-           params_.soil.surcharge_factor(static_cast<double>(it.step + 1) * it.dt);
+    return params_.soil.surcharge_factor(static_cast<double>(it.step + 1) * it.dt);
+}
+
+double Simulation::surcharge_at_rates() const {
+    return params_.soil.surcharge * surcharge_factor_at_rates();
 }
 
 void Simulation::platen_kick(double half_dt) {
@@ -43,7 +46,6 @@ void Simulation::platen_predict(double half_dt) {
 
 void Simulation::platen_sources() {
     const auto& pl = state_.platen;
-    const auto& s = state_.soil;
     const SoilParams& sp = params_.soil;
     const double rho = sp.volume_fraction * sp.density;
     // intrinsic stress whose partial part phi_s0 sigma~ is the load
@@ -53,20 +55,7 @@ void Simulation::platen_sources() {
     const long n = static_cast<long>(pl.n);
 #pragma omp parallel for schedule(static)
     for (long k = 0; k < n; ++k) {
-        const WallSoilExtrapolationEval ev{kernel_,
-                                           s.x.data(),
-                                           s.y.data(),
-                                           ssc_.rho.data(),
-                                           ssc_.sxx.data(),
-                                           ssc_.syy.data(),
-                                           ssc_.sxy.data(),
-                                           ssc_.szz.data(),
-                                           ssc_.vx.data(),
-                                           ssc_.vy.data(),
-                                           pl.x[k],
-                                           pl.y[k],
-                                           0.0,
-                                           0.0};
+        const auto ev = soil_extrapolation_at(pl.x[k], pl.y[k]);
         const auto acc = gather(soil_cells_.rows_around(grid_, pl.x[k], pl.y[k]), ev);
         const double sw = acc.total(0);
         psc_.vx[k] = sw > 1e-12 * kernel_.alpha_d ? acc.total(6) / sw : 0.0;

@@ -57,9 +57,26 @@ void Simulation::soil_predict(double half_dt) {
     }
 }
 
+WallSoilExtrapolationEval Simulation::soil_extrapolation_at(double x, double y) const {
+    const auto& s = state_.soil;
+    return {kernel_,
+            s.x.data(),
+            s.y.data(),
+            ssc_.rho.data(),
+            ssc_.sxx.data(),
+            ssc_.syy.data(),
+            ssc_.sxy.data(),
+            ssc_.szz.data(),
+            ssc_.vx.data(),
+            ssc_.vy.data(),
+            x,
+            y,
+            0.0,
+            -gravity_};
+}
+
 void Simulation::soil_wall_extrapolation() {
     const auto& w = state_.walls;
-    const auto& s = state_.soil;
     const double inv_rho_s = 1.0 / params_.soil.density;
     const bool floor_rough = params_.soil.floor == WallSlip::NoSlip;
     const bool side_rough = params_.soil.side_walls == WallSlip::NoSlip;
@@ -67,20 +84,7 @@ void Simulation::soil_wall_extrapolation() {
     const long n = static_cast<long>(w.n);
 #pragma omp parallel for schedule(dynamic, kChunk)
     for (long k = 0; k < n; ++k) {
-        const WallSoilExtrapolationEval ev{kernel_,
-                                           s.x.data(),
-                                           s.y.data(),
-                                           ssc_.rho.data(),
-                                           ssc_.sxx.data(),
-                                           ssc_.syy.data(),
-                                           ssc_.sxy.data(),
-                                           ssc_.szz.data(),
-                                           ssc_.vx.data(),
-                                           ssc_.vy.data(),
-                                           w.x[k],
-                                           w.y[k],
-                                           0.0,
-                                           -gravity_};
+        const auto ev = soil_extrapolation_at(w.x[k], w.y[k]);
         const auto acc = gather(soil_cells_.rows_around(grid_, w.x[k], w.y[k]), ev);
         const double sw = acc.total(0);
         double rho = rho_default, sxx = 0, syy = 0, sxy = 0, szz = 0, vx = 0, vy = 0;
@@ -208,9 +212,7 @@ template <bool Hourglass> void Simulation::soil_rates_with() {
     const long n = static_cast<long>(s.n);
     const double g = gravity_;
     const double inv_rho_s = 1.0 / params_.soil.density;
-    // rates are evaluated at t_{n+1}
-    const double load = params_.soil.surcharge_factor(
-        static_cast<double>(state_.integrator.step + 1) * state_.integrator.dt);
+    const double load = surcharge_factor_at_rates();
 #pragma omp parallel for schedule(dynamic, kChunk)
     for (long i = 0; i < n; ++i) {
         const double x = s.x[i], y = s.y[i];
