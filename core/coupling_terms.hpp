@@ -17,9 +17,9 @@ struct VolumeFractionRateEval {
     static constexpr int kSums = 1;
     double& target_x() { return xa; }
 
-    inline void pair(int j, bool valid, double (&out)[kSums]) const {
+    inline void pair(int j, bool valid, double (&acc)[kSums][kLanes], int l) const {
         const PairGeometry g = pair_geometry(kernel, xa, ya, x[j], y[j], valid);
-        out[0] = m[j] * g.F * ((vxa - vx[j]) * g.rx + (vya - vy[j]) * g.ry);
+        acc[0][l] += m[j] * g.F * ((vxa - vx[j]) * g.rx + (vya - vy[j]) * g.ry);
     }
 };
 
@@ -32,9 +32,9 @@ struct KernelSumEval {
     static constexpr int kSums = 1;
     double& target_x() { return xa; }
 
-    inline void pair(int j, bool valid, double (&out)[kSums]) const {
+    inline void pair(int j, bool valid, double (&acc)[kSums][kLanes], int l) const {
         const PairGeometry g = pair_geometry(kernel, xa, ya, x[j], y[j], valid);
-        out[0] = w[j] * g.W;
+        acc[0][l] += w[j] * g.W;
     }
 };
 
@@ -48,15 +48,15 @@ struct PorePressureEval {
     static constexpr int kSums = 6;
     double& target_x() { return xi; }
 
-    inline void pair(int j, bool valid, double (&out)[kSums]) const {
+    inline void pair(int j, bool valid, double (&acc)[kSums][kLanes], int l) const {
         const PairGeometry g = pair_geometry(kernel, xi, yi, x[j], y[j], valid);
         const double vW = vol[j] * g.W, vF = vol[j] * g.F;
-        out[0] = vW;
-        out[1] = vW * p[j];
-        out[2] = vF * p[j] * g.rx;
-        out[3] = vF * p[j] * g.ry;
-        out[4] = vF * g.rx;
-        out[5] = vF * g.ry;
+        acc[0][l] += vW;
+        acc[1][l] += vW * p[j];
+        acc[2][l] += vF * p[j] * g.rx;
+        acc[3][l] += vF * p[j] * g.ry;
+        acc[4][l] += vF * g.rx;
+        acc[5][l] += vF * g.ry;
     }
 };
 
@@ -117,14 +117,14 @@ struct DragImpulseEval {
     static constexpr int kSums = 2;
     double& target_x() { return a.x; }
 
-    inline void pair(int j, bool valid, double (&out)[kSums]) const {
+    inline void pair(int j, bool valid, double (&acc)[kSums][kLanes], int l) const {
         const PairGeometry g = pair_geometry(kernel, a.x, a.y, o.x[j], o.y[j], valid);
         const double K = (a.w * o.w[j]) * g.W;
         const double lam = a.lambda + o.lambda[j];
         const double f = K * drag_relaxation(lam, tau, a.decay, o.decay[j]);
         const double c = drag_forcing_lead(lam, tau, a.decay, o.decay[j]) - shift;
-        out[0] = f * ((a.vx + c * a.ax) - (o.vx[j] + c * o.ax[j]));
-        out[1] = f * ((a.vy + c * a.ay) - (o.vy[j] + c * o.ay[j]));
+        acc[0][l] += f * ((a.vx + c * a.ax) - (o.vx[j] + c * o.ax[j]));
+        acc[1][l] += f * ((a.vy + c * a.ay) - (o.vy[j] + c * o.ay[j]));
     }
 };
 

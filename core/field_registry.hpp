@@ -19,6 +19,9 @@ struct RealField {
     std::string units; ///< SI units, e.g. "m"
     FieldRole role;
     std::vector<RealColumn*> columns; ///< one column per component (SoA)
+    /// May be absent from a checkpoint written before the field existed: it then reads
+    /// as NaN, which the simulation takes as "derive it again" (Simulation::resume).
+    bool optional = false;
 };
 
 struct IndexField {

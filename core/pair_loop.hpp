@@ -1,7 +1,7 @@
 #pragma once
 // The neighbour loop, written once (after HOOMD-blue's evaluator pattern). A pass is
-// an evaluator struct whose operator()(j, lane, valid) accumulates one source particle
-// into per-lane sums of ONE target particle (gather only, FORMULATION.md §8). The loop
+// an evaluator struct whose pair(j, valid, acc, lane) adds one source particle's terms
+// to per-lane sums of ONE target particle (gather only, FORMULATION.md §8). The loop
 // walks the contiguous row ranges in fixed-width lane blocks; lane sums are
 // reduced in a fixed order, so results do not depend on threads or alignment.
 #include "core/cell_grid.hpp"
@@ -63,13 +63,11 @@ inline void accumulate_rows(const int* begin, const int* end_of, const Eval& e,
         const int end = end_of[k];
         for (int jb = begin[k]; jb < end; jb += kLanes) {
             const int rem = end - jb;
+            // the evaluator adds into acc[.][l] itself: a per-lane `out` array is not
+            // kept in registers by GCC past 8 or 9 sums, and the loop then stays scalar
 #pragma omp simd
-            for (int l = 0; l < kLanes; ++l) {
-                Real out[K];
-                e.pair(jb + l, l < rem, out);
-                for (int q = 0; q < K; ++q)
-                    acc[q][l] += out[q];
-            }
+            for (int l = 0; l < kLanes; ++l)
+                e.pair(jb + l, l < rem, acc, l);
         }
     }
 }
@@ -77,7 +75,8 @@ inline void accumulate_rows(const int* begin, const int* end_of, const Eval& e,
 
 /// Runs a pair evaluator over the kRows row ranges and returns its lane-reduced sums.
 /// Eval provides `static constexpr int kSums`, a const
-/// `void pair(int j, bool valid, double (&out)[kSums])` that writes one pair's terms,
+/// `void pair(int j, bool valid, Real (&acc)[kSums][kLanes], int l)` that adds one pair's
+/// terms to lane l's sums (an invalid lane adds zeros),
 /// and `target_x()`, the target's x, which the loop moves by one period for the
 /// sources across a periodic edge (the pair terms see only x_a - x_b).
 /// The sums live in a local array so the compiler can prove they alias nothing.

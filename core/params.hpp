@@ -16,6 +16,13 @@ enum class WallSlip { NoSlip, FreeSlip };
 ///   cannot see a velocity alternating from one particle row to the next (its SPH
 ///   gradient vanishes), so it leaves that mode undamped; Morris's form damps it.
 enum class ViscousForm { VelocityGradient, Morris };
+/// Which viscous stress the VelocityGradient form's divergence sees (docs/water.md,
+/// "The viscous stress one step behind"):
+/// Lagged: the stress the previous step's rates pass computed alongside its own sums
+///   (one water-water pass a step; carried in the checkpoint);
+/// Current: the stress of this step's velocities, from a pass of its own before the
+///   rates (two water-water passes a step).
+enum class ViscousStressTime { Lagged, Current };
 /// How a surcharge reaches the soil: as body forces on its top rows, or through a rigid
 /// loading platen resting on it (docs/coupling.md, "Terzaghi consolidation").
 enum class SurchargeMode { Rows, Platen };
@@ -57,6 +64,7 @@ struct WaterParams {
     double av_beta = 0.0;     ///< Monaghan artificial viscosity beta
     double delta = 0.1;       ///< delta-SPH diffusion coefficient
     ViscousForm viscous_form = ViscousForm::VelocityGradient;
+    ViscousStressTime viscous_stress_time = ViscousStressTime::Lagged;
 };
 
 struct SoilParams {

@@ -39,6 +39,8 @@ FieldRegistry WaterParticles::registry() {
         {"acceleration", "m/s^2", FieldRole::BetweenStep, {&ax, &ay}},
         {"partial_density_rate", "kg/m^3/s", FieldRole::BetweenStep, {&drho}},
         {"volume_fraction_rate", "1/s", FieldRole::BetweenStep, {&dphi}},
+        // optional: a checkpoint from before it existed resumes with it recomputed
+        {"viscous_stress", "Pa", FieldRole::BetweenStep, {&txx, &txy, &tyy}, true},
     };
     r.index = {{"id", &id}};
     return r;

@@ -14,8 +14,10 @@ struct WaterParticles {
     std::size_t n = 0;
     // state
     RealColumn x, y, vx, vy, mass, rho, phi;
-    // between-step: rates at the end of the previous step (kick-drift-kick)
+    // between-step: rates at the end of the previous step (kick-drift-kick), and the
+    // viscous stress that rates pass computed, which the next one uses (lagged)
     RealColumn ax, ay, drho, dphi;
+    RealColumn txx, txy, tyy;
     IndexColumn id;
 
     FieldRegistry registry();

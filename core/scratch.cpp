@@ -12,7 +12,8 @@ void fit(FloatColumn& c, std::size_t n) {
 } // namespace
 
 void WaterScratch::resize(std::size_t n) {
-    for (auto* c : {&vx, &vy, &p, &txx, &txy, &tyy, &p_rho, &inv_rho, &phi_rho2, &vol})
+    for (auto* c :
+         {&vx, &vy, &p, &txx_next, &txy_next, &tyy_next, &p_rho, &inv_rho, &phi_rho2, &vol})
         fit(*c, n, 0.0);
     for (auto* c : {&rho, &rho_t, &rho_h, &phi})
         fit(*c, n, 1.0);

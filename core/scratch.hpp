@@ -8,12 +8,12 @@
 namespace mixsph {
 
 struct WaterScratch {
-    RealColumn vx, vy;        ///< velocity the rates are evaluated with (predicted)
-    RealColumn rho;           ///< partial density the rates are evaluated with
-    RealColumn rho_t;         ///< intrinsic density rho / phi
-    RealColumn rho_h;         ///< hydrostatic intrinsic density at the particle's depth
-    RealColumn p;             ///< pressure
-    RealColumn txx, txy, tyy; ///< viscous stress tau
+    RealColumn vx, vy; ///< velocity the rates are evaluated with (predicted)
+    RealColumn rho;    ///< partial density the rates are evaluated with
+    RealColumn rho_t;  ///< intrinsic density rho / phi
+    RealColumn rho_h;  ///< hydrostatic intrinsic density at the particle's depth
+    RealColumn p;      ///< pressure
+    RealColumn txx_next, txy_next, tyy_next;  ///< viscous stress the rates pass computes (lagged)
     RealColumn p_rho, inv_rho, phi_rho2, vol; ///< p/rho, 1/rho, phi/rho^2, m/rho: no
                                               ///< divisions in pair loops
     RealColumn phi;                           ///< volume fraction the rates are evaluated with

@@ -134,6 +134,13 @@ StepHealth Simulation::resume() {
     // changes; the stable sort therefore leaves them as they are.
     drag_stiffness_current_ = false;
     StepHealth h = sort_particles();
+    // A checkpoint written before the viscous stress was carried reads it as NaN: the
+    // next rates evaluation derives it from the state instead.
+    auto& wp = state_.water;
+    viscous_stress_valid_ = wp.n == 0 || !std::isnan(wp.txx[0]);
+    if (!viscous_stress_valid_)
+        for (auto* c : {&wp.txx, &wp.txy, &wp.tyy})
+            std::fill(c->begin(), c->end(), 0.0);
     if (h.escaped) return h;
     return health();
 }
@@ -145,8 +152,10 @@ void Simulation::evaluate_rates() {
             PartTimer t(timings_, StepPart::Water);
             water_equation_of_state();
             wall_extrapolation();
-            // the Morris form sums its viscous term in the rates pass itself
-            if (params_.water.viscous_form == ViscousForm::VelocityGradient) viscous_stresses();
+            // the Morris form sums its viscous term in the rates pass itself; lagged, the
+            // water's stress is the one the previous rates pass computed
+            if (params_.water.viscous_form == ViscousForm::VelocityGradient)
+                viscous_stresses(!lagged_viscous_stress() || !viscous_stress_valid_);
             water_rates();
         }
         PartTimer t(timings_, StepPart::Coupling);
@@ -260,13 +269,19 @@ void velocity_gradient_into(const WendlandQuintic2D& kernel, const CellGrid& gri
 }
 } // namespace
 
-void Simulation::viscous_stresses() {
+bool Simulation::lagged_viscous_stress() const {
+    return params_.water.viscous_form == ViscousForm::VelocityGradient &&
+           params_.water.viscous_stress_time == ViscousStressTime::Lagged &&
+           params_.water.viscosity > 0;
+}
+
+void Simulation::viscous_stresses(bool water_targets) {
     // In single precision (docs/performance.md): a viscous stress good to about 1e-5 of
     // itself, for half the arithmetic of the pass.
     const double mu = params_.water.viscosity;
-    const auto& wp = state_.water;
+    auto& wp = state_.water;
     const auto& w = state_.walls;
-    if (mu == 0.0) return; // scratch stays zero
+    if (mu == 0.0) return; // the stresses stay zero
     mirror_in_float(static_cast<long>(wp.n), wp.x.data(), wp.y.data(), wsc_.vol.data(),
                     wsc_.vx.data(), wsc_.vy.data(), wsc_.xf.data(), wsc_.yf.data(),
                     wsc_.volf.data(), wsc_.vxf.data(), wsc_.vyf.data());
@@ -277,13 +292,14 @@ void Simulation::viscous_stresses() {
                                     wsc_.vxf.data(), wsc_.vyf.data()};
     const VelocitySourceViewF walls{wlsc_.xf.data(), wlsc_.yf.data(), wlsc_.volf.data(),
                                     wlsc_.vxf.data(), wlsc_.vyf.data()};
-    velocity_gradient_into(kernel_, grid_, static_cast<long>(wp.n), wp.x.data(), wp.y.data(), water,
-                           water_cells_, water, wall_cells_, walls, mu,
-                           [&](long a, const ViscousStress& t) {
-                               wsc_.txx[a] = t.xx;
-                               wsc_.txy[a] = t.xy;
-                               wsc_.tyy[a] = t.yy;
-                           });
+    if (water_targets)
+        velocity_gradient_into(kernel_, grid_, static_cast<long>(wp.n), wp.x.data(), wp.y.data(),
+                               water, water_cells_, water, wall_cells_, walls, mu,
+                               [&](long a, const ViscousStress& t) {
+                                   wp.txx[a] = t.xx;
+                                   wp.txy[a] = t.xy;
+                                   wp.tyy[a] = t.yy;
+                               });
     velocity_gradient_into(kernel_, grid_, static_cast<long>(w.n), w.x.data(), w.y.data(), walls,
                            water_cells_, water, wall_cells_, walls, mu,
                            [&](long k, const ViscousStress& t) {
@@ -295,19 +311,23 @@ void Simulation::viscous_stresses() {
 
 void Simulation::water_rates() {
     if (params_.water.viscous_form == ViscousForm::Morris)
-        water_rates_with<ViscousForm::Morris>();
+        water_rates_with<ViscousForm::Morris, false>();
+    else if (lagged_viscous_stress())
+        water_rates_with<ViscousForm::VelocityGradient, true>();
     else
-        water_rates_with<ViscousForm::VelocityGradient>();
+        water_rates_with<ViscousForm::VelocityGradient, false>();
 }
 
-template <ViscousForm Viscous> void Simulation::water_rates_with() {
+/// NextStress: the pass also sums each target's velocity gradient and leaves the viscous
+/// stress it gives for the next step's pass (docs/water.md, "one step behind").
+template <ViscousForm Viscous, bool NextStress> void Simulation::water_rates_with() {
     auto& wp = state_.water;
     const auto& w = state_.walls;
     const WaterSourceView water{wp.x.data(),       wp.y.data(),         wp.mass.data(),
                                 wsc_.rho.data(),   wsc_.rho_t.data(),   wsc_.rho_h.data(),
                                 wsc_.p_rho.data(), wsc_.inv_rho.data(), wsc_.phi_rho2.data(),
                                 wsc_.vol.data(),   wsc_.vx.data(),      wsc_.vy.data(),
-                                wsc_.txx.data(),   wsc_.txy.data(),     wsc_.tyy.data(),
+                                wp.txx.data(),     wp.txy.data(),       wp.tyy.data(),
                                 wsc_.vx.data(),    wsc_.vy.data(),      wsc_.phi.data()};
     // Walls: their own (zero) velocity for continuity and AV, the extrapolated one (no or
     // free slip) for the viscous term; the delta term is water-water.
@@ -318,6 +338,7 @@ template <ViscousForm Viscous> void Simulation::water_rates_with() {
                                 wlsc_.txx.data(),   wlsc_.txy.data(),     wlsc_.tyy.data(),
                                 wlsc_.vx.data(),    wlsc_.vy.data(),      wlsc_.phi.data()};
     const auto& c = rate_constants_;
+    const double mu = params_.water.viscosity;
     const long n = static_cast<long>(wp.n);
     const double g = gravity_;
     const double gx = params_.tank.hydraulic_gradient * gravity_;
@@ -327,21 +348,42 @@ template <ViscousForm Viscous> void Simulation::water_rates_with() {
         const double fa = wsc_.phi_rho2[a];
         const double xa = wp.x[a], ya = wp.y[a];
         const double phi_a = wsc_.phi[a];
-        const auto ew = gather(water_cells_.rows_around(grid_, xa, ya),
-                               WaterRateEval<true, false, Viscous>{
-                                   c, water, xa, ya, wsc_.vx[a], wsc_.vy[a], ra, wsc_.rho_t[a],
-                                   wsc_.rho_h[a], wsc_.p_rho[a], wsc_.inv_rho[a], fa * wsc_.txx[a],
-                                   fa * wsc_.txy[a], fa * wsc_.tyy[a], phi_a});
-        const auto ek = gather(wall_cells_.rows_around(grid_, xa, ya),
-                               WaterRateEval<false, true, Viscous>{
-                                   c, walls, xa, ya, wsc_.vx[a], wsc_.vy[a], ra, wsc_.rho_t[a],
-                                   wsc_.rho_h[a], wsc_.p_rho[a], wsc_.inv_rho[a], fa * wsc_.txx[a],
-                                   fa * wsc_.txy[a], fa * wsc_.tyy[a], phi_a});
+        using FromWater = WaterRateEval<true, false, Viscous, NextStress>;
+        using FromWalls = WaterRateEval<false, true, Viscous, NextStress>;
+        const auto ew =
+            gather(water_cells_.rows_around(grid_, xa, ya),
+                   FromWater{c, water, xa, ya, wsc_.vx[a], wsc_.vy[a], ra, wsc_.rho_t[a],
+                             wsc_.rho_h[a], wsc_.p_rho[a], wsc_.inv_rho[a], fa * wp.txx[a],
+                             fa * wp.txy[a], fa * wp.tyy[a], phi_a});
+        const auto ek =
+            gather(wall_cells_.rows_around(grid_, xa, ya),
+                   FromWalls{c, walls, xa, ya, wsc_.vx[a], wsc_.vy[a], ra, wsc_.rho_t[a],
+                             wsc_.rho_h[a], wsc_.p_rho[a], wsc_.inv_rho[a], fa * wp.txx[a],
+                             fa * wp.txy[a], fa * wp.tyy[a], phi_a});
         const auto tot = [&](int k) { return ew.total(k) + ek.total(k); };
+        if constexpr (NextStress) {
+            const auto L = [&](int k) {
+                return ew.total(FromWater::kGradient + k) + ek.total(FromWalls::kGradient + k);
+            };
+            const ViscousStress t = viscous_stress(mu, L(0), L(1), L(2), L(3));
+            wsc_.txx_next[a] = t.xx;
+            wsc_.txy_next[a] = t.xy;
+            wsc_.tyy_next[a] = t.yy;
+        }
         wp.ax[a] = -phi_a * tot(0) + tot(2) + ek.total(6) + gx;
         wp.ay[a] = -phi_a * tot(1) + tot(3) + ek.total(7) - g;
         wp.drho[a] = tot(4) + c.delta_coeff * phi_a * ew.total(5);
         wp.dphi[a] = 0.0; // volume_fraction_rate() sets it when there is soil
+    }
+    if constexpr (NextStress) {
+        // only now: every target above read the sources' stress of the previous pass
+#pragma omp parallel for schedule(static)
+        for (long a = 0; a < n; ++a) {
+            wp.txx[a] = wsc_.txx_next[a];
+            wp.txy[a] = wsc_.txy_next[a];
+            wp.tyy[a] = wsc_.tyy_next[a];
+        }
+        viscous_stress_valid_ = true;
     }
 }
 

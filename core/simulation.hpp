@@ -62,9 +62,12 @@ class Simulation {
     void evaluate_rates();
     void water_equation_of_state();
     void wall_extrapolation();
-    void viscous_stresses();
+    /// The viscous stress from this step's velocities by a pass of its own: of the walls
+    /// and, unless the rates pass is to compute it (lagged), of the water.
+    void viscous_stresses(bool water_targets);
+    bool lagged_viscous_stress() const;
     void water_rates();
-    template <ViscousForm Viscous> void water_rates_with();
+    template <ViscousForm Viscous, bool NextStress> void water_rates_with();
     // soil passes (simulation_soil.cpp)
     /// The Shepard extrapolation of the (predicted) soil onto a point: walls, platen.
     WallSoilExtrapolationEval soil_extrapolation_at(double x, double y) const;
@@ -129,6 +132,9 @@ class Simulation {
     /// between the drag that closes a step and the one that opens the next: the second
     /// reuses it (bit-identical to recomputing, so a restart, which recomputes, agrees).
     bool drag_stiffness_current_ = false;
+    /// The water's viscous stress (WaterParticles::txx...) holds the previous rates
+    /// pass's: false on a fresh start and after a checkpoint without it.
+    bool viscous_stress_valid_ = false;
     StepTimings timings_;
     double soil_delta_coeff_ = 0;
     double soil_weight_density_ =

@@ -36,7 +36,7 @@ template <bool WithDelta, bool WithRepulsion, bool WithHourglass = false> struct
     static constexpr int kSums = 6;
     double& target_x() { return xa; }
 
-    inline void pair(int j, bool valid, double (&out)[kSums]) const {
+    inline void pair(int j, bool valid, double (&acc)[kSums][kLanes], int l) const {
         const PairGeometry g = pair_geometry(c.kernel, xa, ya, s.x[j], s.y[j], valid);
         const double rb = s.rho[j];
         const PairFlow fl = pair_flow(g, vxa - s.vx[j], vya - s.vy[j], rho_a, rb, c);
@@ -45,26 +45,23 @@ template <bool WithDelta, bool WithRepulsion, bool WithHourglass = false> struct
         // (S_a + S_b - Pi I) . grad W, tension positive
         const double Txx = Sxx + s.Sxx[j] - pi_ab, Tyy = Syy + s.Syy[j] - pi_ab,
                      Txy = Sxy + s.Sxy[j];
-        out[0] = mF * (Txx * g.rx + Txy * g.ry);
-        out[1] = mF * (Txy * g.rx + Tyy * g.ry);
-        out[2] = mF * vr;
-        out[3] = 0.0;
-        out[4] = 0.0;
-        out[5] = 0.0;
+        acc[0][l] += mF * (Txx * g.rx + Txy * g.ry);
+        acc[1][l] += mF * (Txy * g.rx + Tyy * g.ry);
+        acc[2][l] += mF * vr;
         if constexpr (WithHourglass) {
             const double lxx = 0.5 * (Lxx + s.Lxx[j]), lxy = 0.5 * (Lxy + s.Lxy[j]),
                          lyx = 0.5 * (Lyx + s.Lyx[j]), lyy = 0.5 * (Lyy + s.Lyy[j]);
             const double ex = (vxa - s.vx[j]) - (lxx * g.rx + lxy * g.ry);
             const double ey = (vya - s.vy[j]) - (lyx * g.rx + lyy * g.ry);
             const double k = c.hourglass_mu * mF / (rho_a * rb) * g.r2 * inv_r2e;
-            out[0] += k * ex;
-            out[1] += k * ey;
+            acc[0][l] += k * ex;
+            acc[1][l] += k * ey;
         }
-        if constexpr (WithDelta) out[3] = s.vol[j] * (rho_a - rb) * g.r2 * g.F * inv_r2e;
+        if constexpr (WithDelta) acc[3][l] += s.vol[j] * (rho_a - rb) * g.r2 * g.F * inv_r2e;
         if constexpr (WithRepulsion) {
             const double f = wall_repulsion(g, valid, c.repulsion_D, c.repulsion_r0);
-            out[4] = f * g.rx;
-            out[5] = f * g.ry;
+            acc[4][l] += f * g.rx;
+            acc[5][l] += f * g.ry;
         }
     }
 };
@@ -78,17 +75,17 @@ struct WallSoilExtrapolationEval {
     static constexpr int kSums = 9;
     double& target_x() { return xw; }
 
-    inline void pair(int j, bool valid, double (&out)[kSums]) const {
+    inline void pair(int j, bool valid, double (&acc)[kSums][kLanes], int l) const {
         const PairGeometry g = pair_geometry(kernel, xw, yw, x[j], y[j], valid);
-        out[0] = g.W;
-        out[1] = rho[j] * g.W;
-        out[2] = sxx[j] * g.W;
-        out[3] = syy[j] * g.W;
-        out[4] = sxy[j] * g.W;
-        out[5] = (gx * g.rx + gy * g.ry) * g.W;
-        out[6] = vx[j] * g.W;
-        out[7] = vy[j] * g.W;
-        out[8] = szz[j] * g.W;
+        acc[0][l] += g.W;
+        acc[1][l] += rho[j] * g.W;
+        acc[2][l] += sxx[j] * g.W;
+        acc[3][l] += syy[j] * g.W;
+        acc[4][l] += sxy[j] * g.W;
+        acc[5][l] += (gx * g.rx + gy * g.ry) * g.W;
+        acc[6][l] += vx[j] * g.W;
+        acc[7][l] += vy[j] * g.W;
+        acc[8][l] += szz[j] * g.W;
     }
 };
 
@@ -101,14 +98,14 @@ struct StressSmoothingEval {
     static constexpr int kSums = 5;
     double& target_x() { return xa; }
 
-    inline void pair(int j, bool valid, double (&out)[kSums]) const {
+    inline void pair(int j, bool valid, double (&acc)[kSums][kLanes], int l) const {
         const PairGeometry g = pair_geometry(kernel, xa, ya, x[j], y[j], valid);
         const double w = vol[j] * g.W;
-        out[0] = w;
-        out[1] = w * sxx[j];
-        out[2] = w * syy[j];
-        out[3] = w * sxy[j];
-        out[4] = w * szz[j];
+        acc[0][l] += w;
+        acc[1][l] += w * sxx[j];
+        acc[2][l] += w * syy[j];
+        acc[3][l] += w * sxy[j];
+        acc[4][l] += w * szz[j];
     }
 };
 

@@ -17,14 +17,14 @@ struct VelocityGradientEval {
     static constexpr int kSums = 4;
     double& target_x() { return xa; }
 
-    inline void pair(int j, bool valid, double (&out)[kSums]) const {
+    inline void pair(int j, bool valid, double (&acc)[kSums][kLanes], int l) const {
         const PairGeometry g = pair_geometry(kernel, xa, ya, s.x[j], s.y[j], valid);
         const double VF = s.vol[j] * g.F;
         const double dvx = s.vx[j] - vxa, dvy = s.vy[j] - vya;
-        out[0] = VF * dvx * g.rx;
-        out[1] = VF * dvx * g.ry;
-        out[2] = VF * dvy * g.rx;
-        out[3] = VF * dvy * g.ry;
+        acc[0][l] += VF * dvx * g.rx;
+        acc[1][l] += VF * dvx * g.ry;
+        acc[2][l] += VF * dvy * g.rx;
+        acc[3][l] += VF * dvy * g.ry;
     }
 };
 
@@ -49,7 +49,7 @@ struct VelocityGradientEvalF {
           f_scale(static_cast<float>(-5.0 * k.alpha_d * k.inv_h * k.inv_h)), s(src), xa(x), ya(y),
           vxa(vx), vya(vy) {}
 
-    inline void pair(int j, bool valid, float (&out)[kSums]) const {
+    inline void pair(int j, bool valid, float (&acc)[kSums][kLanes], int l) const {
         const float rx = xa - s.x[j], ry = ya - s.y[j];
         const float r2 = rx * rx + ry * ry;
         const float on = (valid && r2 < support2) ? 1.0f : 0.0f;
@@ -58,10 +58,10 @@ struct VelocityGradientEvalF {
         const float t = 1.0f - 0.5f * q;
         const float VF = s.vol[j] * f_scale * t * t * t * on;
         const float dvx = s.vx[j] - vxa, dvy = s.vy[j] - vya;
-        out[0] = VF * dvx * rx;
-        out[1] = VF * dvx * ry;
-        out[2] = VF * dvy * rx;
-        out[3] = VF * dvy * ry;
+        acc[0][l] += VF * dvx * rx;
+        acc[1][l] += VF * dvx * ry;
+        acc[2][l] += VF * dvy * rx;
+        acc[3][l] += VF * dvy * ry;
     }
 };
 

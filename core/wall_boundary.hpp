@@ -21,14 +21,14 @@ struct WallExtrapolationEval {
     static constexpr int kSums = 6;
     double& target_x() { return xw; }
 
-    inline void pair(int j, bool valid, double (&out)[kSums]) const {
+    inline void pair(int j, bool valid, double (&acc)[kSums][kLanes], int l) const {
         const PairGeometry g = pair_geometry(kernel, xw, yw, s.x[j], s.y[j], valid);
-        out[0] = g.W;
-        out[1] = s.p[j] * g.W;
-        out[2] = s.rho_t[j] * (gx * g.rx + gy * g.ry) * g.W;
-        out[3] = s.vx[j] * g.W;
-        out[4] = s.vy[j] * g.W;
-        out[5] = s.phi[j] * g.W;
+        acc[0][l] += g.W;
+        acc[1][l] += s.p[j] * g.W;
+        acc[2][l] += s.rho_t[j] * (gx * g.rx + gy * g.ry) * g.W;
+        acc[3][l] += s.vx[j] * g.W;
+        acc[4][l] += s.vy[j] * g.W;
+        acc[5][l] += s.phi[j] * g.W;
     }
 };
 

@@ -32,8 +32,10 @@ struct WaterRateConstants {
 };
 
 /// Accumulators: 0,1 pressure+AV; 2,3 viscous; 4 continuity; 5 delta; 6,7 wall repulsion
-/// (wall sources only).
-template <bool WithDelta, bool WithRepulsion, ViscousForm Viscous = ViscousForm::VelocityGradient>
+/// (wall sources only); then, WithGradient, the velocity gradient Lxx, Lxy, Lyx, Lyy of
+/// the target (as VelocityGradientEval sums it), for the next step's viscous stress.
+template <bool WithDelta, bool WithRepulsion, ViscousForm Viscous = ViscousForm::VelocityGradient,
+          bool WithGradient = false>
 struct WaterRateEval {
     WaterRateConstants c;
     WaterSourceView s;
@@ -44,10 +46,11 @@ struct WaterRateEval {
     double phi_a = 0;     ///< Morris form
     /// Water sources carry no wall repulsion: two fewer accumulators (no adds of zero,
     /// fewer registers) for the pass that costs most.
-    static constexpr int kSums = WithRepulsion ? 8 : 6;
+    static constexpr int kGradient = WithRepulsion ? 8 : 6; ///< first gradient sum
+    static constexpr int kSums = kGradient + (WithGradient ? 4 : 0);
     double& target_x() { return xa; }
 
-    inline void pair(int j, bool valid, double (&out)[kSums]) const {
+    inline void pair(int j, bool valid, double (&acc)[kSums][kLanes], int l) const {
         const PairGeometry g = pair_geometry(c.kernel, xa, ya, s.x[j], s.y[j], valid);
         const double rb = s.rho[j];
         const PairFlow fl = pair_flow(g, vxa - s.vx[j], vya - s.vy[j], rho_a, rb, c);
@@ -56,31 +59,39 @@ struct WaterRateEval {
         // (p_a + p_b) / (rho_a rho_b): with phi_a in front it vanishes for a uniform p
         // across a jump of phi, which p_a/rho_a^2 + p_b/rho_b^2 does not (docs/coupling.md)
         const double pres = mF * (pa_rho * s.inv_rho[j] + s.p_rho[j] * inv_rho_a + pi_ab);
-        out[0] = pres * g.rx;
-        out[1] = pres * g.ry;
+        acc[0][l] += pres * g.rx;
+        acc[1][l] += pres * g.ry;
         if constexpr (Viscous == ViscousForm::Morris) {
             // (r . grad W) / (r^2 + eta^2) = r^2 F / (r^2 + eta^2)
             const double k =
                 c.viscosity * mF * (phi_a + s.phi[j]) * inv_rho_a * s.inv_rho[j] * g.r2 * inv_r2e;
-            out[2] = k * (vxa - s.visc_vx[j]);
-            out[3] = k * (vya - s.visc_vy[j]);
+            acc[2][l] += k * (vxa - s.visc_vx[j]);
+            acc[3][l] += k * (vya - s.visc_vy[j]);
         } else {
             const double fb = s.phi_rho2[j];
             const double Txx = sxx + fb * s.txx[j], Txy = sxy + fb * s.txy[j],
                          Tyy = syy + fb * s.tyy[j];
-            out[2] = mF * (Txx * g.rx + Txy * g.ry);
-            out[3] = mF * (Txy * g.rx + Tyy * g.ry);
+            acc[2][l] += mF * (Txx * g.rx + Txy * g.ry);
+            acc[3][l] += mF * (Txy * g.rx + Tyy * g.ry);
         }
-        out[4] = mF * vr;
-        out[5] = 0.0;
+        acc[4][l] += mF * vr;
         if constexpr (WithDelta) {
             const double drt = (rho_ta - s.rho_t[j]) - (rho_ha - s.rho_h[j]);
-            out[5] = s.vol[j] * drt * g.r2 * g.F * inv_r2e;
+            acc[5][l] += s.vol[j] * drt * g.r2 * g.F * inv_r2e;
         }
         if constexpr (WithRepulsion) {
             const double f = wall_repulsion(g, valid, c.repulsion_D, c.repulsion_r0);
-            out[6] = f * g.rx;
-            out[7] = f * g.ry;
+            acc[6][l] += f * g.rx;
+            acc[7][l] += f * g.ry;
+        }
+        if constexpr (WithGradient) {
+            // the velocity-gradient pass's sums, on the pair geometry already at hand
+            const double VF = s.vol[j] * g.F;
+            const double dvx = s.visc_vx[j] - vxa, dvy = s.visc_vy[j] - vya;
+            acc[kGradient + 0][l] += VF * dvx * g.rx;
+            acc[kGradient + 1][l] += VF * dvx * g.ry;
+            acc[kGradient + 2][l] += VF * dvy * g.rx;
+            acc[kGradient + 3][l] += VF * dvy * g.ry;
         }
     }
 };

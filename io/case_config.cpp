@@ -80,7 +80,9 @@ CaseConfig to_case_config(const Config& c) {
                c.real("water.artificial_viscosity_beta"),
                c.real("water.delta"),
                c.text("water.viscous_form") == "morris" ? ViscousForm::Morris
-                                                        : ViscousForm::VelocityGradient};
+                                                        : ViscousForm::VelocityGradient,
+               c.text("water.viscous_stress_time") == "current" ? ViscousStressTime::Current
+                                                                : ViscousStressTime::Lagged};
     p.walls = {c.real("walls.repulsion_strength"), c.real("walls.repulsion_radius"),
                c.text("walls.water_slip") == "free_slip" ? WallSlip::FreeSlip : WallSlip::NoSlip};
     p.numerics = {c.real("numerics.dt"), c.real("numerics.cfl"), c.real("numerics.gravity")};

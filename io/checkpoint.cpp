@@ -4,6 +4,7 @@
 
 #include <hdf5.h>
 
+#include <algorithm>
 #include <cmath>
 #include <cstring>
 #include <vector>
@@ -202,6 +203,11 @@ void CheckpointReader::read_phase(const std::string& phase, const FieldRegistry&
     std::vector<double> buf;
     for (const auto& f : reg.real) {
         const int comps = static_cast<int>(f.columns.size());
+        if (f.optional && H5Lexists(grp, f.name.c_str(), H5P_DEFAULT) <= 0) {
+            for (auto* c : f.columns)
+                std::fill(c->begin(), c->begin() + static_cast<long>(n), std::nan(""));
+            continue;
+        }
         H5Id ds = open_dataset(grp, where, f.name, H5T_FLOAT, n, comps);
         buf.resize(n * comps);
         if (n && H5Dread(ds, H5T_NATIVE_DOUBLE, H5S_ALL, H5S_ALL, H5P_DEFAULT, buf.data()) < 0)

@@ -111,6 +111,12 @@ std::vector<KeySpec> build_schema() {
                        "SPH velocity gradient, then its divergence; a pass of its own) or morris "
                        "(Morris et al. 1997, in the rates pass; damps the row-to-row velocity "
                        "mode the gradient form cannot see; docs/water.md)."));
+    s.push_back(choice("water.viscous_stress_time", "lagged", {"lagged", "current"},
+                       "Velocity_gradient form only: lagged (the stress the previous step's "
+                       "rates pass computed alongside its sums, one water-water pass a step) or "
+                       "current (this step's stress from a pass of its own first; about 20% "
+                       "slower). They differ by one step, dt, in the stress's time level "
+                       "(docs/water.md)."));
     s.push_back(positive("soil.density", "2700", "kg/m^3",
                          "True (intrinsic) density of the grains, rho~_s."));
     s.push_back(positive("soil.youngs_modulus", "150.0e6", "Pa", "Young's modulus E."));

@@ -161,14 +161,13 @@ TEST(Drag, ExchangeCancelsPairByPair) {
     double px = 0, py = 0, scale = 0;
     for (int a = 0; a < nw; ++a)
         for (int i = 0; i < ns; ++i) {
-            double out[2];
+            double on_water[2][kLanes] = {}, on_soil[2][kLanes] = {};
             DragImpulseEval{kernel, soil, DragParticle::of(water, a), tau, shift}.pair(i, true,
-                                                                                       out);
-            px -= out[0], py -= out[1];
-            scale += std::abs(out[0]);
+                                                                                       on_water, 0);
             DragImpulseEval{kernel, water, DragParticle::of(soil, i), tau, shift}.pair(a, true,
-                                                                                       out);
-            px -= out[0], py -= out[1];
+                                                                                       on_soil, 0);
+            px -= on_water[0][0] + on_soil[0][0], py -= on_water[1][0] + on_soil[1][0];
+            scale += std::abs(on_water[0][0]);
         }
     ASSERT_GT(scale, 0.0);
     EXPECT_LE(std::abs(px), 1e-14 * scale);

@@ -99,12 +99,12 @@ struct PairCountEval {
     double xa, ya, support2;
     static constexpr int kSums = 3;
     double& target_x() { return xa; }
-    void pair(int j, bool valid, double (&out)[kSums]) const {
+    void pair(int j, bool valid, double (&acc)[kSums][kLanes], int l) const {
         const double rx = xa - x[j], ry = ya - y[j];
         const double on = (valid && rx * rx + ry * ry < support2) ? 1.0 : 0.0;
-        out[0] = on;
-        out[1] = on * rx;
-        out[2] = on * ry;
+        acc[0][l] += on;
+        acc[1][l] += on * rx;
+        acc[2][l] += on * ry;
     }
 };
 } // namespace

@@ -172,8 +172,10 @@ TEST(ViscousForm, OnlyMorrisSeesARowAlternatingVelocity) {
     for (std::size_t i = 0; i < wg.n; ++i) {
         if (wg.y[i] < support || wg.y[i] > 0.04 - support) continue; // interior only
         ASSERT_EQ(wg.id[i], wm.id[i]);
-        // the mode's stress is zero to the float pass's resolution (1e-5)
-        EXPECT_LT(std::fabs(grad->water_scratch().txy[i]), 1e-5 * mu * u / dx);
+        // the mode's stress is zero (to the float pass's resolution, 1e-5, that the
+        // rates of prepare() used; the stress carried to the next step is the double
+        // sum of the rates pass)
+        EXPECT_LT(std::fabs(wg.txy[i]), 1e-5 * mu * u / dx);
         EXPECT_LT(wm.ax[i] * wm.vx[i], 0.0); // Morris: against the particle's velocity
         EXPECT_GT(std::fabs(wm.ax[i]), nu * u / (dx * dx));
         EXPECT_LT(std::fabs(wg.ax[i]), 1e-3 * std::fabs(wm.ax[i]));
