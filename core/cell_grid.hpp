@@ -27,6 +27,17 @@ struct RowRanges {
     int wrap_begin[kRows];
     int wrap_end[kRows];
     double wrap_shift = 0; ///< 0: no part across an edge
+
+    /// Whether any range holds a source.
+    bool any() const {
+        int n = 0;
+        for (int k = 0; k < kRows; ++k)
+            n |= end[k] - begin[k];
+        if (wrap_shift != 0)
+            for (int k = 0; k < kRows; ++k)
+                n |= wrap_end[k] - wrap_begin[k];
+        return n != 0;
+    }
 };
 
 /// Grid geometry shared by every particle set (water, soil, walls).

@@ -13,14 +13,10 @@
 
 namespace mixsph {
 
-template <int K, class Real = double> struct LaneSums {
-    Real s[K][kLanes] = {};
-    Real total(int k) const {
-        Real t = 0;
-        for (int l = 0; l < kLanes; ++l)
-            t += s[k][l];
-        return t;
-    }
+/// A pass's sums for one target, each reduced over the lanes in lane order.
+template <int K, class Real = double> struct PairSums {
+    Real v[K] = {};
+    Real total(int k) const { return v[k]; }
 };
 
 /// Geometry of one (target a, source b) pair, masked: every kernel quantity is 0 when
@@ -81,10 +77,14 @@ inline void accumulate_rows(const int* begin, const int* end_of, const Eval& e,
 /// sources across a periodic edge (the pair terms see only x_a - x_b).
 /// The sums live in a local array so the compiler can prove they alias nothing.
 template <class Eval>
-inline LaneSums<Eval::kSums, typename real_of<Eval>::type> gather(const RowRanges& rr,
+inline PairSums<Eval::kSums, typename real_of<Eval>::type> gather(const RowRanges& rr,
                                                                   const Eval& ev) {
     constexpr int K = Eval::kSums;
     using Real = typename real_of<Eval>::type;
+    PairSums<K, Real> result;
+    // No candidates (a water particle far from the walls, in the wall pass): zeros, as
+    // the loop would give, without the evaluator copy and the lane sums
+    if (!rr.any()) return result;
     Real acc[K][kLanes] = {}; // local, not the return slot: provably unaliased
     const Eval e = ev;        // local copy: its pointers are loop invariants
     detail::accumulate_rows(rr.begin, rr.end, e, acc);
@@ -94,10 +94,12 @@ inline LaneSums<Eval::kSums, typename real_of<Eval>::type> gather(const RowRange
         across.target_x() += static_cast<Real>(rr.wrap_shift);
         detail::accumulate_rows(rr.wrap_begin, rr.wrap_end, across, acc);
     }
-    LaneSums<K, Real> result;
-    for (int q = 0; q < K; ++q)
+    for (int q = 0; q < K; ++q) {
+        Real t = 0;
         for (int l = 0; l < kLanes; ++l)
-            result.s[q][l] = acc[q][l];
+            t += acc[q][l];
+        result.v[q] = t;
+    }
     return result;
 }
 
