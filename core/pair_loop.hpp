@@ -10,6 +10,7 @@
 
 #include <cmath>
 #include <type_traits>
+#include <utility>
 
 namespace mixsph {
 
@@ -45,13 +46,37 @@ inline PairGeometry pair_geometry(const WendlandQuintic2D& k, double xa, double 
     return g;
 }
 
+/// Whether source (xb, yb) lies beyond the support of (xa, ya): an evaluator's
+/// `outside(j)`, with which the loop skips blocks of sources that add only zeros.
+inline bool beyond_support(const WendlandQuintic2D& k, double xa, double ya, double xb, double yb) {
+    const double rx = xa - xb, ry = ya - yb;
+    return rx * rx + ry * ry >= k.support2;
+}
+
 /// The arithmetic type of an evaluator: its `Real` if it declares one, else double.
 template <class E, class = void> struct real_of { using type = double; };
 template <class E> struct real_of<E, std::void_t<typename E::Real>> {
     using type = typename E::Real;
 };
 
+/// Whether an evaluator offers `bool outside(int j) const` (source j beyond the support),
+/// opting in to the block skip. Worth it where many blocks lie wholly outside, as in the
+/// water-water rates pass (-10% on it); the drag passes, whose blocks nearly all hold
+/// pairs, ran 15% slower with it (docs/performance.md).
+template <class E, class = void> struct has_outside : std::false_type {};
+template <class E>
+struct has_outside<E, std::void_t<decltype(std::declval<const E&>().outside(0))>> : std::true_type {
+};
+
 namespace detail {
+/// Out of line on purpose: inlined, GCC 12 no longer vectorises the lane loop after it.
+template <class Eval> [[gnu::noinline]] bool any_inside(const Eval& e, int jb, int rem) {
+    int in = 0;
+    for (int l = 0; l < kLanes; ++l)
+        in |= (l < rem) & !e.outside(jb + l);
+    return in != 0;
+}
+
 template <class Eval, class Real, int K>
 inline void accumulate_rows(const int* begin, const int* end_of, const Eval& e,
                             Real (&acc)[K][kLanes]) {
@@ -59,6 +84,11 @@ inline void accumulate_rows(const int* begin, const int* end_of, const Eval& e,
         const int end = end_of[k];
         for (int jb = begin[k]; jb < end; jb += kLanes) {
             const int rem = end - jb;
+            if constexpr (has_outside<Eval>::value) {
+                // a block with no lane inside the support adds only zeros: skip it (the
+                // row ends of the outer rows); cheap next to the pair terms
+                if (!any_inside(e, jb, rem)) continue;
+            }
             // the evaluator adds into acc[.][l] itself: a per-lane `out` array is not
             // kept in registers by GCC past 8 or 9 sums, and the loop then stays scalar
 #pragma omp simd

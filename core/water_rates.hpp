@@ -49,6 +49,7 @@ struct WaterRateEval {
     static constexpr int kGradient = WithRepulsion ? 8 : 6; ///< first gradient sum
     static constexpr int kSums = kGradient + (WithGradient ? 4 : 0);
     double& target_x() { return xa; }
+    bool outside(int j) const { return beyond_support(c.kernel, xa, ya, s.x[j], s.y[j]); }
 
     inline void pair(int j, bool valid, double (&acc)[kSums][kLanes], int l) const {
         const PairGeometry g = pair_geometry(c.kernel, xa, ya, s.x[j], s.y[j], valid);
