@@ -5,6 +5,19 @@
 
 namespace mixsph {
 
+/// One source's terms of grad v_a = sum_b V_b (v_b - v_a) (x) grad_a W_ab, with VF =
+/// V_b (dW/dr)/r and (dvx, dvy) = v_b - v_a, added to sums first .. first+3 (Lxx, Lxy,
+/// Lyx, Lyy) of lane l: shared by the gradient passes and the water rates pass that
+/// sums the gradient alongside (the lagged viscous stress).
+template <class Real, int K>
+inline void add_velocity_gradient(Real (&acc)[K][kLanes], int first, int l, Real VF, Real dvx,
+                                  Real dvy, Real rx, Real ry) {
+    acc[first + 0][l] += VF * dvx * rx;
+    acc[first + 1][l] += VF * dvx * ry;
+    acc[first + 2][l] += VF * dvy * rx;
+    acc[first + 3][l] += VF * dvy * ry;
+}
+
 struct VelocitySourceView {
     const double *x, *y, *vol, *vx, *vy; ///< vol = m / rho
 };
@@ -19,12 +32,7 @@ struct VelocityGradientEval {
 
     inline void pair(int j, bool valid, double (&acc)[kSums][kLanes], int l) const {
         const PairGeometry g = pair_geometry(kernel, xa, ya, s.x[j], s.y[j], valid);
-        const double VF = s.vol[j] * g.F;
-        const double dvx = s.vx[j] - vxa, dvy = s.vy[j] - vya;
-        acc[0][l] += VF * dvx * g.rx;
-        acc[1][l] += VF * dvx * g.ry;
-        acc[2][l] += VF * dvy * g.rx;
-        acc[3][l] += VF * dvy * g.ry;
+        add_velocity_gradient(acc, 0, l, s.vol[j] * g.F, s.vx[j] - vxa, s.vy[j] - vya, g.rx, g.ry);
     }
 };
 
@@ -57,11 +65,7 @@ struct VelocityGradientEvalF {
         q = q < 2.0f ? q : 2.0f;
         const float t = 1.0f - 0.5f * q;
         const float VF = s.vol[j] * f_scale * t * t * t * on;
-        const float dvx = s.vx[j] - vxa, dvy = s.vy[j] - vya;
-        acc[0][l] += VF * dvx * rx;
-        acc[1][l] += VF * dvx * ry;
-        acc[2][l] += VF * dvy * rx;
-        acc[3][l] += VF * dvy * ry;
+        add_velocity_gradient(acc, 0, l, VF, s.vx[j] - vxa, s.vy[j] - vya, rx, ry);
     }
 };
 

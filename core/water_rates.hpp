@@ -4,6 +4,7 @@
 // neighbour pass feeds d(rho)/dt and dv/dt. Used for water and wall sources alike.
 #include "core/pair_terms.hpp"
 #include "core/params.hpp"
+#include "core/velocity_gradient.hpp"
 
 namespace mixsph {
 
@@ -87,12 +88,8 @@ struct WaterRateEval {
         }
         if constexpr (WithGradient) {
             // the velocity-gradient pass's sums, on the pair geometry already at hand
-            const double VF = s.vol[j] * g.F;
-            const double dvx = s.visc_vx[j] - vxa, dvy = s.visc_vy[j] - vya;
-            acc[kGradient + 0][l] += VF * dvx * g.rx;
-            acc[kGradient + 1][l] += VF * dvx * g.ry;
-            acc[kGradient + 2][l] += VF * dvy * g.rx;
-            acc[kGradient + 3][l] += VF * dvy * g.ry;
+            add_velocity_gradient(acc, kGradient, l, s.vol[j] * g.F, s.visc_vx[j] - vxa,
+                                  s.visc_vy[j] - vya, g.rx, g.ry);
         }
     }
 };
