@@ -1,5 +1,6 @@
 #include "core/cell_grid.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <stdexcept>
 #include <string>
@@ -30,17 +31,26 @@ std::size_t sort_by_cell(const CellGrid& grid, const double* x, const double* y,
     table.start.assign(nc + 1, 0);
     std::vector<int> cell(n);
     std::size_t escaped = 0;
+    int lo = nc, hi = -1; // the occupied cells' span
     for (std::size_t i = 0; i < n; ++i) {
         if (!grid.contains(x[i], y[i])) ++escaped;
-        cell[i] = grid.cell_of(x[i], y[i]);
-        ++table.start[cell[i] + 1];
+        const int c = grid.cell_of(x[i], y[i]);
+        cell[i] = c;
+        lo = c < lo ? c : lo;
+        hi = c > hi ? c : hi;
+        ++table.start[c + 1];
     }
-    for (int c = 0; c < nc; ++c)
+    // Prefix sums over that span only: below it every start is 0, above it n. A tank
+    // is mostly empty cells (the dam break's: 5 per particle), and the serial sum over
+    // all of them was half of this function's time.
+    for (int c = lo; c <= hi; ++c)
         table.start[c + 1] += table.start[c];
-    std::vector<int> fill(table.start.begin(), table.start.end() - 1);
+    if (hi >= 0) std::fill(table.start.begin() + hi + 2, table.start.end(), static_cast<int>(n));
     order.resize(n);
+    if (n == 0) return escaped;
+    std::vector<int> fill(table.start.begin() + lo, table.start.begin() + hi + 1);
     for (std::size_t i = 0; i < n; ++i)
-        order[fill[cell[i]]++] = static_cast<int>(i);
+        order[fill[cell[i] - lo]++] = static_cast<int>(i);
     return escaped;
 }
 

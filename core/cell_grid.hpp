@@ -62,13 +62,22 @@ struct CellGrid {
     bool contains(double x, double y) const {
         return x >= x0 && y >= y0 && x < xmax() && y < ymax();
     }
-    /// Cell of a point, clamped to the grid (callers check contains() for escapes).
-    int cell_of(double x, double y) const {
+    /// Column and row of a point's cell, clamped to the grid (callers check contains()
+    /// for escapes).
+    struct Coords {
+        int cx, cy;
+    };
+    Coords coords_of(double x, double y) const {
         int cx = static_cast<int>((x - x0) * inv_cell);
         int cy = static_cast<int>((y - y0) * inv_cell);
         cx = cx < 0 ? 0 : (cx >= nx ? nx - 1 : cx);
         cy = cy < 0 ? 0 : (cy >= ny ? ny - 1 : cy);
-        return cy * nx + cx;
+        return {cx, cy};
+    }
+    /// Cell of a point, clamped to the grid.
+    int cell_of(double x, double y) const {
+        const Coords c = coords_of(x, y);
+        return c.cy * nx + c.cx;
     }
     int num_cells() const { return nx * ny; }
 };
@@ -78,8 +87,9 @@ struct CellTable {
     std::vector<int> start; ///< size num_cells + 1
 
     RowRanges rows_around(const CellGrid& g, double x, double y) const {
-        const int c = g.cell_of(x, y);
-        const int cx = c % g.nx, cy = c / g.nx;
+        // the coordinates directly: recovering them from the cell index took an integer
+        // division, a fifth of this function's time (perf, dam break)
+        const auto [cx, cy] = g.coords_of(x, y);
         const int lo = cx >= kReach ? cx - kReach : 0;
         const int hi = cx < g.nx - kReach ? cx + kReach : g.nx - 1;
         RowRanges r; // the wrap ranges are set only when wrap_shift says they are used
