@@ -19,6 +19,10 @@ option(MIXSPH_BUILD_BENCH "Build the benchmark program" ON)
 # bit-identical results across thread counts and restarts rely on a fixed order.
 set(CMAKE_CXX_FLAGS_RELEASE "-O3 -DNDEBUG")
 add_compile_options(-Wall -Wextra -fno-math-errno)
+# Loop heads and functions on 64-byte lines: without it the water rates loop ran 40%
+# slower in one build and not the next, as code elsewhere in the binary grew or shrank
+# (the same object file, moved; docs/performance.md, session 9).
+add_compile_options(-falign-functions=64 -falign-loops=64)
 if(MIXSPH_NATIVE)
   add_compile_options(-march=native)
 endif()

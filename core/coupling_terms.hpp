@@ -1,27 +1,13 @@
 #pragma once
-// Pair terms of the two-fluid coupling, FORMULATION.md §5 and docs/coupling.md: the water
-// volume fraction (P-19, P-20), the pore-pressure gradient at a soil particle, and the
-// implicit inter-phase Darcy drag (P-17). Pure evaluators for the one neighbour loop.
+// Pair terms of the two-fluid coupling, FORMULATION.md §5 and docs/coupling.md: kernel
+// sums (P-19, the drag stiffness), the pore-pressure gradient at a soil particle, the
+// factors of the implicit inter-phase Darcy drag (P-17). The soil-water sums run over
+// the pair list (core/soil_water_pairs.hpp); the evaluators serve the wall sums.
 #include "core/pair_loop.hpp"
 
 #include <cmath>
 
 namespace mixsph {
-
-/// P-20 at a water particle over its soil neighbours: 0 sum m_j (v_a - v_j) . grad_a W_aj.
-/// d phi_a / dt = -sum / rho~_s.
-struct VolumeFractionRateEval {
-    WendlandQuintic2D kernel;
-    const double *x, *y, *m, *vx, *vy; ///< soil
-    double xa, ya, vxa, vya;
-    static constexpr int kSums = 1;
-    double& target_x() { return xa; }
-
-    inline void pair(int j, bool valid, double (&acc)[kSums][kLanes], int l) const {
-        const PairGeometry g = pair_geometry(kernel, xa, ya, x[j], y[j], valid);
-        acc[0][l] += m[j] * g.F * ((vxa - vx[j]) * g.rx + (vya - vy[j]) * g.ry);
-    }
-};
 
 /// sum_j w_j W_aj: the soil mass summation of P-19 (w = m), the walls' share of the
 /// kernel support (w = V0), the drag stiffness sums (w = V or C V).
@@ -82,51 +68,12 @@ inline double drag_relaxation(double lambda, double tau, double e_a, double e_b)
 /// term is x^3 / 720.
 inline double drag_forcing_lead(double lambda, double tau, double e_a, double e_b) {
     const double x = lambda * tau;
-    if (x < 1e-3) return tau * (0.5 + x * (1.0 / 12.0));
-    return tau / (1.0 - e_a * e_b) - 1.0 / lambda;
+    const double series = tau * (0.5 + x * (1.0 / 12.0));
+    // both branches, then a select: the pair loop over the drag list vectorises
+    const double lam = x < 1e-3 ? 1.0 : lambda;
+    const double one_minus = x < 1e-3 ? 1.0 : 1.0 - e_a * e_b;
+    return x < 1e-3 ? series : tau / one_minus - 1.0 / lam;
 }
-
-/// The drag impulse a particle receives from the other phase in an implicit step of
-/// length tau: 0,1 sum K_ab f(lambda_ab) (u_a - u_b), K_ab = w_a w_b W_ab and lambda_ab
-/// = Lambda_a + Lambda_b, on the velocities led by the other forces' accelerations,
-/// u = v + a (c - shift): shift = 0 when the kick by a comes after the drag, tau when
-/// it came before. Both phases use this one evaluator, and K, lambda, c and so each
-/// pair's impulse are the same floating-point products seen from either side: the
-/// exchange is equal and opposite pair by pair.
-/// One phase as the drag sees it: positions, drag weights w, stiffness Lambda and its
-/// decay exp(-Lambda tau), the velocities the drag acts on, the other forces'
-/// accelerations.
-struct DragPhaseView {
-    const double *x, *y, *w, *lambda, *decay, *vx, *vy, *ax, *ay;
-};
-
-/// One particle of a DragPhaseView, as the target of a pair loop.
-struct DragParticle {
-    double x, y, w, lambda, decay, vx, vy, ax, ay;
-    static DragParticle of(const DragPhaseView& v, long a) {
-        return {v.x[a],  v.y[a],  v.w[a],  v.lambda[a], v.decay[a],
-                v.vx[a], v.vy[a], v.ax[a], v.ay[a]};
-    }
-};
-
-struct DragImpulseEval {
-    WendlandQuintic2D kernel;
-    DragPhaseView o; ///< the other phase
-    DragParticle a;  ///< the target
-    double tau, shift;
-    static constexpr int kSums = 2;
-    double& target_x() { return a.x; }
-
-    inline void pair(int j, bool valid, double (&acc)[kSums][kLanes], int l) const {
-        const PairGeometry g = pair_geometry(kernel, a.x, a.y, o.x[j], o.y[j], valid);
-        const double K = (a.w * o.w[j]) * g.W;
-        const double lam = a.lambda + o.lambda[j];
-        const double f = K * drag_relaxation(lam, tau, a.decay, o.decay[j]);
-        const double c = drag_forcing_lead(lam, tau, a.decay, o.decay[j]) - shift;
-        acc[0][l] += f * ((a.vx + c * a.ax) - (o.vx[j] + c * o.ax[j]));
-        acc[1][l] += f * ((a.vy + c * a.ay) - (o.vy[j] + c * o.ay[j]));
-    }
-};
 
 /// Hydraulic conductivity k at a water volume fraction phi_f: the constant k, or
 /// Kozeny-Carman (P-24) k = K_p rho~_f g / mu, K_p = d^2 phi_f^3 / (150 phi_s^2).

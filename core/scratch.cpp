@@ -23,8 +23,13 @@ void WaterScratch::resize(std::size_t n) {
 }
 
 void DragScratch::resize(std::size_t n) {
-    for (auto* c : {&weight, &lambda, &dvx, &dvy, &decay})
+    for (auto* c : {&weight, &lambda, &decay, &share})
         fit(*c, n, 0.0);
+}
+
+void PairScratch::resize(std::size_t pairs) {
+    for (auto* c : {&relax, &lead, &jx, &jy, &term})
+        c->resize(pairs);
 }
 
 void WallScratch::resize(std::size_t n) {
@@ -35,6 +40,7 @@ void WallScratch::resize(std::size_t n) {
         fit(*c, n, 1.0);
     for (auto* c : {&xf, &yf, &volf, &vxf, &vyf})
         fit(*c, n);
+    wet.assign(n, 1);
 }
 
 void SoilScratch::resize(std::size_t n) {

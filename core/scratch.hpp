@@ -4,6 +4,7 @@
 #include "core/column.hpp"
 
 #include <cstddef>
+#include <vector>
 
 namespace mixsph {
 
@@ -29,9 +30,18 @@ struct WaterScratch {
 /// W_ai is the same product from both sides), its drag stiffness Lambda = sum K / m, and
 /// the velocity change it receives.
 struct DragScratch {
-    RealColumn weight, lambda, dvx, dvy;
+    RealColumn weight, lambda;
     RealColumn decay; ///< exp(-Lambda tau)
+    RealColumn share; ///< 1 / sqrt(1 - the walls' share of the support): the weight's wall factor
     void resize(std::size_t n);
+};
+
+/// Per soil-water pair (core/soil_water_pairs.hpp): the drag's f(lambda) K and forcing
+/// lead c (FORMULATION.md §5, docs/coupling.md), the impulse of the current drag
+/// half-step, and the pair's term of the volume-fraction rate (P-20).
+struct PairScratch {
+    RealColumn relax, lead, jx, jy, term;
+    void resize(std::size_t pairs);
 };
 
 struct WallScratch {
@@ -44,6 +54,10 @@ struct WallScratch {
     RealColumn p_rho, inv_rho, phi_rho2, vol;
     RealColumn mass; ///< rho * V0: the wall's volume is fixed, its mass follows rho
     FloatColumn xf, yf, volf, vxf, vyf; ///< float mirrors for the viscous pass
+    /// 1 when some water lies inside the wall's support (its Shepard sum is positive):
+    /// only such a wall is a source of any water particle, so only its viscous stress
+    /// is computed
+    std::vector<unsigned char> wet;
     void resize(std::size_t n);
 };
 

@@ -113,6 +113,7 @@ double Simulation::hydrostatic_density(double y) const {
 }
 
 StepHealth Simulation::sort_particles() {
+    soil_water_pairs_current_ = false; // the pairs hold indices, which the sort permutes
     StepHealth h;
     h.escaped = sort_phase(grid_, state_.water, water_cells_, order_, permute_scratch_,
                            permute_index_scratch_) +
@@ -287,6 +288,7 @@ void Simulation::wall_extrapolation() {
             phi = acc.total(5) / sw;
         }
         wlsc_.phi[k] = phi;
+        wlsc_.wet[k] = sw > 0.0;
         // Not clamped at zero: near the free surface the water itself sits at slightly
         // negative pressure, and a clamped wall pushed harder than the water it replaces.
         wlsc_.p[k] = p;
@@ -318,15 +320,22 @@ void mirror_in_float(long n, const double* x, const double* y, const double* vol
     }
 }
 
-template <class Real, class Targets>
+/// `needed(a)`: whether target a's stress is read at all (a wall with no water in its
+/// support is nobody's source); the others get zero, so the scratch stays a pure
+/// function of the state.
+template <class Real, class Needed, class Targets>
 void velocity_gradient_into(const WendlandQuintic2D& kernel, const CellGrid& grid, long n,
                             const double* x, const double* y, const VelocitySourceViewT<Real>& self,
                             const CellTable& water_cells, const VelocitySourceViewT<Real>& water,
                             const CellTable& wall_cells, const VelocitySourceViewT<Real>& walls,
-                            double mu, Targets&& store) {
+                            double mu, Needed&& needed, Targets&& store) {
     using Eval = VelocityGradientEvalT<Real>;
 #pragma omp parallel for schedule(dynamic, kChunk)
     for (long a = 0; a < n; ++a) {
+        if (!needed(a)) {
+            store(a, ViscousStress{0.0, 0.0, 0.0});
+            continue;
+        }
         const Real xa = self.x[a], ya = self.y[a], vxa = self.vx[a], vya = self.vy[a];
         const auto ew = gather(water_cells.rows_around(grid, x[a], y[a]),
                                Eval{kernel, water, xa, ya, vxa, vya});
@@ -394,24 +403,27 @@ template <class Real> void Simulation::viscous_stresses_with(bool water_targets)
         walls = {w.x.data(), w.y.data(), wlsc_.vol.data(), wlsc_.vx.data(), wlsc_.vy.data()};
     }
     if (water_targets)
-        velocity_gradient_into(kernel_, grid_, static_cast<long>(wp.n), wp.x.data(), wp.y.data(),
-                               water, water_cells_, water, wall_cells_, walls, mu,
-                               [&](long a, const ViscousStress& t) {
-                                   wp.txx[a] = t.xx;
-                                   wp.txy[a] = t.xy;
-                                   wp.tyy[a] = t.yy;
-                                   // the mirrors the single-precision rates pass reads
-                                   wsc_.txxf[a] = static_cast<float>(t.xx);
-                                   wsc_.txyf[a] = static_cast<float>(t.xy);
-                                   wsc_.tyyf[a] = static_cast<float>(t.yy);
-                               });
-    velocity_gradient_into(kernel_, grid_, static_cast<long>(w.n), w.x.data(), w.y.data(), walls,
-                           water_cells_, water, wall_cells_, walls, mu,
-                           [&](long k, const ViscousStress& t) {
-                               wlsc_.txx[k] = t.xx;
-                               wlsc_.txy[k] = t.xy;
-                               wlsc_.tyy[k] = t.yy;
-                           });
+        velocity_gradient_into(
+            kernel_, grid_, static_cast<long>(wp.n), wp.x.data(), wp.y.data(), water, water_cells_,
+            water, wall_cells_, walls, mu, [](long) { return true; },
+            [&](long a, const ViscousStress& t) {
+                wp.txx[a] = t.xx;
+                wp.txy[a] = t.xy;
+                wp.tyy[a] = t.yy;
+                // the mirrors the single-precision rates pass reads
+                wsc_.txxf[a] = static_cast<float>(t.xx);
+                wsc_.txyf[a] = static_cast<float>(t.xy);
+                wsc_.tyyf[a] = static_cast<float>(t.yy);
+            });
+    // the dry walls (most of a dam break's floor, early) are skipped: no water reads them
+    velocity_gradient_into(
+        kernel_, grid_, static_cast<long>(w.n), w.x.data(), w.y.data(), walls, water_cells_, water,
+        wall_cells_, walls, mu, [&](long k) { return wlsc_.wet[k] != 0; },
+        [&](long k, const ViscousStress& t) {
+            wlsc_.txx[k] = t.xx;
+            wlsc_.txy[k] = t.xy;
+            wlsc_.tyy[k] = t.yy;
+        });
 }
 
 void Simulation::water_rates() {

@@ -10,6 +10,7 @@
 #include "core/scratch.hpp"
 #include "core/simulation_state.hpp"
 #include "core/soil_rates.hpp"
+#include "core/soil_water_pairs.hpp"
 #include "core/step_timings.hpp"
 #include "core/water_rates.hpp"
 
@@ -100,6 +101,8 @@ class Simulation {
     double support_inside_tank(double x, double y) const;
     void initial_mixture();
     void pore_pressure_gradient();
+    /// Lists the soil-water pairs and the walls' share of their supports (after a drift).
+    void soil_water_pair_list();
     void drag_stiffness(double tau);
     /// Where the half-step of drag sits against the kick by the other forces; on the
     /// prediction it acts on the predicted velocities the rates are evaluated with.
@@ -129,7 +132,10 @@ class Simulation {
     SoilRateConstants soil_constants_;
     DruckerPrager soil_model_;
     DragScratch water_drag_, soil_drag_;
-    std::vector<int> drag_water_; ///< water particles with soil in their support (drag)
+    SoilWaterPairs soil_water_pairs_;
+    PairScratch pair_scratch_;
+    /// The pair list holds for the positions since the last drift (and sort).
+    bool soil_water_pairs_current_ = false;
     Conductivity conductivity_;
     /// The drag stiffness depends on positions, phi and rho only, which do not change
     /// between the drag that closes a step and the one that opens the next: the second

@@ -15,88 +15,44 @@ namespace {
 // gathers where the soil is, are dynamic.
 constexpr int kChunk = 256;
 
-/// One phase's side of the drag: its particles, their drag scratch, their cells, and
-/// the velocities the drag acts on (the state's, or the predicted ones the rates are
-/// evaluated with). The passes below are written once and run for water-from-soil and
-/// soil-from-water.
-template <class Phase> struct DragSide {
-    Phase& p;
-    DragScratch& d;
-    const CellTable& cells;
-    double* vx;
-    double* vy;
-
-    DragPhaseView view() const {
-        return {p.x.data(), p.y.data(), d.weight.data(), d.lambda.data(), d.decay.data(),
-                vx,         vy,         p.ax.data(),     p.ay.data()};
-    }
-};
-
-/// Lambda = w sum_j w_j W / m of every particle of `self` over `other`, and its decay
-/// exp(-Lambda tau).
-template <class A, class B>
-void stiffness_from(const WendlandQuintic2D& kernel, const CellGrid& grid, DragSide<A> self,
-                    DragSide<B> other, double tau) {
-    const long n = static_cast<long>(self.p.n);
-#pragma omp parallel for schedule(static)
-    for (long a = 0; a < n; ++a) {
-        const double x = self.p.x[a], y = self.p.y[a];
-        const auto acc = gather(
-            other.cells.rows_around(grid, x, y),
-            KernelSumEval{kernel, other.p.x.data(), other.p.y.data(), other.d.weight.data(), x, y});
-        self.d.lambda[a] = self.d.weight[a] * acc.total(0) / self.p.mass[a];
-        self.d.decay[a] = std::exp(-self.d.lambda[a] * tau);
-    }
-}
-
-/// The particles a pass runs over: all of a phase, or a listed subset (in order).
-struct Targets {
-    long count;
-    const int* list; ///< nullptr: 0 .. count-1
-    long operator[](long k) const { return list ? list[k] : k; }
-};
-
-/// dv = -(1/m) sum K f(lambda) (v_self - v_other) for every particle of `self`: the same
-/// expression for both phases, so each pair's impulses are equal and opposite.
-template <class A, class B>
-void impulses_from(const WendlandQuintic2D& kernel, const CellGrid& grid, DragSide<A> self,
-                   DragSide<B> other, double tau, double shift, Targets targets) {
-    const DragPhaseView mine = self.view(), theirs = other.view();
-#pragma omp parallel for schedule(static)
-    for (long k = 0; k < targets.count; ++k) {
-        const long a = targets[k];
-        const auto acc =
-            gather(other.cells.rows_around(grid, self.p.x[a], self.p.y[a]),
-                   DragImpulseEval{kernel, theirs, DragParticle::of(mine, a), tau, shift});
-        self.d.dvx[a] = -acc.total(0) / self.p.mass[a];
-        self.d.dvy[a] = -acc.total(1) / self.p.mass[a];
-    }
-}
-
-/// Jacobi: the changes were all computed from the old velocities; now applied.
-template <class A> void apply_impulses(DragSide<A> self, Targets targets) {
-#pragma omp parallel for schedule(static)
-    for (long k = 0; k < targets.count; ++k) {
-        const long a = targets[k];
-        self.vx[a] += self.d.dvx[a];
-        self.vy[a] += self.d.dvy[a];
-    }
-}
 } // namespace
 
 void Simulation::volume_fraction_rate() {
+    // P-20 over the soil-water pairs: each pair's m_i F ((v_a - v_i) . r_ai) once, in a
+    // soil-major loop that reads the pairs' geometry in one stream, then each water
+    // particle's sum in water-major order. Water with no soil in its support keeps the
+    // 0 the rates pass gave it.
+    if (!soil_water_pairs_current_) soil_water_pair_list();
     auto& wp = state_.water;
     const auto& s = state_.soil;
+    const SoilWaterPairs& sw = soil_water_pairs_;
     const double inv_rho_s = 1.0 / params_.soil.density;
-    const long n = static_cast<long>(wp.n);
-#pragma omp parallel for schedule(dynamic, kChunk)
-    for (long a = 0; a < n; ++a) {
-        const double xa = wp.x[a], ya = wp.y[a];
-        const auto acc = gather(
-            soil_cells_.rows_around(grid_, xa, ya),
-            VolumeFractionRateEval{kernel_, s.x.data(), s.y.data(), s.mass.data(), ssc_.vx.data(),
-                                   ssc_.vy.data(), xa, ya, wsc_.vx[a], wsc_.vy[a]});
-        wp.dphi[a] = -inv_rho_s * acc.total(0); // P-20
+    const int *soil_begin = sw.soil_begin.data(), *pair_water = sw.water.data();
+    const int *water_begin = sw.water_begin.data(), *by_water = sw.by_water.data();
+    const int* contact = sw.contact.data();
+    const double *F = sw.F.data(), *rx = sw.rx.data(), *ry = sw.ry.data();
+    const double *wvx = wsc_.vx.data(), *wvy = wsc_.vy.data();
+    double* term = pair_scratch_.term.data();
+    const long ns = static_cast<long>(s.n), nc = static_cast<long>(sw.contact.size());
+#pragma omp parallel
+    {
+#pragma omp for schedule(static)
+        for (long i = 0; i < ns; ++i) {
+            const double mi = s.mass[i], vxi = ssc_.vx[i], vyi = ssc_.vy[i];
+            for (int p = soil_begin[i]; p < soil_begin[i + 1]; ++p) {
+                const long a = pair_water[p];
+                // r_ai = -r_ia: (v_a - v_i) . r_ai = (v_i - v_a) . r_ia exactly
+                term[p] = mi * F[p] * ((vxi - wvx[a]) * rx[p] + (vyi - wvy[a]) * ry[p]);
+            }
+        }
+#pragma omp for schedule(static)
+        for (long k = 0; k < nc; ++k) {
+            const long a = contact[k];
+            double sum = 0;
+            for (int q = water_begin[a]; q < water_begin[a + 1]; ++q)
+                sum += term[by_water[q]];
+            wp.dphi[a] = -inv_rho_s * sum;
+        }
     }
 }
 
@@ -144,26 +100,39 @@ void Simulation::initial_mixture() {
 
 void Simulation::pore_pressure_gradient() {
     // grad p at a soil particle in the difference form sum V_b (p_b - p*) grad W, p* the
-    // Shepard pore pressure, over water and walls (whose Adami pressure completes the
-    // support at the floor, so a hydrostatic field has its exact gradient there too).
+    // Shepard pore pressure, over water (the pair list) and walls (whose Adami pressure
+    // completes the support at the floor, so a hydrostatic field has its exact gradient
+    // there too).
+    if (!soil_water_pairs_current_) soil_water_pair_list();
     const auto& s = state_.soil;
-    const auto& wp = state_.water;
     const auto& w = state_.walls;
+    const SoilWaterPairs& sw = soil_water_pairs_;
+    const int *soil_begin = sw.soil_begin.data(), *pair_water = sw.water.data();
+    const double *W = sw.W.data(), *F = sw.F.data(), *rx = sw.rx.data(), *ry = sw.ry.data();
+    const double *vol = wsc_.vol.data(), *p = wsc_.p.data();
     const long n = static_cast<long>(s.n);
 #pragma omp parallel for schedule(static)
     for (long i = 0; i < n; ++i) {
         const double x = s.x[i], y = s.y[i];
-        const auto a = gather(water_cells_.rows_around(grid_, x, y),
-                              PorePressureEval{kernel_, wp.x.data(), wp.y.data(), wsc_.vol.data(),
-                                               wsc_.p.data(), x, y});
+        double a[PorePressureEval::kSums] = {}; // the sums of PorePressureEval, over the water
+        for (int q = soil_begin[i]; q < soil_begin[i + 1]; ++q) {
+            const long j = pair_water[q];
+            const double vW = vol[j] * W[q], vF = vol[j] * F[q];
+            a[0] += vW;
+            a[1] += vW * p[j];
+            a[2] += vF * p[j] * rx[q];
+            a[3] += vF * p[j] * ry[q];
+            a[4] += vF * rx[q];
+            a[5] += vF * ry[q];
+        }
         const auto b = gather(wall_cells_.rows_around(grid_, x, y),
                               PorePressureEval{kernel_, w.x.data(), w.y.data(), wlsc_.vol.data(),
                                                wlsc_.p.data(), x, y});
-        const auto t = [&](int k) { return a.total(k) + b.total(k); };
-        const double sw = t(0);
+        const auto t = [&](int k) { return a[k] + b.total(k); };
+        const double sum_w = t(0);
         double gx = 0, gy = 0;
-        if (a.total(0) > 1e-6) { // no water around: no pore pressure (a dry grain)
-            const double p_star = t(1) / sw;
+        if (a[0] > 1e-6) { // no water around: no pore pressure (a dry grain)
+            const double p_star = t(1) / sum_w;
             gx = t(2) - p_star * t(4);
             gy = t(3) - p_star * t(5);
         }
@@ -172,15 +141,12 @@ void Simulation::pore_pressure_gradient() {
     }
 }
 
-void Simulation::drag_stiffness(double tau) {
-    // Lambda_a = w_a sum_i w_i W_ai / m_a and its mirror for the soil, with w = C V for
-    // water and V for soil, so that K_ai = w_a w_i W_ai.
+void Simulation::soil_water_pair_list() {
+    // the pairs and the walls' share of each support: positions only, so once per drift
     auto& wp = state_.water;
     auto& s = state_.soil;
-    const double rho_f = params_.water.density;
-    const long nw = static_cast<long>(wp.n), ns = static_cast<long>(s.n);
-    auto& dw = water_drag_;
-    auto& ds = soil_drag_;
+    soil_water_pairs_.build(kernel_, grid_, s.x.data(), s.y.data(), static_cast<long>(s.n),
+                            wp.x.data(), wp.y.data(), static_cast<long>(wp.n), water_cells_);
     // Near a wall the kernel sums of the other phase miss the part of the support the
     // wall takes, s = 1 - sum_w V0 W (as for phi, P-19), and the drag would lose that
     // share: water would slip past a layer along the walls. Each weight is divided by
@@ -189,38 +155,89 @@ void Simulation::drag_stiffness(double tau) {
     const auto wall_share = [&](double x, double y) {
         return 1.0 / std::sqrt(support_inside_tank(x, y));
     };
-#pragma omp parallel for schedule(static)
-    for (long i = 0; i < ns; ++i)
-        ds.weight[i] = s.mass[i] / s.rho[i] * wall_share(s.x[i], s.y[i]);
-        // Water first gathers the soil (its Lambda needs only the soil's weights); most water
-        // particles have no soil in their support: Lambda = 0, no impulse, and no weight
-        // needed (no soil particle's sum sees them with W > 0), so they are skipped below.
-#pragma omp parallel for schedule(dynamic, kChunk)
-    for (long a = 0; a < nw; ++a) {
-        const double x = wp.x[a], y = wp.y[a];
-        const auto acc =
-            gather(soil_cells_.rows_around(grid_, x, y),
-                   KernelSumEval{kernel_, s.x.data(), s.y.data(), ds.weight.data(), x, y});
-        const double sum = acc.total(0);
-        if (sum > 0) {
-            const double phi = wp.phi[a];
-            dw.weight[a] = drag_coefficient(phi, rho_f, gravity_, conductivity_(phi)) *
-                           (wp.mass[a] / wp.rho[a]) * wall_share(x, y);
-            dw.lambda[a] = dw.weight[a] * sum / wp.mass[a];
-            dw.decay[a] = std::exp(-dw.lambda[a] * tau);
-        } else {
+    const long ns = static_cast<long>(s.n);
+    const long nc = static_cast<long>(soil_water_pairs_.contact.size());
+    const int* contact = soil_water_pairs_.contact.data();
+#pragma omp parallel
+    {
+#pragma omp for schedule(static) nowait
+        for (long i = 0; i < ns; ++i)
+            soil_drag_.share[i] = wall_share(s.x[i], s.y[i]);
+#pragma omp for schedule(static)
+        for (long k = 0; k < nc; ++k) {
+            const long a = contact[k];
+            water_drag_.share[a] = wall_share(wp.x[a], wp.y[a]);
+        }
+    }
+    pair_scratch_.resize(soil_water_pairs_.size());
+    soil_water_pairs_current_ = true;
+}
+
+void Simulation::drag_stiffness(double tau) {
+    // Lambda_a = w_a sum_i w_i W_ai / m_a and its mirror for the soil, with w = C V for
+    // water and V for soil (each times its wall share), so that K_ai = w_a w_i W_ai;
+    // then each pair's relaxation factor and forcing lead, which depend on
+    // lambda_ai = Lambda_a + Lambda_i.
+    if (!soil_water_pairs_current_) soil_water_pair_list();
+    auto& wp = state_.water;
+    auto& s = state_.soil;
+    const SoilWaterPairs& dp = soil_water_pairs_;
+    const double rho_f = params_.water.density;
+    const long nw = static_cast<long>(wp.n), ns = static_cast<long>(s.n);
+    const long nc = static_cast<long>(dp.contact.size());
+    const long np = static_cast<long>(dp.size());
+    auto& dw = water_drag_;
+    auto& ds = soil_drag_;
+    const int *contact = dp.contact.data(), *pair_water = dp.water.data();
+    const int *pair_soil = dp.soil.data(), *soil_begin = dp.soil_begin.data();
+    const int *water_begin = dp.water_begin.data(), *soil_by_water = dp.soil_by_water.data();
+    const double *W = dp.W.data(), *W_by_water = dp.W_by_water.data();
+    const double *w_weight = dw.weight.data(), *w_lambda = dw.lambda.data();
+    const double *w_decay = dw.decay.data(), *s_weight = ds.weight.data();
+    const double *s_lambda = ds.lambda.data(), *s_decay = ds.decay.data();
+    double *relax = pair_scratch_.relax.data(), *lead = pair_scratch_.lead.data();
+#pragma omp parallel
+    {
+        // most water particles have no soil in their support: no drag at all
+#pragma omp for schedule(static) nowait
+        for (long a = 0; a < nw; ++a) {
             dw.weight[a] = 0;
             dw.lambda[a] = 0;
             dw.decay[a] = 1;
         }
+#pragma omp for schedule(static)
+        for (long i = 0; i < ns; ++i)
+            ds.weight[i] = s.mass[i] / s.rho[i] * ds.share[i];
+#pragma omp for schedule(static)
+        for (long k = 0; k < nc; ++k) {
+            const long a = contact[k];
+            const double phi = wp.phi[a];
+            dw.weight[a] = drag_coefficient(phi, rho_f, gravity_, conductivity_(phi)) *
+                           (wp.mass[a] / wp.rho[a]) * dw.share[a];
+            double sum = 0;
+            for (int q = water_begin[a]; q < water_begin[a + 1]; ++q)
+                sum += ds.weight[soil_by_water[q]] * W_by_water[q];
+            dw.lambda[a] = dw.weight[a] * sum / wp.mass[a];
+            dw.decay[a] = std::exp(-dw.lambda[a] * tau);
+        }
+#pragma omp for schedule(static)
+        for (long i = 0; i < ns; ++i) {
+            double sum = 0;
+            for (int p = soil_begin[i]; p < soil_begin[i + 1]; ++p)
+                sum += dw.weight[pair_water[p]] * W[p];
+            ds.lambda[i] = ds.weight[i] * sum / s.mass[i];
+            ds.decay[i] = std::exp(-ds.lambda[i] * tau);
+        }
+// simd: raw pointers and branch-free factors; GCC cannot prove the arrays distinct
+#pragma omp for simd schedule(static)
+        for (long p = 0; p < np; ++p) {
+            const long a = pair_water[p], i = pair_soil[p];
+            const double K = (w_weight[a] * s_weight[i]) * W[p];
+            const double lam = w_lambda[a] + s_lambda[i];
+            relax[p] = K * drag_relaxation(lam, tau, w_decay[a], s_decay[i]);
+            lead[p] = drag_forcing_lead(lam, tau, w_decay[a], s_decay[i]);
+        }
     }
-    // the water particles in contact with soil, in index order (deterministic)
-    drag_water_.clear();
-    for (long a = 0; a < nw; ++a)
-        if (dw.lambda[a] > 0) drag_water_.push_back(static_cast<int>(a));
-    const DragSide<WaterParticles> water{wp, dw, water_cells_, wp.vx.data(), wp.vy.data()};
-    const DragSide<SoilParticles> soil{s, ds, soil_cells_, s.vx.data(), s.vy.data()};
-    stiffness_from(kernel_, grid_, soil, water, tau);
 }
 
 void Simulation::drag_step(double tau, DragPlacement placement) {
@@ -229,27 +246,62 @@ void Simulation::drag_step(double tau, DragPlacement placement) {
     // Lambda = sum K / m the particle's own. A two-body pair then relaxes exactly as the
     // analytic solution, a uniform mixture relaxes its mean relative velocity exactly, and
     // no k, however small, makes the step overshoot. Jacobi: all changes from the old
-    // velocities, then applied.
+    // velocities.
     if (!drag_stiffness_current_) drag_stiffness(tau);
     auto& wp = state_.water;
     auto& s = state_.soil;
     const bool predicted = placement == DragPlacement::OnPrediction;
-    const DragSide<WaterParticles> water{wp, water_drag_, water_cells_,
-                                         predicted ? wsc_.vx.data() : wp.vx.data(),
-                                         predicted ? wsc_.vy.data() : wp.vy.data()};
-    const DragSide<SoilParticles> soil{s, soil_drag_, soil_cells_,
-                                       predicted ? ssc_.vx.data() : s.vx.data(),
-                                       predicted ? ssc_.vy.data() : s.vy.data()};
-    const Targets contact{static_cast<long>(drag_water_.size()), drag_water_.data()};
-    const Targets all_soil{static_cast<long>(s.n), nullptr};
+    double* wvx = predicted ? wsc_.vx.data() : wp.vx.data();
+    double* wvy = predicted ? wsc_.vy.data() : wp.vy.data();
+    double* svx = predicted ? ssc_.vx.data() : s.vx.data();
+    double* svy = predicted ? ssc_.vy.data() : s.vy.data();
+    const double *wax = wp.ax.data(), *way = wp.ay.data(), *sax = s.ax.data(), *say = s.ay.data();
     // the rates' accelerations a lead the relative velocity (drag_forcing_lead); a kick
     // by a that already happened (the closing kick, or the prediction's) is taken back
     // out of it
     const double shift = placement == DragPlacement::BeforeKick ? 0.0 : tau;
-    impulses_from(kernel_, grid_, water, soil, tau, shift, contact);
-    impulses_from(kernel_, grid_, soil, water, tau, shift, all_soil);
-    apply_impulses(water, contact);
-    apply_impulses(soil, all_soil);
+    const SoilWaterPairs& dp = soil_water_pairs_;
+    const int *contact = dp.contact.data(), *pair_water = dp.water.data();
+    const int *soil_begin = dp.soil_begin.data(), *water_begin = dp.water_begin.data();
+    const int* by_water = dp.by_water.data();
+    const double *relax = pair_scratch_.relax.data(), *lead = pair_scratch_.lead.data();
+    double *jx = pair_scratch_.jx.data(), *jy = pair_scratch_.jy.data();
+    const long ns = static_cast<long>(s.n), nc = static_cast<long>(dp.contact.size());
+#pragma omp parallel
+    {
+        // Each pair's impulse J = f(lambda) K ((v_a + c a_a) - (v_i + c a_i)) once, from
+        // the old velocities: the water particle receives -J, the soil particle +J. A soil
+        // particle's change needs only its own pairs, so it is applied at once (no water
+        // velocity is read after this loop).
+#pragma omp for schedule(static)
+        for (long i = 0; i < ns; ++i) {
+            const double vxi = svx[i], vyi = svy[i], axi = sax[i], ayi = say[i];
+            double sx = 0, sy = 0;
+            for (int p = soil_begin[i]; p < soil_begin[i + 1]; ++p) {
+                const long a = pair_water[p];
+                const double c = lead[p] - shift;
+                const double ux = (wvx[a] + c * wax[a]) - (vxi + c * axi);
+                const double uy = (wvy[a] + c * way[a]) - (vyi + c * ayi);
+                jx[p] = relax[p] * ux;
+                jy[p] = relax[p] * uy;
+                sx += jx[p];
+                sy += jy[p];
+            }
+            svx[i] += sx / s.mass[i];
+            svy[i] += sy / s.mass[i];
+        }
+#pragma omp for schedule(static)
+        for (long k = 0; k < nc; ++k) {
+            const long a = contact[k];
+            double sx = 0, sy = 0;
+            for (int q = water_begin[a]; q < water_begin[a + 1]; ++q) {
+                sx += jx[by_water[q]];
+                sy += jy[by_water[q]];
+            }
+            wvx[a] -= sx / wp.mass[a];
+            wvy[a] -= sy / wp.mass[a];
+        }
+    }
 }
 
 } // namespace mixsph

@@ -1,14 +1,19 @@
 // The coupling's building blocks (FORMULATION.md §5, docs/coupling.md): the implicit
 // drag against the analytic two-body solution, its stability for a tiny conductivity,
-// the pair-by-pair cancellation of the exchange, Kozeny-Carman, the critical-state
+// the drag's pair list against a brute-force search, Kozeny-Carman, the critical-state
 // dilatancy, and the wall correction of the volume fraction.
 #include "../test_support.hpp"
 
 #include "core/coupling_terms.hpp"
 #include "core/diagnostics.hpp"
+#include "core/soil_water_pairs.hpp"
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
+#include <cmath>
+#include <map>
+#include <omp.h>
 #include <random>
 
 using namespace mixsph;
@@ -124,54 +129,90 @@ TEST(Drag, TinyConductivityStaysStableInAMixture) {
     EXPECT_LT(soil_diagnostics(sim->state().soil).max_speed, 5e-3);
 }
 
-TEST(Drag, ExchangeCancelsPairByPair) {
-    // A random cloud of water and soil: the impulses both phases receive, summed over
-    // all particles, cancel to round-off (the evaluator is the same from either side).
-    std::mt19937_64 rng(7);
-    std::uniform_real_distribution<double> pos(0.0, 0.01), vel(-0.1, 0.1), frac(0.3, 0.6);
-    const WendlandQuintic2D kernel(0.001875);
-    const int nw = 60, ns = 50;
-    std::vector<double> wx(nw), wy(nw), wvx(nw), wvy(nw), ww(nw), wl(nw), we(nw), wm(nw);
-    std::vector<double> sx(ns), sy(ns), svx(ns), svy(ns), sw(ns), sl(ns), se(ns), sm(ns);
-    std::vector<double> wax(nw), way(nw), sax(ns), say(ns); // the other forces' accelerations
-    std::uniform_real_distribution<double> acc(-20.0, 20.0);
-    const double shift = 0.6e-6;
-    const double tau = 1.25e-6;
-    for (int a = 0; a < nw; ++a) {
-        wx[a] = pos(rng), wy[a] = pos(rng), wvx[a] = vel(rng), wvy[a] = vel(rng);
-        const double phi = frac(rng);
-        wm[a] = 1000 * phi * 1.5625e-6;
-        ww[a] = drag_coefficient(phi, 1000, 9.81, 5e-5) * 1.5625e-6;
-        wl[a] = 1e5 * frac(rng);
-        we[a] = std::exp(-wl[a] * tau);
-        wax[a] = acc(rng), way[a] = acc(rng);
-    }
-    for (int i = 0; i < ns; ++i) {
-        sx[i] = pos(rng), sy[i] = pos(rng), svx[i] = vel(rng), svy[i] = vel(rng);
-        sm[i] = 2650 * 0.55 * 1.5625e-6;
-        sw[i] = 1.5625e-6;
-        sl[i] = 1e5 * frac(rng);
-        se[i] = std::exp(-sl[i] * tau);
-        sax[i] = acc(rng), say[i] = acc(rng);
-    }
-    const DragPhaseView water{wx.data(),  wy.data(),  ww.data(),  wl.data(), we.data(),
-                              wvx.data(), wvy.data(), wax.data(), way.data()};
-    const DragPhaseView soil{sx.data(),  sy.data(),  sw.data(),  sl.data(), se.data(),
-                             svx.data(), svy.data(), sax.data(), say.data()};
-    double px = 0, py = 0, scale = 0;
-    for (int a = 0; a < nw; ++a)
-        for (int i = 0; i < ns; ++i) {
-            double on_water[2][kLanes] = {}, on_soil[2][kLanes] = {};
-            DragImpulseEval{kernel, soil, DragParticle::of(water, a), tau, shift}.pair(i, true,
-                                                                                       on_water, 0);
-            DragImpulseEval{kernel, water, DragParticle::of(soil, i), tau, shift}.pair(a, true,
-                                                                                       on_soil, 0);
-            px -= on_water[0][0] + on_soil[0][0], py -= on_water[1][0] + on_soil[1][0];
-            scale += std::abs(on_water[0][0]);
+namespace {
+struct Cloud {
+    std::vector<double> x, y;
+};
+/// n points in [0, length) x [0, height), in the order the cell sort gives them.
+Cloud sorted_cloud(const CellGrid& grid, std::size_t n, double length, double height, unsigned seed,
+                   CellTable& table) {
+    std::mt19937_64 rng(seed);
+    std::uniform_real_distribution<double> ux(0.0, length), uy(0.0, height);
+    Cloud raw, sorted;
+    for (std::size_t i = 0; i < n; ++i)
+        raw.x.push_back(ux(rng)), raw.y.push_back(uy(rng));
+    std::vector<int> order;
+    sort_by_cell(grid, raw.x.data(), raw.y.data(), n, table, order);
+    for (const int i : order)
+        sorted.x.push_back(raw.x[static_cast<std::size_t>(i)]),
+            sorted.y.push_back(raw.y[static_cast<std::size_t>(i)]);
+    return sorted;
+}
+} // namespace
+
+TEST(Drag, PairListHoldsExactlyThePairsInsideTheSupport) {
+    // The drag's pair list (core/soil_water_pairs.hpp) against a brute-force search, bounded
+    // and periodic (minimum image), built on 1 and 2 threads: every soil-water pair with
+    // W > 0 once, with its W, in both views, and the same list on any thread count.
+    const WendlandQuintic2D kernel(0.002);
+    for (const bool periodic : {false, true}) {
+        const double length = 0.03, height = 0.02;
+        const CellGrid grid =
+            periodic ? CellGrid::periodic_in_x(length, 0.0, height, kernel.support / kReach)
+                     : CellGrid(0.0, 0.0, length, height, kernel.support / kReach);
+        CellTable water_cells, soil_cells;
+        const Cloud w = sorted_cloud(grid, 900, length, height, 3, water_cells);
+        // the soil in the middle third only: most water has no pair
+        const Cloud s = sorted_cloud(grid, 200, length, height / 3, 4, soil_cells);
+        const long nw = static_cast<long>(w.x.size()), ns = static_cast<long>(s.x.size());
+        SoilWaterPairs one, two;
+        omp_set_num_threads(1);
+        one.build(kernel, grid, s.x.data(), s.y.data(), ns, w.x.data(), w.y.data(), nw,
+                  water_cells);
+        omp_set_num_threads(2);
+        two.build(kernel, grid, s.x.data(), s.y.data(), ns, w.x.data(), w.y.data(), nw,
+                  water_cells);
+        omp_set_num_threads(1);
+        ASSERT_EQ(one.water, two.water);
+        ASSERT_EQ(one.soil, two.soil);
+        ASSERT_EQ(one.by_water, two.by_water);
+        ASSERT_TRUE(std::equal(one.W.begin(), one.W.end(), two.W.begin(), two.W.end()));
+        std::map<std::pair<int, int>, double> expected;
+        for (long i = 0; i < ns; ++i)
+            for (long a = 0; a < nw; ++a) {
+                double rx = s.x[i] - w.x[a];
+                if (periodic) rx -= length * std::round(rx / length);
+                const double W = kernel.value(std::hypot(rx, s.y[i] - w.y[a]));
+                if (W > 0) expected[{static_cast<int>(i), static_cast<int>(a)}] = W;
+            }
+        ASSERT_GT(expected.size(), 1000u);
+        ASSERT_EQ(one.size(), expected.size()) << "periodic " << periodic;
+        for (long i = 0; i < ns; ++i)
+            for (int p = one.soil_begin[i]; p < one.soil_begin[i + 1]; ++p) {
+                ASSERT_EQ(one.soil[p], i);
+                const auto it = expected.find({static_cast<int>(i), one.water[p]});
+                ASSERT_NE(it, expected.end()) << "periodic " << periodic << ", pair " << p;
+                // the loops' W (t^3 t) against value()'s (t^2 t^2): round-off apart
+                EXPECT_NEAR(one.W[p], it->second, 1e-12 * kernel.alpha_d);
+            }
+        // the water-major view: every pair once, grouped by water, soil ascending
+        std::vector<int> seen(one.size(), 0);
+        std::vector<int> contact;
+        for (long a = 0; a < nw; ++a) {
+            if (one.water_begin[a + 1] > one.water_begin[a]) contact.push_back(static_cast<int>(a));
+            for (int q = one.water_begin[a]; q < one.water_begin[a + 1]; ++q) {
+                const int p = one.by_water[q];
+                ++seen[p];
+                ASSERT_EQ(one.water[p], a);
+                if (q > one.water_begin[a]) {
+                    ASSERT_LT(one.soil[one.by_water[q - 1]], one.soil[p]);
+                }
+            }
         }
-    ASSERT_GT(scale, 0.0);
-    EXPECT_LE(std::abs(px), 1e-14 * scale);
-    EXPECT_LE(std::abs(py), 1e-14 * scale);
+        EXPECT_TRUE(std::all_of(seen.begin(), seen.end(), [](int n) { return n == 1; }));
+        EXPECT_EQ(one.contact, contact);
+        EXPECT_LT(contact.size(), static_cast<std::size_t>(nw) * 2 / 3);
+    }
 }
 
 TEST(Coupling, KozenyCarmanMatchesTheFormulationsCheck) {

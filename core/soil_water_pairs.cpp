@@ -1,0 +1,156 @@
+#include "core/soil_water_pairs.hpp"
+
+#include "core/pair_loop.hpp"
+
+#include <algorithm>
+#include <omp.h>
+
+namespace mixsph {
+
+namespace {
+/// [lo, hi) of thread t of nt over n items: the static halves, by hand, so that each
+/// thread's pairs are one contiguous piece of the list and the pieces join in order.
+struct Share {
+    long lo, hi;
+    Share(long n, long t, long nt) : lo(n * t / nt), hi(n * (t + 1) / nt) {}
+};
+
+template <class T, class U>
+void copy_into(const std::vector<T>& from, std::size_t n, U& to, std::size_t at) {
+    std::copy(from.begin(), from.begin() + static_cast<long>(n),
+              to.begin() + static_cast<long>(at));
+}
+} // namespace
+
+/// Appends the water of one row range inside the support, without a branch per
+/// candidate: each is written, and the count moves on only if it is a pair. (Computing
+/// the geometry of kLanes candidates at a time, vectorised, then compacting, measured
+/// no faster.)
+void SoilWaterPairs::Piece::scan(const WendlandQuintic2D& kernel, double xi, double yi,
+                                 const double* wx, const double* wy, int begin, int end, int& n) {
+    const std::size_t room = used + static_cast<std::size_t>(end - begin);
+    if (room > water.size()) {
+        const std::size_t grown = 2 * room;
+        water.resize(grown), W.resize(grown), F.resize(grown), rx.resize(grown), ry.resize(grown);
+    }
+    std::size_t k = used;
+    int* wi = water.data();
+    double *Wk = W.data(), *Fk = F.data(), *rxk = rx.data(), *ryk = ry.data();
+    for (int j = begin; j < end; ++j) {
+        // the geometry of every pair loop (masked outside the support)
+        const PairGeometry g = pair_geometry(kernel, xi, yi, wx[j], wy[j], true);
+        wi[k] = j, Wk[k] = g.W, Fk[k] = g.F, rxk[k] = g.rx, ryk[k] = g.ry;
+        k += g.W > 0.0 ? 1 : 0;
+    }
+    n += static_cast<int>(k - used);
+    used = k;
+}
+
+void SoilWaterPairs::build(const WendlandQuintic2D& kernel, const CellGrid& grid,
+                           const double* soil_x, const double* soil_y, long num_soil,
+                           const double* water_x, const double* water_y, long num_water,
+                           const CellTable& water_cells) {
+    pieces_.resize(static_cast<std::size_t>(omp_get_max_threads()));
+    soil_begin.assign(static_cast<std::size_t>(num_soil) + 1, 0);
+#pragma omp parallel
+    {
+        const long nt = omp_get_num_threads(), t = omp_get_thread_num();
+        const Share mine(num_soil, t, nt);
+        Piece& f = pieces_[static_cast<std::size_t>(t)];
+        f.used = 0;
+        f.count.assign(static_cast<std::size_t>(mine.hi - mine.lo), 0);
+        for (long i = mine.lo; i < mine.hi; ++i) {
+            const double xi = soil_x[i], yi = soil_y[i];
+            const RowRanges rr = water_cells.rows_around(grid, xi, yi);
+            int& n = f.count[static_cast<std::size_t>(i - mine.lo)];
+            for (int k = 0; k < kRows; ++k)
+                f.scan(kernel, xi, yi, water_x, water_y, rr.begin[k], rr.end[k], n);
+            if (rr.wrap_shift != 0) // across a periodic edge: the soil one period away
+                for (int k = 0; k < kRows; ++k)
+                    f.scan(kernel, xi + rr.wrap_shift, yi, water_x, water_y, rr.wrap_begin[k],
+                           rr.wrap_end[k], n);
+        }
+#pragma omp barrier
+#pragma omp single
+        {
+            long offset = 0;
+            for (long u = 0; u < nt; ++u) {
+                const Piece& g = pieces_[static_cast<std::size_t>(u)];
+                const std::size_t first = static_cast<std::size_t>(Share(num_soil, u, nt).lo);
+                for (std::size_t q = 0; q < g.count.size(); ++q) {
+                    soil_begin[first + q] = static_cast<int>(offset);
+                    offset += g.count[q];
+                }
+            }
+            soil_begin[static_cast<std::size_t>(num_soil)] = static_cast<int>(offset);
+            const auto np = static_cast<std::size_t>(offset);
+            water.resize(np), soil.resize(np);
+            for (auto* v : {&W, &F, &rx, &ry})
+                v->resize(np);
+        }
+        const auto at = static_cast<std::size_t>(soil_begin[static_cast<std::size_t>(mine.lo)]);
+        copy_into(f.water, f.used, water, at);
+        copy_into(f.W, f.used, W, at), copy_into(f.F, f.used, F, at);
+        copy_into(f.rx, f.used, rx, at), copy_into(f.ry, f.used, ry, at);
+        for (long i = mine.lo; i < mine.hi; ++i)
+            std::fill(soil.begin() + soil_begin[static_cast<std::size_t>(i)],
+                      soil.begin() + soil_begin[static_cast<std::size_t>(i) + 1],
+                      static_cast<int>(i));
+    }
+    build_water_major(num_water);
+}
+
+void SoilWaterPairs::build_water_major(long num_water) {
+    // A stable counting sort of the pairs by water particle, in parallel over the halves
+    // of the list. Each thread counts its half, the counts are summed water by water in
+    // thread order, and each thread then fills from where the earlier halves end: the
+    // serial sort's result on any thread count.
+    const long np = static_cast<long>(water.size());
+    water_begin.assign(static_cast<std::size_t>(num_water) + 1, 0);
+    by_water.resize(water.size());
+    soil_by_water.resize(water.size());
+    W_by_water.resize(water.size());
+    fill_.resize(static_cast<std::size_t>(omp_get_max_threads()));
+#pragma omp parallel
+    {
+        const long nt = omp_get_num_threads(), t = omp_get_thread_num();
+        const Share mine(np, t, nt);
+        std::vector<int>& next = fill_[static_cast<std::size_t>(t)];
+        next.assign(static_cast<std::size_t>(num_water), 0);
+        for (long p = mine.lo; p < mine.hi; ++p)
+            ++next[static_cast<std::size_t>(water[static_cast<std::size_t>(p)])];
+#pragma omp barrier
+#pragma omp single
+        {
+            int offset = 0;
+            contact.clear();
+            for (long a = 0; a < num_water; ++a) {
+                water_begin[static_cast<std::size_t>(a)] = offset;
+                const int before = offset;
+                for (long u = 0; u < nt; ++u) { // counts -> each half's first slot
+                    int& c = fill_[static_cast<std::size_t>(u)][static_cast<std::size_t>(a)];
+                    const int n = c;
+                    c = offset;
+                    offset += n;
+                }
+                if (offset > before) contact.push_back(static_cast<int>(a));
+            }
+            water_begin[static_cast<std::size_t>(num_water)] = offset;
+        }
+        for (long p = mine.lo; p < mine.hi; ++p) {
+            const auto a = static_cast<std::size_t>(water[static_cast<std::size_t>(p)]);
+            by_water[static_cast<std::size_t>(next[a]++)] = static_cast<int>(p);
+        }
+#pragma omp barrier
+        // the copies the stiffness sums read, in water-major order: sequential writes,
+        // scattered reads (cheaper than scattering them with by_water)
+#pragma omp for schedule(static)
+        for (long q = 0; q < np; ++q) {
+            const auto p = static_cast<std::size_t>(by_water[static_cast<std::size_t>(q)]);
+            soil_by_water[q] = soil[p];
+            W_by_water[q] = W[p];
+        }
+    }
+}
+
+} // namespace mixsph

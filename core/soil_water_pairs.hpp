@@ -1,0 +1,60 @@
+#pragma once
+// The soil-water pairs inside the kernel support, listed once per particle positions
+// (docs/coupling.md, "The coupling runs over a pair list"). From the sort to the next
+// drift the positions do not change, and in that time the coupling visits the same
+// pairs eight times: three drag half-steps, two stiffness sums, the volume-fraction
+// rate and the pore-pressure gradient. Listing each pair with its kernel geometry once
+// replaces a neighbour search and a kernel evaluation per pair in each of them, and each
+// pair's drag impulse is computed once for both of its particles, so the exchange is
+// equal and opposite by construction.
+//
+// Order (FORMULATION.md §8): soil-major, soil particles ascending, each one's water in
+// the neighbour loop's row order; the water-major view lists each water particle's pairs
+// in soil order. Both are functions of the sorted state only, so every sum over them is
+// the same on any thread count and after a restart.
+#include "core/cell_grid.hpp"
+#include "core/column.hpp"
+#include "core/kernel.hpp"
+
+#include <vector>
+
+namespace mixsph {
+
+struct SoilWaterPairs {
+    std::vector<int> soil_begin;    ///< soil i's pairs: [soil_begin[i], soil_begin[i + 1])
+    std::vector<int> water;         ///< per pair: its water particle
+    std::vector<int> soil;          ///< per pair: its soil particle
+    RealColumn W;                   ///< per pair: W_ia (> 0)
+    RealColumn F;                   ///< per pair: (dW/dr) / r
+    RealColumn rx, ry;              ///< per pair: x_i - x_a (soil minus water, across an edge
+                                    ///< when periodic)
+    std::vector<int> water_begin;   ///< water a's pairs: by_water[water_begin[a] .. [a + 1])
+    std::vector<int> by_water;      ///< pair indices, water-major
+    std::vector<int> soil_by_water; ///< soil[by_water[q]]: the water-major sums read it directly
+    RealColumn W_by_water;          ///< W[by_water[q]]
+    std::vector<int> contact;       ///< water particles with at least one pair, ascending
+
+    std::size_t size() const { return water.size(); }
+
+    /// Lists every (soil i, water a) with W_ia > 0.
+    void build(const WendlandQuintic2D& kernel, const CellGrid& grid, const double* soil_x,
+               const double* soil_y, long num_soil, const double* water_x, const double* water_y,
+               long num_water, const CellTable& water_cells);
+
+  private:
+    /// One thread's pairs, for a contiguous range of soil particles. The arrays only
+    /// grow (`used` of them hold pairs): no allocation or zero-fill once warm.
+    struct Piece {
+        std::vector<int> water;
+        std::vector<double> W, F, rx, ry;
+        std::size_t used = 0;
+        std::vector<int> count; ///< pairs per soil particle of the range
+        void scan(const WendlandQuintic2D& kernel, double xi, double yi, const double* wx,
+                  const double* wy, int begin, int end, int& n);
+    };
+    std::vector<Piece> pieces_;          ///< one per thread
+    std::vector<std::vector<int>> fill_; ///< per thread: next water-major slot per water
+    void build_water_major(long num_water);
+};
+
+} // namespace mixsph
