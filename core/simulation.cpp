@@ -95,6 +95,11 @@ Simulation::Simulation(const SimulationParams& params, SimulationState state, co
     for (auto* vol : {&wlsc_.vol, &wssc_.vol})
         std::fill(vol->begin(), vol->begin() + static_cast<long>(w.n),
                   params.wall_particle_volume());
+    for (std::size_t k = 0; k < w.n; ++k) { // the fixed part of the walls' float mirrors
+        wlsc_.xf[k] = static_cast<float>(w.x[k]);
+        wlsc_.yf[k] = static_cast<float>(w.y[k]);
+        wlsc_.volf[k] = static_cast<float>(wlsc_.vol[k]);
+    }
     water_drag_.resize(state_.water.n);
     soil_drag_.resize(state_.soil.n);
     const CouplingParams& cp = params.coupling;
@@ -303,26 +308,17 @@ void Simulation::wall_extrapolation() {
         wlsc_.mass[k] = rho * wlsc_.vol[k];
         wlsc_.vx[k] = vx;
         wlsc_.vy[k] = vy;
+        // the viscous pass's float mirror (position and volume are fixed: set once)
+        wlsc_.vxf[k] = static_cast<float>(vx);
+        wlsc_.vyf[k] = static_cast<float>(vy);
     }
 }
 
 namespace {
-/// Single-precision copies of what the viscous pass reads (positions, volume, velocity).
-void mirror_in_float(long n, const double* x, const double* y, const double* vol, const double* vx,
-                     const double* vy, float* xf, float* yf, float* volf, float* vxf, float* vyf) {
-#pragma omp parallel for schedule(static)
-    for (long i = 0; i < n; ++i) {
-        xf[i] = static_cast<float>(x[i]);
-        yf[i] = static_cast<float>(y[i]);
-        volf[i] = static_cast<float>(vol[i]);
-        vxf[i] = static_cast<float>(vx[i]);
-        vyf[i] = static_cast<float>(vy[i]);
-    }
-}
-
-/// `needed(a)`: whether target a's stress is read at all (a wall with no water in its
-/// support is nobody's source); the others get zero, so the scratch stays a pure
-/// function of the state.
+/// The viscous stress of targets 0..n-1 from their velocity gradient over the water and
+/// the walls. `needed(a)`: whether target a's stress is read at all (a wall with no
+/// water in its support is nobody's source); the others get zero, so the scratch stays
+/// a pure function of the state.
 template <class Real, class Needed, class Targets>
 void velocity_gradient_into(const WendlandQuintic2D& kernel, const CellGrid& grid, long n,
                             const double* x, const double* y, const VelocitySourceViewT<Real>& self,
@@ -390,10 +386,8 @@ template <class Real> void Simulation::viscous_stresses_with(bool water_targets)
     if (mu == 0.0) return; // the stresses stay zero
     VelocitySourceViewT<Real> water, walls;
     if constexpr (std::is_same_v<Real, float>) {
-        // the water's mirrors were made with its equation of state
-        mirror_in_float(static_cast<long>(w.n), w.x.data(), w.y.data(), wlsc_.vol.data(),
-                        wlsc_.vx.data(), wlsc_.vy.data(), wlsc_.xf.data(), wlsc_.yf.data(),
-                        wlsc_.volf.data(), wlsc_.vxf.data(), wlsc_.vyf.data());
+        // the water's mirrors were made with its equation of state, the walls' with
+        // their extrapolation
         water = {wsc_.xf.data(), wsc_.yf.data(), wsc_.volf.data(), wsc_.vxf.data(),
                  wsc_.vyf.data()};
         walls = {wlsc_.xf.data(), wlsc_.yf.data(), wlsc_.volf.data(), wlsc_.vxf.data(),
@@ -502,26 +496,30 @@ template <ViscousForm Viscous, bool NextStress, class Real> void Simulation::wat
         wp.dphi[a] = 0.0; // volume_fraction_rate() sets it when there is soil
     }
     if constexpr (NextStress) {
-        // only now: every target above read the sources' stress of the previous pass
-#pragma omp parallel for schedule(static)
-        for (long a = 0; a < n; ++a) {
-            wp.txx[a] = wsc_.txx_next[a];
-            wp.txy[a] = wsc_.txy_next[a];
-            wp.tyy[a] = wsc_.tyy_next[a];
-        }
+        // only now: every target above read the sources' stress of the previous pass.
+        // A swap of the buffers, not a copy (same size and zero padding; the registry
+        // holds the columns, not their data); the next pass rewrites all of txx_next.
+        wp.txx.swap(wsc_.txx_next);
+        wp.txy.swap(wsc_.txy_next);
+        wp.tyy.swap(wsc_.tyy_next);
         viscous_stress_valid_ = true;
     }
 }
 
 namespace {
-/// Non-finite values in a column: a count the compiler vectorises (|x| <= max is false
+/// Non-finite values in a phase's columns: a count the compiler vectorises (|x| <= max is false
 /// for NaN and infinity), the same on any thread count.
-std::size_t count_non_finite(const RealColumn& c, long n) {
+std::size_t count_non_finite(const std::vector<const RealColumn*>& columns, long n) {
     std::size_t bad = 0;
-    const double* x = c.data();
-#pragma omp parallel for schedule(static) reduction(+ : bad)
-    for (long i = 0; i < n; ++i)
-        bad += std::fabs(x[i]) <= std::numeric_limits<double>::max() ? 0 : 1;
+    // one parallel region for all of a phase's columns: a region per column cost more
+    // on 2 threads than the counting (about 20 a step)
+#pragma omp parallel reduction(+ : bad)
+    for (const RealColumn* c : columns) {
+        const double* x = c->data();
+#pragma omp for schedule(static) nowait
+        for (long i = 0; i < n; ++i)
+            bad += std::fabs(x[i]) <= std::numeric_limits<double>::max() ? 0 : 1;
+    }
     return bad;
 }
 } // namespace
@@ -534,12 +532,11 @@ StepHealth Simulation::health() const {
     for (const auto& ph : const_cast<SimulationState&>(state_).phases()) {
         if (ph.name == "walls") continue; // fixed geometry
         const long n = static_cast<long>(ph.count);
-        std::size_t bad_count = 0;
+        std::vector<const RealColumn*> columns;
         for (const auto& f : ph.registry.real)
             if (f.role == FieldRole::State)
-                for (const auto* c : f.columns)
-                    bad_count += count_non_finite(*c, n);
-        if (bad_count == 0) continue;
+                columns.insert(columns.end(), f.columns.begin(), f.columns.end());
+        if (count_non_finite(columns, n) == 0) continue;
         // a particle counts once however many of its values are bad
         std::size_t particles = 0;
         for (long i = 0; i < n; ++i) {
