@@ -22,25 +22,24 @@ void copy_into(const std::vector<T>& from, std::size_t n, U& to, std::size_t at)
 }
 } // namespace
 
-/// Appends the water of one row range inside the support, without a branch per
-/// candidate: each is written, and the count moves on only if it is a pair. (Computing
-/// the geometry of kLanes candidates at a time, vectorised, then compacting, measured
-/// no faster.)
-void SoilWaterPairs::Piece::scan(const WendlandQuintic2D& kernel, double xi, double yi,
-                                 const double* wx, const double* wy, int begin, int end, int& n) {
+/// Appends the water of one row range inside the support (r^2 < (2h)^2), without a
+/// branch per candidate: each is written, and the count moves on only if it is a pair.
+/// Only the separation here; the kernel values follow for the whole list in one
+/// vectorised loop (a scan that also evaluated them cost 1.6 times as much).
+void SoilWaterPairs::Piece::scan(double support2, double xi, double yi, const double* wx,
+                                 const double* wy, int begin, int end, int& n) {
     const std::size_t room = used + static_cast<std::size_t>(end - begin);
     if (room > water.size()) {
         const std::size_t grown = 2 * room;
-        water.resize(grown), W.resize(grown), F.resize(grown), rx.resize(grown), ry.resize(grown);
+        water.resize(grown), rx.resize(grown), ry.resize(grown);
     }
     std::size_t k = used;
     int* wi = water.data();
-    double *Wk = W.data(), *Fk = F.data(), *rxk = rx.data(), *ryk = ry.data();
+    double *rxk = rx.data(), *ryk = ry.data();
     for (int j = begin; j < end; ++j) {
-        // the geometry of every pair loop (masked outside the support)
-        const PairGeometry g = pair_geometry(kernel, xi, yi, wx[j], wy[j], true);
-        wi[k] = j, Wk[k] = g.W, Fk[k] = g.F, rxk[k] = g.rx, ryk[k] = g.ry;
-        k += g.W > 0.0 ? 1 : 0;
+        const double dx = xi - wx[j], dy = yi - wy[j];
+        wi[k] = j, rxk[k] = dx, ryk[k] = dy;
+        k += dx * dx + dy * dy < support2 ? 1 : 0;
     }
     n += static_cast<int>(k - used);
     used = k;
@@ -64,11 +63,11 @@ void SoilWaterPairs::build(const WendlandQuintic2D& kernel, const CellGrid& grid
             const RowRanges rr = water_cells.rows_around(grid, xi, yi);
             int& n = f.count[static_cast<std::size_t>(i - mine.lo)];
             for (int k = 0; k < kRows; ++k)
-                f.scan(kernel, xi, yi, water_x, water_y, rr.begin[k], rr.end[k], n);
+                f.scan(kernel.support2, xi, yi, water_x, water_y, rr.begin[k], rr.end[k], n);
             if (rr.wrap_shift != 0) // across a periodic edge: the soil one period away
                 for (int k = 0; k < kRows; ++k)
-                    f.scan(kernel, xi + rr.wrap_shift, yi, water_x, water_y, rr.wrap_begin[k],
-                           rr.wrap_end[k], n);
+                    f.scan(kernel.support2, xi + rr.wrap_shift, yi, water_x, water_y,
+                           rr.wrap_begin[k], rr.wrap_end[k], n);
         }
 #pragma omp barrier
 #pragma omp single
@@ -90,12 +89,21 @@ void SoilWaterPairs::build(const WendlandQuintic2D& kernel, const CellGrid& grid
         }
         const auto at = static_cast<std::size_t>(soil_begin[static_cast<std::size_t>(mine.lo)]);
         copy_into(f.water, f.used, water, at);
-        copy_into(f.W, f.used, W, at), copy_into(f.F, f.used, F, at);
         copy_into(f.rx, f.used, rx, at), copy_into(f.ry, f.used, ry, at);
         for (long i = mine.lo; i < mine.hi; ++i)
             std::fill(soil.begin() + soil_begin[static_cast<std::size_t>(i)],
                       soil.begin() + soil_begin[static_cast<std::size_t>(i) + 1],
                       static_cast<int>(i));
+        // the kernel values of the pairs just copied (each thread its own piece)
+        const auto to = static_cast<long>(at + f.used);
+        const double *px = rx.data(), *py = ry.data();
+        double *pW = W.data(), *pF = F.data();
+#pragma omp simd
+        for (long p = static_cast<long>(at); p < to; ++p) {
+            const PairGeometry g = pair_geometry(kernel, px[p], py[p], 0.0, 0.0, true);
+            pW[p] = g.W;
+            pF[p] = g.F;
+        }
     }
     build_water_major(num_water);
 }

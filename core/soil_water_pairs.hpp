@@ -36,7 +36,7 @@ struct SoilWaterPairs {
 
     std::size_t size() const { return water.size(); }
 
-    /// Lists every (soil i, water a) with W_ia > 0.
+    /// Lists every (soil i, water a) with |x_i - x_a|^2 < (2h)^2.
     void build(const WendlandQuintic2D& kernel, const CellGrid& grid, const double* soil_x,
                const double* soil_y, long num_soil, const double* water_x, const double* water_y,
                long num_water, const CellTable& water_cells);
@@ -46,11 +46,11 @@ struct SoilWaterPairs {
     /// grow (`used` of them hold pairs): no allocation or zero-fill once warm.
     struct Piece {
         std::vector<int> water;
-        std::vector<double> W, F, rx, ry;
+        std::vector<double> rx, ry;
         std::size_t used = 0;
         std::vector<int> count; ///< pairs per soil particle of the range
-        void scan(const WendlandQuintic2D& kernel, double xi, double yi, const double* wx,
-                  const double* wy, int begin, int end, int& n);
+        void scan(double support2, double xi, double yi, const double* wx, const double* wy,
+                  int begin, int end, int& n);
     };
     std::vector<Piece> pieces_;          ///< one per thread
     std::vector<std::vector<int>> fill_; ///< per thread: next water-major slot per water

@@ -153,7 +153,8 @@ Cloud sorted_cloud(const CellGrid& grid, std::size_t n, double length, double he
 TEST(Drag, PairListHoldsExactlyThePairsInsideTheSupport) {
     // The drag's pair list (core/soil_water_pairs.hpp) against a brute-force search, bounded
     // and periodic (minimum image), built on 1 and 2 threads: every soil-water pair with
-    // W > 0 once, with its W, in both views, and the same list on any thread count.
+    // inside the support once, with its W, in both views, and the same list on any
+    // thread count.
     const WendlandQuintic2D kernel(0.002);
     for (const bool periodic : {false, true}) {
         const double length = 0.03, height = 0.02;
@@ -182,8 +183,10 @@ TEST(Drag, PairListHoldsExactlyThePairsInsideTheSupport) {
             for (long a = 0; a < nw; ++a) {
                 double rx = s.x[i] - w.x[a];
                 if (periodic) rx -= length * std::round(rx / length);
-                const double W = kernel.value(std::hypot(rx, s.y[i] - w.y[a]));
-                if (W > 0) expected[{static_cast<int>(i), static_cast<int>(a)}] = W;
+                const double ry = s.y[i] - w.y[a];
+                if (rx * rx + ry * ry < kernel.support2)
+                    expected[{static_cast<int>(i), static_cast<int>(a)}] =
+                        kernel.value(std::hypot(rx, ry));
             }
         ASSERT_GT(expected.size(), 1000u);
         ASSERT_EQ(one.size(), expected.size()) << "periodic " << periodic;
@@ -194,6 +197,14 @@ TEST(Drag, PairListHoldsExactlyThePairsInsideTheSupport) {
                 ASSERT_NE(it, expected.end()) << "periodic " << periodic << ", pair " << p;
                 // the loops' W (t^3 t) against value()'s (t^2 t^2): round-off apart
                 EXPECT_NEAR(one.W[p], it->second, 1e-12 * kernel.alpha_d);
+                // the separation soil minus water, across the edge when periodic, and F
+                double rx = s.x[i] - w.x[one.water[p]];
+                if (periodic) rx -= length * std::round(rx / length);
+                const double ry = s.y[i] - w.y[one.water[p]];
+                EXPECT_NEAR(one.rx[p], rx, 1e-15);
+                EXPECT_NEAR(one.ry[p], ry, 1e-15);
+                EXPECT_NEAR(one.F[p], kernel.gradient_over_r(std::hypot(rx, ry)),
+                            1e-12 * std::abs(kernel.gradient_over_r(0.0)));
             }
         // the water-major view: every pair once, grouped by water, soil ascending
         std::vector<int> seen(one.size(), 0);
