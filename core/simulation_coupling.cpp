@@ -190,8 +190,8 @@ void Simulation::drag_stiffness(double tau) {
     auto& ds = soil_drag_;
     const int *contact = dp.contact.data(), *pair_water = dp.water.data();
     const int *pair_soil = dp.soil.data(), *soil_begin = dp.soil_begin.data();
-    const int *water_begin = dp.water_begin.data(), *soil_by_water = dp.soil_by_water.data();
-    const double *W = dp.W.data(), *W_by_water = dp.W_by_water.data();
+    const int *water_begin = dp.water_begin.data(), *by_water = dp.by_water.data();
+    const double* W = dp.W.data();
     const double *w_weight = dw.weight.data(), *w_lambda = dw.lambda.data();
     const double *w_decay = dw.decay.data(), *s_weight = ds.weight.data();
     const double *s_lambda = ds.lambda.data(), *s_decay = ds.decay.data();
@@ -215,8 +215,10 @@ void Simulation::drag_stiffness(double tau) {
             dw.weight[a] = drag_coefficient(phi, rho_f, gravity_, conductivity_(phi)) *
                            (wp.mass[a] / wp.rho[a]) * dw.share[a];
             double sum = 0;
-            for (int q = water_begin[a]; q < water_begin[a + 1]; ++q)
-                sum += ds.weight[soil_by_water[q]] * W_by_water[q];
+            for (int q = water_begin[a]; q < water_begin[a + 1]; ++q) {
+                const int p = by_water[q];
+                sum += ds.weight[pair_soil[p]] * W[p];
+            }
             dw.lambda[a] = dw.weight[a] * sum / wp.mass[a];
             dw.decay[a] = std::exp(-dw.lambda[a] * tau);
         }

@@ -30,7 +30,7 @@ void SoilWaterPairs::Piece::scan(double support2, double xi, double yi, const do
                                  const double* wy, int begin, int end, int& n) {
     const std::size_t room = used + static_cast<std::size_t>(end - begin);
     if (room > water.size()) {
-        const std::size_t grown = 2 * room;
+        const std::size_t grown = room + room / 4; // warm after a few steps; memory matters at 1M
         water.resize(grown), rx.resize(grown), ry.resize(grown);
     }
     std::size_t k = used;
@@ -116,8 +116,6 @@ void SoilWaterPairs::build_water_major(long num_water) {
     const long np = static_cast<long>(water.size());
     water_begin.assign(static_cast<std::size_t>(num_water) + 1, 0);
     by_water.resize(water.size());
-    soil_by_water.resize(water.size());
-    W_by_water.resize(water.size());
     fill_.resize(static_cast<std::size_t>(omp_get_max_threads()));
 #pragma omp parallel
     {
@@ -148,15 +146,6 @@ void SoilWaterPairs::build_water_major(long num_water) {
         for (long p = mine.lo; p < mine.hi; ++p) {
             const auto a = static_cast<std::size_t>(water[static_cast<std::size_t>(p)]);
             by_water[static_cast<std::size_t>(next[a]++)] = static_cast<int>(p);
-        }
-#pragma omp barrier
-        // the copies the stiffness sums read, in water-major order: sequential writes,
-        // scattered reads (cheaper than scattering them with by_water)
-#pragma omp for schedule(static)
-        for (long q = 0; q < np; ++q) {
-            const auto p = static_cast<std::size_t>(by_water[static_cast<std::size_t>(q)]);
-            soil_by_water[q] = soil[p];
-            W_by_water[q] = W[p];
         }
     }
 }

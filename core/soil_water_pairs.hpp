@@ -21,18 +21,16 @@
 namespace mixsph {
 
 struct SoilWaterPairs {
-    std::vector<int> soil_begin;    ///< soil i's pairs: [soil_begin[i], soil_begin[i + 1])
-    std::vector<int> water;         ///< per pair: its water particle
-    std::vector<int> soil;          ///< per pair: its soil particle
-    RealColumn W;                   ///< per pair: W_ia (> 0)
-    RealColumn F;                   ///< per pair: (dW/dr) / r
-    RealColumn rx, ry;              ///< per pair: x_i - x_a (soil minus water, across an edge
-                                    ///< when periodic)
-    std::vector<int> water_begin;   ///< water a's pairs: by_water[water_begin[a] .. [a + 1])
-    std::vector<int> by_water;      ///< pair indices, water-major
-    std::vector<int> soil_by_water; ///< soil[by_water[q]]: the water-major sums read it directly
-    RealColumn W_by_water;          ///< W[by_water[q]]
-    std::vector<int> contact;       ///< water particles with at least one pair, ascending
+    std::vector<int> soil_begin;  ///< soil i's pairs: [soil_begin[i], soil_begin[i + 1])
+    std::vector<int> water;       ///< per pair: its water particle
+    std::vector<int> soil;        ///< per pair: its soil particle
+    RealColumn W;                 ///< per pair: W_ia (> 0)
+    RealColumn F;                 ///< per pair: (dW/dr) / r
+    RealColumn rx, ry;            ///< per pair: x_i - x_a (soil minus water, across an edge
+                                  ///< when periodic)
+    std::vector<int> water_begin; ///< water a's pairs: by_water[water_begin[a] .. [a + 1])
+    std::vector<int> by_water;    ///< pair indices, water-major
+    std::vector<int> contact;     ///< water particles with at least one pair, ascending
 
     std::size_t size() const { return water.size(); }
 
