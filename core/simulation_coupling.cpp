@@ -181,17 +181,17 @@ void Simulation::drag_stiffness(double tau) {
     if (!soil_water_pairs_current_) soil_water_pair_list();
     auto& wp = state_.water;
     auto& s = state_.soil;
-    const SoilWaterPairs& dp = soil_water_pairs_;
+    const SoilWaterPairs& sw = soil_water_pairs_;
     const double rho_f = params_.water.density;
     const long nw = static_cast<long>(wp.n), ns = static_cast<long>(s.n);
-    const long nc = static_cast<long>(dp.contact.size());
-    const long np = static_cast<long>(dp.size());
+    const long nc = static_cast<long>(sw.contact.size());
+    const long np = static_cast<long>(sw.size());
     auto& dw = water_drag_;
     auto& ds = soil_drag_;
-    const int *contact = dp.contact.data(), *pair_water = dp.water.data();
-    const int *pair_soil = dp.soil.data(), *soil_begin = dp.soil_begin.data();
-    const int *water_begin = dp.water_begin.data(), *by_water = dp.by_water.data();
-    const double* W = dp.W.data();
+    const int *contact = sw.contact.data(), *pair_water = sw.water.data();
+    const int *pair_soil = sw.soil.data(), *soil_begin = sw.soil_begin.data();
+    const int *water_begin = sw.water_begin.data(), *by_water = sw.by_water.data();
+    const double* W = sw.W.data();
     const double *w_weight = dw.weight.data(), *w_lambda = dw.lambda.data();
     const double *w_decay = dw.decay.data(), *s_weight = ds.weight.data();
     const double *s_lambda = ds.lambda.data(), *s_decay = ds.decay.data();
@@ -262,19 +262,19 @@ void Simulation::drag_step(double tau, DragPlacement placement) {
     // by a that already happened (the closing kick, or the prediction's) is taken back
     // out of it
     const double shift = placement == DragPlacement::BeforeKick ? 0.0 : tau;
-    const SoilWaterPairs& dp = soil_water_pairs_;
-    const int *contact = dp.contact.data(), *pair_water = dp.water.data();
-    const int *soil_begin = dp.soil_begin.data(), *water_begin = dp.water_begin.data();
-    const int* by_water = dp.by_water.data();
+    const SoilWaterPairs& sw = soil_water_pairs_;
+    const int *contact = sw.contact.data(), *pair_water = sw.water.data();
+    const int *soil_begin = sw.soil_begin.data(), *water_begin = sw.water_begin.data();
+    const int* by_water = sw.by_water.data();
     const double *relax = pair_scratch_.relax.data(), *lead = pair_scratch_.lead.data();
     double *jx = pair_scratch_.jx.data(), *jy = pair_scratch_.jy.data();
-    const long ns = static_cast<long>(s.n), nc = static_cast<long>(dp.contact.size());
+    const long ns = static_cast<long>(s.n), nc = static_cast<long>(sw.contact.size());
 #pragma omp parallel
     {
         // Each pair's impulse J = f(lambda) K ((v_a + c a_a) - (v_i + c a_i)) once, from
         // the old velocities: the water particle receives -J, the soil particle +J. A soil
-        // particle's change needs only its own pairs, so it is applied at once (no water
-        // velocity is read after this loop).
+        // particle's change needs its own velocity and the water's, which this loop does
+        // not change, so it is applied at once; the water's sums then read only the J.
 #pragma omp for schedule(static)
         for (long i = 0; i < ns; ++i) {
             const double vxi = svx[i], vyi = svy[i], axi = sax[i], ayi = say[i];
