@@ -1,6 +1,9 @@
 // The coupling passes of Simulation (FORMULATION.md §5, docs/coupling.md): the water
 // volume fraction (P-19, P-20), the pore-pressure gradient on the soil, and the implicit
-// inter-phase drag (P-17). Gather loops only, like every other pass (§8).
+// inter-phase drag (P-17). The soil-water sums run over the pair list
+// (core/soil_water_pairs.hpp): each particle's sum is taken whole, in the list's fixed
+// order, by one thread; a pair term is written once and read by both sides, never
+// scatter-added (§8).
 #include "core/coupling_terms.hpp"
 #include "core/simulation.hpp"
 
@@ -10,9 +13,9 @@
 namespace mixsph {
 
 namespace {
-// Loops over the soil and over the drag's contact list are static (even work, and the
-// lines stay with the core that wrote them); loops over all the water, whose work
-// gathers where the soil is, are dynamic.
+// Loops over the soil, the pairs and the water in contact with soil are static (even
+// work, and the lines stay with the core that wrote them); the loop over all the water
+// for P-19, whose work gathers where the soil is, is dynamic.
 constexpr int kChunk = 256;
 
 } // namespace
