@@ -27,6 +27,20 @@ struct KernelSumEval {
 /// Pore pressure at a soil particle from the water (and wall) particles around it:
 /// 0 sum V W, 1 sum V p W (Shepard p*), 2,3 sum V p grad W, 4,5 sum V grad W, so that
 /// the difference form sum V (p_b - p*) grad W = (2,3) - p* (4,5) needs one pass.
+/// One source's terms of those six sums, given its volume, pressure and the pair's
+/// W, F and r_ib = x_i - x_b: for the wall gather below and the water's pair list alike.
+template <class Acc>
+inline void add_pore_pressure_terms(double vol, double p, double W, double F, double rx, double ry,
+                                    Acc&& add) {
+    const double vW = vol * W, vF = vol * F;
+    add(0, vW);
+    add(1, vW * p);
+    add(2, vF * p * rx);
+    add(3, vF * p * ry);
+    add(4, vF * rx);
+    add(5, vF * ry);
+}
+
 struct PorePressureEval {
     WendlandQuintic2D kernel;
     const double *x, *y, *vol, *p;
@@ -36,13 +50,8 @@ struct PorePressureEval {
 
     inline void pair(int j, bool valid, double (&acc)[kSums][kLanes], int l) const {
         const PairGeometry g = pair_geometry(kernel, xi, yi, x[j], y[j], valid);
-        const double vW = vol[j] * g.W, vF = vol[j] * g.F;
-        acc[0][l] += vW;
-        acc[1][l] += vW * p[j];
-        acc[2][l] += vF * p[j] * g.rx;
-        acc[3][l] += vF * p[j] * g.ry;
-        acc[4][l] += vF * g.rx;
-        acc[5][l] += vF * g.ry;
+        add_pore_pressure_terms(vol[j], p[j], g.W, g.F, g.rx, g.ry,
+                                [&](int k, double v) { acc[k][l] += v; });
     }
 };
 

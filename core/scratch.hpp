@@ -27,12 +27,12 @@ struct WaterScratch {
 
 /// What the implicit drag step needs of a particle (FORMULATION.md §5, docs/coupling.md):
 /// its pair weight (C_a V_a for water, V_i for soil, so that a pair's K_ai = C_a V_a V_i
-/// W_ai is the same product from both sides), its drag stiffness Lambda = sum K / m, and
-/// the velocity change it receives.
+/// W_ai is the same product from both sides), its drag stiffness Lambda = sum K / m and
+/// its decay, and the walls' factor of its weight (set with the pair list, per drift).
 struct DragScratch {
     RealColumn weight, lambda;
     RealColumn decay; ///< exp(-Lambda tau)
-    RealColumn share; ///< 1 / sqrt(1 - the walls' share of the support): the weight's wall factor
+    RealColumn share; ///< 1 / sqrt(1 - the walls' share of the support)
     void resize(std::size_t n);
 };
 

@@ -62,10 +62,11 @@ class Simulation {
     StepHealth sort_particles();
     void evaluate_rates();
     void water_equation_of_state();
+    /// Tait7: the branch-free gamma = 7 EOS; Mirrors: also the float mirrors.
+    template <class Tait7, class Mirrors> void water_equation_of_state_with(Tait7, Mirrors);
     void wall_extrapolation();
     /// The viscous stress from this step's velocities by a pass of its own: of the walls
     /// and, unless the rates pass is to compute it (lagged), of the water.
-    template <class Tait7, class Mirrors> void water_equation_of_state_with(Tait7, Mirrors);
     void viscous_stresses(bool water_targets);
     template <class Real> void viscous_stresses_with(bool water_targets);
     bool lagged_viscous_stress() const;

@@ -120,13 +120,8 @@ void Simulation::pore_pressure_gradient() {
         double a[PorePressureEval::kSums] = {}; // the sums of PorePressureEval, over the water
         for (int q = soil_begin[i]; q < soil_begin[i + 1]; ++q) {
             const long j = pair_water[q];
-            const double vW = vol[j] * W[q], vF = vol[j] * F[q];
-            a[0] += vW;
-            a[1] += vW * p[j];
-            a[2] += vF * p[j] * rx[q];
-            a[3] += vF * p[j] * ry[q];
-            a[4] += vF * rx[q];
-            a[5] += vF * ry[q];
+            add_pore_pressure_terms(vol[j], p[j], W[q], F[q], rx[q], ry[q],
+                                    [&](int k, double v) { a[k] += v; });
         }
         const auto b = gather(wall_cells_.rows_around(grid_, x, y),
                               PorePressureEval{kernel_, w.x.data(), w.y.data(), wlsc_.vol.data(),
