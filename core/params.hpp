@@ -7,6 +7,9 @@ namespace mixsph {
 
 enum class CaseKind { DamBreak, HydrostaticTank, ColumnCollapse, SoilLayer };
 enum class WallSlip { NoSlip, FreeSlip };
+/// The soil stress regularisation's interpolation (core/stress_smoothing.hpp): Shepard
+/// (zeroth order) or Linear (moving least squares, exact for a linear field).
+enum class SmoothingForm { Shepard, Linear };
 
 /// How the laminar viscous term of P-18 is discretised (docs/water.md):
 /// VelocityGradient: tau = mu (grad v + grad v^T - 2/3 div v I) from the SPH velocity
@@ -92,8 +95,8 @@ struct SoilParams {
     bool critical_state = false;
     double critical_state_k3 = 4.09;
     double critical_state_phi_eq = 0.60;
-    int stress_smoothing_every =
-        20; ///< Shepard regularisation of the stress every N steps; 0 = off
+    int stress_smoothing_every = 20; ///< stress regularisation every N steps; 0 = off
+    SmoothingForm stress_smoothing_form = SmoothingForm::Linear;
     /// zeta of the hourglass control (mu_hg = zeta rho~_s phi_s0 c_s h); 0 = off
     double hourglass_viscosity = 0;
     WallSlip floor = WallSlip::NoSlip; ///< rough bed

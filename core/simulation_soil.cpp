@@ -2,6 +2,7 @@
 // gradient, constitutive update, rates, and the soil's part of the kick-drift-kick.
 #include "core/coupling_terms.hpp"
 #include "core/simulation.hpp"
+#include "core/stress_smoothing.hpp"
 #include "core/velocity_gradient.hpp"
 
 #include <cmath>
@@ -244,6 +245,7 @@ template <bool Hourglass> void Simulation::soil_rates_with() {
 
 void Simulation::soil_smooth_stress() {
     auto& s = state_.soil;
+    const SmoothingForm form = params_.soil.stress_smoothing_form;
     const auto& w = state_.walls;
     const auto& pl = state_.platen;
     const bool with_platen = has_platen();
@@ -255,13 +257,13 @@ void Simulation::soil_smooth_stress() {
                               StressSmoothingEval{kernel_, s.x.data(), s.y.data(), ssc_.vol.data(),
                                                   s.sxx.data(), s.syy.data(), s.sxy.data(),
                                                   s.szz.data(), x, y});
-        // walls carry the geostatically extrapolated stress, so a linear field stays exact
+        // walls carry the geostatically extrapolated stress, so the floor is no edge
         const auto b = gather(wall_cells_.rows_around(grid_, x, y),
                               StressSmoothingEval{kernel_, w.x.data(), w.y.data(), wssc_.vol.data(),
                                                   wssc_.sxx.data(), wssc_.syy.data(),
                                                   wssc_.sxy.data(), wssc_.szz.data(), x, y});
-        double sums[5];
-        for (int k = 0; k < 5; ++k)
+        double sums[StressSmoothingEval::kSums];
+        for (int k = 0; k < StressSmoothingEval::kSums; ++k)
             sums[k] = a.total(k) + b.total(k);
         if (with_platen) { // the platen's prescribed stress, as the walls' extrapolated one
             const auto c =
@@ -269,11 +271,10 @@ void Simulation::soil_smooth_stress() {
                        StressSmoothingEval{kernel_, pl.x.data(), pl.y.data(), psc_.vol.data(),
                                            psc_.sxx.data(), psc_.syy.data(), psc_.sxy.data(),
                                            psc_.szz.data(), x, y});
-            for (int k = 0; k < 5; ++k)
+            for (int k = 0; k < StressSmoothingEval::kSums; ++k)
                 sums[k] += c.total(k);
         }
-        const double sum = sums[0];
-        Stress t{sums[1] / sum, sums[2] / sum, sums[3] / sum, sums[4] / sum};
+        Stress t = smoothed_stress(sums, form);
         return_map(soil_model_, t);
         ssc_.smooth[0][i] = t.xx;
         ssc_.smooth[1][i] = t.yy;

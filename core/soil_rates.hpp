@@ -89,24 +89,4 @@ struct WallSoilExtrapolationEval {
     }
 };
 
-/// Shepard average of the stress (regularisation against the 2dx zero-energy mode):
-/// 0 sum V W, 1-4 sum V W sigma (xx, yy, xy, zz).
-struct StressSmoothingEval {
-    WendlandQuintic2D kernel;
-    const double *x, *y, *vol, *sxx, *syy, *sxy, *szz;
-    double xa, ya;
-    static constexpr int kSums = 5;
-    double& target_x() { return xa; }
-
-    inline void pair(int j, bool valid, double (&acc)[kSums][kLanes], int l) const {
-        const PairGeometry g = pair_geometry(kernel, xa, ya, x[j], y[j], valid);
-        const double w = vol[j] * g.W;
-        acc[0][l] += w;
-        acc[1][l] += w * sxx[j];
-        acc[2][l] += w * syy[j];
-        acc[3][l] += w * sxy[j];
-        acc[4][l] += w * szz[j];
-    }
-};
-
 } // namespace mixsph

@@ -48,6 +48,8 @@ CaseConfig to_case_config(const Config& c) {
     sp.delta = c.real("soil.delta");
     sp.k0 = c.real("soil.k0");
     sp.stress_smoothing_every = static_cast<int>(c.integer("soil.stress_smoothing_every"));
+    sp.stress_smoothing_form = c.text("soil.stress_smoothing") == "shepard" ? SmoothingForm::Shepard
+                                                                            : SmoothingForm::Linear;
     sp.surcharge = c.real("soil.surcharge");
     sp.surcharge_ramp = c.real("soil.surcharge_ramp");
     sp.surcharge_rows = static_cast<int>(c.integer("soil.surcharge_rows"));

@@ -153,12 +153,17 @@ std::vector<KeySpec> build_schema() {
     {
         KeySpec k =
             non_negative("soil.stress_smoothing_every", "20", "1",
-                         "Steps between Shepard regularisations of the soil stress (against the "
-                         "2dx zero-energy stress mode); 0 = off. See docs/soil.md.");
+                         "Steps between regularisations of the soil stress (against the 2dx "
+                         "zero-energy stress mode); 0 = off. See docs/soil.md.");
         k.type = ValueType::Integer;
         k.max = 1e9;
         s.push_back(k);
     }
+    s.push_back(choice("soil.stress_smoothing", "linear", {"linear", "shepard"},
+                       "Interpolation of the stress regularisation: linear (moving least "
+                       "squares, exact for the geostatic field up to a free surface) or "
+                       "shepard (biased there: a layer at rest ratchets its lateral stress; "
+                       "docs/soil.md)."));
     s.push_back(non_negative("soil.surcharge", "0", "Pa",
                              "Load q on the top of the soil from t = 0 (see soil.surcharge_ramp): "
                              "a consolidation test's loading, carried as soil.surcharge_mode "

@@ -4,6 +4,10 @@
 // checked on horizontal rows at depths of at least one kernel support (2h): nearer the
 // free surface the SPH stress divergence is truncated by the missing neighbours and the
 // row carries a few % more. Measured: -1.1% to +0.9%, largest move 0.002 dx.
+// The lateral stress keeps its K0 ratio too: sigma_xx / sigma_yy within 2% of K0 in
+// every row (measured 0.7%: the elastic settling toward the discrete equilibrium
+// changes the two normal stresses in a ratio nu / (1 - nu) = 0.43 not K0 = 0.58). The
+// Shepard regularisation took it from 0.58 to 1.73 in these 0.5 s (docs/soil.md).
 #include "../test_support.hpp"
 
 #include <gtest/gtest.h>
@@ -27,6 +31,7 @@ TEST(SoilLayer, DryLayerStaysGeostatic) {
     const double dx = cc.sim.resolution.dx, H = cc.sim.column.height, L = cc.sim.tank.length;
     const double rho_s = cc.sim.soil.density, g = cc.sim.numerics.gravity;
     std::map<long, std::pair<double, double>> rows; // row -> (sum of ratios, count)
+    std::map<long, double> lateral;                 // row -> sum of sigma_xx / sigma_yy
     double worst_move = 0;
     for (std::size_t i = 0; i < s.n; ++i) {
         const auto [xa, ya] = x0.at(s.id[i]);
@@ -36,11 +41,14 @@ TEST(SoilLayer, DryLayerStaysGeostatic) {
         const long row = std::lround(d / dx - 0.5);
         rows[row].first += phi * s.syy[i] / (-phi * rho_s * g * d);
         rows[row].second += 1;
+        lateral[row] += s.sxx[i] / s.syy[i];
     }
     EXPECT_LT(worst_move, 0.1 * dx);
     ASSERT_GE(rows.size(), 10u);
     for (const auto& [row, acc] : rows) {
         const double ratio = acc.first / acc.second;
         EXPECT_NEAR(ratio, 1.0, 0.03) << "row " << row << " (depth " << (row + 0.5) * dx << " m)";
+        const double k0 = cc.sim.soil.lateral_coefficient();
+        EXPECT_NEAR(lateral.at(row) / acc.second / k0, 1.0, 0.02) << "K0, row " << row;
     }
 }
