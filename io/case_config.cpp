@@ -242,11 +242,17 @@ ConfigDrift config_drift(const Config& stored, const Config& now) {
     ConfigDrift d;
     for (const auto& k : config_schema()) {
         const auto a = stored.values.find(k.key), b = now.values.find(k.key);
-        const std::string was = a == stored.values.end() ? "(absent)" : a->second.text;
+        std::string was = a == stored.values.end() ? "(absent)" : a->second.text, note;
+        // a key the stored config predates: the run had the old behaviour
+        if (a != stored.values.end() && a->second.is_default && !k.legacy_value.empty()) {
+            was = k.legacy_value;
+            note = " (the run directory predates this key; --set " + k.key + "=" + was +
+                   " continues it as it was)";
+        }
         const std::string is = b == now.values.end() ? "(absent)" : b->second.text;
         if (was == is) continue;
         (k.changeable_on_restart ? d.allowed : d.refused)
-            .push_back(k.key + ": was " + was + ", now " + is);
+            .push_back(k.key + ": was " + was + ", now " + is + note);
     }
     return d;
 }

@@ -159,11 +159,16 @@ std::vector<KeySpec> build_schema() {
         k.max = 1e9;
         s.push_back(k);
     }
-    s.push_back(choice("soil.stress_smoothing", "linear", {"linear", "shepard"},
-                       "Interpolation of the stress regularisation: linear (moving least "
-                       "squares, exact for the geostatic field up to a free surface) or "
-                       "shepard (biased there: a layer at rest ratchets its lateral stress; "
-                       "docs/soil.md)."));
+    {
+        KeySpec k = choice("soil.stress_smoothing", "linear", {"linear", "shepard"},
+                           "Interpolation of the stress regularisation: linear (moving least "
+                           "squares, exact for the geostatic field up to a free surface) or "
+                           "shepard (biased there: a layer at rest ratchets its lateral "
+                           "stress; docs/soil.md). Runs made before this key existed used "
+                           "shepard.");
+        k.legacy_value = "shepard";
+        s.push_back(k);
+    }
     s.push_back(non_negative("soil.surcharge", "0", "Pa",
                              "Load q on the top of the soil from t = 0 (see soil.surcharge_ramp): "
                              "a consolidation test's loading, carried as soil.surcharge_mode "

@@ -19,6 +19,10 @@ struct KeySpec {
     std::string units;
     std::string doc;
     bool changeable_on_restart = false;
+    /// For a key added after runs were made without it: the value that reproduces what
+    /// mixsph did before. A run directory whose config.yaml lacks the key was run with
+    /// this, so a resume compares against it, not against the new default.
+    std::string legacy_value;
 };
 
 const std::vector<KeySpec>& config_schema();

@@ -208,3 +208,25 @@ TEST(Config, SinglePrecisionIsRefusedWhereAFloatCannotResolveTheTank) {
     EXPECT_TRUE(has(at("80", "single"), "water.pair_precision", "use double"));
     EXPECT_FALSE(has(at("80", "double"), "water.pair_precision", ""));
 }
+
+// A run directory written before a key existed was run with the key's legacy value:
+// resuming it under the new default is a change of physics and is refused, naming the
+// --set that continues it as it was (docs/restart.md).
+TEST(Config, AResumeComparesAKeyTheStoredConfigPredatesWithItsLegacyValue) {
+    const io::Config stored = io::read_config_text(kValid, "config.yaml", {});
+    ASSERT_TRUE(stored.errors.empty());
+    const io::Config now = io::read_config_text(kValid, "case.yaml", {});
+    const io::ConfigDrift drift = io::config_drift(stored, now);
+    ASSERT_EQ(drift.refused.size(), 1u);
+    EXPECT_NE(drift.refused[0].find("soil.stress_smoothing: was shepard, now linear"),
+              std::string::npos)
+        << drift.refused[0];
+    EXPECT_NE(drift.refused[0].find("--set soil.stress_smoothing=shepard"), std::string::npos);
+    const io::Config as_was =
+        io::read_config_text(kValid, "case.yaml", {"soil.stress_smoothing=shepard"});
+    EXPECT_TRUE(io::config_drift(stored, as_was).refused.empty());
+    // a stored config that names the key is compared as written
+    const io::Config named = io::read_config_text(
+        std::string(kValid) + "soil: {stress_smoothing: linear}\n", "config.yaml", {});
+    EXPECT_TRUE(io::config_drift(named, now).refused.empty());
+}
