@@ -94,6 +94,8 @@ int main(int argc, char** argv) {
     extract_cmd->add_option("run_dir", extract.run_dir, "run directory");
     extract_cmd->add_option("--campaign", extract.campaign,
                             "runout: one row per case of this campaign manifest");
+    extract_cmd->add_option("--root", extract.root,
+                            "with --campaign: the campaign root given to jobs run --root");
     extract_cmd->add_option("--time", extract.time, "frame nearest this time (default: last)");
     extract_cmd->add_flag("--json", extract.json, "runout: as JSON");
     extract_cmd->add_option("--out", extract.out, "write to this file instead of stdout");

@@ -261,6 +261,20 @@ class CampaignExtract(unittest.TestCase):
         # the taller column runs further (the trend of the paper's Fig. 10)
         self.assertGreater(float(table[1]["runout"]), float(table[0]["runout"]))
 
+    def test_a_campaign_run_under_another_root_is_found_with_root(self):
+        # jobs run --root puts the runs elsewhere (a cluster's scratch); extract must follow
+        moved = os.path.join(self.tmp.name, "scratch")
+        if not os.path.exists(moved):
+            shutil.copytree(os.path.join(self.tmp.name, "runs"), moved)
+        here = mixsph("extract", "runout", "--campaign", self.manifest)
+        there = mixsph("extract", "runout", "--campaign", self.manifest, "--root", moved)
+        self.assertEqual(there.returncode, 0, there.stderr)
+        self.assertEqual(rows(there.stdout), rows(here.stdout))
+        empty = mixsph("extract", "runout", "--campaign", self.manifest, "--root",
+                       os.path.join(self.tmp.name, "nowhere"))
+        self.assertEqual(empty.returncode, 0, empty.stderr)
+        self.assertTrue(all(t["front"] == "" and t["note"] for t in rows(empty.stdout)))
+
     def test_campaign_figures(self):
         env = {**os.environ, "MIXSPH_BIN": BIN}
         fig10 = os.path.join(self.tmp.name, "fig10.png")

@@ -32,8 +32,9 @@ std::string num(double v) {
 
 } // namespace
 
-std::string campaign_runout(const std::string& manifest_path, double time, bool json) {
-    const jobs::Manifest m = jobs::load_manifest(manifest_path);
+std::string campaign_runout(const std::string& manifest_path, const std::string& root, double time,
+                            bool json) {
+    const jobs::Manifest m = jobs::load_manifest(manifest_path, root);
     std::set<std::string> keys; // every parameter any case sets, as columns
     for (const auto& c : m.cases)
         for (const auto& kv : c.spec.parameters)

@@ -7,6 +7,8 @@ namespace mixsph::tools {
 
 /// CSV (or JSON) text. Cases with no frame yet, or not reaching `time`, get empty
 /// numbers and a note. Throws io::ConfigErrors for a bad manifest.
-std::string campaign_runout(const std::string& manifest, double time, bool json);
+/// `root` (if non-empty) replaces the manifest's, as `jobs run --root` did.
+std::string campaign_runout(const std::string& manifest, const std::string& root, double time,
+                            bool json);
 
 } // namespace mixsph::tools

@@ -132,7 +132,7 @@ int extract_command(const ExtractOptions& o) {
             return 2;
         }
         try {
-            emit(o, campaign_runout(o.campaign, o.time, o.json));
+            emit(o, campaign_runout(o.campaign, o.root, o.time, o.json));
             return 0;
         } catch (const io::ConfigErrors& e) {
             std::cerr << e.format() << "mixsph extract: " << e.errors.size() << " error(s) in "

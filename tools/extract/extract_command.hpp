@@ -9,6 +9,7 @@ struct ExtractOptions {
     std::string what; ///< profile, runout, series, field
     std::string run_dir;
     std::string campaign; ///< runout: a campaign manifest instead of one run
+    std::string root;     ///< with campaign: the root `jobs run --root` used
     double time = std::numeric_limits<double>::quiet_NaN(); ///< NaN: the last frame
     bool json = false;                                      ///< runout as JSON
     std::string out;   ///< write here (atomically) instead of stdout
