@@ -246,6 +246,9 @@ template <bool Hourglass> void Simulation::soil_rates_with() {
 void Simulation::soil_smooth_stress() {
     auto& s = state_.soil;
     const SmoothingForm form = params_.soil.stress_smoothing_form;
+    // the linear form's correction is at most the dry bulk weight over a support radius
+    const double max_correction =
+        params_.soil.volume_fraction * params_.soil.density * gravity_ * kernel_.support;
     const auto& w = state_.walls;
     const auto& pl = state_.platen;
     const bool with_platen = has_platen();
@@ -274,7 +277,7 @@ void Simulation::soil_smooth_stress() {
             for (int k = 0; k < StressSmoothingEval::kSums; ++k)
                 sums[k] += c.total(k);
         }
-        Stress t = smoothed_stress(sums, form);
+        Stress t = smoothed_stress(sums, form, max_correction);
         return_map(soil_model_, t);
         ssc_.smooth[0][i] = t.xx;
         ssc_.smooth[1][i] = t.yy;

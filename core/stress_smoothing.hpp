@@ -9,6 +9,8 @@
 #include "core/pair_loop.hpp"
 #include "core/params.hpp"
 
+#include <algorithm>
+
 namespace mixsph {
 
 /// Sums for one target: 0-5 the moments sum V W p p^T of p = (1, rx, ry) (00, 0x, 0y,
@@ -41,24 +43,34 @@ struct StressSmoothingEval {
 /// The interpolated stress from the summed moments. The linear form solves
 /// A beta = (1, 0, 0) for the moment matrix A and weighs each source by
 /// beta . (1, rx, ry); where A is near singular (a particle with its neighbours on a
-/// line, or on one side only, as at a detached front) it falls back to Shepard.
-inline Stress smoothed_stress(const double (&m)[StressSmoothingEval::kSums], SmoothingForm form) {
-    double b0 = 1.0 / m[0], b1 = 0.0, b2 = 0.0;
-    if (form == SmoothingForm::Linear) {
-        const double c00 = m[3] * m[5] - m[4] * m[4];
-        const double c01 = m[2] * m[4] - m[1] * m[5];
-        const double c02 = m[1] * m[4] - m[2] * m[3];
-        const double det = m[0] * c00 + m[1] * c01 + m[2] * c02;
-        // det / (m0 c00) in (0, 1] measures how far the neighbours sit to one side;
-        // c00 / (Mxx Myy) in (0, 1] how far they are from a line
-        if (c00 > 1e-3 * m[3] * m[5] && det > 1e-3 * m[0] * c00) {
-            b0 = c00 / det;
-            b1 = c01 / det;
-            b2 = c02 / det;
-        }
-    }
-    return {b0 * m[6] + b1 * m[7] + b2 * m[8], b0 * m[9] + b1 * m[10] + b2 * m[11],
-            b0 * m[12] + b1 * m[13] + b2 * m[14], b0 * m[15] + b1 * m[16] + b2 * m[17]};
+/// line, or on one side only, as at a detached front) it falls back to Shepard. Its
+/// correction to the Shepard value is limited to +-max_correction per component: the
+/// geostatic field's correction at a free surface is half a row's stress step, but at
+/// the corner of a collapsing column next to a wall, where the walls' extrapolated
+/// stress enters the fit, an unlimited correction fed back on itself and threw grains
+/// out of the column (docs/soil.md).
+inline Stress smoothed_stress(const double (&m)[StressSmoothingEval::kSums], SmoothingForm form,
+                              double max_correction) {
+    const double s0 = 1.0 / m[0];
+    const Stress shepard{s0 * m[6], s0 * m[9], s0 * m[12], s0 * m[15]};
+    if (form == SmoothingForm::Shepard) return shepard;
+    const double c00 = m[3] * m[5] - m[4] * m[4];
+    const double c01 = m[2] * m[4] - m[1] * m[5];
+    const double c02 = m[1] * m[4] - m[2] * m[3];
+    const double det = m[0] * c00 + m[1] * c01 + m[2] * c02;
+    // det / (m0 c00) in (0, 1] measures how far the neighbours sit to one side: 1
+    // inside, 0.68 on a flat free surface, 0.52 at a corner of the lattice, 0.15 for a
+    // grain 0.7 dx above the surface, whose weights then amplify its neighbours' stress
+    // 2.4 times (sum |w| / sum w; 1.06 on the surface). c00 / (Mxx Myy) in (0, 1]: how
+    // far they are from a line.
+    if (!(c00 > 0.3 * m[3] * m[5] && det > 0.3 * m[0] * c00)) return shepard;
+    const double b0 = c00 / det, b1 = c01 / det, b2 = c02 / det;
+    const auto limited = [&](int k, double shep) {
+        const double lin = b0 * m[6 + 3 * k] + b1 * m[7 + 3 * k] + b2 * m[8 + 3 * k];
+        return shep + std::clamp(lin - shep, -max_correction, max_correction);
+    };
+    return {limited(0, shepard.xx), limited(1, shepard.yy), limited(2, shepard.xy),
+            limited(3, shepard.zz)};
 }
 
 } // namespace mixsph

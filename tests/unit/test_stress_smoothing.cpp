@@ -37,7 +37,8 @@ Sources linear_field_below(double dx, double top) {
     return s;
 }
 
-Stress smooth_at(const Sources& s, double xa, double ya, double dx, SmoothingForm form) {
+Stress smooth_at(const Sources& s, double xa, double ya, double dx, SmoothingForm form,
+                 double max_correction = 1e300) {
     const WendlandQuintic2D kernel(1.5 * dx);
     StressSmoothingEval ev{kernel,       s.x.data(),   s.y.data(),   s.vol.data(), s.sxx.data(),
                            s.syy.data(), s.sxy.data(), s.szz.data(), xa,           ya};
@@ -50,7 +51,7 @@ Stress smooth_at(const Sources& s, double xa, double ya, double dx, SmoothingFor
         for (int l = 0; l < kLanes; ++l)
             m[k] += acc[k][l];
     }
-    return smoothed_stress(m, form);
+    return smoothed_stress(m, form, max_correction);
 }
 
 } // namespace
@@ -77,6 +78,19 @@ TEST(StressSmoothing, ShepardFormIsBiasedAtAFreeSurface) {
     const std::size_t k = 6 * 8; // top row, x = 0
     const Stress t = smooth_at(s, s.x[k], s.y[k], dx, SmoothingForm::Shepard);
     EXPECT_LT(t.yy, s.syy[k] - 0.25 * 14e3 * dx);
+}
+
+TEST(StressSmoothing, TheLinearCorrectionIsLimited) {
+    // at the top row the correction of sigma_yy is about half a row's stress step
+    // (14e3 Pa/m * dx / 2 = 17.5 Pa): a limit of 5 Pa leaves Shepard + 5 Pa exactly
+    const double dx = 0.0025, top = 0.04;
+    const Sources s = linear_field_below(dx, top);
+    const std::size_t k = 6 * 8;
+    const Stress shep = smooth_at(s, s.x[k], s.y[k], dx, SmoothingForm::Shepard);
+    const Stress lim = smooth_at(s, s.x[k], s.y[k], dx, SmoothingForm::Linear, 5.0);
+    EXPECT_NEAR(lim.yy - shep.yy, 5.0, 1e-9);
+    const Stress free = smooth_at(s, s.x[k], s.y[k], dx, SmoothingForm::Linear, 100.0);
+    EXPECT_NEAR(free.yy, s.syy[k], 1e-9 * 500); // within the limit: exact
 }
 
 TEST(StressSmoothing, NeighboursOnALineFallBackToShepard) {
