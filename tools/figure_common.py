@@ -23,10 +23,12 @@ def save_atomically(fig, out):
     os.replace(tmp, out)
 
 
-def campaign_cases(manifest):
+def campaign_cases(manifest, root=None):
     """The cases of a campaign manifest (`mixsph jobs status --json`): dicts with name,
-    dir, state and parameters; a case's run directory is dir/run."""
-    r = subprocess.run([BIN, "jobs", "status", manifest, "--json"], capture_output=True, text=True)
+    dir, state and parameters; a case's run directory is dir/run. `root` as given to
+    `jobs run --root`."""
+    r = subprocess.run([BIN, "jobs", "status", manifest, "--json"] + (["--root", root] if root else []),
+                       capture_output=True, text=True)
     if r.returncode != 0:
         sys.exit(r.stderr.strip() or "mixsph jobs status %s failed" % manifest)
     return json.loads(r.stdout)["cases"]

@@ -40,6 +40,7 @@ def main():
                     help="a series name followed by its run directories")
     ap.add_argument("--campaign", nargs=2, action="append", default=[], metavar=("NAME", "MANIFEST"),
                     help="a series name and a campaign manifest (`extract runout --campaign`)")
+    ap.add_argument("--root", help="the campaign root given to jobs run --root (every --campaign)")
     ap.add_argument("--out", required=True)
     a = ap.parse_args()
     if not a.series and not a.campaign:
@@ -53,7 +54,8 @@ def main():
             points.append((H / L, d["slope"], d["stopped"]))
         series.append((name, points))
     for name, manifest in a.campaign:
-        rows = json.loads(mixsph_extract("runout", "--campaign", manifest, "--json"))["cases"]
+        root = ["--root", a.root] if a.root else []
+        rows = json.loads(mixsph_extract("runout", "--campaign", manifest, "--json", *root))["cases"]
         series.append((name, [(r["aspect_ratio"], r["slope"], r["stopped"]) for r in rows if "slope" in r]))
     fig, ax = plt.subplots(figsize=(5.5, 4), dpi=120)
     for name, points in series:

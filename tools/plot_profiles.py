@@ -46,6 +46,7 @@ def main():
     ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     ap.add_argument("runs", nargs="*")
     ap.add_argument("--campaign", help="a campaign manifest: every case that has frames, labelled by its parameters")
+    ap.add_argument("--root", help="with --campaign: the campaign root given to jobs run --root")
     ap.add_argument("--times", default="", help="comma-separated times, s (default: last frame)")
     ap.add_argument("--out", required=True)
     ap.add_argument("--reference", help="CSV x,height[,label] to overlay")
@@ -54,7 +55,7 @@ def main():
     times = [float(t) for t in a.times.split(",") if t] or [1e300]
     labels = {}
     if a.campaign:
-        for c in campaign_cases(a.campaign):
+        for c in campaign_cases(a.campaign, a.root):
             run = os.path.join(c["dir"], "run")
             if os.path.isdir(os.path.join(run, "frames")):
                 a.runs.append(run)

@@ -287,6 +287,21 @@ class CampaignExtract(unittest.TestCase):
                             self.manifest, "--times", "0.3", "--out", fig7], capture_output=True, text=True, env=env)
         self.assertEqual(r.returncode, 0, r.stderr)
         valid_png(self, fig7, 960, 420)
+        # the same campaign run under another root (jobs run --root) is drawn with --root
+        moved = os.path.join(self.tmp.name, "scratch_figures")
+        if not os.path.exists(moved):
+            shutil.copytree(os.path.join(self.tmp.name, "runs"), moved)
+        for script, extra in (("plot_fig10.py", ["--campaign", "dry", self.manifest]),
+                              ("plot_profiles.py", ["--campaign", self.manifest])):
+            out = os.path.join(self.tmp.name, "moved_" + script + ".png")
+            r = subprocess.run(["/usr/bin/python3", os.path.join(SRC, "tools", script), *extra,
+                                "--root", moved, "--out", out], capture_output=True, text=True, env=env)
+            self.assertEqual(r.returncode, 0, r.stderr)
+            self.assertTrue(os.path.getsize(out) > 0)
+        r = subprocess.run(["/usr/bin/python3", os.path.join(SRC, "tools", "plot_profiles.py"), "--campaign",
+                            self.manifest, "--root", os.path.join(self.tmp.name, "nowhere"), "--out",
+                            os.path.join(self.tmp.name, "none.png")], capture_output=True, text=True, env=env)
+        self.assertNotEqual(r.returncode, 0)
 
     def test_bad_campaign_exits_2(self):
         bad = os.path.join(self.tmp.name, "bad.yaml")
