@@ -2,9 +2,10 @@
 # the vertical stress at depth d is -rho g d (rho the bulk, i.e. partial, density) and
 # no particle has moved more than 0.1 dx (issue 3). Table 1 soil, theta = 25 deg.
 # The layer is periodic along x: an unbounded layer, the textbook geostatic state.
-# Between the walls that confine (docs/soil.md, session 6) the rows next to the rough
-# floor drift to +5% of geostatic between 0.4 and 0.5 s, driven by the lateral stress
-# ratchet (open, docs/soil.md); the walled layer is `--set tank.x_boundary=walls`.
+# Between the walls that confine (`--set tank.x_boundary=walls`) the rows hold within
+# 0.4% of geostatic too (session 10; with `soil.stress_smoothing: shepard` the rows next
+# to the rough floor drifted to +5% by 0.5 s, driven by the lateral stress ratchet that
+# docs/soil.md explains).
 case: soil_layer
 name: soil_layer_dry
 tank:
