@@ -3,7 +3,7 @@
 // more than 0.1 dx. The layer is periodic along x (configs/soil_layer_dry.yaml says why);
 // checked on horizontal rows at depths of at least one kernel support (2h): nearer the
 // free surface the SPH stress divergence is truncated by the missing neighbours and the
-// row carries a few % more. Measured: -1.1% to +0.9%, largest move 0.002 dx.
+// row carries a few % more. Measured: +0.2% to +0.4%, largest move 0.0004 dx.
 // The lateral stress keeps its K0 ratio too: sigma_xx / sigma_yy within 2% of K0 in
 // every row (measured 0.7%: the elastic settling toward the discrete equilibrium
 // changes the two normal stresses in a ratio nu / (1 - nu) = 0.43 not K0 = 0.58). The
