@@ -24,11 +24,8 @@ struct KernelSumEval {
     }
 };
 
-/// Pore pressure at a soil particle from the water (and wall) particles around it:
-/// 0 sum V W, 1 sum V p W (Shepard p*), 2,3 sum V p grad W, 4,5 sum V grad W, so that
-/// the difference form sum V (p_b - p*) grad W = (2,3) - p* (4,5) needs one pass.
-/// One source's terms of those six sums, given its volume, pressure and the pair's
-/// W, F and r_ib = x_i - x_b: for the wall gather below and the water's pair list alike.
+/// One source's terms of the pore-pressure sums below, given its volume, pressure and
+/// the pair's W, F and r_ib = x_i - x_b: for the wall gather and the water's pair list alike.
 template <class Acc>
 inline void add_pore_pressure_terms(double vol, double p, double W, double F, double rx, double ry,
                                     Acc&& add) {
@@ -41,6 +38,9 @@ inline void add_pore_pressure_terms(double vol, double p, double W, double F, do
     add(5, vF * ry);
 }
 
+/// Pore pressure at a soil particle from the water (and wall) particles around it:
+/// 0 sum V W, 1 sum V p W (Shepard p*), 2,3 sum V p grad W, 4,5 sum V grad W, so that
+/// the difference form sum V (p_b - p*) grad W = (2,3) - p* (4,5) needs one pass.
 struct PorePressureEval {
     WendlandQuintic2D kernel;
     const double *x, *y, *vol, *p;

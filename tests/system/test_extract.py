@@ -261,11 +261,16 @@ class CampaignExtract(unittest.TestCase):
         # the taller column runs further (the trend of the paper's Fig. 10)
         self.assertGreater(float(table[1]["runout"]), float(table[0]["runout"]))
 
-    def test_a_campaign_run_under_another_root_is_found_with_root(self):
-        # jobs run --root puts the runs elsewhere (a cluster's scratch); extract must follow
+    def moved_root(self):
+        """A copy of the campaign's runs elsewhere, as `jobs run --root` would place them."""
         moved = os.path.join(self.tmp.name, "scratch")
         if not os.path.exists(moved):
             shutil.copytree(os.path.join(self.tmp.name, "runs"), moved)
+        return moved
+
+    def test_a_campaign_run_under_another_root_is_found_with_root(self):
+        # jobs run --root puts the runs elsewhere (a cluster's scratch); extract must follow
+        moved = self.moved_root()
         here = mixsph("extract", "runout", "--campaign", self.manifest)
         there = mixsph("extract", "runout", "--campaign", self.manifest, "--root", moved)
         self.assertEqual(there.returncode, 0, there.stderr)
@@ -288,9 +293,7 @@ class CampaignExtract(unittest.TestCase):
         self.assertEqual(r.returncode, 0, r.stderr)
         valid_png(self, fig7, 960, 420)
         # the same campaign run under another root (jobs run --root) is drawn with --root
-        moved = os.path.join(self.tmp.name, "scratch_figures")
-        if not os.path.exists(moved):
-            shutil.copytree(os.path.join(self.tmp.name, "runs"), moved)
+        moved = self.moved_root()
         for script, extra in (("plot_fig10.py", ["--campaign", "dry", self.manifest]),
                               ("plot_profiles.py", ["--campaign", self.manifest])):
             out = os.path.join(self.tmp.name, "moved_" + script + ".png")

@@ -4,6 +4,7 @@
 // Shepard form does not there, and that bias ratchets the lateral stress of a layer at
 // rest (docs/soil.md). Exactness is asserted to 1e-9 of the stress scale: round-off of
 // sums of a few dozen terms.
+#include "core/pair_loop.hpp"
 #include "core/stress_smoothing.hpp"
 
 #include <gtest/gtest.h>
@@ -37,20 +38,22 @@ Sources linear_field_below(double dx, double top) {
     return s;
 }
 
-Stress smooth_at(const Sources& s, double xa, double ya, double dx, SmoothingForm form,
+// Through the neighbour loop every pass uses (gather): one row range over all sources,
+// the arrays padded by a lane block as the particle arrays are.
+Stress smooth_at(Sources s, double xa, double ya, double dx, SmoothingForm form,
                  double max_correction = 1e300) {
+    const int n = static_cast<int>(s.x.size());
+    for (auto* v : {&s.x, &s.y, &s.vol, &s.sxx, &s.syy, &s.sxy, &s.szz})
+        v->resize(static_cast<std::size_t>(n + kLanes), 0.0);
     const WendlandQuintic2D kernel(1.5 * dx);
-    StressSmoothingEval ev{kernel,       s.x.data(),   s.y.data(),   s.vol.data(), s.sxx.data(),
-                           s.syy.data(), s.sxy.data(), s.szz.data(), xa,           ya};
-    double acc[StressSmoothingEval::kSums][kLanes] = {};
-    for (std::size_t j = 0; j < s.x.size(); ++j)
-        ev.pair(static_cast<int>(j), true, acc, static_cast<int>(j % kLanes));
+    RowRanges rows{};
+    rows.end[0] = n;
+    const auto sums =
+        gather(rows, StressSmoothingEval{kernel, s.x.data(), s.y.data(), s.vol.data(), s.sxx.data(),
+                                         s.syy.data(), s.sxy.data(), s.szz.data(), xa, ya});
     double m[StressSmoothingEval::kSums];
-    for (int k = 0; k < StressSmoothingEval::kSums; ++k) {
-        m[k] = 0;
-        for (int l = 0; l < kLanes; ++l)
-            m[k] += acc[k][l];
-    }
+    for (int k = 0; k < StressSmoothingEval::kSums; ++k)
+        m[k] = sums.total(k);
     return smoothed_stress(m, form, max_correction);
 }
 
