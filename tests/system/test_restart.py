@@ -107,24 +107,30 @@ class Restart(unittest.TestCase):
         self.assertSameRun(self.ref[2], self.ref[1])
 
     def test_stop_by_signal_and_resume_is_bit_identical(self):
-        between = 0
         for first, second, sig in ((1, 2, signal.SIGTERM), (2, 1, signal.SIGUSR1), (1, 1, signal.SIGINT)):
             out = self.out + "_%d%d" % (first, second)
-            p = start(out, threads=first)
-            wait_for_step(out, random.randint(500, 2500))
-            time.sleep(random.uniform(0.02, 0.08))  # status is written at frames: land between them
-            p.send_signal(sig)
-            _, err = p.communicate(timeout=60)
-            self.assertEqual(p.returncode, 3, err)
-            status = json.loads(slurp(os.path.join(out, "status.json")))
-            self.assertEqual(status["state"], "interrupted")
-            between += status["step"] % 250 != 0
+            # The stop must fall between output frames (step not a multiple of 250), where
+            # a resume has to recompute steps it already took. A signal that arrives during
+            # a frame write stops on the frame; that is a valid stop but not this test's
+            # case, so it is tried again (on a loaded machine one stop in three landed there).
+            for attempt in range(5):
+                shutil.rmtree(out, ignore_errors=True)
+                p = start(out, threads=first)
+                wait_for_step(out, random.randint(500, 2500))
+                time.sleep(random.uniform(0.02, 0.08))  # status is written at frames: land between them
+                p.send_signal(sig)
+                _, err = p.communicate(timeout=60)
+                self.assertEqual(p.returncode, 3, err)
+                status = json.loads(slurp(os.path.join(out, "status.json")))
+                self.assertEqual(status["state"], "interrupted")
+                if status["step"] % 250 != 0:
+                    break
+            self.assertNotEqual(status["step"] % 250, 0, "no stop fell between output frames in 5 tries")
             r = run(out, threads=second)
             self.assertEqual(r.returncode, 0, r.stderr)
             self.assertIn("resumed from", r.stderr)
             self.assertEqual(json.loads(slurp(os.path.join(out, "status.json")))["restarts"], 1)
             self.assertSameRun(out, self.ref[1])
-        self.assertGreaterEqual(between, 2, "the stops should fall between output frames")
 
     def assertStopResumeMatches(self, args, name, stop_step):
         """A straight run on 1 thread against one stopped by SIGTERM on 2 and resumed on 1."""
