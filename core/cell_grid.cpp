@@ -46,6 +46,9 @@ std::size_t sort_by_cell(const CellGrid& grid, const double* x, const double* y,
     for (int c = lo; c <= hi; ++c)
         table.start[c + 1] += table.start[c];
     if (hi >= 0) std::fill(table.start.begin() + hi + 2, table.start.end(), static_cast<int>(n));
+    table.count = static_cast<int>(n);
+    table.span_lo = hi >= 0 ? lo : 0;
+    table.span_hi = hi;
     order.resize(n);
     if (n == 0) return escaped;
     std::vector<int> fill(table.start.begin() + lo, table.start.begin() + hi + 1);

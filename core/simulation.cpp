@@ -27,15 +27,11 @@ namespace {
 /// columns are permuted in parallel, one whole column per thread at a time (a pure
 /// copy: no result depends on which thread moves which column).
 template <class Phase>
-std::size_t sort_phase(const CellGrid& grid, Phase& p, CellTable& table, std::vector<int>& order,
+std::size_t sort_phase(const CellGrid& grid, Phase& p, CellTable& table, CellSorter& sorter,
                        std::vector<RealColumn>& scratch, IndexColumn& index_scratch) {
-    const std::size_t escaped = sort_by_cell(grid, p.x.data(), p.y.data(), p.n, table, order);
-    // No particle changed cell (most steps of a creeping deposit): the stable sort is the
-    // identity and the copy of every column can be skipped
-    bool identity = true;
-    for (std::size_t i = 0; i < order.size(); ++i)
-        identity &= order[i] == static_cast<int>(i);
-    if (identity) return escaped;
+    const std::size_t escaped = sorter.sort(grid, p.x.data(), p.y.data(), p.n, table);
+    // No particle changed cell (most steps of a creeping deposit): nothing to move
+    if (sorter.identity()) return escaped;
     std::vector<RealColumn*> columns;
     for (auto& f : p.registry().real)
         for (auto* c : f.columns)
@@ -44,9 +40,9 @@ std::size_t sort_phase(const CellGrid& grid, Phase& p, CellTable& table, std::ve
     const long nc = static_cast<long>(columns.size());
 #pragma omp parallel for schedule(dynamic, 1)
     for (long k = 0; k < nc; ++k)
-        permute(*columns[k], order, scratch[static_cast<std::size_t>(omp_get_thread_num())]);
+        sorter.apply(*columns[k], scratch[static_cast<std::size_t>(omp_get_thread_num())]);
     for (auto& f : p.registry().index)
-        permute(*f.column, order, index_scratch);
+        sorter.apply(*f.column, index_scratch);
     return escaped;
 }
 } // namespace
@@ -82,7 +78,7 @@ Simulation::Simulation(const SimulationParams& params, SimulationState state, co
 
     // Walls never move: sort them once. Their order is part of the built geometry.
     auto& w = state_.walls;
-    sort_phase(grid_, w, wall_cells_, order_, permute_scratch_, permute_index_scratch_);
+    sort_phase(grid_, w, wall_cells_, sorter_, permute_scratch_, permute_index_scratch_);
     wsc_.resize(state_.water.n);
     wlsc_.resize(w.n);
     ssc_.resize(state_.soil.n);
@@ -120,12 +116,12 @@ double Simulation::hydrostatic_density(double y) const {
 StepHealth Simulation::sort_particles() {
     soil_water_pairs_current_ = false; // the pairs hold indices, which the sort permutes
     StepHealth h;
-    h.escaped = sort_phase(grid_, state_.water, water_cells_, order_, permute_scratch_,
+    h.escaped = sort_phase(grid_, state_.water, water_cells_, sorter_, permute_scratch_,
                            permute_index_scratch_) +
-                sort_phase(grid_, state_.soil, soil_cells_, order_, permute_scratch_,
+                sort_phase(grid_, state_.soil, soil_cells_, sorter_, permute_scratch_,
                            permute_index_scratch_);
     if (has_platen())
-        h.escaped += sort_phase(grid_, state_.platen, platen_cells_, order_, permute_scratch_,
+        h.escaped += sort_phase(grid_, state_.platen, platen_cells_, sorter_, permute_scratch_,
                                 permute_index_scratch_);
     return h;
 }

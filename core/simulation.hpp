@@ -2,6 +2,7 @@
 // One case advancing in time. Owns the state, the derived constants and the per-step
 // scratch; step() is the only place that knows the order of the passes.
 #include "core/cell_grid.hpp"
+#include "core/cell_sort.hpp"
 #include "core/coupling_terms.hpp"
 #include "core/drucker_prager.hpp"
 #include "core/equation_of_state.hpp"
@@ -121,7 +122,7 @@ class Simulation {
     double reference_surface_ = 0;
 
     CellTable water_cells_, soil_cells_, wall_cells_, platen_cells_;
-    std::vector<int> order_;
+    CellSorter sorter_;
     std::vector<RealColumn> permute_scratch_; ///< one per thread
     IndexColumn permute_index_scratch_;
     WaterScratch wsc_;

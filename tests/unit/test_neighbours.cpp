@@ -1,11 +1,13 @@
 // The cell-sorted neighbour search finds exactly the pairs a brute-force search does,
 // and the sort is stable (a re-sort of sorted data is the identity).
 #include "core/cell_grid.hpp"
+#include "core/cell_sort.hpp"
 #include "core/kernel.hpp"
 #include "core/pair_loop.hpp"
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <random>
 #include <set>
@@ -89,6 +91,56 @@ TEST(Neighbours, SortIsStableAndReportsEscapes) {
     sort_by_cell(grid, xs.data(), ys.data(), xs.size(), table, again);
     for (std::size_t i = 0; i < again.size(); ++i)
         ASSERT_EQ(again[i], static_cast<int>(i));
+}
+
+// The step's re-sort (an insertion sort of nearly sorted keys, a table rewritten over
+// the occupied span only) must give exactly the counting sort's order and table, for
+// a step's few cell changes, for a reshuffle, and as the occupied span grows and shrinks.
+TEST(Neighbours, StepSortEqualsTheCountingSort) {
+    Cloud c = random_cloud(3000, 0.2, 11); // in [0.05, 0.25]^2: the corner cells are empty
+    for (std::size_t i = 0; i < c.x.size(); ++i)
+        c.x[i] += 0.05, c.y[i] += 0.05;
+    const CellGrid grid(0, 0, 0.3, 0.3, 0.01);
+    CellSorter sorter;
+    CellTable table;
+    std::mt19937_64 rng(5);
+    std::uniform_real_distribution<double> jump(-0.02, 0.02);
+    for (int round = 0; round < 40; ++round) {
+        CellTable expected_table;
+        std::vector<int> expected;
+        const std::size_t escaped =
+            sort_by_cell(grid, c.x.data(), c.y.data(), c.x.size(), expected_table, expected);
+        ASSERT_EQ(sorter.sort(grid, c.x.data(), c.y.data(), c.x.size(), table), escaped);
+        ASSERT_EQ(sorter.order(), expected) << "round " << round;
+        ASSERT_EQ(table.start, expected_table.start) << "round " << round;
+        // apply() moves a column as the order says
+        std::vector<double> x = c.x, scratch;
+        sorter.apply(x, scratch);
+        for (std::size_t i = 0; i < x.size(); ++i)
+            ASSERT_EQ(x[i], c.x[static_cast<std::size_t>(expected[i])]);
+        c.x = x;
+        std::vector<double> y = c.y;
+        sorter.apply(y, scratch);
+        c.y = y;
+        // next round: a few points jump a cell or two; every tenth round a reshuffle,
+        // and the points pulled into or pushed out of the corner cells (span changes)
+        const std::size_t movers = round % 10 == 9 ? c.x.size() : 12;
+        for (std::size_t k = 0; k < movers; ++k) {
+            const std::size_t i = rng() % c.x.size();
+            c.x[i] = std::clamp(c.x[i] + jump(rng), 0.0, 0.2999);
+            c.y[i] = std::clamp(c.y[i] + jump(rng), 0.0, 0.2999);
+        }
+        if (round % 2 == 0) { // the span grows to the first and the last cell
+            const std::size_t i = rng() % c.x.size(), j = rng() % c.x.size();
+            c.x[i] = c.y[i] = 0.0;
+            c.x[j] = c.y[j] = 0.2999;
+        } else { // and shrinks: those two go back to the cloud's edges (a short move)
+            for (std::size_t i = 0; i < c.y.size(); ++i) {
+                if (c.y[i] == 0.0 && c.x[i] == 0.0) c.x[i] = c.y[i] = 0.05;
+                if (c.y[i] == 0.2999 && c.x[i] == 0.2999) c.x[i] = c.y[i] = 0.2499;
+            }
+        }
+    }
 }
 
 namespace {
