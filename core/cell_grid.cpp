@@ -46,14 +46,15 @@ std::size_t sort_by_cell(const CellGrid& grid, const double* x, const double* y,
     for (int c = lo; c <= hi; ++c)
         table.start[c + 1] += table.start[c];
     if (hi >= 0) std::fill(table.start.begin() + hi + 2, table.start.end(), static_cast<int>(n));
-    table.count = static_cast<int>(n);
-    table.span_lo = hi >= 0 ? lo : 0;
-    table.span_hi = hi;
     order.resize(n);
+    table.keys.resize(n);
     if (n == 0) return escaped;
     std::vector<int> fill(table.start.begin() + lo, table.start.begin() + hi + 1);
-    for (std::size_t i = 0; i < n; ++i)
-        order[fill[cell[i] - lo]++] = static_cast<int>(i);
+    for (std::size_t i = 0; i < n; ++i) {
+        const int k = fill[cell[i] - lo]++;
+        order[k] = static_cast<int>(i);
+        table.keys[k] = cell[i];
+    }
     return escaped;
 }
 

@@ -85,9 +85,7 @@ struct CellGrid {
 /// Where each cell's particles start in one sorted particle set.
 struct CellTable {
     std::vector<int> start; ///< size num_cells + 1
-    /// What the last build left, so that a rebuild rewrites only the occupied span:
-    /// the first and last occupied cell, and the number of points.
-    int span_lo = 0, span_hi = -1, count = -1;
+    std::vector<int> keys;  ///< the cell of each sorted position, as of the last build
 
     RowRanges rows_around(const CellGrid& g, double x, double y) const {
         // the coordinates directly: recovering them from the cell index took an integer

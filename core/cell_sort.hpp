@@ -43,15 +43,19 @@ class CellSorter {
     }
 
   private:
-    /// Stable insertion sort of order_ by key_, giving up (false) once it has moved more
-    /// than `budget` entries: the cost is n plus the distance the movers travel.
-    bool insertion_sort(std::size_t budget);
-    void table_from_sorted_keys(int num_cells, CellTable& table) const;
+    /// Stable insertion sort of `keys` and order_ together, giving up (false) once it
+    /// has moved more than `budget` entries: the cost is n plus the distance the movers
+    /// travel.
+    bool insertion_sort(std::vector<int>& keys, std::size_t budget);
+    /// The table's starts from its sorted keys; `valid`: the table holds a build of as
+    /// many points, whose occupied span was [old_lo, old_hi].
+    static void table_from_sorted_keys(int num_cells, bool valid, int old_lo, int old_hi,
+                                       CellTable& table);
 
-    std::vector<int> key_;    ///< cell of each point, in the old order
-    std::vector<int> sorted_; ///< the keys in the new order
+    std::vector<int> key_; ///< cell of each point, in the old order
     std::vector<int> order_;
     std::vector<int> changed_;
+    bool order_identity_ = false;
 };
 
 } // namespace mixsph
