@@ -133,9 +133,7 @@ StepHealth Simulation::prepare() {
     // the soil around it (P-19), which needs the cell sort.
     if (params_.coupled() && !state_.integrator.rates_valid && state_.integrator.step == 0)
         initial_mixture();
-    water_predict(0.0);
-    soil_predict(0.0);
-    platen_predict(0.0);
+    predict(0.0);
     evaluate_rates();
     state_.integrator.rates_valid = true;
     if (h.escaped) return h;
@@ -557,19 +555,19 @@ StepHealth Simulation::health() const {
 
 namespace {
 /// x += dt v for every particle of a phase (velocities already at the half step); in a
-/// periodic grid x is brought back into [0, period).
+/// periodic grid x is brought back into [0, period). An orphaned loop: inside the
+/// caller's parallel region, static and without a barrier, so that it meets each
+/// particle on the thread that kicked it (the same static split of the same count).
 template <class Phase> void drift(Phase& p, double dt, double period) {
     const long n = static_cast<long>(p.n);
-#pragma omp parallel for schedule(static)
+#pragma omp for schedule(static) nowait
     for (long i = 0; i < n; ++i) {
         p.x[i] += dt * p.vx[i];
         p.y[i] += dt * p.vy[i];
-    }
-    if (period <= 0) return;
-#pragma omp parallel for schedule(static)
-    for (long i = 0; i < n; ++i) {
-        if (p.x[i] < 0) p.x[i] += period;
-        if (p.x[i] >= period) p.x[i] -= period; // also catches x + period rounding up to it
+        if (period > 0) {
+            if (p.x[i] < 0) p.x[i] += period;
+            if (p.x[i] >= period) p.x[i] -= period; // also catches x + period rounding up to it
+        }
     }
 }
 } // namespace
@@ -578,7 +576,7 @@ void Simulation::water_kick(double half_dt) {
     auto& wp = state_.water;
     const double phi_min = params_.coupling.phi_min;
     const long n = static_cast<long>(wp.n);
-#pragma omp parallel for schedule(static)
+#pragma omp for schedule(static) nowait
     for (long a = 0; a < n; ++a) {
         wp.vx[a] += half_dt * wp.ax[a];
         wp.vy[a] += half_dt * wp.ay[a];
@@ -587,10 +585,19 @@ void Simulation::water_kick(double half_dt) {
     }
 }
 
+void Simulation::predict(double half_dt) {
+#pragma omp parallel
+    {
+        water_predict(half_dt);
+        soil_predict(half_dt);
+    }
+    platen_predict(half_dt); // serial: a few particles
+}
+
 void Simulation::water_predict(double half_dt) {
     const auto& wp = state_.water;
     const long n = static_cast<long>(wp.n);
-#pragma omp parallel for schedule(static)
+#pragma omp for schedule(static) nowait
     for (long a = 0; a < n; ++a) {
         wsc_.vx[a] = wp.vx[a] + half_dt * wp.ax[a];
         wsc_.vy[a] = wp.vy[a] + half_dt * wp.ay[a];
@@ -614,11 +621,17 @@ StepHealth Simulation::step() {
     // closing kick.
     {
         PartTimer t(timings_, StepPart::Update);
-        water_kick(0.5 * dt);
-        soil_kick(0.5 * dt);
-        platen_kick(0.5 * dt);
-        drift(state_.water, dt, grid_.period_x);
-        drift(state_.soil, dt, grid_.period_x);
+        // one parallel region for the streaming loops (each region is a barrier, and on
+        // these VMs a barrier waits for the slower vCPU)
+#pragma omp parallel
+        {
+            water_kick(0.5 * dt);
+            drift(state_.water, dt, grid_.period_x);
+            soil_kick(0.5 * dt);
+            drift(state_.soil, dt, grid_.period_x);
+        }
+        platen_kick(0.5 * dt); // serial: a few particles
+#pragma omp parallel
         drift(state_.platen, dt, grid_.period_x);
     }
     StepHealth escaped;
@@ -629,9 +642,7 @@ StepHealth Simulation::step() {
     {
         // Rates are evaluated at x_{n+1} with velocity, density and stress predicted to n+1.
         PartTimer t(timings_, StepPart::Update);
-        water_predict(0.5 * dt);
-        soil_predict(0.5 * dt);
-        platen_predict(0.5 * dt);
+        predict(0.5 * dt);
     }
     if (coupled) {
         // The predicted velocities must carry the drag too: without it the continuity
@@ -646,8 +657,11 @@ StepHealth Simulation::step() {
     {
         // Closing kick with the new rates.
         PartTimer t(timings_, StepPart::Update);
-        water_kick(0.5 * dt);
-        soil_kick(0.5 * dt);
+#pragma omp parallel
+        {
+            water_kick(0.5 * dt);
+            soil_kick(0.5 * dt);
+        }
         platen_kick(0.5 * dt);
     }
     // stress regularisation on a fixed step schedule (a function of the step count only,

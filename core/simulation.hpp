@@ -82,10 +82,14 @@ class Simulation {
     void soil_stress_rates();
     void soil_rates();
     template <bool Hourglass> void soil_rates_with();
+    // The kicks and predictions are orphaned loops (`omp for nowait`): the caller opens
+    // the parallel region, so that a phase's loops share one region.
     void water_kick(double half_dt);
     void water_predict(double half_dt);
     void soil_kick(double half_dt);
     void soil_predict(double half_dt);
+    /// The rates' inputs predicted to n+1 (v*, rho*, stress*), every phase.
+    void predict(double half_dt);
     void soil_smooth_stress();
     // the loading platen (simulation_platen.cpp)
     bool has_platen() const { return state_.platen.n > 0; }

@@ -15,7 +15,7 @@ namespace mixsph {
 void Simulation::soil_kick(double half_dt) {
     auto& s = state_.soil;
     const long n = static_cast<long>(s.n);
-#pragma omp parallel for schedule(static)
+#pragma omp for schedule(static) nowait
     for (long i = 0; i < n; ++i) {
         s.vx[i] += half_dt * s.ax[i];
         s.vy[i] += half_dt * s.ay[i];
@@ -35,7 +35,7 @@ void Simulation::soil_predict(double half_dt) {
     const auto& s = state_.soil;
     const double inv_rho_s = 1.0 / params_.soil.density;
     const long n = static_cast<long>(s.n);
-#pragma omp parallel for schedule(static)
+#pragma omp for schedule(static) nowait
     for (long i = 0; i < n; ++i) {
         ssc_.vx[i] = s.vx[i] + half_dt * s.ax[i];
         ssc_.vy[i] = s.vy[i] + half_dt * s.ay[i];
