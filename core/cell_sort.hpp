@@ -21,8 +21,7 @@ class CellSorter {
                      CellTable& table);
 
     const std::vector<int>& order() const { return order_; }
-    /// The new positions whose particle changed (order[i] != i), ascending.
-    const std::vector<int>& changed() const { return changed_; }
+    /// Whether the sort left every particle where it was.
     bool identity() const { return changed_.empty(); }
 
     /// Reorders a padded column in place by order(). Only the changed positions are
@@ -54,7 +53,7 @@ class CellSorter {
 
     std::vector<int> key_; ///< cell of each point, in the old order
     std::vector<int> order_;
-    std::vector<int> changed_;
+    std::vector<int> changed_; ///< the new positions whose particle changed, ascending
     bool order_identity_ = false;
 };
 

@@ -30,7 +30,7 @@ template <class Phase>
 std::size_t sort_phase(const CellGrid& grid, Phase& p, CellTable& table, CellSorter& sorter,
                        std::vector<RealColumn>& scratch, IndexColumn& index_scratch) {
     const std::size_t escaped = sorter.sort(grid, p.x.data(), p.y.data(), p.n, table);
-    // No particle changed cell (most steps of a creeping deposit): nothing to move
+    // No particle changed position (most steps of a slow flow): nothing to move
     if (sorter.identity()) return escaped;
     std::vector<RealColumn*> columns;
     for (auto& f : p.registry().real)
