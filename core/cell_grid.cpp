@@ -27,15 +27,22 @@ CellGrid CellGrid::periodic_in_x(double length, double ymin, double ymax, double
 
 std::size_t sort_by_cell(const CellGrid& grid, const double* x, const double* y, std::size_t n,
                          CellTable& table, std::vector<int>& order) {
-    const int nc = grid.num_cells();
-    table.start.assign(nc + 1, 0);
     std::vector<int> cell(n);
     std::size_t escaped = 0;
-    int lo = nc, hi = -1; // the occupied cells' span
     for (std::size_t i = 0; i < n; ++i) {
         if (!grid.contains(x[i], y[i])) ++escaped;
-        const int c = grid.cell_of(x[i], y[i]);
-        cell[i] = c;
+        cell[i] = grid.cell_of(x[i], y[i]);
+    }
+    counting_sort_by_cell(cell, grid.num_cells(), table, order);
+    return escaped;
+}
+
+void counting_sort_by_cell(const std::vector<int>& cell, int num_cells, CellTable& table,
+                           std::vector<int>& order) {
+    const std::size_t n = cell.size();
+    table.start.assign(static_cast<std::size_t>(num_cells) + 1, 0);
+    int lo = num_cells, hi = -1; // the occupied cells' span
+    for (const int c : cell) {
         lo = c < lo ? c : lo;
         hi = c > hi ? c : hi;
         ++table.start[c + 1];
@@ -48,14 +55,13 @@ std::size_t sort_by_cell(const CellGrid& grid, const double* x, const double* y,
     if (hi >= 0) std::fill(table.start.begin() + hi + 2, table.start.end(), static_cast<int>(n));
     order.resize(n);
     table.keys.resize(n);
-    if (n == 0) return escaped;
+    if (n == 0) return;
     std::vector<int> fill(table.start.begin() + lo, table.start.begin() + hi + 1);
     for (std::size_t i = 0; i < n; ++i) {
         const int k = fill[cell[i] - lo]++;
         order[k] = static_cast<int>(i);
         table.keys[k] = cell[i];
     }
-    return escaped;
 }
 
 } // namespace mixsph

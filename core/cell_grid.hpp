@@ -132,6 +132,9 @@ struct CellTable {
 /// old index). Returns the number of points outside the grid (escaped particles).
 std::size_t sort_by_cell(const CellGrid& grid, const double* x, const double* y, std::size_t n,
                          CellTable& table, std::vector<int>& order);
+/// The same from each point's cell, already computed.
+void counting_sort_by_cell(const std::vector<int>& cell, int num_cells, CellTable& table,
+                           std::vector<int>& order);
 
 /// Reorders a padded column in place by `order` (scratch is reused between calls).
 template <class Column> void permute(Column& col, const std::vector<int>& order, Column& scratch) {

@@ -17,14 +17,14 @@ std::size_t CellSorter::sort(const CellGrid& grid, const double* x, const double
     }
     const std::size_t num_cells = static_cast<std::size_t>(grid.num_cells());
     const bool table_valid = table.start.size() == num_cells + 1 && table.keys.size() == n;
+    const bool order_was_identity = changed_.empty() && order_.size() == n;
     changed_.clear();
     // No particle changed cell since the last build (most steps of a slow flow): the
     // order and the table stand as they are
     if (table_valid && key_ == table.keys) {
-        if (!order_identity_ || order_.size() != n) {
+        if (!order_was_identity) {
             order_.resize(n);
             std::iota(order_.begin(), order_.end(), 0);
-            order_identity_ = true;
         }
         return static_cast<std::size_t>(escaped);
     }
@@ -39,10 +39,9 @@ std::size_t CellSorter::sort(const CellGrid& grid, const double* x, const double
     if (insertion_sort(table.keys, n))
         table_from_sorted_keys(static_cast<int>(num_cells), table_valid, old_lo, old_hi, table);
     else
-        sort_by_cell(grid, x, y, n, table, order_);
+        counting_sort_by_cell(key_, static_cast<int>(num_cells), table, order_);
     for (std::size_t i = 0; i < n; ++i)
         if (order_[i] != static_cast<int>(i)) changed_.push_back(static_cast<int>(i));
-    order_identity_ = changed_.empty();
     return static_cast<std::size_t>(escaped);
 }
 

@@ -54,7 +54,6 @@ class CellSorter {
     std::vector<int> key_; ///< cell of each point, in the old order
     std::vector<int> order_;
     std::vector<int> changed_; ///< the new positions whose particle changed, ascending
-    bool order_identity_ = false;
 };
 
 } // namespace mixsph

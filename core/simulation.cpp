@@ -630,8 +630,8 @@ StepHealth Simulation::step() {
             soil_kick(0.5 * dt);
             drift(state_.soil, dt, grid_.period_x);
         }
-        platen_kick(0.5 * dt); // serial: a few particles
-#pragma omp parallel
+        // serial (an orphaned loop outside a region): a platen is a few particles
+        platen_kick(0.5 * dt);
         drift(state_.platen, dt, grid_.period_x);
     }
     StepHealth escaped;
