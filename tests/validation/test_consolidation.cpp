@@ -12,11 +12,19 @@
 //   ringing after the rise (the base pressure swings by up to 0.02 B q over 0.02-0.06 s).
 //   Measured: at most 0.044 B q (above the series at T_v 0.1-0.2, below it at 0.85-1);
 //   the series with c_v 6% larger and its origin moved by T_v = 0.03 comes within 0.022.
-// - from T_v = 0.3, the degree of consolidation from the settlement of the top row,
-//   (s - s_0) / (s_inf - s_0), within 0.05 of the series' U. s_0 = (1 - B) q z_top / M'
-//   is the undrained settlement, s_inf = q z_top / M'. A start delayed by T_v = 0.03 (the
-//   fit above) moves U by up to 0.031 from T_v = 0.3 on. Measured: at most 0.039; before
-//   T_v = 0.3 the lag exceeds 0.05 (0.10 at T_v = 0.05) and is not asserted there.
+// - the degree of consolidation from the settlement of a gauge, the top two rows:
+//   (s - s_0) / (s_inf - s_0) within 0.05 of the series' degree of the column below the
+//   gauge (what a point's settlement measures: the strain above it is not in it).
+//   s_0 = (1 - B) q y_g / M' is the undrained settlement, s_inf = q y_g / M'. Two rows, an
+//   even and an odd one, because the rows settle by alternating amounts (the soil's
+//   zero-energy mode: the top row alone lagged the series by 0.10 at T_v = 0.05, the row
+//   under it led). 0.025 for the load's rise (the series started half the rise later is
+//   0.024 lower at T_v = 0.05), 0.025 for the faster drainage late (the c_v 6% larger of
+//   the fit above moves U by up to 0.018). Measured: at most 0.030 (at T_v 0.05, then
+//   0.015 and less to 0.25, and 0.021-0.026 above the series from 0.5 to 0.8).
+// Printed, not asserted: U from the column's mean excess pore pressure leads by up to
+// 0.054 late, from a row-to-row ripple of the pore pressure at the soil's top (the
+// undamped water's zero-energy mode, delta = 0 here; docs/coupling.md).
 // Not asserted: the same case at dx = 1.25 mm drains about 18% faster than the series
 // (a fit of c_v), up to 0.07 B q from it: an open finding (docs/coupling.md).
 #include "../test_support.hpp"
@@ -56,20 +64,22 @@ TEST(Consolidation, BasePressureAndSettlementFollowTerzaghiToTv1) {
     const double Bq = c.B * c.surcharge;
     const double dt = p.numerics.dt;
 
-    // the top row, by id, and the settlements Terzaghi expects of it
-    std::set<std::int64_t> top_row;
+    // the gauge: the top two rows, by id (an even and an odd row, so that the rows'
+    // alternating settlement, the soil's zero-energy mode, averages out), and the
+    // settlements Terzaghi expects of it
+    std::set<std::int64_t> gauge;
     double top = 0;
     const auto& s = sim->state().soil;
     for (std::size_t i = 0; i < s.n; ++i)
         top = std::max(top, s.y[i]);
     for (std::size_t i = 0; i < s.n; ++i)
-        if (s.y[i] > top - 0.1 * dx) top_row.insert(s.id[i]);
-    const double y_top = mean_height(s, top_row);
+        if (s.y[i] > top - 1.1 * dx) gauge.insert(s.id[i]);
+    const double y_gauge = mean_height(s, gauge);
     const SoilParams& sp = p.soil;
     const double nu = sp.poisson_ratio;
     const double M_skeleton = sp.volume_fraction * sp.youngs_modulus * (1 - nu) /
                               ((1 + nu) * (1 - 2 * nu)); // M' = phi_s (K + 4G/3)
-    const double s_inf = c.surcharge * y_top / M_skeleton;
+    const double s_inf = c.surcharge * y_gauge / M_skeleton;
     const double s_0 = (1 - c.B) * s_inf;
 
     long n = 0;
@@ -81,12 +91,13 @@ TEST(Consolidation, BasePressureAndSettlementFollowTerzaghiToTv1) {
             ASSERT_TRUE(sim->step().ok()) << "step " << n;
         // the bottom two rows of water, each against the series at its own depth
         const auto& w = sim->state().water;
-        double measured = 0, series = 0;
-        int count = 0;
+        double measured = 0, series = 0, mean = 0;
+        int count = 0, in_column = 0;
         for (std::size_t a = 0; a < w.n; ++a) {
-            if (w.y[a] >= 2 * dx) continue;
             const double u =
                 sim->eos().pressure(w.rho[a] / w.phi[a]) - sim->hydrostatic_pressure(w.y[a]);
+            if (w.y[a] < H) mean += u / Bq, ++in_column;
+            if (w.y[a] >= 2 * dx) continue;
             measured += u / Bq;
             series += c.excess(H - w.y[a], Tv);
             ++count;
@@ -94,14 +105,16 @@ TEST(Consolidation, BasePressureAndSettlementFollowTerzaghiToTv1) {
         ASSERT_GT(count, 0);
         measured /= count;
         series /= count;
-        const double settlement = y_top - mean_height(sim->state().soil, top_row);
+        mean /= in_column;
+        const double settlement = y_gauge - mean_height(sim->state().soil, gauge);
         const double U = (settlement - s_0) / (s_inf - s_0);
-        std::printf("T_v %.2f: base excess %.3f B q (series %.3f), U from settlement %.3f "
-                    "(series %.3f)\n",
-                    Tv, measured, series, U, c.degree(Tv));
+        const double U_series = c.degree_below(H - y_gauge, Tv);
+        std::printf("T_v %.2f: base excess %.3f B q (series %.3f), U from pressure %.3f "
+                    "(series %.3f), from settlement %.3f (series %.3f)\n",
+                    Tv, measured, series, 1 - mean, c.degree(Tv), U, U_series);
         EXPECT_NEAR(measured, series, 0.05) << "T_v " << Tv;
         if (Tv > 0.3 - 1e-9) {
-            EXPECT_NEAR(U, c.degree(Tv), 0.05) << "T_v " << Tv;
+            EXPECT_NEAR(U, U_series, 0.05) << "T_v " << Tv;
         }
         ++checked;
     }

@@ -32,13 +32,14 @@ double TerzaghiColumn::excess(double z, double Tv) const {
     return sum;
 }
 
-double TerzaghiColumn::degree(double Tv) const {
+double TerzaghiColumn::degree_below(double z, double Tv) const {
+    // the integral of sin(M z / H) from z to H is (H / M) cos(M z / H), as cos M = 0
     double sum = 0;
     for (int m = 0; m < kTerms; ++m) {
         const double M = M_PI * (2 * m + 1) / 2;
-        sum += 2 / (M * M) * std::exp(-M * M * Tv);
+        sum += 2 / (M * M) * std::cos(M * z / height) * std::exp(-M * M * Tv);
     }
-    return 1 - sum;
+    return 1 - sum * height / (height - z);
 }
 
 std::string consolidation_csv(const RunFrames& r) {

@@ -23,7 +23,10 @@ struct TerzaghiColumn {
     /// u / (B q) at depth z below the drained top.
     double excess(double z, double Tv) const;
     /// Degree of consolidation U = 1 - mean u / (B q).
-    double degree(double Tv) const;
+    double degree(double Tv) const { return degree_below(0, Tv); }
+    /// The same over the part of the column below depth z: 1 - mean u / (B q) over
+    /// (z, H), what the settlement of a point at depth z measures.
+    double degree_below(double z, double Tv) const;
 };
 
 /// CSV per frame: time, T_v, the base excess pore pressure (the bottom two rows of
