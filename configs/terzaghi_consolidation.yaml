@@ -46,9 +46,11 @@ soil:
   floor: smooth
 water:
   sound_speed: 50
-  delta: 0               # the delta term drains the pore water numerically (about
-                         # phi_f delta h g / c_f = 3.3e-5 m/s at delta = 0.1, 2/3 of k);
-                         # at 0.1 the base pressure is 0.74 B q at T_v = 0.13 (series: 0.90)
+  delta: 0.1             # the paper's, with the gradient correction: the hydrostatic form
+  delta_correction: gradient # drains the pore water numerically (about phi_f delta h g /
+                         # c_f = 3.3e-5 m/s, 2/3 of k: base pressure 0.60 B q at T_v = 0.2,
+                         # series 0.77); the gradient form diffuses only the row-to-row
+                         # ripple (without any delta: -0.4 B q at the soil's top)
   viscosity: 0.012
 walls:
   water_slip: free_slip

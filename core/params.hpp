@@ -26,6 +26,15 @@ enum class ViscousForm { VelocityGradient, Morris };
 /// Current: the stress of this step's velocities, from a pass of its own before the
 ///   rates (two water-water passes a step).
 enum class ViscousStressTime { Lagged, Current };
+/// What the delta term's density difference is taken relative to (docs/water.md,
+/// "The delta term's correction"):
+/// Hydrostatic: Fourtakas et al. (2019), the hydrostatic density difference (FORMULATION.md
+///   §3's default). A curved departure from hydrostatic, such as a pore pressure
+///   draining, is diffused at delta h c_f: in a mixture a numerical conductivity.
+/// Gradient: Antuono et al. (2012), also the linear part given by the two particles'
+///   renormalised gradients of that departure (a pass of its own): a field that is
+///   quadratic across the pair is not diffused, a particle-scale ripple is.
+enum class DeltaCorrection { Hydrostatic, Gradient };
 /// Arithmetic of the water-water pair passes (docs/performance.md, "Precision").
 enum class PairPrecision { Single, Double };
 /// How a surcharge reaches the soil: as body forces on its top rows, or through a rigid
@@ -71,6 +80,7 @@ struct WaterParams {
     ViscousForm viscous_form = ViscousForm::VelocityGradient;
     ViscousStressTime viscous_stress_time = ViscousStressTime::Lagged;
     PairPrecision pair_precision = PairPrecision::Single;
+    DeltaCorrection delta_correction = DeltaCorrection::Hydrostatic;
 };
 
 struct SoilParams {

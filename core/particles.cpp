@@ -41,6 +41,7 @@ FieldRegistry WaterParticles::registry() {
         {"volume_fraction_rate", "1/s", FieldRole::BetweenStep, {&dphi}},
         // optional: a checkpoint from before it existed resumes with it recomputed
         {"viscous_stress", "Pa", FieldRole::BetweenStep, {&txx, &txy, &tyy}, true},
+        {"delta_gradient", "kg/m^4", FieldRole::BetweenStep, {&Gx, &Gy}, true},
     };
     r.index = {{"id", &id}};
     return r;

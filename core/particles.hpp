@@ -18,6 +18,9 @@ struct WaterParticles {
     // viscous stress that rates pass computed, which the next one uses (lagged)
     RealColumn ax, ay, drho, dphi;
     RealColumn txx, txy, tyy;
+    /// and the renormalised gradient of the departure from hydrostatic density that pass
+    /// computed (water.delta_correction: gradient; zero otherwise), also for the next one
+    RealColumn Gx, Gy;
     IndexColumn id;
 
     FieldRegistry registry();

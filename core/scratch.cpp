@@ -13,12 +13,12 @@ void fit(FloatColumn& c, std::size_t n) {
 
 void WaterScratch::resize(std::size_t n) {
     for (auto* c : {&vx, &vy, &p, &txx_next, &txy_next, &tyy_next, &p_rho, &inv_rho, &phi_rho2,
-                    &vol, &rho_dev})
+                    &vol, &rho_dev, &Gx_next, &Gy_next})
         fit(*c, n, 0.0);
     for (auto* c : {&rho, &rho_t, &phi})
         fit(*c, n, 1.0);
     for (auto* c : {&xf, &yf, &volf, &vxf, &vyf, &mf, &rhof, &rho_devf, &p_rhof, &inv_rhof,
-                    &phi_rho2f, &txxf, &txyf, &tyyf, &phif})
+                    &phi_rho2f, &txxf, &txyf, &tyyf, &phif, &Gxf, &Gyf})
         fit(*c, n);
 }
 

@@ -1,6 +1,7 @@
 #include "core/simulation.hpp"
 
 #include "core/case_builder.hpp"
+#include "core/density_gradient.hpp"
 #include "core/velocity_gradient.hpp"
 #include "core/wall_boundary.hpp"
 
@@ -152,6 +153,11 @@ StepHealth Simulation::resume() {
     if (!viscous_stress_valid_)
         for (auto* c : {&wp.txx, &wp.txy, &wp.tyy})
             std::fill(c->begin(), c->end(), 0.0);
+    // the same for the gradient form's gradients
+    delta_gradient_valid_ = wp.n == 0 || !std::isnan(wp.Gx[0]);
+    if (!delta_gradient_valid_)
+        for (auto* c : {&wp.Gx, &wp.Gy})
+            std::fill(c->begin(), c->end(), 0.0);
     if (h.escaped) return h;
     return health();
 }
@@ -162,6 +168,11 @@ void Simulation::evaluate_rates() {
         {
             PartTimer t(timings_, StepPart::Water);
             water_equation_of_state();
+            // the gradient form's gradients: from the previous rates pass, or (the first
+            // step, an older checkpoint) from a pass of their own
+            if (params_.water.delta_correction == DeltaCorrection::Gradient &&
+                !delta_gradient_valid_)
+                delta_gradient();
             wall_extrapolation();
             // the Morris form sums its viscous term in the rates pass itself; lagged, the
             // water's stress is the one the previous rates pass computed
@@ -219,7 +230,7 @@ void Simulation::water_equation_of_state_with(Tait7, Mirrors) {
         const double *rho = wsc_.rho.data(), *phi = wsc_.phi.data(), *y = wp.y.data();
         const double *mass = wp.mass.data(), *x = wp.x.data(), *vx = wsc_.vx.data();
         const double *vy = wsc_.vy.data(), *txx = wp.txx.data(), *txy = wp.txy.data();
-        const double* tyy = wp.tyy.data();
+        const double *tyy = wp.tyy.data(), *Gx = wp.Gx.data(), *Gy = wp.Gy.data();
         double *rho_t = wsc_.rho_t.data(), *p = wsc_.p.data(), *rho_dev = wsc_.rho_dev.data();
         double *p_rho = wsc_.p_rho.data(), *inv_rho = wsc_.inv_rho.data();
         double *phi_rho2 = wsc_.phi_rho2.data(), *vol = wsc_.vol.data();
@@ -229,7 +240,7 @@ void Simulation::water_equation_of_state_with(Tait7, Mirrors) {
         float *inv_rhof = wsc_.inv_rhof.data(), *phi_rho2f = wsc_.phi_rho2f.data();
         float *volf = wsc_.volf.data(), *vxf = wsc_.vxf.data(), *vyf = wsc_.vyf.data();
         float *txxf = wsc_.txxf.data(), *txyf = wsc_.txyf.data(), *tyyf = wsc_.tyyf.data();
-        float* phif = wsc_.phif.data();
+        float *phif = wsc_.phif.data(), *Gxf = wsc_.Gxf.data(), *Gyf = wsc_.Gyf.data();
         const TaitEOS eos = eos_;
         const double g_rho0 = eos_.rho0 * gravity_, surface = reference_surface_;
 // simd: the columns are distinct arrays; GCC cannot prove it (too many alias checks)
@@ -261,6 +272,7 @@ void Simulation::water_equation_of_state_with(Tait7, Mirrors) {
                 phi_rho2f[a] = f(phi[a] * inv_r * inv_r), volf[a] = f(mass[a] * inv_r);
                 vxf[a] = f(vx[a]), vyf[a] = f(vy[a]);
                 txxf[a] = f(txx[a]), txyf[a] = f(txy[a]), tyyf[a] = f(tyy[a]), phif[a] = f(phi[a]);
+                Gxf[a] = f(Gx[a]), Gyf[a] = f(Gy[a]);
             }
         }
     }
@@ -347,13 +359,13 @@ WaterSourceViewT<Real> water_source_view(const WaterParticles& wp, const WaterSc
                 sc.rho_devf.data(), sc.p_rhof.data(), sc.inv_rhof.data(), sc.phi_rho2f.data(),
                 sc.volf.data(),     sc.vxf.data(),    sc.vyf.data(),      sc.txxf.data(),
                 sc.txyf.data(),     sc.tyyf.data(),   sc.vxf.data(),      sc.vyf.data(),
-                sc.phif.data()};
+                sc.phif.data(),     sc.Gxf.data(),    sc.Gyf.data()};
     else
         return {wp.x.data(),       wp.y.data(),     wp.mass.data(),    sc.rho.data(),
                 sc.rho_dev.data(), sc.p_rho.data(), sc.inv_rho.data(), sc.phi_rho2.data(),
                 sc.vol.data(),     sc.vx.data(),    sc.vy.data(),      wp.txx.data(),
                 wp.txy.data(),     wp.tyy.data(),   sc.vx.data(),      sc.vy.data(),
-                sc.phi.data()};
+                sc.phi.data(),     wp.Gx.data(),    wp.Gy.data()};
 }
 
 } // namespace
@@ -422,17 +434,56 @@ void Simulation::water_rates() {
 }
 
 template <class Real> void Simulation::water_rates_in() {
-    if (params_.water.viscous_form == ViscousForm::Morris)
-        water_rates_with<ViscousForm::Morris, false, Real>();
-    else if (lagged_viscous_stress())
-        water_rates_with<ViscousForm::VelocityGradient, true, Real>();
+    const bool gradient = params_.water.delta_correction == DeltaCorrection::Gradient;
+    if (params_.water.viscous_form == ViscousForm::Morris) {
+        if (gradient)
+            water_rates_with<ViscousForm::Morris, false, Real, true>();
+        else
+            water_rates_with<ViscousForm::Morris, false, Real, false>();
+    } else if (lagged_viscous_stress()) {
+        if (gradient)
+            water_rates_with<ViscousForm::VelocityGradient, true, Real, true>();
+        else
+            water_rates_with<ViscousForm::VelocityGradient, true, Real, false>();
+    } else if (gradient) {
+        water_rates_with<ViscousForm::VelocityGradient, false, Real, true>();
+    } else {
+        water_rates_with<ViscousForm::VelocityGradient, false, Real, false>();
+    }
+}
+
+void Simulation::delta_gradient() {
+    if (params_.water.pair_precision == PairPrecision::Single)
+        delta_gradient_with<float>();
     else
-        water_rates_with<ViscousForm::VelocityGradient, false, Real>();
+        delta_gradient_with<double>();
+}
+
+template <class Real> void Simulation::delta_gradient_with() {
+    auto& wp = state_.water;
+    const long n = static_cast<long>(wp.n);
+    const WaterSourceViewT<Real> w = water_source_view<Real>(wp, wsc_);
+    const DensitySourceViewT<Real> src{w.x, w.y, w.vol, w.rho_dev};
+    const KernelFor<Real> kernel(kernel_);
+#pragma omp parallel for schedule(static)
+    for (long a = 0; a < n; ++a) {
+        const auto e =
+            gather(water_cells_.rows_around(grid_, wp.x[a], wp.y[a]),
+                   DensityGradientEvalT<Real>{kernel, src, w.x[a], w.y[a], w.rho_dev[a]});
+        const auto t = [&](int k) { return static_cast<double>(e.total(k)); };
+        const DensityGradient G = renormalised_density_gradient(t(0), t(1), t(2), t(3), t(4));
+        wp.Gx[a] = G.x;
+        wp.Gy[a] = G.y;
+        wsc_.Gxf[a] = static_cast<float>(G.x);
+        wsc_.Gyf[a] = static_cast<float>(G.y);
+    }
+    delta_gradient_valid_ = true;
 }
 
 /// NextStress: the pass also sums each target's velocity gradient and leaves the viscous
 /// stress it gives for the next step's pass (docs/water.md, "one step behind").
-template <ViscousForm Viscous, bool NextStress, class Real> void Simulation::water_rates_with() {
+template <ViscousForm Viscous, bool NextStress, class Real, bool DeltaGradient>
+void Simulation::water_rates_with() {
     auto& wp = state_.water;
     const auto& w = state_.walls;
     // Water sources in the pass's precision (docs/performance.md, "Precision"), walls in
@@ -440,12 +491,25 @@ template <ViscousForm Viscous, bool NextStress, class Real> void Simulation::wat
     const WaterSourceViewT<Real> water = water_source_view<Real>(wp, wsc_);
     // Walls: their own (zero) velocity for continuity and AV, the extrapolated one (no or
     // free slip) for the viscous term; the delta term is water-water.
-    const WaterSourceView walls{
-        w.x.data(),       w.y.data(),         wlsc_.mass.data(),    wlsc_.rho.data(),
-        wlsc_.rho.data(), wlsc_.p_rho.data(), wlsc_.inv_rho.data(), wlsc_.phi_rho2.data(),
-        wlsc_.vol.data(), wlsc_.zero.data(),  wlsc_.zero.data(),    wlsc_.txx.data(),
-        wlsc_.txy.data(), wlsc_.tyy.data(),   wlsc_.vx.data(),      wlsc_.vy.data(),
-        wlsc_.phi.data()};
+    const WaterSourceView walls{w.x.data(),
+                                w.y.data(),
+                                wlsc_.mass.data(),
+                                wlsc_.rho.data(),
+                                wlsc_.rho.data(),
+                                wlsc_.p_rho.data(),
+                                wlsc_.inv_rho.data(),
+                                wlsc_.phi_rho2.data(),
+                                wlsc_.vol.data(),
+                                wlsc_.zero.data(),
+                                wlsc_.zero.data(),
+                                wlsc_.txx.data(),
+                                wlsc_.txy.data(),
+                                wlsc_.tyy.data(),
+                                wlsc_.vx.data(),
+                                wlsc_.vy.data(),
+                                wlsc_.phi.data(),
+                                nullptr,
+                                nullptr};
     const auto& c = rate_constants_;
     const auto cr = rate_constants_.as<Real>();
     const double mu = params_.water.viscosity;
@@ -461,15 +525,17 @@ template <ViscousForm Viscous, bool NextStress, class Real> void Simulation::wat
         const double fa = wsc_.phi_rho2[a];
         const double xa = wp.x[a], ya = wp.y[a];
         const double phi_a = wsc_.phi[a];
-        using FromWater = WaterRateEval<true, false, Viscous, NextStress, Real>;
+        using FromWater = WaterRateEval<true, false, Viscous, NextStress, Real, DeltaGradient>;
         using FromWalls = WaterRateEval<false, true, Viscous, NextStress>;
         const auto R = [](double v) { return static_cast<Real>(v); };
         // the target as the water sources hold it (element a of the same view)
-        const auto ew = gather(water_cells_.rows_around(grid_, xa, ya),
-                               FromWater{cr, water, water.x[a], water.y[a], water.vx[a],
-                                         water.vy[a], water.rho[a], water.rho_dev[a],
-                                         water.p_rho[a], water.inv_rho[a], R(fa * wp.txx[a]),
-                                         R(fa * wp.txy[a]), R(fa * wp.tyy[a]), water.phi[a]});
+        const auto ew =
+            gather(water_cells_.rows_around(grid_, xa, ya),
+                   FromWater{cr, water, water.x[a], water.y[a], water.vx[a], water.vy[a],
+                             water.rho[a], water.rho_dev[a], water.p_rho[a], water.inv_rho[a],
+                             R(fa * wp.txx[a]), R(fa * wp.txy[a]), R(fa * wp.tyy[a]), water.phi[a],
+                             DeltaGradient ? water.Gx[a] : Real(0),
+                             DeltaGradient ? water.Gy[a] : Real(0)});
         const auto ek = gather(wall_cells_.rows_around(grid_, xa, ya),
                                FromWalls{c, walls, xa, ya, wsc_.vx[a], wsc_.vy[a], ra,
                                          wsc_.rho_dev[a], wsc_.p_rho[a], wsc_.inv_rho[a],
@@ -488,6 +554,20 @@ template <ViscousForm Viscous, bool NextStress, class Real> void Simulation::wat
         wp.ay[a] = -phi_a * tot(1) + tot(3) + ek.total(7) - g;
         wp.drho[a] = tot(4) + c.delta_coeff * phi_a * ew.total(5);
         wp.dphi[a] = 0.0; // volume_fraction_rate() sets it when there is soil
+        if constexpr (DeltaGradient) {
+            const auto S = [&](int k) {
+                return static_cast<double>(ew.total(FromWater::kDensityGradient + k));
+            };
+            const DensityGradient G = renormalised_density_gradient(S(0), S(1), S(2), S(3), S(4));
+            wsc_.Gx_next[a] = G.x;
+            wsc_.Gy_next[a] = G.y;
+        }
+    }
+    if constexpr (DeltaGradient) {
+        // as the viscous stress below: every target read the previous pass's gradients
+        wp.Gx.swap(wsc_.Gx_next);
+        wp.Gy.swap(wsc_.Gy_next);
+        delta_gradient_valid_ = true;
     }
     if constexpr (NextStress) {
         // only now: every target above read the sources' stress of the previous pass.

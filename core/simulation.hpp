@@ -66,6 +66,11 @@ class Simulation {
     /// Tait7: the branch-free gamma = 7 EOS; Mirrors: also the float mirrors.
     template <class Tait7, class Mirrors> void water_equation_of_state_with(Tait7, Mirrors);
     void wall_extrapolation();
+    /// The renormalised gradient of rho_dev by a pass of its own, for
+    /// water.delta_correction: gradient, when the last rates pass left none (it sums them
+    /// alongside for the next step, as the lagged viscous stress).
+    void delta_gradient();
+    template <class Real> void delta_gradient_with();
     /// The viscous stress from this step's velocities by a pass of its own: of the walls
     /// and, unless the rates pass is to compute it (lagged), of the water.
     void viscous_stresses(bool water_targets);
@@ -73,7 +78,8 @@ class Simulation {
     bool lagged_viscous_stress() const;
     void water_rates();
     template <class Real> void water_rates_in();
-    template <ViscousForm Viscous, bool NextStress, class Real> void water_rates_with();
+    template <ViscousForm Viscous, bool NextStress, class Real, bool DeltaGradient>
+    void water_rates_with();
     // soil passes (simulation_soil.cpp)
     /// The Shepard extrapolation of the (predicted) soil onto a point: walls, platen.
     WallSoilExtrapolationEval soil_extrapolation_at(double x, double y) const;
@@ -150,6 +156,7 @@ class Simulation {
     /// The water's viscous stress (WaterParticles::txx...) holds the previous rates
     /// pass's: false on a fresh start and after a checkpoint without it.
     bool viscous_stress_valid_ = false;
+    bool delta_gradient_valid_ = false; ///< water.Gx/Gy hold the last rates pass's gradients
     StepTimings timings_;
     double soil_delta_coeff_ = 0;
     double soil_weight_density_ =

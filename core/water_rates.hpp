@@ -2,6 +2,7 @@
 // Continuity with the delta-SPH term and the water momentum equation (P-18 without
 // the drag, which is a separate implicit step), FORMULATION.md §3, as one fused pair evaluator: one
 // neighbour pass feeds d(rho)/dt and dv/dt. Used for water and wall sources alike.
+#include "core/density_gradient.hpp"
 #include "core/pair_terms.hpp"
 #include "core/params.hpp"
 #include "core/velocity_gradient.hpp"
@@ -24,6 +25,7 @@ template <class Real> struct WaterSourceViewT {
     const Real *txx, *txy, *tyy;
     const Real *visc_vx, *visc_vy; ///< velocity the viscous term sees (walls: extrapolated)
     const Real* phi;               ///< volume fraction
+    const Real *Gx, *Gy;           ///< renormalised gradient of rho_dev (DeltaGradient passes only)
 };
 using WaterSourceView = WaterSourceViewT<double>;
 
@@ -54,8 +56,12 @@ using WaterRateConstants = WaterRateConstantsT<double>;
 /// the target (as VelocityGradientEval sums it), for the next step's viscous stress.
 /// Real = float runs the same terms on float mirrors (water sources only: the wall
 /// repulsion stays double).
+/// DeltaGradient: the delta term's difference also less its linear part,
+/// (G_a + G_b) . r_ab / 2 (water.delta_correction: gradient), with the gradients the
+/// previous pass computed; and this pass's sums for the next one's (DensityGradientEvalT's
+/// five, from kDensityGradient on).
 template <bool WithDelta, bool WithRepulsion, ViscousForm Viscous = ViscousForm::VelocityGradient,
-          bool WithGradient = false, class RealT = double>
+          bool WithGradient = false, class RealT = double, bool DeltaGradient = false>
 struct WaterRateEval {
     using Real = RealT;
     static_assert(std::is_same_v<Real, double> || !WithRepulsion,
@@ -63,14 +69,16 @@ struct WaterRateEval {
     WaterRateConstantsT<Real> c;
     WaterSourceViewT<Real> s;
     Real xa, ya, vxa, vya, rho_a, rho_dev_a;
-    Real pa_rho;        ///< p_a / rho_a
-    Real inv_rho_a;     ///< 1 / rho_a
-    Real sxx, sxy, syy; ///< phi_a tau_a / rho_a^2 (VelocityGradient form)
-    Real phi_a = 0;     ///< Morris form
+    Real pa_rho;           ///< p_a / rho_a
+    Real inv_rho_a;        ///< 1 / rho_a
+    Real sxx, sxy, syy;    ///< phi_a tau_a / rho_a^2 (VelocityGradient form)
+    Real phi_a = 0;        ///< Morris form
+    Real Gxa = 0, Gya = 0; ///< DeltaGradient: the target's gradient of rho_dev
     /// Water sources carry no wall repulsion: two fewer accumulators (no adds of zero,
     /// fewer registers) for the pass that costs most.
     static constexpr int kGradient = WithRepulsion ? 8 : 6; ///< first gradient sum
-    static constexpr int kSums = kGradient + (WithGradient ? 4 : 0);
+    static constexpr int kDensityGradient = kGradient + (WithGradient ? 4 : 0);
+    static constexpr int kSums = kDensityGradient + (DeltaGradient ? 5 : 0);
     Real& target_x() { return xa; }
     bool outside(int j) const { return beyond_support(c.kernel, xa, ya, s.x[j], s.y[j]); }
 
@@ -101,7 +109,14 @@ struct WaterRateEval {
         acc[4][l] += mF * vr;
         if constexpr (WithDelta) {
             // (rho~_a - rho~_b) - (rho~h_a - rho~h_b), from the departures from hydrostatic
-            const Real drt = rho_dev_a - s.rho_dev[j];
+            Real drt = rho_dev_a - s.rho_dev[j];
+            // less what the two gradients say of it: for a field quadratic across the
+            // pair, exactly the difference (the midpoint rule)
+            if constexpr (DeltaGradient) {
+                drt -= Real(0.5) * ((Gxa + s.Gx[j]) * g.rx + (Gya + s.Gy[j]) * g.ry);
+                add_density_gradient(acc, kDensityGradient, l, s.vol[j] * g.F,
+                                     s.rho_dev[j] - rho_dev_a, g.rx, g.ry);
+            }
             acc[5][l] += s.vol[j] * drt * g.r2 * g.F * inv_r2e;
         }
         if constexpr (WithRepulsion) {

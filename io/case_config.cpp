@@ -87,7 +87,9 @@ CaseConfig to_case_config(const Config& c) {
                c.text("water.viscous_stress_time") == "current" ? ViscousStressTime::Current
                                                                 : ViscousStressTime::Lagged,
                c.text("water.pair_precision") == "double" ? PairPrecision::Double
-                                                          : PairPrecision::Single};
+                                                          : PairPrecision::Single,
+               c.text("water.delta_correction") == "gradient" ? DeltaCorrection::Gradient
+                                                              : DeltaCorrection::Hydrostatic};
     p.walls = {c.real("walls.repulsion_strength"), c.real("walls.repulsion_radius"),
                c.text("walls.water_slip") == "free_slip" ? WallSlip::FreeSlip : WallSlip::NoSlip};
     p.numerics = {c.real("numerics.dt"), c.real("numerics.cfl"), c.real("numerics.gravity")};

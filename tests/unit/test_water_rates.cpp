@@ -6,6 +6,7 @@
 
 #include <cmath>
 #include <limits>
+#include <vector>
 
 using namespace mixsph;
 
@@ -68,6 +69,112 @@ TEST(DeltaTerm, VanishesInTheHydrostaticState) {
     for (std::size_t i = 0; i < w.n; ++i)
         worst = std::max(worst, std::abs(w.drho[i]));
     EXPECT_LT(worst, 1e-9 * scale) << "scale " << scale;
+}
+
+namespace {
+/// d(rho)/dt of a still, weightless tank whose intrinsic density departs from rho0 by
+/// `departure(x, y)`, with the delta term in the given correction. No velocity: the
+/// rate is the delta term alone.
+SimulationParams weightless_tank() {
+    SimulationParams p = still_tank(0.0);
+    p.tank = {0.1, 0.1, 0.08};
+    return p;
+}
+
+template <class Departure>
+std::vector<double> delta_rate(DeltaCorrection correction, Departure departure) {
+    SimulationParams p = weightless_tank();
+    p.water.delta_correction = correction;
+    SimulationState s = build_case(p);
+    for (std::size_t i = 0; i < s.water.n; ++i)
+        s.water.rho[i] = s.water.phi[i] * (p.water.density + departure(s.water.x[i], s.water.y[i]));
+    Simulation sim(p, std::move(s), domain_grid(p));
+    sim.prepare();
+    const auto& w = sim.state().water;
+    std::vector<double> rate(w.n);
+    for (std::size_t i = 0; i < w.n; ++i)
+        rate[w.id[i]] = w.drho[i];
+    return rate;
+}
+
+/// Ids of the water particles more than two kernel supports from the walls and the
+/// surface: their neighbours' gradients are exact too.
+std::vector<std::int64_t> interior_ids() {
+    const SimulationParams p = weightless_tank();
+    const SimulationState s = build_case(p);
+    const double margin = 4 * p.h();
+    std::vector<std::int64_t> ids;
+    for (std::size_t i = 0; i < s.water.n; ++i)
+        if (s.water.x[i] > margin && s.water.x[i] < p.tank.length - margin &&
+            s.water.y[i] > margin && s.water.y[i] < p.tank.water_depth - margin)
+            ids.push_back(s.water.id[i]);
+    return ids;
+}
+} // namespace
+
+// A departure quadratic in x and y is what a draining pore pressure looks like at the
+// particle scale. The hydrostatic form diffuses it (its Laplacian, times delta h c_f);
+// the gradient form takes the pair's difference less its linear part, (G_a + G_b) . r / 2,
+// which for a quadratic field is the whole difference. So the gradient form's rate must
+// vanish in the interior, where the renormalised gradient is exact but for the particles'
+// volumes m / rho varying with the density (departure / rho0 up to 2e-5 here) and the
+// float mirrors' rounding: asserted at 1e-4 of the hydrostatic form's rate (measured
+// 2.7e-5; without the correction the ratio is 1).
+TEST(DeltaTerm, GradientFormLeavesAQuadraticDepartureAlone) {
+    const auto quadratic = [](double x, double y) {
+        return 0.02 * ((x - 0.05) * (x - 0.05) + 0.5 * (y - 0.04) * (y - 0.04)) / (0.04 * 0.04);
+    };
+    const auto hydro = delta_rate(DeltaCorrection::Hydrostatic, quadratic);
+    const auto grad = delta_rate(DeltaCorrection::Gradient, quadratic);
+    const auto ids = interior_ids();
+    ASSERT_GT(ids.size(), 100u);
+    for (const auto id : ids) {
+        ASSERT_GT(hydro[id], 0.0) << id; // a convex field: every particle gains
+        EXPECT_LT(std::fabs(grad[id]), 1e-4 * hydro[id]) << id;
+    }
+}
+
+// A density alternating from one row to the next (the water's zero-energy mode) has no
+// renormalised gradient in the interior, so the gradient form diffuses it as the
+// hydrostatic form does: denser rows lose density at the same rate, but for float
+// rounding and the volumes' variation (5e-6): asserted within 1e-5 (measured 3.4e-7).
+TEST(DeltaTerm, GradientFormDiffusesARowAlternatingRippleAsTheHydrostaticForm) {
+    const double dx = weightless_tank().resolution.dx;
+    const auto ripple = [dx](double, double y) {
+        return (static_cast<long>(std::floor(y / dx)) % 2 == 0) ? 0.005 : -0.005;
+    };
+    const auto hydro = delta_rate(DeltaCorrection::Hydrostatic, ripple);
+    const auto grad = delta_rate(DeltaCorrection::Gradient, ripple);
+    const auto ids = interior_ids();
+    ASSERT_GT(ids.size(), 100u);
+    for (const auto id : ids) {
+        EXPECT_GT(std::fabs(hydro[id]), 0.0) << id;
+        EXPECT_NEAR(grad[id], hydro[id], 1e-5 * std::fabs(hydro[id])) << id;
+    }
+}
+
+// The gradients the next step's term uses are summed in the rates pass itself: for a
+// linear departure they must be its gradient at every particle, walls and surface
+// included (the renormalisation makes them exact for a linear field whatever the support
+// holds and whatever the volumes), to the float passes' rounding: asserted 1e-4 of the
+// gradient (measured 2e-6).
+TEST(DeltaTerm, RatesPassLeavesTheGradientOfALinearDepartureForTheNextStep) {
+    SimulationParams p = weightless_tank();
+    p.water.delta_correction = DeltaCorrection::Gradient;
+    SimulationState s = build_case(p);
+    const double ax = 40.0, ay = -25.0; // kg/m^4: 0.4 and 0.25 kg/m^3 across 1 cm
+    for (std::size_t i = 0; i < s.water.n; ++i)
+        s.water.rho[i] = s.water.phi[i] * (p.water.density + ax * s.water.x[i] + ay * s.water.y[i]);
+    Simulation sim(p, std::move(s), domain_grid(p));
+    sim.prepare();
+    const auto& w = sim.state().water;
+    int checked = 0;
+    for (std::size_t i = 0; i < w.n; ++i) {
+        EXPECT_NEAR(w.Gx[i], ax, 1e-4 * ax) << "x " << w.x[i] << " y " << w.y[i];
+        EXPECT_NEAR(w.Gy[i], ay, 1e-4 * std::fabs(ay)) << "x " << w.x[i] << " y " << w.y[i];
+        ++checked;
+    }
+    EXPECT_GT(checked, 1000);
 }
 
 TEST(Momentum, StillWaterIsInBalanceAwayFromTheSurface) {

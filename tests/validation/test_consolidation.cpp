@@ -8,23 +8,27 @@
 // Asserted from T_v = 0.05 to 1:
 // - the base excess pore pressure within 0.05 B q of the series: 0.015 for the load's
 //   10 ms rise (a series started half the rise later differs by that where it falls
-//   fastest), 0.02 for the row-to-row ripple of the undamped pore pressure, 0.015 for the
-//   ringing after the rise (the base pressure swings by up to 0.02 B q over 0.02-0.06 s).
-//   Measured: at most 0.044 B q (above the series at T_v 0.1-0.2, below it at 0.85-1);
+//   fastest), 0.02 for the row-to-row ripple of the pore pressure (0.02 B q with no delta
+//   term), 0.015 for the ringing after the rise (the base pressure swings by up to 0.02 B q
+//   over 0.02-0.06 s). Measured: at most 0.043 B q (above the series at T_v 0.1-0.2,
+//   below it at 0.85-1);
 //   the series with c_v 6% larger and its origin moved by T_v = 0.03 comes within 0.022.
+// - the degree of consolidation, U = 1 - mean u / (B q), from the pore pressure of the
+//   water in the column within 0.05 of the series: the same 0.025 for the load's rise
+//   (the series started half the rise later is 0.023 lower at T_v = 0.05) and 0.025
+//   for the faster drainage late (the c_v 6% larger of the fit above moves U by up to
+//   0.018). Measured: at most 0.029 (behind it at T_v = 0.1, 0.014-0.015 ahead late).
+//   With the hydrostatic delta form at the same delta it drains twice as fast (base
+//   pressure 0.60 B q at T_v = 0.2, series 0.77); with no delta a pressure ripple at the
+//   soil's top (the water's zero-energy mode) put U up to 0.054 ahead.
 // - the degree of consolidation from the settlement of a gauge, the top two rows:
 //   (s - s_0) / (s_inf - s_0) within 0.05 of the series' degree of the column below the
 //   gauge (what a point's settlement measures: the strain above it is not in it).
 //   s_0 = (1 - B) q y_g / M' is the undrained settlement, s_inf = q y_g / M'. Two rows, an
 //   even and an odd one, because the rows settle by alternating amounts (the soil's
 //   zero-energy mode: the top row alone lagged the series by 0.10 at T_v = 0.05, the row
-//   under it led). 0.025 for the load's rise (the series started half the rise later is
-//   0.024 lower at T_v = 0.05), 0.025 for the faster drainage late (the c_v 6% larger of
-//   the fit above moves U by up to 0.018). Measured: at most 0.030 (at T_v 0.05, then
-//   0.015 and less to 0.25, and 0.021-0.026 above the series from 0.5 to 0.8).
-// Printed, not asserted: U from the column's mean excess pore pressure leads by up to
-// 0.054 late, from a row-to-row ripple of the pore pressure at the soil's top (the
-// undamped water's zero-energy mode, delta = 0 here; docs/coupling.md).
+//   under it led). The same budget as U from the pressure. Measured: at most 0.037
+//   (ahead of it at T_v = 0.9), 0.020 behind at T_v = 0.05.
 // Not asserted: the same case at dx = 1.25 mm drains about 18% faster than the series
 // (a fit of c_v), up to 0.07 B q from it: an open finding (docs/coupling.md).
 #include "../test_support.hpp"
@@ -113,6 +117,7 @@ TEST(Consolidation, BasePressureAndSettlementFollowTerzaghiToTv1) {
                     "(series %.3f), from settlement %.3f (series %.3f)\n",
                     Tv, measured, series, 1 - mean, c.degree(Tv), U, U_series);
         EXPECT_NEAR(measured, series, 0.05) << "T_v " << Tv;
+        EXPECT_NEAR(1 - mean, c.degree(Tv), 0.05) << "T_v " << Tv;
         if (Tv > 0.3 - 1e-9) {
             EXPECT_NEAR(U, U_series, 0.05) << "T_v " << Tv;
         }
