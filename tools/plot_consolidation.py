@@ -32,7 +32,7 @@ def main():
     ax.plot(tv, col("base_series"), "-", color="C0", label="base, Terzaghi")
     ax.plot(tv, col("mean_excess"), "s", ms=4, color="C1", label="column mean, mixsph")
     ax.plot(tv, col("mean_series"), "-", color="C1", label="column mean (1 - U), Terzaghi")
-    ax.axvspan(0.05, 1.0, color="0.93", zorder=0, label="asserted by the test (base)")
+    ax.axvspan(0.05, 1.0, color="0.93", zorder=0, label="asserted by the test (both)")
     ax.set_xlabel(r"time factor $T_v = c_v t / H^2$")
     ax.set_ylabel(r"excess pore pressure / $B q$")
     ax.set_xlim(0, max(tv))
