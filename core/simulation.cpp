@@ -427,29 +427,26 @@ template <class Real> void Simulation::viscous_stresses_with(bool water_targets)
 }
 
 void Simulation::water_rates() {
-    if (params_.water.pair_precision == PairPrecision::Single)
-        water_rates_in<float>();
-    else
-        water_rates_in<double>();
+    const bool single = params_.water.pair_precision == PairPrecision::Single;
+    if (params_.water.delta_correction == DeltaCorrection::Gradient) {
+        if (single)
+            water_rates_in<float, true>();
+        else
+            water_rates_in<double, true>();
+    } else if (single) {
+        water_rates_in<float, false>();
+    } else {
+        water_rates_in<double, false>();
+    }
 }
 
-template <class Real> void Simulation::water_rates_in() {
-    const bool gradient = params_.water.delta_correction == DeltaCorrection::Gradient;
-    if (params_.water.viscous_form == ViscousForm::Morris) {
-        if (gradient)
-            water_rates_with<ViscousForm::Morris, false, Real, true>();
-        else
-            water_rates_with<ViscousForm::Morris, false, Real, false>();
-    } else if (lagged_viscous_stress()) {
-        if (gradient)
-            water_rates_with<ViscousForm::VelocityGradient, true, Real, true>();
-        else
-            water_rates_with<ViscousForm::VelocityGradient, true, Real, false>();
-    } else if (gradient) {
-        water_rates_with<ViscousForm::VelocityGradient, false, Real, true>();
-    } else {
-        water_rates_with<ViscousForm::VelocityGradient, false, Real, false>();
-    }
+template <class Real, bool DeltaGradient> void Simulation::water_rates_in() {
+    if (params_.water.viscous_form == ViscousForm::Morris)
+        water_rates_with<ViscousForm::Morris, false, Real, DeltaGradient>();
+    else if (lagged_viscous_stress())
+        water_rates_with<ViscousForm::VelocityGradient, true, Real, DeltaGradient>();
+    else
+        water_rates_with<ViscousForm::VelocityGradient, false, Real, DeltaGradient>();
 }
 
 void Simulation::delta_gradient() {
@@ -491,25 +488,12 @@ void Simulation::water_rates_with() {
     const WaterSourceViewT<Real> water = water_source_view<Real>(wp, wsc_);
     // Walls: their own (zero) velocity for continuity and AV, the extrapolated one (no or
     // free slip) for the viscous term; the delta term is water-water.
-    const WaterSourceView walls{w.x.data(),
-                                w.y.data(),
-                                wlsc_.mass.data(),
-                                wlsc_.rho.data(),
-                                wlsc_.rho.data(),
-                                wlsc_.p_rho.data(),
-                                wlsc_.inv_rho.data(),
-                                wlsc_.phi_rho2.data(),
-                                wlsc_.vol.data(),
-                                wlsc_.zero.data(),
-                                wlsc_.zero.data(),
-                                wlsc_.txx.data(),
-                                wlsc_.txy.data(),
-                                wlsc_.tyy.data(),
-                                wlsc_.vx.data(),
-                                wlsc_.vy.data(),
-                                wlsc_.phi.data(),
-                                nullptr,
-                                nullptr};
+    const WaterSourceView walls{
+        w.x.data(),       w.y.data(),         wlsc_.mass.data(),    wlsc_.rho.data(),
+        wlsc_.rho.data(), wlsc_.p_rho.data(), wlsc_.inv_rho.data(), wlsc_.phi_rho2.data(),
+        wlsc_.vol.data(), wlsc_.zero.data(),  wlsc_.zero.data(),    wlsc_.txx.data(),
+        wlsc_.txy.data(), wlsc_.tyy.data(),   wlsc_.vx.data(),      wlsc_.vy.data(),
+        wlsc_.phi.data()};
     const auto& c = rate_constants_;
     const auto cr = rate_constants_.as<Real>();
     const double mu = params_.water.viscosity;

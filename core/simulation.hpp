@@ -77,7 +77,7 @@ class Simulation {
     template <class Real> void viscous_stresses_with(bool water_targets);
     bool lagged_viscous_stress() const;
     void water_rates();
-    template <class Real> void water_rates_in();
+    template <class Real, bool DeltaGradient> void water_rates_in();
     template <ViscousForm Viscous, bool NextStress, class Real, bool DeltaGradient>
     void water_rates_with();
     // soil passes (simulation_soil.cpp)

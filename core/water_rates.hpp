@@ -25,7 +25,8 @@ template <class Real> struct WaterSourceViewT {
     const Real *txx, *txy, *tyy;
     const Real *visc_vx, *visc_vy; ///< velocity the viscous term sees (walls: extrapolated)
     const Real* phi;               ///< volume fraction
-    const Real *Gx, *Gy;           ///< renormalised gradient of rho_dev (DeltaGradient passes only)
+    /// renormalised gradient of rho_dev (DeltaGradient passes only; walls have none)
+    const Real *Gx = nullptr, *Gy = nullptr;
 };
 using WaterSourceView = WaterSourceViewT<double>;
 
