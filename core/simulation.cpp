@@ -170,9 +170,12 @@ void Simulation::evaluate_rates() {
             water_equation_of_state();
             // the gradient form's gradients: from the previous rates pass, or (the first
             // step, an older checkpoint) from a pass of their own
-            if (params_.water.delta_correction == DeltaCorrection::Gradient &&
-                !delta_gradient_valid_)
-                delta_gradient();
+            if (params_.water.delta_correction == DeltaCorrection::Gradient) {
+                if (delta_gradient_valid_)
+                    delta_gradient_mirrors();
+                else
+                    delta_gradient();
+            }
             wall_extrapolation();
             // the Morris form sums its viscous term in the rates pass itself; lagged, the
             // water's stress is the one the previous rates pass computed
@@ -230,7 +233,7 @@ void Simulation::water_equation_of_state_with(Tait7, Mirrors) {
         const double *rho = wsc_.rho.data(), *phi = wsc_.phi.data(), *y = wp.y.data();
         const double *mass = wp.mass.data(), *x = wp.x.data(), *vx = wsc_.vx.data();
         const double *vy = wsc_.vy.data(), *txx = wp.txx.data(), *txy = wp.txy.data();
-        const double *tyy = wp.tyy.data(), *Gx = wp.Gx.data(), *Gy = wp.Gy.data();
+        const double* tyy = wp.tyy.data();
         double *rho_t = wsc_.rho_t.data(), *p = wsc_.p.data(), *rho_dev = wsc_.rho_dev.data();
         double *p_rho = wsc_.p_rho.data(), *inv_rho = wsc_.inv_rho.data();
         double *phi_rho2 = wsc_.phi_rho2.data(), *vol = wsc_.vol.data();
@@ -240,7 +243,7 @@ void Simulation::water_equation_of_state_with(Tait7, Mirrors) {
         float *inv_rhof = wsc_.inv_rhof.data(), *phi_rho2f = wsc_.phi_rho2f.data();
         float *volf = wsc_.volf.data(), *vxf = wsc_.vxf.data(), *vyf = wsc_.vyf.data();
         float *txxf = wsc_.txxf.data(), *txyf = wsc_.txyf.data(), *tyyf = wsc_.tyyf.data();
-        float *phif = wsc_.phif.data(), *Gxf = wsc_.Gxf.data(), *Gyf = wsc_.Gyf.data();
+        float* phif = wsc_.phif.data();
         const TaitEOS eos = eos_;
         const double g_rho0 = eos_.rho0 * gravity_, surface = reference_surface_;
 // simd: the columns are distinct arrays; GCC cannot prove it (too many alias checks)
@@ -272,7 +275,6 @@ void Simulation::water_equation_of_state_with(Tait7, Mirrors) {
                 phi_rho2f[a] = f(phi[a] * inv_r * inv_r), volf[a] = f(mass[a] * inv_r);
                 vxf[a] = f(vx[a]), vyf[a] = f(vy[a]);
                 txxf[a] = f(txx[a]), txyf[a] = f(txy[a]), tyyf[a] = f(tyy[a]), phif[a] = f(phi[a]);
-                Gxf[a] = f(Gx[a]), Gyf[a] = f(Gy[a]);
             }
         }
     }
@@ -447,6 +449,19 @@ template <class Real, bool DeltaGradient> void Simulation::water_rates_in() {
         water_rates_with<ViscousForm::VelocityGradient, true, Real, DeltaGradient>();
     else
         water_rates_with<ViscousForm::VelocityGradient, false, Real, DeltaGradient>();
+}
+
+void Simulation::delta_gradient_mirrors() {
+    if (params_.water.pair_precision != PairPrecision::Single) return;
+    const auto& wp = state_.water;
+    const long n = static_cast<long>(wp.n);
+    const double *Gx = wp.Gx.data(), *Gy = wp.Gy.data();
+    float *Gxf = wsc_.Gxf.data(), *Gyf = wsc_.Gyf.data();
+#pragma omp parallel for simd schedule(static)
+    for (long a = 0; a < n; ++a) {
+        Gxf[a] = static_cast<float>(Gx[a]);
+        Gyf[a] = static_cast<float>(Gy[a]);
+    }
 }
 
 void Simulation::delta_gradient() {

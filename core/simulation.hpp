@@ -71,6 +71,8 @@ class Simulation {
     /// alongside for the next step, as the lagged viscous stress).
     void delta_gradient();
     template <class Real> void delta_gradient_with();
+    /// The float mirrors of the carried gradients, after the sort moved them.
+    void delta_gradient_mirrors();
     /// The viscous stress from this step's velocities by a pass of its own: of the walls
     /// and, unless the rates pass is to compute it (lagged), of the water.
     void viscous_stresses(bool water_targets);
