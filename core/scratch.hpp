@@ -18,8 +18,8 @@ struct WaterScratch {
     RealColumn p_rho, inv_rho, phi_rho2, vol; ///< p/rho, 1/rho, phi/rho^2, m/rho: no
                                               ///< divisions in pair loops
     RealColumn phi;                           ///< volume fraction the rates are evaluated with
-    RealColumn Gx_next,
-        Gy_next; ///< the gradient of rho_dev the rates pass computes (gradient form)
+    /// the gradient of rho_dev the rates pass computes (gradient form), for the next step
+    RealColumn Gx_next, Gy_next;
     /// float mirrors of what the water sources carry, for the single-precision passes
     /// (the water-water rates and the viscous stress; docs/performance.md, "Precision")
     FloatColumn xf, yf, volf, vxf, vyf;

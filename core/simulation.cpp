@@ -7,6 +7,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <initializer_list>
 #include <limits>
 #include <omp.h>
 #include <string>
@@ -146,18 +147,18 @@ StepHealth Simulation::resume() {
     // changes; the stable sort therefore leaves them as they are.
     drag_stiffness_current_ = false;
     StepHealth h = sort_particles();
-    // A checkpoint written before the viscous stress was carried reads it as NaN: the
-    // next rates evaluation derives it from the state instead.
+    // A checkpoint written before a lagged field (the viscous stress, the gradient form's
+    // gradients) was carried reads it as NaN: the next rates evaluation derives it from
+    // the state instead.
     auto& wp = state_.water;
-    viscous_stress_valid_ = wp.n == 0 || !std::isnan(wp.txx[0]);
-    if (!viscous_stress_valid_)
-        for (auto* c : {&wp.txx, &wp.txy, &wp.tyy})
+    const auto carried = [&](std::initializer_list<RealColumn*> columns) {
+        if (wp.n == 0 || !std::isnan((*columns.begin())->front())) return true;
+        for (auto* c : columns)
             std::fill(c->begin(), c->end(), 0.0);
-    // the same for the gradient form's gradients
-    delta_gradient_valid_ = wp.n == 0 || !std::isnan(wp.Gx[0]);
-    if (!delta_gradient_valid_)
-        for (auto* c : {&wp.Gx, &wp.Gy})
-            std::fill(c->begin(), c->end(), 0.0);
+        return false;
+    };
+    viscous_stress_valid_ = carried({&wp.txx, &wp.txy, &wp.tyy});
+    delta_gradient_valid_ = carried({&wp.Gx, &wp.Gy});
     if (h.escaped) return h;
     return health();
 }
