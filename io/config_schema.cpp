@@ -105,15 +105,15 @@ std::vector<KeySpec> build_schema() {
     s.push_back(non_negative("water.artificial_viscosity_beta", "0", "1",
                              "Monaghan artificial viscosity beta."));
     s.push_back(real("water.delta", "0.1", 0.0, false, 1.0, false, "1",
-                     "delta-SPH density diffusion coefficient (Fourtakas et al. 2019 form)."));
+                     "delta-SPH density diffusion coefficient (its form: water.delta_correction)."));
     s.push_back(choice("water.delta_correction", "hydrostatic", {"hydrostatic", "gradient"},
                        "What the delta term diffuses: hydrostatic (Fourtakas et al. 2019: the "
                        "departure from the hydrostatic density; it also diffuses a curved "
                        "departure such as a draining pore pressure, a numerical conductivity "
                        "about phi_f delta h g / c_f) or gradient (Antuono et al. 2012: also "
                        "less the linear part from the renormalised gradients of that departure, "
-                       "so a smooth field is left alone and a particle-scale ripple is not; a "
-                       "pass of its own, docs/water.md)."));
+                       "so a smooth field is left alone and a particle-scale ripple is not; "
+                       "about 5-10% more a step, docs/water.md)."));
     s.push_back(choice("water.viscous_form", "velocity_gradient", {"velocity_gradient", "morris"},
                        "Laminar viscous term: velocity_gradient (P-18 as written: tau from the "
                        "SPH velocity gradient, then its divergence; a pass of its own) or morris "
