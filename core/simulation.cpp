@@ -18,9 +18,9 @@ namespace mixsph {
 namespace {
 // Most pair passes are scheduled dynamically: their work is uneven (rows next to walls,
 // the mixture), and static halves left one thread waiting. The water rates pass, the
-// costliest and even, is static (below). Results do not depend on the schedule,
-// because each particle's sums are computed whole, in neighbour order, by whichever
-// thread takes it.
+// costliest and even, runs on the water's split (core/thread_split.hpp, below). Results
+// do not depend on the schedule, because each particle's sums are computed whole, in
+// neighbour order, by whichever thread takes it.
 constexpr int kChunk = 256;
 } // namespace
 
@@ -247,9 +247,10 @@ void Simulation::water_equation_of_state_with(Tait7, Mirrors) {
         float* phif = wsc_.phif.data();
         const TaitEOS eos = eos_;
         const double g_rho0 = eos_.rho0 * gravity_, surface = reference_surface_;
-// simd: the columns are distinct arrays; GCC cannot prove it (too many alias checks)
-#pragma omp for simd schedule(static)
-        for (long a = 0; a < n; ++a) {
+        // simd: the columns are distinct arrays; GCC cannot prove it (too many alias checks)
+        const ThreadSplit::Range part = water_split_.range(n);
+#pragma omp simd
+        for (long a = part.first; a < part.last; ++a) {
             const double rt = rho[a] / phi[a];
             rho_t[a] = rt;
             const double ph = g_rho0 * (surface - y[a]); // hydrostatic_pressure(y)
@@ -458,10 +459,14 @@ void Simulation::delta_gradient_mirrors() {
     const long n = static_cast<long>(wp.n);
     const double *Gx = wp.Gx.data(), *Gy = wp.Gy.data();
     float *Gxf = wsc_.Gxf.data(), *Gyf = wsc_.Gyf.data();
-#pragma omp parallel for simd schedule(static)
-    for (long a = 0; a < n; ++a) {
-        Gxf[a] = static_cast<float>(Gx[a]);
-        Gyf[a] = static_cast<float>(Gy[a]);
+#pragma omp parallel
+    {
+        const ThreadSplit::Range part = water_split_.range(n);
+#pragma omp simd
+        for (long a = part.first; a < part.last; ++a) {
+            Gxf[a] = static_cast<float>(Gx[a]);
+            Gyf[a] = static_cast<float>(Gy[a]);
+        }
     }
 }
 
@@ -478,8 +483,8 @@ template <class Real> void Simulation::delta_gradient_with() {
     const WaterSourceViewT<Real> w = water_source_view<Real>(wp, wsc_);
     const DensitySourceViewT<Real> src{w.x, w.y, w.vol, w.rho_dev};
     const KernelFor<Real> kernel(kernel_);
-#pragma omp parallel for schedule(static)
-    for (long a = 0; a < n; ++a) {
+#pragma omp parallel
+    for (const long a : water_split_.range(n)) {
         const auto e =
             gather(water_cells_.rows_around(grid_, wp.x[a], wp.y[a]),
                    DensityGradientEvalT<Real>{kernel, src, w.x[a], w.y[a], w.rho_dev[a]});
@@ -516,53 +521,60 @@ void Simulation::water_rates_with() {
     const long n = static_cast<long>(wp.n);
     const double g = gravity_;
     const double gx = params_.tank.hydraulic_gradient * gravity_;
-    // Static halves, as the kicks, the drift and the equation of state use: each thread
-    // then reads and writes the particles its own core's cache holds; dynamic chunks
-    // handed the lines to and fro between the cores (docs/performance.md, session 8).
-#pragma omp parallel for schedule(static)
-    for (long a = 0; a < n; ++a) {
-        const double ra = wsc_.rho[a];
-        const double fa = wsc_.phi_rho2[a];
-        const double xa = wp.x[a], ya = wp.y[a];
-        const double phi_a = wsc_.phi[a];
-        using FromWater = WaterRateEval<true, false, Viscous, NextStress, Real, DeltaGradient>;
-        using FromWalls = WaterRateEval<false, true, Viscous, NextStress>;
-        const auto R = [](double v) { return static_cast<Real>(v); };
-        // the target as the water sources hold it (element a of the same view)
-        const auto ew =
-            gather(water_cells_.rows_around(grid_, xa, ya),
-                   FromWater{cr, water, water.x[a], water.y[a], water.vx[a], water.vy[a],
-                             water.rho[a], water.rho_dev[a], water.p_rho[a], water.inv_rho[a],
-                             R(fa * wp.txx[a]), R(fa * wp.txy[a]), R(fa * wp.tyy[a]), water.phi[a],
-                             DeltaGradient ? water.Gx[a] : Real(0),
-                             DeltaGradient ? water.Gy[a] : Real(0)});
-        const auto ek = gather(wall_cells_.rows_around(grid_, xa, ya),
-                               FromWalls{c, walls, xa, ya, wsc_.vx[a], wsc_.vy[a], ra,
-                                         wsc_.rho_dev[a], wsc_.p_rho[a], wsc_.inv_rho[a],
-                                         fa * wp.txx[a], fa * wp.txy[a], fa * wp.tyy[a], phi_a});
-        const auto tot = [&](int k) { return ew.total(k) + ek.total(k); };
-        if constexpr (NextStress) {
-            const auto L = [&](int k) {
-                return ew.total(FromWater::kGradient + k) + ek.total(FromWalls::kGradient + k);
-            };
-            const ViscousStress t = viscous_stress(mu, L(0), L(1), L(2), L(3));
-            wsc_.txx_next[a] = t.xx;
-            wsc_.txy_next[a] = t.xy;
-            wsc_.tyy_next[a] = t.yy;
-        }
-        wp.ax[a] = -phi_a * tot(0) + tot(2) + ek.total(6) + gx;
-        wp.ay[a] = -phi_a * tot(1) + tot(3) + ek.total(7) - g;
-        wp.drho[a] = tot(4) + c.delta_coeff * phi_a * ew.total(5);
-        wp.dphi[a] = 0.0; // volume_fraction_rate() sets it when there is soil
-        if constexpr (DeltaGradient) {
-            const auto S = [&](int k) {
-                return static_cast<double>(ew.total(FromWater::kDensityGradient + k));
-            };
-            const DensityGradient G = renormalised_density_gradient(S(0), S(1), S(2), S(3), S(4));
-            wsc_.Gx_next[a] = G.x;
-            wsc_.Gy_next[a] = G.y;
+    // The split's contiguous ranges, as the kicks, the drift and the equation of state
+    // use: each thread then reads and writes the particles its own core's cache holds;
+    // dynamic chunks handed the lines to and fro between the cores (docs/performance.md,
+    // session 8). This pass, the step's largest, times the split for all of them.
+#pragma omp parallel
+    {
+        const ThreadSplit::Busy busy(water_split_);
+        for (const long a : water_split_.range(n)) {
+            const double ra = wsc_.rho[a];
+            const double fa = wsc_.phi_rho2[a];
+            const double xa = wp.x[a], ya = wp.y[a];
+            const double phi_a = wsc_.phi[a];
+            using FromWater = WaterRateEval<true, false, Viscous, NextStress, Real, DeltaGradient>;
+            using FromWalls = WaterRateEval<false, true, Viscous, NextStress>;
+            const auto R = [](double v) { return static_cast<Real>(v); };
+            // the target as the water sources hold it (element a of the same view)
+            const auto ew =
+                gather(water_cells_.rows_around(grid_, xa, ya),
+                       FromWater{cr, water, water.x[a], water.y[a], water.vx[a], water.vy[a],
+                                 water.rho[a], water.rho_dev[a], water.p_rho[a], water.inv_rho[a],
+                                 R(fa * wp.txx[a]), R(fa * wp.txy[a]), R(fa * wp.tyy[a]),
+                                 water.phi[a], DeltaGradient ? water.Gx[a] : Real(0),
+                                 DeltaGradient ? water.Gy[a] : Real(0)});
+            const auto ek =
+                gather(wall_cells_.rows_around(grid_, xa, ya),
+                       FromWalls{c, walls, xa, ya, wsc_.vx[a], wsc_.vy[a], ra, wsc_.rho_dev[a],
+                                 wsc_.p_rho[a], wsc_.inv_rho[a], fa * wp.txx[a], fa * wp.txy[a],
+                                 fa * wp.tyy[a], phi_a});
+            const auto tot = [&](int k) { return ew.total(k) + ek.total(k); };
+            if constexpr (NextStress) {
+                const auto L = [&](int k) {
+                    return ew.total(FromWater::kGradient + k) + ek.total(FromWalls::kGradient + k);
+                };
+                const ViscousStress t = viscous_stress(mu, L(0), L(1), L(2), L(3));
+                wsc_.txx_next[a] = t.xx;
+                wsc_.txy_next[a] = t.xy;
+                wsc_.tyy_next[a] = t.yy;
+            }
+            wp.ax[a] = -phi_a * tot(0) + tot(2) + ek.total(6) + gx;
+            wp.ay[a] = -phi_a * tot(1) + tot(3) + ek.total(7) - g;
+            wp.drho[a] = tot(4) + c.delta_coeff * phi_a * ew.total(5);
+            wp.dphi[a] = 0.0; // volume_fraction_rate() sets it when there is soil
+            if constexpr (DeltaGradient) {
+                const auto S = [&](int k) {
+                    return static_cast<double>(ew.total(FromWater::kDensityGradient + k));
+                };
+                const DensityGradient G =
+                    renormalised_density_gradient(S(0), S(1), S(2), S(3), S(4));
+                wsc_.Gx_next[a] = G.x;
+                wsc_.Gy_next[a] = G.y;
+            }
         }
     }
+    water_split_.rebalance();
     if constexpr (DeltaGradient) {
         // as the viscous stress below: every target read the previous pass's gradients
         wp.Gx.swap(wsc_.Gx_next);
@@ -636,12 +648,11 @@ StepHealth Simulation::health() const {
 namespace {
 /// x += dt v for every particle of a phase (velocities already at the half step); in a
 /// periodic grid x is brought back into [0, period). An orphaned loop: inside the
-/// caller's parallel region, static and without a barrier, so that it meets each
-/// particle on the thread that kicked it (the same static split of the same count).
-template <class Phase> void drift(Phase& p, double dt, double period) {
+/// caller's parallel region, without a barrier, so that it meets each particle on the
+/// thread that kicked it (the same split of the same count).
+template <class Phase> void drift(Phase& p, double dt, double period, const ThreadSplit& split) {
     const long n = static_cast<long>(p.n);
-#pragma omp for schedule(static) nowait
-    for (long i = 0; i < n; ++i) {
+    for (const long i : split.range(n)) {
         p.x[i] += dt * p.vx[i];
         p.y[i] += dt * p.vy[i];
         if (period > 0) {
@@ -656,8 +667,7 @@ void Simulation::water_kick(double half_dt) {
     auto& wp = state_.water;
     const double phi_min = params_.coupling.phi_min;
     const long n = static_cast<long>(wp.n);
-#pragma omp for schedule(static) nowait
-    for (long a = 0; a < n; ++a) {
+    for (const long a : water_split_.range(n)) {
         wp.vx[a] += half_dt * wp.ax[a];
         wp.vy[a] += half_dt * wp.ay[a];
         wp.rho[a] += half_dt * wp.drho[a];
@@ -677,8 +687,7 @@ void Simulation::predict(double half_dt) {
 void Simulation::water_predict(double half_dt) {
     const auto& wp = state_.water;
     const long n = static_cast<long>(wp.n);
-#pragma omp for schedule(static) nowait
-    for (long a = 0; a < n; ++a) {
+    for (const long a : water_split_.range(n)) {
         wsc_.vx[a] = wp.vx[a] + half_dt * wp.ax[a];
         wsc_.vy[a] = wp.vy[a] + half_dt * wp.ay[a];
         wsc_.rho[a] = wp.rho[a] + half_dt * wp.drho[a];
@@ -687,6 +696,8 @@ void Simulation::water_predict(double half_dt) {
 }
 
 StepHealth Simulation::step() {
+    for (ThreadSplit* split : {&water_split_, &soil_split_, &pair_split_, &contact_split_})
+        split->reserve(omp_get_max_threads());
     auto& it = state_.integrator;
     const double dt = it.dt;
     const bool coupled = state_.water.n > 0 && state_.soil.n > 0;
@@ -706,13 +717,13 @@ StepHealth Simulation::step() {
 #pragma omp parallel
         {
             water_kick(0.5 * dt);
-            drift(state_.water, dt, grid_.period_x);
+            drift(state_.water, dt, grid_.period_x, water_split_);
             soil_kick(0.5 * dt);
-            drift(state_.soil, dt, grid_.period_x);
+            drift(state_.soil, dt, grid_.period_x, soil_split_);
         }
         // serial (an orphaned loop outside a region): a platen is a few particles
         platen_kick(0.5 * dt);
-        drift(state_.platen, dt, grid_.period_x);
+        drift(state_.platen, dt, grid_.period_x, water_split_);
     }
     StepHealth escaped;
     {

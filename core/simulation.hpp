@@ -13,6 +13,7 @@
 #include "core/soil_rates.hpp"
 #include "core/soil_water_pairs.hpp"
 #include "core/step_timings.hpp"
+#include "core/thread_split.hpp"
 #include "core/water_rates.hpp"
 
 #include <cstddef>
@@ -159,6 +160,11 @@ class Simulation {
     /// pass's: false on a fresh start and after a checkpoint without it.
     bool viscous_stress_valid_ = false;
     bool delta_gradient_valid_ = false; ///< water.Gx/Gy hold the last rates pass's gradients
+    /// The loops' per-thread ranges (core/thread_split.hpp), one split per index space,
+    /// each timed by its largest loop: water (the rates pass), soil (the soil rates),
+    /// soil-major pair loops (the drag impulses) and the water in contact with soil (the
+    /// drag's water sums).
+    ThreadSplit water_split_, soil_split_, pair_split_, contact_split_;
     StepTimings timings_;
     double soil_delta_coeff_ = 0;
     double soil_weight_density_ =

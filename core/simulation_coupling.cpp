@@ -13,9 +13,10 @@
 namespace mixsph {
 
 namespace {
-// Loops over the soil, the pairs and the water in contact with soil are static (even
-// work, and the lines stay with the core that wrote them); the loop over all the water
-// for P-19, whose work gathers where the soil is, is dynamic.
+// Loops over the soil, the pairs and the water in contact with soil run on contiguous
+// per-thread ranges (core/thread_split.hpp: the lines stay with the core that wrote
+// them, and the ranges follow the measured times); the loop over all the water for P-19,
+// whose work gathers where the soil is, is dynamic.
 constexpr int kChunk = 256;
 
 } // namespace
@@ -39,8 +40,7 @@ void Simulation::volume_fraction_rate() {
     const long ns = static_cast<long>(s.n), nc = static_cast<long>(sw.contact.size());
 #pragma omp parallel
     {
-#pragma omp for schedule(static)
-        for (long i = 0; i < ns; ++i) {
+        for (const long i : pair_split_.range(ns)) {
             const double mi = s.mass[i], vxi = ssc_.vx[i], vyi = ssc_.vy[i];
             for (int p = soil_begin[i]; p < soil_begin[i + 1]; ++p) {
                 const long a = pair_water[p];
@@ -48,8 +48,8 @@ void Simulation::volume_fraction_rate() {
                 term[p] = mi * F[p] * ((vxi - wvx[a]) * rx[p] + (vyi - wvy[a]) * ry[p]);
             }
         }
-#pragma omp for schedule(static)
-        for (long k = 0; k < nc; ++k) {
+#pragma omp barrier
+        for (const long k : contact_split_.range(nc)) {
             const long a = contact[k];
             double sum = 0;
             for (int q = water_begin[a]; q < water_begin[a + 1]; ++q)
@@ -114,8 +114,8 @@ void Simulation::pore_pressure_gradient() {
     const double *W = sw.W.data(), *F = sw.F.data(), *rx = sw.rx.data(), *ry = sw.ry.data();
     const double *vol = wsc_.vol.data(), *p = wsc_.p.data();
     const long n = static_cast<long>(s.n);
-#pragma omp parallel for schedule(static)
-    for (long i = 0; i < n; ++i) {
+#pragma omp parallel
+    for (const long i : pair_split_.range(n)) {
         const double x = s.x[i], y = s.y[i];
         double a[PorePressureEval::kSums] = {}; // the sums of PorePressureEval, over the water
         for (int q = soil_begin[i]; q < soil_begin[i + 1]; ++q) {
@@ -158,11 +158,9 @@ void Simulation::soil_water_pair_list() {
     const int* contact = soil_water_pairs_.contact.data();
 #pragma omp parallel
     {
-#pragma omp for schedule(static) nowait
-        for (long i = 0; i < ns; ++i)
+        for (const long i : pair_split_.range(ns))
             soil_drag_.share[i] = wall_share(s.x[i], s.y[i]);
-#pragma omp for schedule(static)
-        for (long k = 0; k < nc; ++k) {
+        for (const long k : contact_split_.range(nc)) {
             const long a = contact[k];
             water_drag_.share[a] = wall_share(wp.x[a], wp.y[a]);
         }
@@ -197,17 +195,15 @@ void Simulation::drag_stiffness(double tau) {
 #pragma omp parallel
     {
         // most water particles have no soil in their support: no drag at all
-#pragma omp for schedule(static) nowait
-        for (long a = 0; a < nw; ++a) {
+        for (const long a : water_split_.range(nw)) {
             dw.weight[a] = 0;
             dw.lambda[a] = 0;
             dw.decay[a] = 1;
         }
-#pragma omp for schedule(static)
-        for (long i = 0; i < ns; ++i)
+        for (const long i : pair_split_.range(ns))
             ds.weight[i] = s.mass[i] / s.rho[i] * ds.share[i];
-#pragma omp for schedule(static)
-        for (long k = 0; k < nc; ++k) {
+#pragma omp barrier
+        for (const long k : contact_split_.range(nc)) {
             const long a = contact[k];
             const double phi = wp.phi[a];
             dw.weight[a] = drag_coefficient(phi, rho_f, gravity_, conductivity_(phi)) *
@@ -220,17 +216,19 @@ void Simulation::drag_stiffness(double tau) {
             dw.lambda[a] = dw.weight[a] * sum / wp.mass[a];
             dw.decay[a] = std::exp(-dw.lambda[a] * tau);
         }
-#pragma omp for schedule(static)
-        for (long i = 0; i < ns; ++i) {
+#pragma omp barrier
+        for (const long i : pair_split_.range(ns)) {
             double sum = 0;
             for (int p = soil_begin[i]; p < soil_begin[i + 1]; ++p)
                 sum += dw.weight[pair_water[p]] * W[p];
             ds.lambda[i] = ds.weight[i] * sum / s.mass[i];
             ds.decay[i] = std::exp(-ds.lambda[i] * tau);
         }
-// simd: raw pointers and branch-free factors; GCC cannot prove the arrays distinct
-#pragma omp for simd schedule(static)
-        for (long p = 0; p < np; ++p) {
+#pragma omp barrier
+        // simd: raw pointers and branch-free factors; GCC cannot prove the arrays distinct
+        const ThreadSplit::Range part = pair_split_.range(np);
+#pragma omp simd
+        for (long p = part.first; p < part.last; ++p) {
             const long a = pair_water[p], i = pair_soil[p];
             const double K = (w_weight[a] * s_weight[i]) * W[p];
             const double lam = w_lambda[a] + s_lambda[i];
@@ -273,25 +271,28 @@ void Simulation::drag_step(double tau, DragPlacement placement) {
         // the old velocities: the water particle receives -J, the soil particle +J. A soil
         // particle's change needs its own velocity and the water's, which this loop does
         // not change, so it is applied at once; the water's sums then read only the J.
-#pragma omp for schedule(static)
-        for (long i = 0; i < ns; ++i) {
-            const double vxi = svx[i], vyi = svy[i], axi = sax[i], ayi = say[i];
-            double sx = 0, sy = 0;
-            for (int p = soil_begin[i]; p < soil_begin[i + 1]; ++p) {
-                const long a = pair_water[p];
-                const double c = lead[p] - shift;
-                const double ux = (wvx[a] + c * wax[a]) - (vxi + c * axi);
-                const double uy = (wvy[a] + c * way[a]) - (vyi + c * ayi);
-                jx[p] = relax[p] * ux;
-                jy[p] = relax[p] * uy;
-                sx += jx[p];
-                sy += jy[p];
+        { // the two loops time the pair and contact splits for all the coupling passes
+            const ThreadSplit::Busy busy(pair_split_);
+            for (const long i : pair_split_.range(ns)) {
+                const double vxi = svx[i], vyi = svy[i], axi = sax[i], ayi = say[i];
+                double sx = 0, sy = 0;
+                for (int p = soil_begin[i]; p < soil_begin[i + 1]; ++p) {
+                    const long a = pair_water[p];
+                    const double c = lead[p] - shift;
+                    const double ux = (wvx[a] + c * wax[a]) - (vxi + c * axi);
+                    const double uy = (wvy[a] + c * way[a]) - (vyi + c * ayi);
+                    jx[p] = relax[p] * ux;
+                    jy[p] = relax[p] * uy;
+                    sx += jx[p];
+                    sy += jy[p];
+                }
+                svx[i] += sx / s.mass[i];
+                svy[i] += sy / s.mass[i];
             }
-            svx[i] += sx / s.mass[i];
-            svy[i] += sy / s.mass[i];
         }
-#pragma omp for schedule(static)
-        for (long k = 0; k < nc; ++k) {
+#pragma omp barrier
+        const ThreadSplit::Busy busy(contact_split_);
+        for (const long k : contact_split_.range(nc)) {
             const long a = contact[k];
             double sx = 0, sy = 0;
             for (int q = water_begin[a]; q < water_begin[a + 1]; ++q) {
@@ -302,6 +303,8 @@ void Simulation::drag_step(double tau, DragPlacement placement) {
             wvy[a] -= sy / wp.mass[a];
         }
     }
+    pair_split_.rebalance();
+    contact_split_.rebalance();
 }
 
 } // namespace mixsph

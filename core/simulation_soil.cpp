@@ -9,14 +9,14 @@
 
 namespace mixsph {
 
-// Every soil loop runs on static halves of the soil: the work per soil particle is
-// even, and each thread keeps the lines its core wrote (docs/performance.md, session 8).
+// Every soil loop runs on the soil's split (core/thread_split.hpp): contiguous ranges,
+// so that each thread keeps the lines its core wrote (docs/performance.md, session 8),
+// sized by the threads' measured times in the soil rates pass.
 
 void Simulation::soil_kick(double half_dt) {
     auto& s = state_.soil;
     const long n = static_cast<long>(s.n);
-#pragma omp for schedule(static) nowait
-    for (long i = 0; i < n; ++i) {
+    for (const long i : soil_split_.range(n)) {
         s.vx[i] += half_dt * s.ax[i];
         s.vy[i] += half_dt * s.ay[i];
         s.rho[i] += half_dt * s.drho[i];
@@ -35,8 +35,7 @@ void Simulation::soil_predict(double half_dt) {
     const auto& s = state_.soil;
     const double inv_rho_s = 1.0 / params_.soil.density;
     const long n = static_cast<long>(s.n);
-#pragma omp for schedule(static) nowait
-    for (long i = 0; i < n; ++i) {
+    for (const long i : soil_split_.range(n)) {
         ssc_.vx[i] = s.vx[i] + half_dt * s.ax[i];
         ssc_.vy[i] = s.vy[i] + half_dt * s.ay[i];
         const double rho = s.rho[i] + half_dt * s.drho[i];
@@ -134,8 +133,8 @@ void Simulation::soil_velocity_gradient() {
                                     psc_.vy.data()};
     const bool with_platen = has_platen();
     const long n = static_cast<long>(s.n);
-#pragma omp parallel for schedule(static)
-    for (long i = 0; i < n; ++i) {
+#pragma omp parallel
+    for (const long i : soil_split_.range(n)) {
         const double x = s.x[i], y = s.y[i];
         const auto a = gather(soil_cells_.rows_around(grid_, x, y),
                               VelocityGradientEval{kernel_, soil, x, y, ssc_.vx[i], ssc_.vy[i]});
@@ -163,8 +162,8 @@ void Simulation::soil_stress_rates() {
     const double inv_sqrt3 = 1.0 / std::sqrt(3.0);
     const SoilParams& sp = params_.soil;
     const double inv_rho_s = 1.0 / sp.density;
-#pragma omp parallel for schedule(static)
-    for (long i = 0; i < n; ++i) {
+#pragma omp parallel
+    for (const long i : soil_split_.range(n)) {
         const Stress t{ssc_.sxx[i], ssc_.syy[i], ssc_.sxy[i], ssc_.szz[i]};
         DruckerPrager model = soil_model_;
         if (sp.critical_state)
@@ -213,34 +212,38 @@ template <bool Hourglass> void Simulation::soil_rates_with() {
     const double g = gravity_;
     const double inv_rho_s = 1.0 / params_.soil.density;
     const double load = surcharge_factor_at_rates();
-#pragma omp parallel for schedule(static)
-    for (long i = 0; i < n; ++i) {
-        const double x = s.x[i], y = s.y[i];
-        const auto a = gather(soil_cells_.rows_around(grid_, x, y),
-                              SoilRateEval<true, false, Hourglass>{
-                                  soil_constants_, soil, x, y, ssc_.vx[i], ssc_.vy[i], ssc_.rho[i],
-                                  ssc_.Sxx[i], ssc_.Syy[i], ssc_.Sxy[i], ssc_.Lxx[i], ssc_.Lxy[i],
-                                  ssc_.Lyx[i], ssc_.Lyy[i]});
-        const auto b =
-            gather(wall_cells_.rows_around(grid_, x, y),
-                   SoilRateEval<false, true>{soil_constants_, walls, x, y, ssc_.vx[i], ssc_.vy[i],
-                                             ssc_.rho[i], ssc_.Sxx[i], ssc_.Syy[i], ssc_.Sxy[i]});
-        // buoyancy -(1/rho~_s) grad p (zero without water), and any surcharge
-        s.ax[i] = a.total(0) + b.total(0) + b.total(4) - inv_rho_s * ssc_.gpx[i];
-        s.ay[i] = a.total(1) + b.total(1) + b.total(5) - g - inv_rho_s * ssc_.gpy[i] +
-                  load * s.load_ay[i];
-        s.drho[i] = a.total(2) + b.total(2) + soil_delta_coeff_ * a.total(3);
-        if (with_platen) {
-            const auto c = gather(
-                platen_cells_.rows_around(grid_, x, y),
-                SoilRateEval<false, false>{soil_constants_, platen, x, y, ssc_.vx[i], ssc_.vy[i],
-                                           ssc_.rho[i], ssc_.Sxx[i], ssc_.Syy[i], ssc_.Sxy[i]});
-            s.ax[i] += c.total(0);
-            s.ay[i] += c.total(1);
-            s.drho[i] += c.total(2);
-            platen_fy_[i] = s.mass[i] * c.total(1);
+#pragma omp parallel
+    {
+        const ThreadSplit::Busy busy(soil_split_);
+        for (const long i : soil_split_.range(n)) {
+            const double x = s.x[i], y = s.y[i];
+            const auto a = gather(soil_cells_.rows_around(grid_, x, y),
+                                  SoilRateEval<true, false, Hourglass>{
+                                      soil_constants_, soil, x, y, ssc_.vx[i], ssc_.vy[i],
+                                      ssc_.rho[i], ssc_.Sxx[i], ssc_.Syy[i], ssc_.Sxy[i],
+                                      ssc_.Lxx[i], ssc_.Lxy[i], ssc_.Lyx[i], ssc_.Lyy[i]});
+            const auto b = gather(wall_cells_.rows_around(grid_, x, y),
+                                  SoilRateEval<false, true>{soil_constants_, walls, x, y,
+                                                            ssc_.vx[i], ssc_.vy[i], ssc_.rho[i],
+                                                            ssc_.Sxx[i], ssc_.Syy[i], ssc_.Sxy[i]});
+            // buoyancy -(1/rho~_s) grad p (zero without water), and any surcharge
+            s.ax[i] = a.total(0) + b.total(0) + b.total(4) - inv_rho_s * ssc_.gpx[i];
+            s.ay[i] = a.total(1) + b.total(1) + b.total(5) - g - inv_rho_s * ssc_.gpy[i] +
+                      load * s.load_ay[i];
+            s.drho[i] = a.total(2) + b.total(2) + soil_delta_coeff_ * a.total(3);
+            if (with_platen) {
+                const auto c = gather(platen_cells_.rows_around(grid_, x, y),
+                                      SoilRateEval<false, false>{
+                                          soil_constants_, platen, x, y, ssc_.vx[i], ssc_.vy[i],
+                                          ssc_.rho[i], ssc_.Sxx[i], ssc_.Syy[i], ssc_.Sxy[i]});
+                s.ax[i] += c.total(0);
+                s.ay[i] += c.total(1);
+                s.drho[i] += c.total(2);
+                platen_fy_[i] = s.mass[i] * c.total(1);
+            }
         }
     }
+    soil_split_.rebalance();
 }
 
 void Simulation::soil_smooth_stress() {
@@ -253,8 +256,8 @@ void Simulation::soil_smooth_stress() {
     const auto& pl = state_.platen;
     const bool with_platen = has_platen();
     const long n = static_cast<long>(s.n);
-#pragma omp parallel for schedule(static)
-    for (long i = 0; i < n; ++i) {
+#pragma omp parallel
+    for (const long i : soil_split_.range(n)) {
         const double x = s.x[i], y = s.y[i];
         const auto a = gather(soil_cells_.rows_around(grid_, x, y),
                               StressSmoothingEval{kernel_, s.x.data(), s.y.data(), ssc_.vol.data(),
@@ -284,8 +287,8 @@ void Simulation::soil_smooth_stress() {
         ssc_.smooth[2][i] = t.xy;
         ssc_.smooth[3][i] = t.zz;
     }
-#pragma omp parallel for schedule(static)
-    for (long i = 0; i < n; ++i) {
+#pragma omp parallel
+    for (const long i : soil_split_.range(n)) {
         s.sxx[i] = ssc_.smooth[0][i];
         s.syy[i] = ssc_.smooth[1][i];
         s.sxy[i] = ssc_.smooth[2][i];

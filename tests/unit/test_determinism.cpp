@@ -72,7 +72,7 @@ TEST(Determinism, OneAndTwoThreadsGiveBitIdenticalState) {
     EXPECT_GT(vmax, 0.1);
 }
 
-TEST(Determinism, CoupledStepOnOneAndTwoThreadsIsBitIdentical) {
+TEST(Determinism, CoupledStepOnOneTwoAndThreeThreadsIsBitIdentical) {
     // the two-fluid step: volume fraction, pore pressure, implicit drag, P-19 schedule
     const auto steps = [](int threads) {
         const auto cc = test::shipped_config("submerged_loose.yaml",
@@ -84,9 +84,13 @@ TEST(Determinism, CoupledStepOnOneAndTwoThreadsIsBitIdentical) {
         omp_set_num_threads(omp_get_num_procs());
         return sim->state();
     };
-    SimulationState a = steps(1), b = steps(2);
+    // 3 threads on 2 cores: other range boundaries (core/thread_split.hpp), moved by
+    // other timings
+    SimulationState a = steps(1), b = steps(2), c = steps(3);
     for (auto [pa, pb] : {std::pair{a.water.registry(), b.water.registry()},
-                          std::pair{a.soil.registry(), b.soil.registry()}}) {
+                          std::pair{a.soil.registry(), b.soil.registry()},
+                          std::pair{a.water.registry(), c.water.registry()},
+                          std::pair{a.soil.registry(), c.soil.registry()}}) {
         const std::size_t n = pa.index.front().column->size() - kLanes;
         for (std::size_t f = 0; f < pa.real.size(); ++f)
             for (std::size_t c = 0; c < pa.real[f].columns.size(); ++c)
