@@ -119,12 +119,17 @@ struct SoilParams {
 };
 
 enum class ConductivityModel { Constant, KozenyCarman };
+/// How P-19 turns the soil's kernel sum into phi_s at a water particle: the plain
+/// summation, or divided by the soil's own kernel completeness inside the soil, so that
+/// the sum's lattice error as the phases slide past each other cancels (docs/coupling.md).
+enum class VolumeFractionForm { Summation, Normalised };
 
 /// Two-fluid coupling (FORMULATION.md §5): volume fraction, pore-pressure buoyancy and
 /// Darcy drag between the phases.
 struct CouplingParams {
     int phi_reinit_every = 20; ///< steps between P-19 re-initialisations of phi_f
-    double phi_min = 0.2;      ///< lower clamp of the water volume fraction
+    VolumeFractionForm phi_form = VolumeFractionForm::Summation;
+    double phi_min = 0.2; ///< lower clamp of the water volume fraction
     ConductivityModel conductivity_model = ConductivityModel::Constant;
     double conductivity = 0.005;    ///< hydraulic conductivity k, m/s (constant model)
     double grain_diameter = 225e-6; ///< d of Kozeny-Carman (P-24), m

@@ -142,8 +142,9 @@ class Simulation {
     WallScratch wlsc_;
     SoilScratch ssc_;
     WallSoilScratch wssc_;
-    WallSoilScratch psc_;  ///< what the soil sees of the platen's particles
-    RealColumn platen_fy_; ///< per soil particle: m a_y from its platen neighbours
+    WallSoilScratch psc_;    ///< what the soil sees of the platen's particles
+    RealColumn platen_fy_;   ///< per soil particle: m a_y from its platen neighbours
+    RealColumn soil_volume_; ///< m / rho per soil particle, for the normalised P-19
     SoilRateConstants soil_constants_;
     DruckerPrager soil_model_;
     DragScratch water_drag_, soil_drag_;

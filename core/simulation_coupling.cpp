@@ -72,18 +72,39 @@ void Simulation::reinitialise_volume_fraction() {
     // P-19 with the wall correction: near a wall the soil sum sees only the part of the
     // kernel support inside the tank, 1 - sum_w V0 W_aw (walls are a fixed lattice), so
     // the sum is divided by it. Away from walls the divisor is exactly 1.
+    // Normalised form: divided instead by what the soil and the walls fill of the
+    // support, sum_i V_i W_ai + sum_w V0 W_aw, once that is at least kInterior: a uniform
+    // soil then gives its own phi_s wherever the water sits against its lattice. Below it
+    // (the soil's edge, a dispersing front) the divisor stays kInterior, so the edge's
+    // smooth fall to 0 is kept, 2% high at most, and continuous at the switch.
+    constexpr double kInterior = 0.98;
     auto& wp = state_.water;
     const auto& s = state_.soil;
     const double inv_rho_s = 1.0 / params_.soil.density;
     const double phi_min = params_.coupling.phi_min;
+    const bool normalised = params_.coupling.phi_form == VolumeFractionForm::Normalised;
+    if (normalised) {
+        soil_volume_.resize(s.mass.size());
+        const long ns = static_cast<long>(s.n);
+#pragma omp parallel for schedule(static)
+        for (long i = 0; i < ns; ++i)
+            soil_volume_[static_cast<std::size_t>(i)] = s.mass[i] / s.rho[i];
+    }
     const long n = static_cast<long>(wp.n);
 #pragma omp parallel for schedule(dynamic, kChunk)
     for (long a = 0; a < n; ++a) {
         const double xa = wp.x[a], ya = wp.y[a];
+        const RowRanges rows = soil_cells_.rows_around(grid_, xa, ya);
         const auto soil =
-            gather(soil_cells_.rows_around(grid_, xa, ya),
-                   KernelSumEval{kernel_, s.x.data(), s.y.data(), s.mass.data(), xa, ya});
-        const double phi_s = inv_rho_s * soil.total(0) / support_inside_tank(xa, ya);
+            gather(rows, KernelSumEval{kernel_, s.x.data(), s.y.data(), s.mass.data(), xa, ya});
+        const double inside = support_inside_tank(xa, ya);
+        double divisor = inside;
+        if (normalised) {
+            const auto filled = gather(
+                rows, KernelSumEval{kernel_, s.x.data(), s.y.data(), soil_volume_.data(), xa, ya});
+            divisor = std::max(filled.total(0) + (1.0 - inside), kInterior);
+        }
+        const double phi_s = inv_rho_s * soil.total(0) / divisor;
         wp.phi[a] = std::clamp(1.0 - phi_s, phi_min, 1.0);
     }
 }

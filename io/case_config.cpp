@@ -62,6 +62,9 @@ CaseConfig to_case_config(const Config& c) {
     sp.hourglass_viscosity = c.real("soil.hourglass_viscosity");
     CouplingParams& cp = p.coupling;
     cp.phi_reinit_every = static_cast<int>(c.integer("coupling.volume_fraction_reinit_every"));
+    cp.phi_form = c.text("coupling.volume_fraction_form") == "normalised"
+                      ? VolumeFractionForm::Normalised
+                      : VolumeFractionForm::Summation;
     cp.phi_min = c.real("coupling.volume_fraction_min");
     cp.conductivity_model = c.text("coupling.conductivity_model") == "kozeny_carman"
                                 ? ConductivityModel::KozenyCarman

@@ -104,8 +104,9 @@ std::vector<KeySpec> build_schema() {
                              "Monaghan artificial viscosity alpha."));
     s.push_back(non_negative("water.artificial_viscosity_beta", "0", "1",
                              "Monaghan artificial viscosity beta."));
-    s.push_back(real("water.delta", "0.1", 0.0, false, 1.0, false, "1",
-                     "delta-SPH density diffusion coefficient (its form: water.delta_correction)."));
+    s.push_back(
+        real("water.delta", "0.1", 0.0, false, 1.0, false, "1",
+             "delta-SPH density diffusion coefficient (its form: water.delta_correction)."));
     s.push_back(choice("water.delta_correction", "hydrostatic", {"hydrostatic", "gradient"},
                        "What the delta term diffuses: hydrostatic (Fourtakas et al. 2019: the "
                        "departure from the hydrostatic density; it also diffuses a curved "
@@ -228,6 +229,14 @@ std::vector<KeySpec> build_schema() {
         k.max = 1e9;
         s.push_back(k);
     }
+    s.push_back(
+        choice("coupling.volume_fraction_form", "summation", {"summation", "normalised"},
+               "How P-19 gives phi_s at a water particle: summation (the paper's sum_i m_i W / "
+               "rho_s, over the part of the support inside the tank) or normalised (the same sum "
+               "over the soil's own kernel completeness sum_i (m_i / rho_i) W plus the walls' "
+               "share, once that is near 1: inside the soil the lattice error of the sum, 0.2-0.4% "
+               "of phi_s as the water slides a fraction of a spacing past the soil, cancels; "
+               "docs/coupling.md)."));
     s.push_back(real("coupling.volume_fraction_min", "0.2", 0.0, true, 1.0, true, "1",
                      "Lower clamp of the water volume fraction phi_f."));
     s.push_back(choice("coupling.conductivity_model", "constant", {"constant", "kozeny_carman"},

@@ -265,6 +265,61 @@ TEST(Coupling, WallCorrectedVolumeFractionHasNoRiseAtTheFloor) {
     EXPECT_NEAR(phi_floor, phi_mid, 2e-3);
 }
 
+namespace {
+/// phi_f after P-19 at a water particle in the middle of a uniform soil lattice (24 x 24,
+/// no walls) when the water's lattice sits `offset` spacings above the soil's.
+double interior_phi(VolumeFractionForm form, double offset) {
+    SimulationParams p;
+    p.kind = CaseKind::ColumnCollapse;
+    p.coupling.phi_form = form;
+    const double dx = p.resolution.dx;
+    const int n = 24;
+    SimulationState s;
+    s.walls.resize(0);
+    s.soil.resize(n * n);
+    s.water.resize(n * n);
+    for (int k = 0; k < n * n; ++k) {
+        const auto i = static_cast<std::size_t>(k);
+        auto& g = s.soil;
+        g.x[i] = (k % n + 0.5) * dx, g.y[i] = (k / n + 0.5) * dx;
+        g.rho[i] = p.soil.volume_fraction * p.soil.density;
+        g.mass[i] = g.rho[i] * dx * dx;
+        g.id[i] = k;
+        auto& w = s.water;
+        w.x[i] = g.x[i], w.y[i] = g.y[i] + offset * dx;
+        w.id[i] = k;
+    }
+    const double L = n * dx;
+    auto sim = std::make_unique<Simulation>(p, s, CellGrid(0, 0, L, L + dx, p.h()));
+    sim->prepare();
+    const auto& w = sim->state().water;
+    for (std::size_t a = 0; a < w.n; ++a)
+        if (std::abs(w.x[a] - 12.5 * dx) < 1e-9 && std::abs(w.y[a] - (12.5 + offset) * dx) < 1e-9)
+            return w.phi[a];
+    ADD_FAILURE() << "no water particle at the centre";
+    return 0;
+}
+} // namespace
+
+// The normalised P-19 (coupling.volume_fraction_form: normalised) reads a uniform soil's
+// own phi_s wherever the water sits against the soil's lattice; the plain summation reads
+// the kernel's lattice sum, which at h = 1.5 dx moves by 0.5% of phi_s between an offset
+// of 0 and half a spacing (docs/coupling.md: the water sliding past the soil in a
+// consolidating column made that a drainage).
+TEST(Coupling, NormalisedVolumeFractionIsFreeOfTheLatticeOffset) {
+    const double phi_f = 1.0 - SimulationParams{}.soil.volume_fraction;
+    double lo = 1, hi = 0;
+    for (double offset : {0.0, 0.2, 0.5}) {
+        const double plain = interior_phi(VolumeFractionForm::Summation, offset);
+        lo = std::min(lo, plain), hi = std::max(hi, plain);
+        // exact up to round-off: numerator and divisor are the same lattice sum
+        EXPECT_NEAR(interior_phi(VolumeFractionForm::Normalised, offset), phi_f, 1e-12)
+            << "offset " << offset;
+    }
+    std::printf("summation: phi_f from %.5f to %.5f over the offsets\n", lo, hi);
+    EXPECT_GT(hi - lo, 1e-3); // the error the normalised form removes is there to remove
+}
+
 TEST(Surcharge, RampRisesSmoothlyFromZeroToTheFullLoad) {
     // (1 - cos(pi t / t_r)) / 2: zero load and zero loading rate at t = 0 (no pressure
     // wave from a jump), half the load at t_r / 2, all of it from t_r on.
