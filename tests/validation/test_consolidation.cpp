@@ -10,7 +10,7 @@
 //   10 ms rise (a series started half the rise later differs by that where it falls
 //   fastest), 0.02 for the row-to-row ripple of the pore pressure (0.02 B q with no delta
 //   term), 0.015 for the ringing after the rise (the base pressure swings by up to 0.02 B q
-//   over 0.02-0.06 s). Measured: at most 0.043 B q (above the series at T_v 0.1-0.2,
+//   over 0.02-0.06 s). Measured: at most 0.045 B q (above the series at T_v 0.1-0.2,
 //   below it at 0.85-1);
 //   the series with c_v 6% larger and its origin moved by T_v = 0.03 comes within 0.022.
 // - the degree of consolidation, U = 1 - mean u / (B q), from the pore pressure of the
@@ -29,8 +29,10 @@
 //   zero-energy mode: the top row alone lagged the series by 0.10 at T_v = 0.05, the row
 //   under it led). The same budget as U from the pressure. Measured: at most 0.037
 //   (ahead of it at T_v = 0.9), 0.020 behind at T_v = 0.05.
-// Not asserted: the same case at dx = 1.25 mm drains about 18% faster than the series
-// (a fit of c_v), up to 0.07 B q from it: an open finding (docs/coupling.md).
+// At dx = 2.5 mm two errors partly cancel: P-19's lattice error drains the column fast,
+// the coarse column's Darcy flux deficit slows it. At dx = 1.25 mm the config drains
+// about 18% fast; the second test runs that column with the normalised P-19, which
+// removes the lattice error (docs/coupling.md, "The lattice error of P-19").
 #include "../test_support.hpp"
 
 #include "tools/extract/consolidation.hpp"
@@ -58,8 +60,12 @@ double mean_height(const SoilParticles& s, const std::set<std::int64_t>& ids) {
 
 } // namespace
 
-TEST(Consolidation, BasePressureAndSettlementFollowTerzaghiToTv1) {
-    const auto cc = test::shipped_config("terzaghi_consolidation.yaml");
+namespace {
+/// Runs the column of configs/terzaghi_consolidation.yaml (with `sets`) to T_v = 1 and
+/// checks, every 0.05 of T_v from 0.05: the base excess, U from the mean pore pressure,
+/// and U from the settlement of the gauge, each within 0.05 of the series.
+void follows_terzaghi_to_tv1(const std::vector<std::string>& sets) {
+    const auto cc = test::shipped_config("terzaghi_consolidation.yaml", sets);
     const auto& p = cc.sim;
     ASSERT_EQ(p.soil.surcharge_mode, SurchargeMode::Platen);
     auto sim = test::make_simulation(p);
@@ -118,12 +124,28 @@ TEST(Consolidation, BasePressureAndSettlementFollowTerzaghiToTv1) {
                     Tv, measured, series, 1 - mean, c.degree(Tv), U, U_series);
         EXPECT_NEAR(measured, series, 0.05) << "T_v " << Tv;
         EXPECT_NEAR(1 - mean, c.degree(Tv), 0.05) << "T_v " << Tv;
-        if (Tv > 0.3 - 1e-9) {
-            EXPECT_NEAR(U, U_series, 0.05) << "T_v " << Tv;
-        }
+        EXPECT_NEAR(U, U_series, 0.05) << "T_v " << Tv;
         ++checked;
     }
     EXPECT_EQ(checked, 20);
+}
+
+} // namespace
+
+TEST(Consolidation, BasePressureAndSettlementFollowTerzaghiToTv1) {
+    follows_terzaghi_to_tv1({});
+}
+
+// The same column at half the spacing with the normalised P-19 and no soil delta term
+// (docs/coupling.md, "The lattice error of P-19"): with the config's summation it
+// drains about 18% fast here (base up to 0.076 B q below the series), the water reading
+// half the soil's compaction as it slides past the soil's lattice. Measured with the
+// normalised form: base within 0.039 B q (below the series at T_v = 0.05, above it at
+// 0.15-0.45), U from the pressure within 0.020, from the settlement within 0.015. About
+// 6 minutes on one core.
+TEST(Consolidation, FineColumnWithTheNormalisedVolumeFractionFollowsTerzaghiToTv1) {
+    follows_terzaghi_to_tv1({"resolution.dx=0.00125", "numerics.dt=5e-6",
+                             "coupling.volume_fraction_form=normalised", "soil.delta=0"});
 }
 
 // The platen on its own: the Terzaghi column without water, the load raised over 50 ms
