@@ -15,10 +15,13 @@ target_compile_definitions(unit_tests PRIVATE ${MIXSPH_TEST_DEFS})
 # four spinning threads on two cores. The determinism tests set their own counts.
 gtest_discover_tests(unit_tests DISCOVERY_TIMEOUT 60 PROPERTIES LABELS unit ENVIRONMENT OMP_NUM_THREADS=1)
 
-add_executable(validation_tests validation/test_hydrostatic.cpp validation/test_dam_break.cpp
-  validation/test_soil_layer.cpp validation/test_dry_collapse.cpp
+# The longest tests first: on a clean clone CTest has no cost data and starts tests in
+# the order they were discovered, and the fine consolidation column (about 6 min) and
+# the collapse cases should not be the tail of a 2-core run.
+add_executable(validation_tests validation/test_consolidation.cpp
+  validation/test_submerged_collapse.cpp validation/test_hydrostatic.cpp
+  validation/test_dam_break.cpp validation/test_soil_layer.cpp validation/test_dry_collapse.cpp
   validation/test_submerged_layer.cpp validation/test_seepage.cpp
-  validation/test_submerged_collapse.cpp validation/test_consolidation.cpp
   validation/test_channel_flow.cpp)
 target_link_libraries(validation_tests PRIVATE mixsph_runtime mixsph_tools GTest::gtest_main)
 target_compile_definitions(validation_tests PRIVATE ${MIXSPH_TEST_DEFS})
