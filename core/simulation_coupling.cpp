@@ -165,7 +165,8 @@ void Simulation::soil_water_pair_list() {
     auto& wp = state_.water;
     auto& s = state_.soil;
     soil_water_pairs_.build(kernel_, grid_, s.x.data(), s.y.data(), static_cast<long>(s.n),
-                            wp.x.data(), wp.y.data(), static_cast<long>(wp.n), water_cells_);
+                            wp.x.data(), wp.y.data(), static_cast<long>(wp.n), water_cells_,
+                            pair_split_);
     // Near a wall the kernel sums of the other phase miss the part of the support the
     // wall takes, s = 1 - sum_w V0 W (as for phi, P-19), and the drag would lose that
     // share: water would slip past a layer along the walls. Each weight is divided by

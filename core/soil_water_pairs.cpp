@@ -8,13 +8,6 @@
 namespace mixsph {
 
 namespace {
-/// [lo, hi) of thread t of nt over n items: the static halves, by hand, so that each
-/// thread's pairs are one contiguous piece of the list and the pieces join in order.
-struct Share {
-    long lo, hi;
-    Share(long n, long t, long nt) : lo(n * t / nt), hi(n * (t + 1) / nt) {}
-};
-
 template <class T, class U>
 void copy_into(const std::vector<T>& from, std::size_t n, U& to, std::size_t at) {
     std::copy(from.begin(), from.begin() + static_cast<long>(n),
@@ -48,20 +41,21 @@ void SoilWaterPairs::Piece::scan(double support2, double xi, double yi, const do
 void SoilWaterPairs::build(const WendlandQuintic2D& kernel, const CellGrid& grid,
                            const double* soil_x, const double* soil_y, long num_soil,
                            const double* water_x, const double* water_y, long num_water,
-                           const CellTable& water_cells) {
+                           const CellTable& water_cells, const ThreadSplit& split) {
     pieces_.resize(static_cast<std::size_t>(omp_get_max_threads()));
     soil_begin.assign(static_cast<std::size_t>(num_soil) + 1, 0);
 #pragma omp parallel
     {
-        const long nt = omp_get_num_threads(), t = omp_get_thread_num();
-        const Share mine(num_soil, t, nt);
+        // each thread's pairs are one contiguous piece of the list; the pieces join in order
+        const int nt = omp_get_num_threads(), t = omp_get_thread_num();
+        const ThreadSplit::Range mine = split.range(num_soil);
         Piece& f = pieces_[static_cast<std::size_t>(t)];
         f.used = 0;
-        f.count.assign(static_cast<std::size_t>(mine.hi - mine.lo), 0);
-        for (long i = mine.lo; i < mine.hi; ++i) {
+        f.count.assign(static_cast<std::size_t>(mine.last - mine.first), 0);
+        for (long i = mine.first; i < mine.last; ++i) {
             const double xi = soil_x[i], yi = soil_y[i];
             const RowRanges rr = water_cells.rows_around(grid, xi, yi);
-            int& n = f.count[static_cast<std::size_t>(i - mine.lo)];
+            int& n = f.count[static_cast<std::size_t>(i - mine.first)];
             for (int k = 0; k < kRows; ++k)
                 f.scan(kernel.support2, xi, yi, water_x, water_y, rr.begin[k], rr.end[k], n);
             if (rr.wrap_shift != 0) // across a periodic edge: the soil one period away
@@ -73,9 +67,9 @@ void SoilWaterPairs::build(const WendlandQuintic2D& kernel, const CellGrid& grid
 #pragma omp single
         {
             long offset = 0;
-            for (long u = 0; u < nt; ++u) {
+            for (int u = 0; u < nt; ++u) {
                 const Piece& g = pieces_[static_cast<std::size_t>(u)];
-                const std::size_t first = static_cast<std::size_t>(Share(num_soil, u, nt).lo);
+                const auto first = static_cast<std::size_t>(split.range_of(num_soil, u, nt).first);
                 for (std::size_t q = 0; q < g.count.size(); ++q) {
                     soil_begin[first + q] = static_cast<int>(offset);
                     offset += g.count[q];
@@ -87,10 +81,10 @@ void SoilWaterPairs::build(const WendlandQuintic2D& kernel, const CellGrid& grid
             for (auto* v : {&W, &F, &rx, &ry})
                 v->resize(np);
         }
-        const auto at = static_cast<std::size_t>(soil_begin[static_cast<std::size_t>(mine.lo)]);
+        const auto at = static_cast<std::size_t>(soil_begin[static_cast<std::size_t>(mine.first)]);
         copy_into(f.water, f.used, water, at);
         copy_into(f.rx, f.used, rx, at), copy_into(f.ry, f.used, ry, at);
-        for (long i = mine.lo; i < mine.hi; ++i)
+        for (long i = mine.first; i < mine.last; ++i)
             std::fill(soil.begin() + soil_begin[static_cast<std::size_t>(i)],
                       soil.begin() + soil_begin[static_cast<std::size_t>(i) + 1],
                       static_cast<int>(i));
@@ -105,13 +99,13 @@ void SoilWaterPairs::build(const WendlandQuintic2D& kernel, const CellGrid& grid
             pF[p] = g.F;
         }
     }
-    build_water_major(num_water);
+    build_water_major(num_water, split);
 }
 
-void SoilWaterPairs::build_water_major(long num_water) {
-    // A stable counting sort of the pairs by water particle, in parallel over the halves
-    // of the list. Each thread counts its half, the counts are summed water by water in
-    // thread order, and each thread then fills from where the earlier halves end: the
+void SoilWaterPairs::build_water_major(long num_water, const ThreadSplit& split) {
+    // A stable counting sort of the pairs by water particle, in parallel over the parts
+    // of the list. Each thread counts its part, the counts are summed water by water in
+    // thread order, and each thread then fills from where the earlier parts end: the
     // serial sort's result on any thread count.
     const long np = static_cast<long>(water.size());
     water_begin.assign(static_cast<std::size_t>(num_water) + 1, 0);
@@ -120,10 +114,10 @@ void SoilWaterPairs::build_water_major(long num_water) {
 #pragma omp parallel
     {
         const long nt = omp_get_num_threads(), t = omp_get_thread_num();
-        const Share mine(np, t, nt);
+        const ThreadSplit::Range mine = split.range(np);
         std::vector<int>& next = fill_[static_cast<std::size_t>(t)];
         next.assign(static_cast<std::size_t>(num_water), 0);
-        for (long p = mine.lo; p < mine.hi; ++p)
+        for (long p = mine.first; p < mine.last; ++p)
             ++next[static_cast<std::size_t>(water[static_cast<std::size_t>(p)])];
 #pragma omp barrier
 #pragma omp single
@@ -143,7 +137,7 @@ void SoilWaterPairs::build_water_major(long num_water) {
             }
             water_begin[static_cast<std::size_t>(num_water)] = offset;
         }
-        for (long p = mine.lo; p < mine.hi; ++p) {
+        for (long p = mine.first; p < mine.last; ++p) {
             const auto a = static_cast<std::size_t>(water[static_cast<std::size_t>(p)]);
             by_water[static_cast<std::size_t>(next[a]++)] = static_cast<int>(p);
         }

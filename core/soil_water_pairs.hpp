@@ -15,6 +15,7 @@
 #include "core/cell_grid.hpp"
 #include "core/column.hpp"
 #include "core/kernel.hpp"
+#include "core/thread_split.hpp"
 
 #include <vector>
 
@@ -34,10 +35,12 @@ struct SoilWaterPairs {
 
     std::size_t size() const { return water.size(); }
 
-    /// Lists every (soil i, water a) with |x_i - x_a|^2 < (2h)^2.
+    /// Lists every (soil i, water a) with |x_i - x_a|^2 < (2h)^2. `split` gives each
+    /// thread its range of the soil to scan and of the pairs to sort; the list is the
+    /// same for any split (the pieces join in thread order).
     void build(const WendlandQuintic2D& kernel, const CellGrid& grid, const double* soil_x,
                const double* soil_y, long num_soil, const double* water_x, const double* water_y,
-               long num_water, const CellTable& water_cells);
+               long num_water, const CellTable& water_cells, const ThreadSplit& split = {});
 
   private:
     /// One thread's pairs, for a contiguous range of soil particles. The arrays only
@@ -52,7 +55,7 @@ struct SoilWaterPairs {
     };
     std::vector<Piece> pieces_;          ///< one per thread
     std::vector<std::vector<int>> fill_; ///< per thread: next water-major slot per water
-    void build_water_major(long num_water);
+    void build_water_major(long num_water, const ThreadSplit& split);
 };
 
 } // namespace mixsph

@@ -39,8 +39,10 @@ class ThreadSplit {
 
     /// This thread's part of [0, n); call inside a parallel region. Equal parts until
     /// the split has been measured for this team size.
-    Range range(long n) const {
-        const int t = omp_get_thread_num(), T = omp_get_num_threads();
+    Range range(long n) const { return range_of(n, omp_get_thread_num(), omp_get_num_threads()); }
+
+    /// Thread t's part of [0, n) in a team of T.
+    Range range_of(long n, int t, int T) const {
         const auto at = [&](int k) {
             if (k >= T) return n;
             const double f =
