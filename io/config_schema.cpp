@@ -235,8 +235,9 @@ std::vector<KeySpec> build_schema() {
                "rho_s, over the part of the support inside the tank) or normalised (the same sum "
                "over the soil's own kernel completeness sum_i (m_i / rho_i) W plus the walls' "
                "share, once that is near 1: inside the soil the lattice error of the sum, 0.2-0.4% "
-               "of phi_s as the water slides a fraction of a spacing past the soil, cancels; "
-               "docs/coupling.md)."));
+               "of phi_s as the water slides a fraction of a spacing past the soil, cancels. It "
+               "reads the soil's own phi_s, so use it with soil.delta 0, or the soil's density "
+               "diffusion reaches the pore pressure; docs/coupling.md)."));
     s.push_back(real("coupling.volume_fraction_min", "0.2", 0.0, true, 1.0, true, "1",
                      "Lower clamp of the water volume fraction phi_f."));
     s.push_back(choice("coupling.conductivity_model", "constant", {"constant", "kozeny_carman"},
