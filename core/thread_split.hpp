@@ -71,7 +71,7 @@ class ThreadSplit {
     void record(double seconds) {
         const auto t = static_cast<std::size_t>(omp_get_thread_num());
         if (t < busy_.size()) busy_[t] = seconds;
-        team_ = omp_get_num_threads();
+        if (t == 0) team_ = omp_get_num_threads(); // one writer: no race on it
     }
 
     /// Outside the region, after the timed loop: each thread's new share in proportion
@@ -86,7 +86,8 @@ class ThreadSplit {
             for (std::size_t k = 0; k <= nt; ++k)
                 bound_[k] = static_cast<double>(k) / T;
         }
-        std::vector<double> speed(nt);
+        speed_.resize(nt); // a member: no allocation in the four rebalances a step
+        std::vector<double>& speed = speed_;
         double total = 0;
         for (std::size_t k = 0; k < nt; ++k) {
             if (busy_[k] <= 0) return; // a thread without work: nothing learned
@@ -121,6 +122,7 @@ class ThreadSplit {
     bool measured(int T) const { return bound_.size() == static_cast<std::size_t>(T) + 1; }
     std::vector<double> bound_; ///< cumulative shares of the last measured team
     std::vector<double> busy_;  ///< per thread, the timed loop's seconds
+    std::vector<double> speed_; ///< rebalance's scratch: items per second per thread
     int team_ = 1;
 };
 

@@ -1,5 +1,5 @@
-// Bit-identical results for 1 and 2 OpenMP threads (FORMULATION.md §8): every array
-// of the field registry is compared byte for byte after N steps of a dam break.
+// Bit-identical results for 1 and 2 OpenMP threads, and 3 for the coupled step
+// (FORMULATION.md §8): every array of the field registry is compared byte for byte.
 #include "../test_support.hpp"
 
 #include <gtest/gtest.h>
