@@ -1,6 +1,6 @@
 # The paper's Fig. 7: the dense column (phi_s0 = 0.60, theta = 25 deg) at t = 2 s for
 # hydraulic conductivities from 5e-3 down to 5e-5 m/s, at the paper's resolution.
-# About 2 hours a case on one core; run it with
+# About 95 minutes a case on one core (two side by side on 2 cores); run it with
 #   build/mixsph jobs run configs/campaigns/fig7_k_sweep.yaml --workers 2
 # or on a cluster with `build/mixsph jobs slurm ... --submit` (docs/jobs.md). Then
 #   /usr/bin/python3 tools/plot_profiles.py --campaign configs/campaigns/fig7_k_sweep.yaml --times 2 --out fig7.png
