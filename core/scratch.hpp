@@ -32,6 +32,7 @@ struct WaterScratch {
 /// its pair weight (C_a V_a for water, V_i for soil, so that a pair's K_ai = C_a V_a V_i
 /// W_ai is the same product from both sides), its drag stiffness Lambda = sum K / m and
 /// its decay, and the walls' factor of its weight (set with the pair list, per drift).
+/// For the water, set only for the particles in contact with soil: nothing reads others.
 struct DragScratch {
     RealColumn weight, lambda;
     RealColumn decay; ///< exp(-Lambda tau)

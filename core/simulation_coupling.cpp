@@ -201,8 +201,7 @@ void Simulation::drag_stiffness(double tau) {
     auto& s = state_.soil;
     const SoilWaterPairs& sw = soil_water_pairs_;
     const double rho_f = params_.water.density;
-    const long nw = static_cast<long>(wp.n), ns = static_cast<long>(s.n);
-    const long nc = static_cast<long>(sw.contact.size());
+    const long ns = static_cast<long>(s.n), nc = static_cast<long>(sw.contact.size());
     const long np = static_cast<long>(sw.size());
     auto& dw = water_drag_;
     auto& ds = soil_drag_;
@@ -216,12 +215,8 @@ void Simulation::drag_stiffness(double tau) {
     double *relax = pair_scratch_.relax.data(), *lead = pair_scratch_.lead.data();
 #pragma omp parallel
     {
-        // most water particles have no soil in their support: no drag at all
-        for (const long a : water_split_.range(nw)) {
-            dw.weight[a] = 0;
-            dw.lambda[a] = 0;
-            dw.decay[a] = 1;
-        }
+        // only the water in contact is set: the pairs and the contact list, the only
+        // readers, name no other water particle
         for (const long i : pair_split_.range(ns))
             ds.weight[i] = s.mass[i] / s.rho[i] * ds.share[i];
 #pragma omp barrier
