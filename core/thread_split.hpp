@@ -87,17 +87,16 @@ class ThreadSplit {
                 bound_[k] = static_cast<double>(k) / T;
         }
         speed_.resize(nt); // a member: no allocation in the four rebalances a step
-        std::vector<double>& speed = speed_;
         double total = 0;
         for (std::size_t k = 0; k < nt; ++k) {
             if (busy_[k] <= 0) return; // a thread without work: nothing learned
-            speed[k] = (bound_[k + 1] - bound_[k]) / busy_[k];
-            total += speed[k];
+            speed_[k] = (bound_[k + 1] - bound_[k]) / busy_[k];
+            total += speed_[k];
         }
         double at = 0;
         for (std::size_t k = 0; k + 1 < nt; ++k) {
             const double share = bound_[k + 1] - bound_[k];
-            const double target = speed[k] / total;
+            const double target = speed_[k] / total;
             // no thread below a quarter of an equal share (a stalled step is not a speed)
             at += std::max(share + kBlend * (target - share), 0.25 / T);
             bound_[k + 1] = std::min(at, 1.0 - 0.25 * static_cast<double>(nt - k - 1) / T);

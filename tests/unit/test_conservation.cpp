@@ -15,30 +15,24 @@ using namespace mixsph;
 
 namespace {
 struct Momentum {
-    // long double: the sums over 17k particles must not add their own rounding
-    long double px = 0, py = 0; ///< sum of m v over both phases
+    // long double: the sums over the particles must not add their own rounding
+    long double px = 0, py = 0; ///< sum of m v
     long double scale = 0;      ///< sum of m |v|: what round-off is relative to
 };
 
-Momentum total_momentum(const SimulationState& s) {
+template <class Particles> Momentum momentum(const Particles& p) {
     Momentum m;
-    const auto add = [&m](const auto& p) {
-        for (std::size_t k = 0; k < p.n; ++k) {
-            m.px += p.mass[k] * p.vx[k];
-            m.py += p.mass[k] * p.vy[k];
-            m.scale += p.mass[k] * std::hypot(p.vx[k], p.vy[k]);
-        }
-    };
-    add(s.water);
-    add(s.soil);
+    for (std::size_t k = 0; k < p.n; ++k) {
+        m.px += p.mass[k] * p.vx[k];
+        m.py += p.mass[k] * p.vy[k];
+        m.scale += p.mass[k] * std::hypot(p.vx[k], p.vy[k]);
+    }
     return m;
 }
 
-double soil_momentum_x(const SoilParticles& s) {
-    double px = 0;
-    for (std::size_t i = 0; i < s.n; ++i)
-        px += s.mass[i] * s.vx[i];
-    return px;
+Momentum total_momentum(const SimulationState& s) {
+    const Momentum w = momentum(s.water), g = momentum(s.soil);
+    return {w.px + g.px, w.py + g.py, w.scale + g.scale};
 }
 
 /// Each particle's mass, in the order of its id (the cell sort permutes the arrays).
@@ -85,7 +79,7 @@ TEST(Conservation, DragExchangeAmongThousandsOfPairsConservesMomentumToRoundOff)
     ASSERT_GT(sim.state().soil.n, 100u);
 
     const Momentum start = total_momentum(sim.state());
-    const double soil_px_start = soil_momentum_x(sim.state().soil);
+    const long double soil_px_start = momentum(sim.state().soil).px;
     const auto water_mass = masses_by_id(sim.state().water);
     const auto soil_mass = masses_by_id(sim.state().soil);
     long double mass = 0;
@@ -111,8 +105,8 @@ TEST(Conservation, DragExchangeAmongThousandsOfPairsConservesMomentumToRoundOff)
     }
     // the drag acted: the soil's own momentum moved by 1e8 times the tolerance (measured
     // 3.6e-3 of the scale), so no exchange conserved by being absent passes
-    const double exchanged = soil_momentum_x(sim.state().soil) - soil_px_start;
-    EXPECT_GT(std::abs(exchanged), 1e-5 * static_cast<double>(start.scale));
+    const long double exchanged = momentum(sim.state().soil).px - soil_px_start;
+    EXPECT_GT(static_cast<double>(std::abs(exchanged) / start.scale), 1e-5);
 
     // no step reassigns a particle's mass, so each phase's total is exact
     EXPECT_EQ(masses_by_id(sim.state().water), water_mass);
