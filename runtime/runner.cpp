@@ -152,6 +152,7 @@ class Runner {
             if (meter.due(now, cc_.run.progress_every)) {
                 meter.sample(t, step, now);
                 log_->info("{}", meter.line(t, step));
+                log_->flush(); // for `tail -f`: checkpoints, which also flush, are far apart
                 update_status("running", "", meter.eta_seconds(t));
             }
             if (const int sig = stop_requested()) return stop("signal " + std::to_string(sig));

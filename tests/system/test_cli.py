@@ -137,6 +137,23 @@ class Cli(unittest.TestCase):
         self.assertEqual(json.loads(slurp(status))["state"], "interrupted")
         self.assertIn("signal 15", err)
 
+    def test_progress_lines_reach_log_txt_while_the_run_is_going(self):
+        # `tail -f log.txt` must show progress between checkpoints (a long run's are 30 wall
+        # minutes apart). A line every 0.5 s fills a stdio buffer (8 KiB, ~80 lines) in 40 s:
+        # seeing one within 15 s means it was flushed, not pushed out by the buffer.
+        p = subprocess.Popen([BIN, "run", DAM, "--out", self.out, "--threads", "1", "--set", "time.end=100",
+                              "--set", "checkpoint.every=50", "--set", "output.progress_every=0.5"],
+                             stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL)
+        log = os.path.join(self.out, "log.txt")
+        seen = False
+        deadline = time.time() + 15
+        while time.time() < deadline and not seen and p.poll() is None:
+            seen = os.path.exists(log) and "steps/s" in slurp(log)
+            time.sleep(0.05)
+        p.send_signal(signal.SIGTERM)
+        p.wait(timeout=60)
+        self.assertTrue(seen, "no progress line in log.txt while the run was going")
+
     def test_physics_failure_exits_4_with_diagnostics(self):
         # a sound speed far too low for the column: particles are thrown out of the tank
         r = mixsph("run", DAM, "--out", self.out, "--set", "water.sound_speed=0.3", "--set", "numerics.dt=2e-4",
