@@ -35,7 +35,8 @@ enum class ViscousStressTime { Lagged, Current };
 ///   renormalised gradients of that departure (a pass of its own): a field that is
 ///   quadratic across the pair is not diffused, a particle-scale ripple is.
 enum class DeltaCorrection { Hydrostatic, Gradient };
-/// Arithmetic of the water-water pair passes (docs/performance.md, "Precision").
+/// Arithmetic of a phase's own pair passes: water-water, soil-soil (docs/performance.md,
+/// "Precision").
 enum class PairPrecision { Single, Double };
 /// How a surcharge reaches the soil: as body forces on its top rows, or through a rigid
 /// loading platen resting on it (docs/coupling.md, "Terzaghi consolidation").
@@ -111,6 +112,8 @@ struct SoilParams {
     double hourglass_viscosity = 0;
     WallSlip floor = WallSlip::NoSlip; ///< rough bed
     WallSlip side_walls = WallSlip::FreeSlip;
+    /// the soil-soil rates and velocity-gradient passes (not with the hourglass control)
+    PairPrecision pair_precision = PairPrecision::Single;
 
     double lateral_coefficient() const;
     /// The fraction of the surcharge applied at time t: (1 - cos(pi t / t_r)) / 2 up to

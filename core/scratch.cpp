@@ -50,6 +50,8 @@ void SoilScratch::resize(std::size_t n) {
     fit(rho, n, 1.0);
     for (auto& c : smooth)
         fit(c, n, 0.0);
+    for (auto* c : {&xf, &yf, &mf, &rhof, &rho_devf, &volf, &vxf, &vyf, &Sxxf, &Syyf, &Sxyf})
+        fit(*c, n);
 }
 
 void WallSoilScratch::resize(std::size_t n) {

@@ -73,6 +73,10 @@ struct SoilScratch {
     RealColumn Lxx, Lxy, Lyx, Lyy; ///< velocity gradient
     RealColumn smooth[4];          ///< regularised stress before it is copied back
     RealColumn gpx, gpy;           ///< pore-pressure gradient at the particle (coupling)
+    /// float mirrors of what the soil sources carry, for the single-precision soil-soil
+    /// passes (soil.pair_precision; docs/performance.md, "Precision"); rho_devf is rho
+    /// less phi_s0 rho~_s, for the delta term's differences
+    FloatColumn xf, yf, mf, rhof, rho_devf, volf, vxf, vyf, Sxxf, Syyf, Sxyf;
     void resize(std::size_t n);
 };
 

@@ -76,6 +76,7 @@ Simulation::Simulation(const SimulationParams& params, SimulationState state, co
     // mu_hg = zeta rho~_s phi_s0 c_s h: a viscosity of the artificial viscosity's scale
     soil_constants_.hourglass_mu =
         2.0 * sp.hourglass_viscosity * sp.density * sp.volume_fraction * sp.sound_speed * kernel_.h;
+    soil_constants_f_ = soil_constants_.as<float>();
     soil_weight_density_ = params.soil_effective_density();
 
     // Walls never move: sort them once. Their order is part of the built geometry.
@@ -190,6 +191,7 @@ void Simulation::evaluate_rates() {
     if (state_.soil.n > 0) {
         {
             PartTimer t(timings_, StepPart::Soil);
+            if (soil_pairs_single()) soil_mirrors();
             soil_wall_extrapolation();
             if (has_platen()) platen_sources();
             soil_velocity_gradient();

@@ -90,7 +90,10 @@ class Simulation {
     void soil_velocity_gradient();
     void soil_stress_rates();
     void soil_rates();
-    template <bool Hourglass> void soil_rates_with();
+    template <bool Hourglass, class Real> void soil_rates_with();
+    bool soil_pairs_single() const; ///< the soil-soil passes run in float
+    /// The float mirrors of the soil sources, after the prediction (and its drag).
+    void soil_mirrors();
     // The kicks and predictions are orphaned loops (`omp for nowait`): the caller opens
     // the parallel region, so that a phase's loops share one region.
     void water_kick(double half_dt);
@@ -146,6 +149,7 @@ class Simulation {
     RealColumn platen_fy_;   ///< per soil particle: m a_y from its platen neighbours
     RealColumn soil_volume_; ///< m / rho per soil particle, for the normalised P-19
     SoilRateConstants soil_constants_;
+    SoilRateConstantsT<float> soil_constants_f_;
     DruckerPrager soil_model_;
     DragScratch water_drag_, soil_drag_;
     SoilWaterPairs soil_water_pairs_;

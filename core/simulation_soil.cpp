@@ -6,6 +6,7 @@
 #include "core/velocity_gradient.hpp"
 
 #include <cmath>
+#include <type_traits>
 
 namespace mixsph {
 
@@ -53,6 +54,34 @@ void Simulation::soil_predict(double half_dt) {
         ssc_.Sxx[i] = f * t.xx;
         ssc_.Syy[i] = f * t.yy;
         ssc_.Sxy[i] = f * t.xy;
+    }
+}
+
+bool Simulation::soil_pairs_single() const {
+    // the hourglass term reads the velocity gradients in double: that pass stays double
+    return params_.soil.pair_precision == PairPrecision::Single &&
+           !(soil_constants_.hourglass_mu > 0);
+}
+
+void Simulation::soil_mirrors() {
+    const auto& s = state_.soil;
+    const double rho0 = params_.soil.volume_fraction * params_.soil.density;
+    const auto f = [](double v) { return static_cast<float>(v); };
+    const long n = static_cast<long>(s.n);
+#pragma omp parallel
+    for (const long i : soil_split_.range(n)) {
+        // a pure function of the double state (FORMULATION.md §8)
+        ssc_.xf[i] = f(s.x[i]);
+        ssc_.yf[i] = f(s.y[i]);
+        ssc_.mf[i] = f(s.mass[i]);
+        ssc_.rhof[i] = f(ssc_.rho[i]);
+        ssc_.rho_devf[i] = f(ssc_.rho[i] - rho0);
+        ssc_.volf[i] = f(ssc_.vol[i]);
+        ssc_.vxf[i] = f(ssc_.vx[i]);
+        ssc_.vyf[i] = f(ssc_.vy[i]);
+        ssc_.Sxxf[i] = f(ssc_.Sxx[i]);
+        ssc_.Syyf[i] = f(ssc_.Syy[i]);
+        ssc_.Sxyf[i] = f(ssc_.Sxy[i]);
     }
 }
 
@@ -131,17 +160,33 @@ void Simulation::soil_velocity_gradient() {
     const auto& pl = state_.platen;
     const VelocitySourceView platen{pl.x.data(), pl.y.data(), psc_.vol.data(), psc_.vx.data(),
                                     psc_.vy.data()};
+    const VelocitySourceViewF soil_f{ssc_.xf.data(), ssc_.yf.data(), ssc_.volf.data(),
+                                     ssc_.vxf.data(), ssc_.vyf.data()};
+    const KernelFor<float> kernel_f(kernel_);
+    const bool single = soil_pairs_single();
     const bool with_platen = has_platen();
     const long n = static_cast<long>(s.n);
 #pragma omp parallel
     for (const long i : soil_split_.range(n)) {
         const double x = s.x[i], y = s.y[i];
-        const auto a = gather(soil_cells_.rows_around(grid_, x, y),
-                              VelocityGradientEval{kernel_, soil, x, y, ssc_.vx[i], ssc_.vy[i]});
+        const RowRanges rows = soil_cells_.rows_around(grid_, x, y);
+        double L[4];
+        if (single) {
+            const auto a =
+                gather(rows, VelocityGradientEvalF{kernel_f, soil_f, ssc_.xf[i], ssc_.yf[i],
+                                                   ssc_.vxf[i], ssc_.vyf[i]});
+            for (int k = 0; k < 4; ++k)
+                L[k] = a.total(k);
+        } else {
+            const auto a =
+                gather(rows, VelocityGradientEval{kernel_, soil, x, y, ssc_.vx[i], ssc_.vy[i]});
+            for (int k = 0; k < 4; ++k)
+                L[k] = a.total(k);
+        }
         const auto b = gather(wall_cells_.rows_around(grid_, x, y),
                               VelocityGradientEval{kernel_, walls, x, y, ssc_.vx[i], ssc_.vy[i]});
-        double L[4] = {a.total(0) + b.total(0), a.total(1) + b.total(1), a.total(2) + b.total(2),
-                       a.total(3) + b.total(3)};
+        for (int k = 0; k < 4; ++k)
+            L[k] += b.total(k);
         if (with_platen) {
             const auto c =
                 gather(platen_cells_.rows_around(grid_, x, y),
@@ -183,18 +228,24 @@ void Simulation::soil_stress_rates() {
 
 void Simulation::soil_rates() {
     if (soil_constants_.hourglass_mu > 0)
-        soil_rates_with<true>();
+        soil_rates_with<true, double>();
+    else if (soil_pairs_single())
+        soil_rates_with<false, float>();
     else
-        soil_rates_with<false>();
+        soil_rates_with<false, double>();
 }
 
-template <bool Hourglass> void Simulation::soil_rates_with() {
+template <bool Hourglass, class Real> void Simulation::soil_rates_with() {
     auto& s = state_.soil;
     const auto& w = state_.walls;
     const SoilSourceView soil{s.x.data(),      s.y.data(),      s.mass.data(),   ssc_.rho.data(),
                               ssc_.vol.data(), ssc_.vx.data(),  ssc_.vy.data(),  ssc_.Sxx.data(),
                               ssc_.Syy.data(), ssc_.Sxy.data(), ssc_.Lxx.data(), ssc_.Lxy.data(),
-                              ssc_.Lyx.data(), ssc_.Lyy.data()};
+                              ssc_.Lyx.data(), ssc_.Lyy.data(), ssc_.rho.data()};
+    const SoilSourceViewT<float> soil_f{
+        ssc_.xf.data(),  ssc_.yf.data(),  ssc_.mf.data(),   ssc_.rhof.data(), ssc_.volf.data(),
+        ssc_.vxf.data(), ssc_.vyf.data(), ssc_.Sxxf.data(), ssc_.Syyf.data(), ssc_.Sxyf.data(),
+        nullptr,         nullptr,         nullptr,          nullptr,          ssc_.rho_devf.data()};
     // walls: their own (zero) velocity for continuity and AV; stress extrapolated; no
     // hourglass term (they carry no velocity gradient)
     const SoilSourceView walls{
@@ -217,11 +268,21 @@ template <bool Hourglass> void Simulation::soil_rates_with() {
         const ThreadSplit::Busy busy(soil_split_);
         for (const long i : soil_split_.range(n)) {
             const double x = s.x[i], y = s.y[i];
-            const auto a = gather(soil_cells_.rows_around(grid_, x, y),
-                                  SoilRateEval<true, false, Hourglass>{
-                                      soil_constants_, soil, x, y, ssc_.vx[i], ssc_.vy[i],
-                                      ssc_.rho[i], ssc_.Sxx[i], ssc_.Syy[i], ssc_.Sxy[i],
-                                      ssc_.Lxx[i], ssc_.Lxy[i], ssc_.Lyx[i], ssc_.Lyy[i]});
+            const RowRanges rows = soil_cells_.rows_around(grid_, x, y);
+            const auto a = [&] {
+                if constexpr (std::is_same_v<Real, float>)
+                    return gather(rows, SoilRateEval<true, false, false, float>{
+                                            soil_constants_f_, soil_f, ssc_.xf[i], ssc_.yf[i],
+                                            ssc_.vxf[i], ssc_.vyf[i], ssc_.rhof[i], ssc_.Sxxf[i],
+                                            ssc_.Syyf[i], ssc_.Sxyf[i], 0.0f, 0.0f, 0.0f, 0.0f,
+                                            ssc_.rho_devf[i]});
+                else
+                    return gather(rows, SoilRateEval<true, false, Hourglass>{
+                                            soil_constants_, soil, x, y, ssc_.vx[i], ssc_.vy[i],
+                                            ssc_.rho[i], ssc_.Sxx[i], ssc_.Syy[i], ssc_.Sxy[i],
+                                            ssc_.Lxx[i], ssc_.Lxy[i], ssc_.Lyx[i], ssc_.Lyy[i],
+                                            ssc_.rho[i]});
+            }();
             const auto b = gather(wall_cells_.rows_around(grid_, x, y),
                                   SoilRateEval<false, true>{soil_constants_, walls, x, y,
                                                             ssc_.vx[i], ssc_.vy[i], ssc_.rho[i],

@@ -5,46 +5,72 @@
 // coupled model are added by the coupling passes (issue 4).
 #include "core/pair_terms.hpp"
 
+#include <type_traits>
+
 namespace mixsph {
 
-struct SoilSourceView {
-    const double *x, *y, *m, *rho, *vol;
-    const double *vx, *vy;               ///< velocity for continuity and AV
-    const double *Sxx, *Syy, *Sxy;       ///< phi sigma / rho^2
-    const double *Lxx, *Lxy, *Lyx, *Lyy; ///< velocity gradient (hourglass control)
+/// Read-only view of the particles a soil particle interacts with, in the pass's
+/// arithmetic type (float: the single-precision mirrors, docs/performance.md "Precision").
+template <class Real> struct SoilSourceViewT {
+    const Real *x, *y, *m, *rho, *vol;
+    const Real *vx, *vy;               ///< velocity for continuity and AV
+    const Real *Sxx, *Syy, *Sxy;       ///< phi sigma / rho^2
+    const Real *Lxx, *Lxy, *Lyx, *Lyy; ///< velocity gradient (hourglass control)
+    /// the density the delta term differences: rho itself in double; in float, rho less
+    /// the initial phi_s0 rho~_s, a small number a float holds to 1e-7 of itself
+    const Real* rho_dev = nullptr;
 };
+using SoilSourceView = SoilSourceViewT<double>;
 
-struct SoilRateConstants {
-    WendlandQuintic2D kernel;
-    double h = 0, eta2 = 0;
-    double av_alpha = 0, av_beta = 0, sound_speed = 0;
-    double repulsion_D = 0, repulsion_r0 = 0;
-    double hourglass_mu = 0; ///< 2 mu_hg of the hourglass control (soil.hourglass_viscosity)
+template <class Real> struct SoilRateConstantsT {
+    KernelFor<Real> kernel;
+    Real h = 0, eta2 = 0;
+    Real av_alpha = 0, av_beta = 0, sound_speed = 0;
+    Real repulsion_D = 0, repulsion_r0 = 0;
+    Real hourglass_mu = 0; ///< 2 mu_hg of the hourglass control (soil.hourglass_viscosity)
+
+    /// The same constants in another arithmetic type.
+    template <class To> SoilRateConstantsT<To> as() const {
+        SoilRateConstantsT<To> o;
+        o.kernel = decltype(o.kernel)(kernel);
+        const auto f = [](Real v) { return static_cast<To>(v); };
+        o.h = f(h), o.eta2 = f(eta2), o.av_alpha = f(av_alpha), o.av_beta = f(av_beta);
+        o.sound_speed = f(sound_speed), o.repulsion_D = f(repulsion_D);
+        o.repulsion_r0 = f(repulsion_r0), o.hourglass_mu = f(hourglass_mu);
+        return o;
+    }
 };
+using SoilRateConstants = SoilRateConstantsT<double>;
 
 /// Sums: 0,1 stress divergence and AV; 2 continuity; 3 delta; 4,5 wall repulsion.
 /// WithHourglass adds to 0,1 a viscous term on the part of a pair's relative velocity
 /// that the two particles' velocity gradients do not explain,
 /// e_ab = v_ab - (L_a + L_b) r_ab / 2: zero for any linear velocity field, it damps the
 /// row-alternating mode the SPH gradient cannot see (docs/soil.md).
-template <bool WithDelta, bool WithRepulsion, bool WithHourglass = false> struct SoilRateEval {
-    SoilRateConstants c;
-    SoilSourceView s;
-    double xa, ya, vxa, vya, rho_a;
-    double Sxx, Syy, Sxy;                      ///< target's phi sigma / rho^2
-    double Lxx = 0, Lxy = 0, Lyx = 0, Lyy = 0; ///< target's velocity gradient (hourglass)
+/// Real = float runs the soil-soil terms on float mirrors (soil.pair_precision); the wall
+/// repulsion and the hourglass term stay double.
+template <bool WithDelta, bool WithRepulsion, bool WithHourglass = false, class RealT = double>
+struct SoilRateEval {
+    using Real = RealT;
+    static_assert(std::is_same_v<Real, double> || !(WithRepulsion || WithHourglass),
+                  "the wall repulsion and the hourglass term are evaluated in double");
+    SoilRateConstantsT<Real> c;
+    SoilSourceViewT<Real> s;
+    Real xa, ya, vxa, vya, rho_a;
+    Real Sxx, Syy, Sxy;                      ///< target's phi sigma / rho^2
+    Real Lxx = 0, Lxy = 0, Lyx = 0, Lyy = 0; ///< target's velocity gradient (hourglass)
+    Real rho_dev_a = 0;                      ///< target's s.rho_dev (WithDelta)
     static constexpr int kSums = 6;
-    double& target_x() { return xa; }
+    Real& target_x() { return xa; }
 
-    inline void pair(int j, bool valid, double (&acc)[kSums][kLanes], int l) const {
-        const PairGeometry g = pair_geometry(c.kernel, xa, ya, s.x[j], s.y[j], valid);
-        const double rb = s.rho[j];
-        const PairFlow fl = pair_flow(g, vxa - s.vx[j], vya - s.vy[j], rho_a, rb, c);
-        const double vr = fl.vr, inv_r2e = fl.inv_r2e, pi_ab = fl.pi;
-        const double mF = s.m[j] * g.F;
+    inline void pair(int j, bool valid, Real (&acc)[kSums][kLanes], int l) const {
+        const PairGeometryT<Real> g = pair_geometry(c.kernel, xa, ya, s.x[j], s.y[j], valid);
+        const Real rb = s.rho[j];
+        const PairFlowT<Real> fl = pair_flow(g, vxa - s.vx[j], vya - s.vy[j], rho_a, rb, c);
+        const Real vr = fl.vr, inv_r2e = fl.inv_r2e, pi_ab = fl.pi;
+        const Real mF = s.m[j] * g.F;
         // (S_a + S_b - Pi I) . grad W, tension positive
-        const double Txx = Sxx + s.Sxx[j] - pi_ab, Tyy = Syy + s.Syy[j] - pi_ab,
-                     Txy = Sxy + s.Sxy[j];
+        const Real Txx = Sxx + s.Sxx[j] - pi_ab, Tyy = Syy + s.Syy[j] - pi_ab, Txy = Sxy + s.Sxy[j];
         acc[0][l] += mF * (Txx * g.rx + Txy * g.ry);
         acc[1][l] += mF * (Txy * g.rx + Tyy * g.ry);
         acc[2][l] += mF * vr;
@@ -57,7 +83,8 @@ template <bool WithDelta, bool WithRepulsion, bool WithHourglass = false> struct
             acc[0][l] += k * ex;
             acc[1][l] += k * ey;
         }
-        if constexpr (WithDelta) acc[3][l] += s.vol[j] * (rho_a - rb) * g.r2 * g.F * inv_r2e;
+        if constexpr (WithDelta)
+            acc[3][l] += s.vol[j] * (rho_dev_a - s.rho_dev[j]) * g.r2 * g.F * inv_r2e;
         if constexpr (WithRepulsion) {
             const double f = wall_repulsion(g, valid, c.repulsion_D, c.repulsion_r0);
             acc[4][l] += f * g.rx;

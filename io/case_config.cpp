@@ -73,6 +73,8 @@ CaseConfig to_case_config(const Config& c) {
     cp.grain_diameter = c.real("coupling.grain_diameter");
     sp.floor = c.text("soil.floor") == "rough" ? WallSlip::NoSlip : WallSlip::FreeSlip;
     sp.side_walls = c.text("soil.side_walls") == "no_slip" ? WallSlip::NoSlip : WallSlip::FreeSlip;
+    sp.pair_precision =
+        c.text("soil.pair_precision") == "double" ? PairPrecision::Double : PairPrecision::Single;
     p.tank = {c.real("tank.length"), c.real("tank.height"), c.real("tank.water_depth"),
               c.text("tank.x_boundary") == "periodic", c.real("tank.hydraulic_gradient")};
     p.column = {c.real("column.length"), c.real("column.height"), c.real("column.base")};
@@ -214,18 +216,23 @@ CaseConfig to_case_config(const Config& c) {
              "a hydraulic gradient drives flow only through a periodic tank; between walls it "
              "would only tilt the water; set tank.x_boundary: periodic",
              "tank.x_boundary");
-    if (p.water.pair_precision == PairPrecision::Single) {
-        // a float resolves a coordinate x to 2^-24 |x|; the single-precision water pairs
+    {
+        // a float resolves a coordinate x to 2^-24 |x|; the single-precision pair passes
         // are argued (docs/performance.md, "Precision") for positions resolved to far
         // below the particles' own disorder: refuse a tank where it is coarser than
         // 1e-3 dx (the paper's tank: 1.4e-5 dx)
         const double extent = std::max(p.tank.length, p.tank.height) + 4.0 * p.h();
         const double resolution = std::ldexp(extent, -24);
-        if (resolution > 1e-3 * dx)
-            fail("water.pair_precision",
-                 "single precision resolves positions in this tank to " + num(resolution) +
-                     " m, more than 1e-3 dx (dx = " + num(dx) + " m); use double",
-                 "resolution.dx");
+        const std::pair<const char*, bool> single[] = {
+            {"water.pair_precision", p.water.pair_precision == PairPrecision::Single},
+            {"soil.pair_precision",
+             has_soil(p.kind) && p.soil.pair_precision == PairPrecision::Single}};
+        for (const auto& [key, is_single] : single)
+            if (is_single && resolution > 1e-3 * dx)
+                fail(key,
+                     "single precision resolves positions in this tank to " + num(resolution) +
+                         " m, more than 1e-3 dx (dx = " + num(dx) + " m); use double",
+                     "resolution.dx");
     }
     for (const auto& lim : time_step_limits(p))
         if (p.numerics.dt > lim.limit)
@@ -245,11 +252,18 @@ CaseConfig to_case_config(const Config& c) {
 
 ConfigDrift config_drift(const Config& stored, const Config& now) {
     ConfigDrift d;
+    const auto kind = stored.values.find("case");
+    const bool stored_has_soil =
+        kind != stored.values.end() &&
+        (kind->second.text == "column_collapse" || kind->second.text == "soil_layer");
     for (const auto& k : config_schema()) {
         const auto a = stored.values.find(k.key), b = now.values.find(k.key);
         std::string was = a == stored.values.end() ? "(absent)" : a->second.text, note;
-        // a key the stored config predates: the run had the old behaviour
-        if (a != stored.values.end() && a->second.is_default && !k.legacy_value.empty()) {
+        // a key the stored config predates: the run had the old behaviour (a soil key's
+        // only where there was soil)
+        const bool applies = stored_has_soil || k.key.rfind("soil.", 0) != 0;
+        if (a != stored.values.end() && a->second.is_default && !k.legacy_value.empty() &&
+            applies) {
             was = k.legacy_value;
             note = " (the run directory predates this key; --set " + k.key + "=" + was +
                    " continues it as it was)";

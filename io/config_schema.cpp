@@ -130,8 +130,9 @@ std::vector<KeySpec> build_schema() {
                        "Arithmetic of the water-water pair passes (rates and viscous stress): "
                        "single (float on mirrors of the double state, which stays double; about "
                        "20% faster; each pair term to about 1e-5 of itself, as if the particles "
-                       "sat 1e-5 dx from where they are) or double. Walls, soil and coupling "
-                       "are always double (docs/performance.md, \"Precision\")."));
+                       "sat 1e-5 dx from where they are) or double. Walls and coupling "
+                       "are always double; soil.pair_precision is the soil's (docs/performance.md, "
+                       "\"Precision\")."));
     s.push_back(positive("soil.density", "2700", "kg/m^3",
                          "True (intrinsic) density of the grains, rho~_s."));
     s.push_back(positive("soil.youngs_modulus", "150.0e6", "Pa", "Young's modulus E."));
@@ -220,6 +221,18 @@ std::vector<KeySpec> build_schema() {
                        "Floor condition for the soil: rough (no-slip) or smooth (free-slip)."));
     s.push_back(choice("soil.side_walls", "free_slip", {"free_slip", "no_slip"},
                        "Side-wall condition for the soil."));
+    {
+        KeySpec k = choice("soil.pair_precision", "single", {"single", "double"},
+                           "Arithmetic of the soil-soil pair passes (rates and velocity "
+                           "gradient): single (float on mirrors of the double state, which "
+                           "stays double; as water.pair_precision) or double. Soil-wall pairs, "
+                           "the hourglass control (which runs the rates in double), the "
+                           "constitutive update and the integration are always double "
+                           "(docs/performance.md, \"Precision\"). Runs made before this key "
+                           "existed used double.");
+        k.legacy_value = "double";
+        s.push_back(k);
+    }
     {
         KeySpec k = non_negative(
             "coupling.volume_fraction_reinit_every", "20", "1",

@@ -213,20 +213,32 @@ TEST(Config, SinglePrecisionIsRefusedWhereAFloatCannotResolveTheTank) {
 // resuming it under the new default is a change of physics and is refused, naming the
 // --set that continues it as it was (docs/restart.md).
 TEST(Config, AResumeComparesAKeyTheStoredConfigPredatesWithItsLegacyValue) {
-    const io::Config stored = io::read_config_text(kValid, "config.yaml", {});
+    // a soil key's legacy value is the soil's: an older dam break resumes as it is
+    const io::Config dam = io::read_config_text(kValid, "config.yaml", {});
+    ASSERT_TRUE(dam.errors.empty());
+    EXPECT_TRUE(io::config_drift(dam, dam).refused.empty());
+    const std::string soil_case = std::string(kValid).replace(0, 15, "case: soil_layer");
+    ASSERT_EQ(soil_case.rfind("case: soil_layer\n", 0), 0u);
+    const io::Config stored = io::read_config_text(soil_case, "config.yaml", {});
     ASSERT_TRUE(stored.errors.empty());
-    const io::Config now = io::read_config_text(kValid, "case.yaml", {});
+    const io::Config now = io::read_config_text(soil_case, "case.yaml", {});
     const io::ConfigDrift drift = io::config_drift(stored, now);
-    ASSERT_EQ(drift.refused.size(), 1u);
+    // the two keys with a legacy value, in the schema's order
+    ASSERT_EQ(drift.refused.size(), 2u);
     EXPECT_NE(drift.refused[0].find("soil.stress_smoothing: was shepard, now linear"),
               std::string::npos)
         << drift.refused[0];
     EXPECT_NE(drift.refused[0].find("--set soil.stress_smoothing=shepard"), std::string::npos);
-    const io::Config as_was =
-        io::read_config_text(kValid, "case.yaml", {"soil.stress_smoothing=shepard"});
+    EXPECT_NE(drift.refused[1].find("soil.pair_precision: was double, now single"),
+              std::string::npos)
+        << drift.refused[1];
+    EXPECT_NE(drift.refused[1].find("--set soil.pair_precision=double"), std::string::npos);
+    const io::Config as_was = io::read_config_text(
+        soil_case, "case.yaml", {"soil.stress_smoothing=shepard", "soil.pair_precision=double"});
     EXPECT_TRUE(io::config_drift(stored, as_was).refused.empty());
     // a stored config that names the key is compared as written
     const io::Config named = io::read_config_text(
-        std::string(kValid) + "soil: {stress_smoothing: linear}\n", "config.yaml", {});
+        soil_case + "soil: {stress_smoothing: linear, pair_precision: single}\n", "config.yaml",
+        {});
     EXPECT_TRUE(io::config_drift(named, now).refused.empty());
 }

@@ -51,9 +51,13 @@ TEST(Conservation, DragExchangeAmongThousandsOfPairsConservesMomentumToRoundOff)
     // forces that are antisymmetric by construction, and gravity (which the drag
     // coefficient needs), whose impulse -g M t is known. Both phases get random
     // velocities, so every pair slips. k = 5e-6 m/s makes the drag stiff (the pairs
-    // relax within a step), the largest exchange the step can make.
+    // relax within a step), the largest exchange the step can make. The soil-soil
+    // passes run in double here: in float (the default) their own pair forces cancel to
+    // float round-off only (6e-12 of the scale below, measured), which would hide the
+    // drag's exchange, always double, that this test is about.
     auto p = test::shipped_config("submerged_loose_quick.yaml",
-                                  {"coupling.conductivity=5e-6", "soil.initial_stress=zero"})
+                                  {"coupling.conductivity=5e-6", "soil.initial_stress=zero",
+                                   "soil.pair_precision=double"})
                  .sim;
     // the fresh mixture (P-19, the hydrostatic partial densities and masses) needs B > 0
     Simulation fresh(p, build_case(p), domain_grid(p));

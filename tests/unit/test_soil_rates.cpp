@@ -3,7 +3,11 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
+#include <cstdio>
+#include <memory>
+#include <utility>
 #include <vector>
 
 using namespace mixsph;
@@ -62,4 +66,63 @@ TEST(HourglassControl, DampsTheRowAlternatingModeNotACurvedShear) {
     for (const auto& [a, v] : shear)
         shear_max = std::max(shear_max, std::fabs(a));
     EXPECT_LT(shear_max, 0.05 * zig_min) << "shear " << shear_max << ", zigzag " << zig_min;
+}
+
+// The soil-soil passes in single precision (soil.pair_precision: single, the default;
+// docs/performance.md, "Precision") against the same passes in double, on the shipped
+// dry column (dx = 2.5 mm) in its geostatic state plus a random velocity field of
+// 0.05 m/s and a random density departure of 0.1%, so that the stress divergence,
+// artificial viscosity, continuity, delta term and velocity gradient all act. Asserted for every
+// particle: the acceleration within 1e-3 g, thirty times below the 3% of the weight a layer at rest
+// is allowed; d(rho)/dt within 1e-4 of rho |v| / h, the size of its terms; the stress rate within
+// 1e-4 of 2 G |v| / h, the elastic rate of a strain rate |v| / h (the plastic correction is
+// Lipschitz in the strain rate, so it cannot amplify the difference).
+TEST(SoilRates, SinglePrecisionAgreesWithDouble) {
+    const double v = 0.05;
+    const auto rates = [&](PairPrecision precision) {
+        auto cc = test::shipped_config("dry_column.yaml", {"resolution.dx=0.0025"});
+        cc.sim.soil.pair_precision = precision;
+        SimulationState s = build_case(cc.sim);
+        unsigned seed = 4242;
+        const auto random = [&] {
+            seed = seed * 1103515245u + 12345u;
+            return static_cast<double>(seed >> 8 & 0xffff) / 65535.0 - 0.5;
+        };
+        for (std::size_t i = 0; i < s.soil.n; ++i) {
+            s.soil.vx[i] = 2 * v * random();
+            s.soil.vy[i] = 2 * v * random();
+            s.soil.rho[i] *= 1 + 2e-3 * random(); // for the delta term: it differences rho
+        }
+        auto sim = std::make_unique<Simulation>(cc.sim, std::move(s), domain_grid(cc.sim));
+        sim->prepare();
+        return std::make_pair(std::move(sim), cc.sim);
+    };
+    const auto [d, p] = rates(PairPrecision::Double);
+    const auto [f, pf] = rates(PairPrecision::Single);
+    const auto& sd = d->state().soil;
+    const auto& sf = f->state().soil;
+    ASSERT_EQ(sd.n, sf.n);
+    ASSERT_GT(sd.n, 300u);
+    const double g = p.numerics.gravity;
+    const double drho_scale = p.soil.volume_fraction * p.soil.density * v / p.h();
+    const double G = p.soil.youngs_modulus / (2 * (1 + p.soil.poisson_ratio));
+    const double rate_scale = 2 * G * v / p.h();
+    double worst_a = 0, worst_drho = 0, worst_rate = 0, largest_rate = 0;
+    for (std::size_t i = 0; i < sd.n; ++i) {
+        ASSERT_EQ(sd.id[i], sf.id[i]);
+        worst_a = std::max({worst_a, std::abs(sd.ax[i] - sf.ax[i]), std::abs(sd.ay[i] - sf.ay[i])});
+        worst_drho = std::max(worst_drho, std::abs(sd.drho[i] - sf.drho[i]));
+        worst_rate = std::max({worst_rate, std::abs(sd.dsxx[i] - sf.dsxx[i]),
+                               std::abs(sd.dsyy[i] - sf.dsyy[i]), std::abs(sd.dsxy[i] - sf.dsxy[i]),
+                               std::abs(sd.dszz[i] - sf.dszz[i])});
+        largest_rate = std::max(largest_rate, std::abs(sd.dsxy[i]));
+    }
+    std::printf("largest difference: acceleration %.3g g, d(rho)/dt %.3g of rho |v| / h, "
+                "stress rate %.3g of 2 G |v| / h (largest shear rate %.3g of it)\n",
+                worst_a / g, worst_drho / drho_scale, worst_rate / rate_scale,
+                largest_rate / rate_scale);
+    EXPECT_GT(largest_rate, 0.1 * rate_scale); // the field does strain the soil
+    EXPECT_LT(worst_a, 1e-3 * g);
+    EXPECT_LT(worst_drho, 1e-4 * drho_scale);
+    EXPECT_LT(worst_rate, 1e-4 * rate_scale);
 }
