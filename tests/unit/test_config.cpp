@@ -196,7 +196,7 @@ TEST(Config, DocsReferenceIsCurrent) {
         << "regenerate with: build/mixsph check --reference > docs/config.md";
 }
 
-// Single-precision water pairs only where a float resolves positions to 1e-3 dx or
+// Single-precision water (and soil) pairs only where a float resolves positions to 1e-3 dx or
 // better (docs/performance.md, "Precision"): a 40 m tank at dx = 2.5 mm resolves to
 // 2.4e-6 m, 9.5e-4 dx (accepted); 80 m to 4.8e-6 m, 1.9e-3 dx (refused, unless double).
 TEST(Config, SinglePrecisionIsRefusedWhereAFloatCannotResolveTheTank) {
@@ -207,6 +207,17 @@ TEST(Config, SinglePrecisionIsRefusedWhereAFloatCannotResolveTheTank) {
     EXPECT_FALSE(has(at("40", "single"), "water.pair_precision", ""));
     EXPECT_TRUE(has(at("80", "single"), "water.pair_precision", "use double"));
     EXPECT_FALSE(has(at("80", "double"), "water.pair_precision", ""));
+    // the soil's float passes, the same way, where the case has soil
+    const std::string column = std::string(kValid).replace(0, 15, "case: column_collapse");
+    const auto soil_at = [&](const char* length, const char* precision) {
+        return errors_of(column,
+                         {std::string("tank.length=") + length, "water.pair_precision=double",
+                          std::string("soil.pair_precision=") + precision});
+    };
+    EXPECT_FALSE(has(soil_at("40", "single"), "soil.pair_precision", ""));
+    EXPECT_TRUE(has(soil_at("80", "single"), "soil.pair_precision", "use double"));
+    EXPECT_FALSE(has(soil_at("80", "double"), "soil.pair_precision", ""));
+    EXPECT_FALSE(has(at("80", "double"), "soil.pair_precision", "")); // a dam break: no soil
 }
 
 // A run directory written before a key existed was run with the key's legacy value:
