@@ -5,6 +5,24 @@
 
 namespace mixsph {
 
+/// The constants both phases' rate evaluators share: what `pair_flow` and the wall
+/// repulsion read. Each phase's constants extend it.
+template <class Real> struct PairConstantsT {
+    KernelFor<Real> kernel;
+    Real h = 0, eta2 = 0; ///< eta2 = 0.01 h^2
+    Real av_alpha = 0, av_beta = 0, sound_speed = 0;
+    Real repulsion_D = 0, repulsion_r0 = 0;
+
+    /// These constants in another arithmetic type, into o's shared part.
+    template <class To> void convert_into(PairConstantsT<To>& o) const {
+        o.kernel = decltype(o.kernel)(kernel);
+        const auto f = [](Real v) { return static_cast<To>(v); };
+        o.h = f(h), o.eta2 = f(eta2), o.av_alpha = f(av_alpha), o.av_beta = f(av_beta);
+        o.sound_speed = f(sound_speed);
+        o.repulsion_D = f(repulsion_D), o.repulsion_r0 = f(repulsion_r0);
+    }
+};
+
 /// Monaghan artificial viscosity Pi_ab for approaching pairs (v.r < 0), with
 /// mu = h v.r / (r^2 + eta^2) and rho_bar = (rho_a + rho_b) / 2. `inv_r2e` is
 /// 1 / (r^2 + eta^2) and `inv_rho_bar` 2 / (rho_a + rho_b), precomputed by the caller

@@ -69,9 +69,8 @@ Simulation::Simulation(const SimulationParams& params, SimulationState state, co
     soil_model_ = DruckerPrager::from_material(
         sp.youngs_modulus, sp.poisson_ratio, sp.friction_angle_deg, sp.cohesion,
         sp.associated ? FlowRule::Associated : FlowRule::NonAssociated, sp.dilatancy_angle_deg);
-    soil_constants_ = {kernel_,        kernel_.h,      0.01 * kernel_.h * kernel_.h,
-                       sp.av_alpha,    sp.av_beta,     sp.sound_speed,
-                       rc.repulsion_D, rc.repulsion_r0};
+    soil_constants_ = {{kernel_, kernel_.h, 0.01 * kernel_.h * kernel_.h, sp.av_alpha, sp.av_beta,
+                        sp.sound_speed, rc.repulsion_D, rc.repulsion_r0}};
     soil_delta_coeff_ = 2.0 * sp.delta * kernel_.h * sp.sound_speed;
     // mu_hg = zeta rho~_s phi_s0 c_s h: a viscosity of the artificial viscosity's scale
     soil_constants_.hourglass_mu =

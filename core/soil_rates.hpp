@@ -22,21 +22,14 @@ template <class Real> struct SoilSourceViewT {
 };
 using SoilSourceView = SoilSourceViewT<double>;
 
-template <class Real> struct SoilRateConstantsT {
-    KernelFor<Real> kernel;
-    Real h = 0, eta2 = 0;
-    Real av_alpha = 0, av_beta = 0, sound_speed = 0;
-    Real repulsion_D = 0, repulsion_r0 = 0;
+template <class Real> struct SoilRateConstantsT : PairConstantsT<Real> {
     Real hourglass_mu = 0; ///< 2 mu_hg of the hourglass control (soil.hourglass_viscosity)
 
     /// The same constants in another arithmetic type.
     template <class To> SoilRateConstantsT<To> as() const {
         SoilRateConstantsT<To> o;
-        o.kernel = decltype(o.kernel)(kernel);
-        const auto f = [](Real v) { return static_cast<To>(v); };
-        o.h = f(h), o.eta2 = f(eta2), o.av_alpha = f(av_alpha), o.av_beta = f(av_beta);
-        o.sound_speed = f(sound_speed), o.repulsion_D = f(repulsion_D);
-        o.repulsion_r0 = f(repulsion_r0), o.hourglass_mu = f(hourglass_mu);
+        this->convert_into(o);
+        o.hourglass_mu = static_cast<To>(hourglass_mu);
         return o;
     }
 };

@@ -30,23 +30,16 @@ template <class Real> struct WaterSourceViewT {
 };
 using WaterSourceView = WaterSourceViewT<double>;
 
-template <class Real> struct WaterRateConstantsT {
-    KernelFor<Real> kernel;
-    Real h = 0, eta2 = 0; ///< eta2 = 0.01 h^2
-    Real av_alpha = 0, av_beta = 0, sound_speed = 0;
+template <class Real> struct WaterRateConstantsT : PairConstantsT<Real> {
     Real delta_coeff = 0; ///< 2 delta h c_f
-    Real repulsion_D = 0, repulsion_r0 = 0;
-    Real viscosity = 0; ///< mu, for the Morris form
+    Real viscosity = 0;   ///< mu, for the Morris form
 
     /// The same constants in another arithmetic type.
     template <class To> WaterRateConstantsT<To> as() const {
         WaterRateConstantsT<To> o;
-        o.kernel = decltype(o.kernel)(kernel);
-        const auto f = [](Real v) { return static_cast<To>(v); };
-        o.h = f(h), o.eta2 = f(eta2), o.av_alpha = f(av_alpha), o.av_beta = f(av_beta);
-        o.sound_speed = f(sound_speed), o.delta_coeff = f(delta_coeff);
-        o.repulsion_D = f(repulsion_D), o.repulsion_r0 = f(repulsion_r0);
-        o.viscosity = f(viscosity);
+        this->convert_into(o);
+        o.delta_coeff = static_cast<To>(delta_coeff);
+        o.viscosity = static_cast<To>(viscosity);
         return o;
     }
 };
