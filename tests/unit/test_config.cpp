@@ -55,6 +55,18 @@ TEST(Config, UnknownKeyIsReportedWithItsLine) {
     EXPECT_TRUE(has(typo, "output.evrey", "unknown key", 9));
 }
 
+TEST(Config, UnknownKeyNamesTheKeyItProbablyMeant) {
+    // a slip, a missing unit suffix, a key under the wrong section; nothing for a word
+    // that is near no key
+    const auto es = errors_of(
+        kValid, {"output.evrey=0.1", "soil.friction_angle=30", "time.dt=1e-5", "nosuch.key=1"});
+    EXPECT_TRUE(has(es, "output.evrey", "(did you mean output.every?)"));
+    EXPECT_TRUE(has(es, "soil.friction_angle", "(did you mean soil.friction_angle_deg?)"));
+    EXPECT_TRUE(has(es, "time.dt", "(did you mean numerics.dt?)"));
+    for (const auto& e : es)
+        if (e.key == "nosuch.key") EXPECT_EQ(e.message, "unknown key");
+}
+
 TEST(Config, DuplicateKeysAreErrorsNotSilentlyFirstWins) {
     const auto es = errors_of(std::string(kValid) + "time:\n  end: 0.2\n");
     EXPECT_TRUE(has(es, "time", "duplicate section", 8));
