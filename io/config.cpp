@@ -10,7 +10,6 @@
 #include <fstream>
 #include <set>
 #include <sstream>
-#include <vector>
 
 namespace mixsph::io {
 
@@ -122,48 +121,6 @@ struct RawEntry {
     SourceLocation where;
 };
 
-std::size_t edit_distance(const std::string& a, const std::string& b) {
-    // Levenshtein, one row at a time
-    std::vector<std::size_t> row(b.size() + 1);
-    for (std::size_t j = 0; j <= b.size(); ++j)
-        row[j] = j;
-    for (std::size_t i = 1; i <= a.size(); ++i) {
-        std::size_t diagonal = row[0];
-        row[0] = i;
-        for (std::size_t j = 1; j <= b.size(); ++j) {
-            const std::size_t up = row[j];
-            row[j] =
-                std::min({row[j] + 1, row[j - 1] + 1, diagonal + (a[i - 1] == b[j - 1] ? 0 : 1)});
-            diagonal = up;
-        }
-    }
-    return row[b.size()];
-}
-
-std::string nearest_key(const std::string& key) {
-    // A hint for typos: the same leaf name in another section (time.dt for numerics.dt),
-    // else the closest key by edit distance if it is close (a slip or a missing unit
-    // suffix, soil.friction_angle for soil.friction_angle_deg), else none.
-    const auto leaf_of = [](const std::string& k) {
-        const auto d = k.find('.');
-        return d == std::string::npos ? k : k.substr(d + 1);
-    };
-    const std::string leaf = leaf_of(key);
-    std::string best;
-    std::size_t best_distance = std::max<std::size_t>(2, key.size() / 4) + 1;
-    for (const auto& k : config_schema()) {
-        if (leaf_of(k.key) == leaf) return k.key;
-        const std::size_t d = edit_distance(key, k.key);
-        if (d < best_distance) best = k.key, best_distance = d; // first of equals: schema order
-    }
-    return best;
-}
-
-std::string unknown_key_message(const std::string& key) {
-    const std::string hint = nearest_key(key);
-    return "unknown key" + (hint.empty() ? std::string() : " (did you mean " + hint + "?)");
-}
-
 void read_yaml(const std::string& text, const std::string& file,
                std::map<std::string, RawEntry>& raw, std::vector<ConfigError>& errors) {
     YAML::Node root;
@@ -190,7 +147,7 @@ void read_yaml(const std::string& text, const std::string& file,
             return;
         }
         if (!find_key(key)) {
-            errors.push_back({at(file, keynode.Mark()), key, unknown_key_message(key)});
+            errors.push_back({at(file, keynode.Mark()), key, "unknown key" + key_hint(key)});
             return;
         }
         if (v.IsNull()) {
@@ -255,7 +212,7 @@ Config resolve(const std::string& text, const std::string& path,
         }
         const std::string key = o.substr(0, eq);
         if (!find_key(key)) {
-            errors.push_back({where, key, unknown_key_message(key)});
+            errors.push_back({where, key, "unknown key" + key_hint(key)});
             continue;
         }
         raw[key] = {o.substr(eq + 1), where};

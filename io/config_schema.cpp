@@ -1,5 +1,6 @@
 #include "io/config_schema.hpp"
 
+#include <algorithm>
 #include <sstream>
 
 namespace mixsph::io {
@@ -316,6 +317,50 @@ const KeySpec* find_key(const std::string& key) {
     for (const auto& k : config_schema())
         if (k.key == key) return &k;
     return nullptr;
+}
+
+namespace {
+std::size_t edit_distance(const std::string& a, const std::string& b) {
+    // Levenshtein, one row at a time
+    std::vector<std::size_t> row(b.size() + 1);
+    for (std::size_t j = 0; j <= b.size(); ++j)
+        row[j] = j;
+    for (std::size_t i = 1; i <= a.size(); ++i) {
+        std::size_t diagonal = row[0];
+        row[0] = i;
+        for (std::size_t j = 1; j <= b.size(); ++j) {
+            const std::size_t up = row[j];
+            row[j] =
+                std::min({row[j] + 1, row[j - 1] + 1, diagonal + (a[i - 1] == b[j - 1] ? 0 : 1)});
+            diagonal = up;
+        }
+    }
+    return row[b.size()];
+}
+
+std::string nearest_key(const std::string& key) {
+    // A hint for typos: the same leaf name in another section (time.dt for numerics.dt),
+    // else the closest key by edit distance if it is close (a slip or a missing unit
+    // suffix, soil.friction_angle for soil.friction_angle_deg), else none.
+    const auto leaf_of = [](const std::string& k) {
+        const auto d = k.find('.');
+        return d == std::string::npos ? k : k.substr(d + 1);
+    };
+    const std::string leaf = leaf_of(key);
+    std::string best;
+    std::size_t best_distance = std::max<std::size_t>(2, key.size() / 4) + 1;
+    for (const auto& k : config_schema()) {
+        if (leaf_of(k.key) == leaf) return k.key;
+        const std::size_t d = edit_distance(key, k.key);
+        if (d < best_distance) best = k.key, best_distance = d; // first of equals: schema order
+    }
+    return best;
+}
+} // namespace
+
+std::string key_hint(const std::string& key) {
+    const std::string near = nearest_key(key);
+    return near.empty() ? std::string() : " (did you mean " + near + "?)";
 }
 
 std::string config_reference_markdown() {

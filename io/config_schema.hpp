@@ -27,6 +27,8 @@ struct KeySpec {
 
 const std::vector<KeySpec>& config_schema();
 const KeySpec* find_key(const std::string& key);
+/// For an unknown key, " (did you mean <key>?)" naming the likeliest key meant, or "".
+std::string key_hint(const std::string& key);
 
 /// Markdown reference of every key (docs/config.md is this output).
 std::string config_reference_markdown();

@@ -102,7 +102,7 @@ struct Reader {
         for (const auto& kv : set) {
             const std::string key = kv.first.Scalar();
             if (!io::find_key(key)) {
-                error(kv.first, where + "." + key, "unknown config key");
+                error(kv.first, where + "." + key, "unknown config key" + io::key_hint(key));
                 continue;
             }
             std::string value;
@@ -133,7 +133,7 @@ struct Reader {
                    std::vector<std::pair<std::string, std::vector<YAML::Node>>>& axes) {
         const std::string key = key_node.Scalar();
         if (!io::find_key(key)) {
-            error(key_node, where + "." + key, "unknown config key");
+            error(key_node, where + "." + key, "unknown config key" + io::key_hint(key));
             return false;
         }
         if (!values.IsSequence() || values.size() == 0) {
