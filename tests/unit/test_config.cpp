@@ -63,9 +63,8 @@ TEST(Config, UnknownKeyNamesTheKeyItProbablyMeant) {
     EXPECT_TRUE(has(es, "output.evrey", "(did you mean output.every?)"));
     EXPECT_TRUE(has(es, "soil.friction_angle", "(did you mean soil.friction_angle_deg?)"));
     EXPECT_TRUE(has(es, "time.dt", "(did you mean numerics.dt?)"));
-    for (const auto& e : es) {
-        if (e.key == "nosuch.key") EXPECT_EQ(e.message, "unknown key");
-    }
+    EXPECT_TRUE(has(es, "nosuch.key", "unknown key"));
+    EXPECT_FALSE(has(es, "nosuch.key", "did you mean"));
 }
 
 TEST(Config, DuplicateKeysAreErrorsNotSilentlyFirstWins) {
