@@ -88,9 +88,12 @@ int main(int argc, char** argv) {
     tools::ExtractOptions extract;
     auto* extract_cmd =
         app.add_subcommand("extract", "numbers and pictures from a run's frames (docs/tools.md)");
-    extract_cmd->add_option("what", extract.what, "profile, runout, series, field or consolidation")
+    extract_cmd
+        ->add_option("what", extract.what,
+                     "profile, runout, series, field, consolidation or pressure")
         ->required()
-        ->check(CLI::IsMember({"profile", "runout", "series", "field", "consolidation"}));
+        ->check(
+            CLI::IsMember({"profile", "runout", "series", "field", "consolidation", "pressure"}));
     extract_cmd->add_option("run_dir", extract.run_dir, "run directory");
     extract_cmd->add_option("--campaign", extract.campaign,
                             "runout: one row per case of this campaign manifest");
@@ -101,6 +104,10 @@ int main(int argc, char** argv) {
     extract_cmd->add_option("--out", extract.out, "write to this file instead of stdout");
     extract_cmd->add_option("--field", extract.field, "field: which field to draw");
     extract_cmd->add_option("--png", extract.png, "field: the PNG to write");
+    extract_cmd->add_option("--box", extract.box,
+                            "pressure: x0,x1,y0,y1 in m (default: the initial column)");
+    extract_cmd->add_option("--relative-to", extract.relative_to,
+                            "pressure: a reference box x0,x1,y0,y1, e.g. free water");
 
     runtime::BenchOptions bench;
     auto* bench_cmd = app.add_subcommand(

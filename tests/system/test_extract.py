@@ -10,6 +10,7 @@ import subprocess
 import tempfile
 import unittest
 
+import h5py
 import matplotlib.image as mpimg
 import numpy as np
 
@@ -113,6 +114,44 @@ class Extract(unittest.TestCase):
                            capture_output=True, text=True, env={**os.environ, "MIXSPH_BIN": BIN})
         self.assertEqual(r.returncode, 0, r.stderr)
         valid_png(self, fig10, 660, 480)
+
+    def test_pressure_is_the_box_mean_a_reader_of_the_frames_gets(self):
+        # the column's core against free water at the same depths, frame by frame; the
+        # numbers are printed to 6 digits, so they agree to 1e-5 of the largest value
+        core, free = (0.0, 0.04, 0.0, 0.02), (0.2, 0.28, 0.0, 0.02)
+        box = lambda b: ",".join(str(v) for v in b)
+        r = mixsph("extract", "pressure", self.rundir, "--box", box(core), "--relative-to", box(free))
+        self.assertEqual(r.returncode, 0, r.stderr)
+        got = rows(r.stdout)
+        frames = sorted(os.listdir(os.path.join(self.rundir, "frames")))
+        self.assertEqual(len(got), len(frames))
+        for row, name in zip(got, frames):
+            with h5py.File(os.path.join(self.rundir, "frames", name), "r") as f:
+                x, y = f["water/position"][:, 0], f["water/position"][:, 1]
+                p = f["water/pressure_excess"][:]
+                self.assertAlmostEqual(float(row["time"]), float(f.attrs["time"]), places=9)
+            inside = lambda b: (x >= b[0]) & (x < b[1]) & (y >= b[2]) & (y < b[3])
+            c, q = p[inside(core)], p[inside(free)]
+            self.assertEqual(int(row["count"]), c.size)
+            self.assertEqual(int(row["reference_count"]), q.size)
+            scale = max(1.0, float(np.abs(p).max()))
+            for key, want in (("mean", c.mean()), ("min", c.min()), ("max", c.max()),
+                              ("reference_mean", q.mean()), ("relative", c.mean() - q.mean())):
+                self.assertLess(abs(float(row[key]) - want), 1e-5 * scale, (name, key))
+        # the initial water is hydrostatic by construction: only round-off is left
+        first = rows(mixsph("extract", "pressure", self.rundir, "--time", "0").stdout)
+        self.assertEqual(len(first), 1)
+        self.assertGreater(int(first[0]["count"]), 0)  # the default box, the column, holds pore water
+        self.assertLess(abs(float(first[0]["mean"])), 1e-6)
+
+    def test_pressure_with_a_bad_box_exits_2_and_writes_nothing(self):
+        out = os.path.join(self.tmp.name, "never_pressure.csv")
+        for bad, why in (("0,0.1,0", "four numbers"), ("0,0.1,0.05,0.01", "y0 < y1"), ("0,x,0,1", "not a number")):
+            r = mixsph("extract", "pressure", self.rundir, "--box", bad, "--out", out)
+            self.assertEqual(r.returncode, 2, bad)
+            self.assertIn("--box", r.stderr)
+            self.assertIn(why, r.stderr)
+        self.assertFalse(os.path.exists(out))
 
     def test_bad_input_exits_2_and_writes_nothing(self):
         out = os.path.join(self.tmp.name, "never.csv")

@@ -1,6 +1,7 @@
 #include "tools/extract/extract_command.hpp"
 #include "tools/extract/campaign_runout.hpp"
 #include "tools/extract/consolidation.hpp"
+#include "tools/extract/pore_pressure.hpp"
 #include "tools/extract/runout.hpp"
 
 #include "io/atomic_file.hpp"
@@ -12,6 +13,7 @@
 #include <cstdio>
 #include <cstdlib>
 #include <iostream>
+#include <optional>
 #include <sstream>
 
 namespace mixsph::tools {
@@ -123,6 +125,15 @@ int field_png(const ExtractOptions& o, const RunFrames& r, std::size_t k) {
     return 0;
 }
 
+std::string pressure_csv(const ExtractOptions& o, const RunFrames& r) {
+    const Box box = o.box.empty() ? column_box(r) : parse_box(o.box, "--box");
+    std::optional<Box> reference;
+    if (!o.relative_to.empty()) reference = parse_box(o.relative_to, "--relative-to");
+    std::optional<std::size_t> only;
+    if (!std::isnan(o.time)) only = r.nearest(o.time);
+    return pore_pressure_csv(r, box, reference, only);
+}
+
 } // namespace
 
 int extract_command(const ExtractOptions& o) {
@@ -157,9 +168,11 @@ int extract_command(const ExtractOptions& o) {
             return field_png(o, r, pick(r, o.time));
         else if (o.what == "consolidation")
             emit(o, consolidation_csv(r));
+        else if (o.what == "pressure")
+            emit(o, pressure_csv(o, r));
         else
             throw ExtractError("unknown extraction '" + o.what +
-                               "' (profile, runout, series, field, consolidation)");
+                               "' (profile, runout, series, field, consolidation, pressure)");
         return 0;
     } catch (const ExtractError& e) {
         std::cerr << "mixsph extract: " << e.what() << "\n";

@@ -1,20 +1,23 @@
 #pragma once
-// `mixsph extract profile|runout|series|field RUN_DIR` (CLI.md, docs/tools.md).
+// `mixsph extract profile|runout|series|field|consolidation|pressure RUN_DIR` (CLI.md,
+// docs/tools.md).
 #include <limits>
 #include <string>
 
 namespace mixsph::tools {
 
 struct ExtractOptions {
-    std::string what; ///< profile, runout, series, field
+    std::string what; ///< profile, runout, series, field, consolidation, pressure
     std::string run_dir;
     std::string campaign; ///< runout: a campaign manifest instead of one run
     std::string root;     ///< with campaign: the root `jobs run --root` used
     double time = std::numeric_limits<double>::quiet_NaN(); ///< NaN: the last frame
     bool json = false;                                      ///< runout as JSON
-    std::string out;   ///< write here (atomically) instead of stdout
-    std::string field; ///< field: which one
-    std::string png;   ///< field: the picture to write
+    std::string out;         ///< write here (atomically) instead of stdout
+    std::string field;       ///< field: which one
+    std::string png;         ///< field: the picture to write
+    std::string box;         ///< pressure: "x0,x1,y0,y1" (m); empty: the initial column
+    std::string relative_to; ///< pressure: a reference box, or empty for none
 };
 
 /// 0 done, 2 bad input (message on stderr; nothing written).
