@@ -128,6 +128,30 @@ struct CellTable {
     }
 };
 
+/// The row ranges of one source set around a run of targets sorted by cell: the
+/// targets of one cell share them, so they are looked up once per cell (a sorted set
+/// holds about (h / dx)^2 particles a cell), not once per target. `target_cell` is
+/// the target's cell as its own set's last sort found it (CellTable::keys), which holds
+/// while the positions are those of that sort.
+class RowRangesByCell {
+  public:
+    RowRangesByCell(const CellTable& sources, const CellGrid& grid)
+        : sources_(sources), grid_(grid) {}
+    const RowRanges& around(int target_cell, double x, double y) {
+        if (target_cell != cell_) {
+            rows_ = sources_.rows_around(grid_, x, y);
+            cell_ = target_cell;
+        }
+        return rows_;
+    }
+
+  private:
+    const CellTable& sources_;
+    const CellGrid& grid_;
+    int cell_ = -1;
+    RowRanges rows_{};
+};
+
 /// Stable counting sort of n points by cell. Fills `table` and `order` (order[new] =
 /// old index). Returns the number of points outside the grid (escaped particles).
 std::size_t sort_by_cell(const CellGrid& grid, const double* x, const double* y, std::size_t n,

@@ -529,6 +529,8 @@ void Simulation::water_rates_with() {
 #pragma omp parallel
     {
         const ThreadSplit::Busy busy(water_split_);
+        RowRangesByCell water_rows(water_cells_, grid_), wall_rows(wall_cells_, grid_);
+        const int* cell_of = water_cells_.keys.data();
         for (const long a : water_split_.range(n)) {
             const double ra = wsc_.rho[a];
             const double fa = wsc_.phi_rho2[a];
@@ -539,14 +541,14 @@ void Simulation::water_rates_with() {
             const auto R = [](double v) { return static_cast<Real>(v); };
             // the target as the water sources hold it (element a of the same view)
             const auto ew =
-                gather(water_cells_.rows_around(grid_, xa, ya),
+                gather(water_rows.around(cell_of[a], xa, ya),
                        FromWater{cr, water, water.x[a], water.y[a], water.vx[a], water.vy[a],
                                  water.rho[a], water.rho_dev[a], water.p_rho[a], water.inv_rho[a],
                                  R(fa * wp.txx[a]), R(fa * wp.txy[a]), R(fa * wp.tyy[a]),
                                  water.phi[a], DeltaGradient ? water.Gx[a] : Real(0),
                                  DeltaGradient ? water.Gy[a] : Real(0)});
             const auto ek =
-                gather(wall_cells_.rows_around(grid_, xa, ya),
+                gather(wall_rows.around(cell_of[a], xa, ya),
                        FromWalls{c, walls, xa, ya, wsc_.vx[a], wsc_.vy[a], ra, wsc_.rho_dev[a],
                                  wsc_.p_rho[a], wsc_.inv_rho[a], fa * wp.txx[a], fa * wp.txy[a],
                                  fa * wp.tyy[a], phi_a});

@@ -136,27 +136,31 @@ void Simulation::pore_pressure_gradient() {
     const double *vol = wsc_.vol.data(), *p = wsc_.p.data();
     const long n = static_cast<long>(s.n);
 #pragma omp parallel
-    for (const long i : pair_split_.range(n)) {
-        const double x = s.x[i], y = s.y[i];
-        double a[PorePressureEval::kSums] = {}; // the sums of PorePressureEval, over the water
-        for (int q = soil_begin[i]; q < soil_begin[i + 1]; ++q) {
-            const long j = pair_water[q];
-            add_pore_pressure_terms(vol[j], p[j], W[q], F[q], rx[q], ry[q],
-                                    [&](int k, double v) { a[k] += v; });
+    {
+        RowRangesByCell wall_rows(wall_cells_, grid_);
+        const int* cell_of = soil_cells_.keys.data();
+        for (const long i : pair_split_.range(n)) {
+            const double x = s.x[i], y = s.y[i];
+            double a[PorePressureEval::kSums] = {}; // the sums of PorePressureEval, over the water
+            for (int q = soil_begin[i]; q < soil_begin[i + 1]; ++q) {
+                const long j = pair_water[q];
+                add_pore_pressure_terms(vol[j], p[j], W[q], F[q], rx[q], ry[q],
+                                        [&](int k, double v) { a[k] += v; });
+            }
+            const auto b = gather(wall_rows.around(cell_of[i], x, y),
+                                  PorePressureEval{kernel_, w.x.data(), w.y.data(),
+                                                   wlsc_.vol.data(), wlsc_.p.data(), x, y});
+            const auto t = [&](int k) { return a[k] + b.total(k); };
+            const double sum_w = t(0);
+            double gx = 0, gy = 0;
+            if (a[0] > 1e-6) { // no water around: no pore pressure (a dry grain)
+                const double p_star = t(1) / sum_w;
+                gx = t(2) - p_star * t(4);
+                gy = t(3) - p_star * t(5);
+            }
+            ssc_.gpx[i] = gx;
+            ssc_.gpy[i] = gy;
         }
-        const auto b = gather(wall_cells_.rows_around(grid_, x, y),
-                              PorePressureEval{kernel_, w.x.data(), w.y.data(), wlsc_.vol.data(),
-                                               wlsc_.p.data(), x, y});
-        const auto t = [&](int k) { return a[k] + b.total(k); };
-        const double sum_w = t(0);
-        double gx = 0, gy = 0;
-        if (a[0] > 1e-6) { // no water around: no pore pressure (a dry grain)
-            const double p_star = t(1) / sum_w;
-            gx = t(2) - p_star * t(4);
-            gy = t(3) - p_star * t(5);
-        }
-        ssc_.gpx[i] = gx;
-        ssc_.gpy[i] = gy;
     }
 }
 
@@ -164,9 +168,9 @@ void Simulation::soil_water_pair_list() {
     // the pairs and the walls' share of each support: positions only, so once per drift
     auto& wp = state_.water;
     auto& s = state_.soil;
-    soil_water_pairs_.build(kernel_, grid_, s.x.data(), s.y.data(), static_cast<long>(s.n),
-                            wp.x.data(), wp.y.data(), static_cast<long>(wp.n), water_cells_,
-                            pair_split_);
+    soil_water_pairs_.build(kernel_, grid_, s.x.data(), s.y.data(), soil_cells_.keys.data(),
+                            static_cast<long>(s.n), wp.x.data(), wp.y.data(),
+                            static_cast<long>(wp.n), water_cells_, pair_split_);
     // Near a wall the kernel sums of the other phase miss the part of the support the
     // wall takes, s = 1 - sum_w V0 W (as for phi, P-19), and the drag would lose that
     // share: water would slip past a layer along the walls. Each weight is divided by

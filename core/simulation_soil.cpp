@@ -167,37 +167,42 @@ void Simulation::soil_velocity_gradient() {
     const bool with_platen = has_platen();
     const long n = static_cast<long>(s.n);
 #pragma omp parallel
-    for (const long i : soil_split_.range(n)) {
-        const double x = s.x[i], y = s.y[i];
-        const RowRanges rows = soil_cells_.rows_around(grid_, x, y);
-        double L[4];
-        if (single) {
-            const auto a =
-                gather(rows, VelocityGradientEvalF{kernel_f, soil_f, ssc_.xf[i], ssc_.yf[i],
-                                                   ssc_.vxf[i], ssc_.vyf[i]});
+    {
+        RowRangesByCell soil_rows(soil_cells_, grid_), wall_rows(wall_cells_, grid_);
+        const int* cell_of = soil_cells_.keys.data();
+        for (const long i : soil_split_.range(n)) {
+            const double x = s.x[i], y = s.y[i];
+            const RowRanges& rows = soil_rows.around(cell_of[i], x, y);
+            double L[4];
+            if (single) {
+                const auto a =
+                    gather(rows, VelocityGradientEvalF{kernel_f, soil_f, ssc_.xf[i], ssc_.yf[i],
+                                                       ssc_.vxf[i], ssc_.vyf[i]});
+                for (int k = 0; k < 4; ++k)
+                    L[k] = a.total(k);
+            } else {
+                const auto a =
+                    gather(rows, VelocityGradientEval{kernel_, soil, x, y, ssc_.vx[i], ssc_.vy[i]});
+                for (int k = 0; k < 4; ++k)
+                    L[k] = a.total(k);
+            }
+            const auto b =
+                gather(wall_rows.around(cell_of[i], x, y),
+                       VelocityGradientEval{kernel_, walls, x, y, ssc_.vx[i], ssc_.vy[i]});
             for (int k = 0; k < 4; ++k)
-                L[k] = a.total(k);
-        } else {
-            const auto a =
-                gather(rows, VelocityGradientEval{kernel_, soil, x, y, ssc_.vx[i], ssc_.vy[i]});
-            for (int k = 0; k < 4; ++k)
-                L[k] = a.total(k);
+                L[k] += b.total(k);
+            if (with_platen) {
+                const auto c =
+                    gather(platen_cells_.rows_around(grid_, x, y),
+                           VelocityGradientEval{kernel_, platen, x, y, ssc_.vx[i], ssc_.vy[i]});
+                for (int k = 0; k < 4; ++k)
+                    L[k] += c.total(k);
+            }
+            ssc_.Lxx[i] = L[0];
+            ssc_.Lxy[i] = L[1];
+            ssc_.Lyx[i] = L[2];
+            ssc_.Lyy[i] = L[3];
         }
-        const auto b = gather(wall_cells_.rows_around(grid_, x, y),
-                              VelocityGradientEval{kernel_, walls, x, y, ssc_.vx[i], ssc_.vy[i]});
-        for (int k = 0; k < 4; ++k)
-            L[k] += b.total(k);
-        if (with_platen) {
-            const auto c =
-                gather(platen_cells_.rows_around(grid_, x, y),
-                       VelocityGradientEval{kernel_, platen, x, y, ssc_.vx[i], ssc_.vy[i]});
-            for (int k = 0; k < 4; ++k)
-                L[k] += c.total(k);
-        }
-        ssc_.Lxx[i] = L[0];
-        ssc_.Lxy[i] = L[1];
-        ssc_.Lyx[i] = L[2];
-        ssc_.Lyy[i] = L[3];
     }
 }
 
@@ -266,9 +271,11 @@ template <bool Hourglass, class Real> void Simulation::soil_rates_with() {
 #pragma omp parallel
     {
         const ThreadSplit::Busy busy(soil_split_);
+        RowRangesByCell soil_rows(soil_cells_, grid_), wall_rows(wall_cells_, grid_);
+        const int* cell_of = soil_cells_.keys.data();
         for (const long i : soil_split_.range(n)) {
             const double x = s.x[i], y = s.y[i];
-            const RowRanges rows = soil_cells_.rows_around(grid_, x, y);
+            const RowRanges& rows = soil_rows.around(cell_of[i], x, y);
             const auto a = [&] {
                 if constexpr (std::is_same_v<Real, float>)
                     return gather(rows, SoilRateEval<true, false, false, float>{
@@ -283,7 +290,7 @@ template <bool Hourglass, class Real> void Simulation::soil_rates_with() {
                                             ssc_.Lxx[i], ssc_.Lxy[i], ssc_.Lyx[i], ssc_.Lyy[i],
                                             ssc_.rho[i]});
             }();
-            const auto b = gather(wall_cells_.rows_around(grid_, x, y),
+            const auto b = gather(wall_rows.around(cell_of[i], x, y),
                                   SoilRateEval<false, true>{soil_constants_, walls, x, y,
                                                             ssc_.vx[i], ssc_.vy[i], ssc_.rho[i],
                                                             ssc_.Sxx[i], ssc_.Syy[i], ssc_.Sxy[i]});

@@ -39,9 +39,9 @@ void SoilWaterPairs::Piece::scan(double support2, double xi, double yi, const do
 }
 
 void SoilWaterPairs::build(const WendlandQuintic2D& kernel, const CellGrid& grid,
-                           const double* soil_x, const double* soil_y, long num_soil,
-                           const double* water_x, const double* water_y, long num_water,
-                           const CellTable& water_cells, const ThreadSplit& split) {
+                           const double* soil_x, const double* soil_y, const int* soil_cell,
+                           long num_soil, const double* water_x, const double* water_y,
+                           long num_water, const CellTable& water_cells, const ThreadSplit& split) {
     pieces_.resize(static_cast<std::size_t>(omp_get_max_threads()));
     soil_begin.assign(static_cast<std::size_t>(num_soil) + 1, 0);
 #pragma omp parallel
@@ -52,9 +52,10 @@ void SoilWaterPairs::build(const WendlandQuintic2D& kernel, const CellGrid& grid
         Piece& f = pieces_[static_cast<std::size_t>(t)];
         f.used = 0;
         f.count.assign(static_cast<std::size_t>(mine.last - mine.first), 0);
+        RowRangesByCell water_rows(water_cells, grid);
         for (long i = mine.first; i < mine.last; ++i) {
             const double xi = soil_x[i], yi = soil_y[i];
-            const RowRanges rr = water_cells.rows_around(grid, xi, yi);
+            const RowRanges& rr = water_rows.around(soil_cell[i], xi, yi);
             int& n = f.count[static_cast<std::size_t>(i - mine.first)];
             for (int k = 0; k < kRows; ++k)
                 f.scan(kernel.support2, xi, yi, water_x, water_y, rr.begin[k], rr.end[k], n);

@@ -37,10 +37,12 @@ struct SoilWaterPairs {
 
     /// Lists every (soil i, water a) with |x_i - x_a|^2 < (2h)^2. `split` gives each
     /// thread its range of the soil to scan and of the pairs to sort; the list is the
-    /// same for any split (the pieces join in thread order).
+    /// same for any split (the pieces join in thread order). `soil_cell` is each soil
+    /// particle's cell (the soil's CellTable::keys for the positions given).
     void build(const WendlandQuintic2D& kernel, const CellGrid& grid, const double* soil_x,
-               const double* soil_y, long num_soil, const double* water_x, const double* water_y,
-               long num_water, const CellTable& water_cells, const ThreadSplit& split = {});
+               const double* soil_y, const int* soil_cell, long num_soil, const double* water_x,
+               const double* water_y, long num_water, const CellTable& water_cells,
+               const ThreadSplit& split = {});
 
   private:
     /// One thread's pairs, for a contiguous range of soil particles. The arrays only

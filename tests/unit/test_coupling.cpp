@@ -168,11 +168,11 @@ TEST(Drag, PairListHoldsExactlyThePairsInsideTheSupport) {
         const long nw = static_cast<long>(w.x.size()), ns = static_cast<long>(s.x.size());
         SoilWaterPairs one, two;
         omp_set_num_threads(1);
-        one.build(kernel, grid, s.x.data(), s.y.data(), ns, w.x.data(), w.y.data(), nw,
-                  water_cells);
+        one.build(kernel, grid, s.x.data(), s.y.data(), soil_cells.keys.data(), ns, w.x.data(),
+                  w.y.data(), nw, water_cells);
         omp_set_num_threads(2);
-        two.build(kernel, grid, s.x.data(), s.y.data(), ns, w.x.data(), w.y.data(), nw,
-                  water_cells);
+        two.build(kernel, grid, s.x.data(), s.y.data(), soil_cells.keys.data(), ns, w.x.data(),
+                  w.y.data(), nw, water_cells);
         omp_set_num_threads(1);
         ASSERT_EQ(one.water, two.water);
         ASSERT_EQ(one.soil, two.soil);
