@@ -6,6 +6,9 @@ of several runs at one time (Fig. 7), optionally over a reference CSV of the use
                    [--reference digitised.csv] [--label-key coupling.conductivity]
   plot_profiles.py --campaign fig7.yaml --times 2 --out fig7.png   (one curve per case)
 
+Several runs at several times: one panel per time, each run in the same colour in
+every panel. --xmax zooms on the deposit (default: the whole tank).
+
 The numbers come from `mixsph extract profile` (one definition of the surface, see
 docs/tools.md); the binary is $MIXSPH_BIN or build/mixsph next to this script. A
 reference CSV has columns x,height (m), optionally a third column naming the curve.
@@ -51,6 +54,7 @@ def main():
     ap.add_argument("--out", required=True)
     ap.add_argument("--reference", help="CSV x,height[,label] to overlay")
     ap.add_argument("--label-key", help="label each run by this config key (e.g. coupling.conductivity)")
+    ap.add_argument("--xmax", type=float, help="right end of the x axis, m (default: the tank)")
     a = ap.parse_args()
     times = [float(t) for t in a.times.split(",") if t] or [1e300]
     labels = {}
@@ -62,9 +66,13 @@ def main():
                 labels[run] = ", ".join("%s = %s" % kv for kv in sorted(c["parameters"].items())) or c["name"]
     if not a.runs:
         ap.error("no run to draw (give run directories or a campaign with frames)")
-    fig, ax = plt.subplots(figsize=(8, 3.5), dpi=120)
-    for run in a.runs:
-        for t in times:
+    panels = len(a.runs) > 1 and len(times) > 1  # Fig. 7 style: a panel per time
+    fig, axes = plt.subplots(len(times) if panels else 1, 1, sharex=True, squeeze=False,
+                             figsize=(8, 2.5 * len(times) + 0.5 if panels else 3.5), dpi=120)
+    axes = [row[0] for row in axes]
+    colours = plt.rcParams["axes.prop_cycle"].by_key()["color"]
+    for r, run in enumerate(a.runs):
+        for k, t in enumerate(times):
             tt, x, h = profile(run, t if t < 1e299 else "")
             parts = []
             if run in labels:
@@ -72,8 +80,14 @@ def main():
             elif len(a.runs) > 1:
                 parts.append(("%s = %s" % (a.label_key, config_value(run, a.label_key))) if a.label_key
                              else os.path.basename(os.path.normpath(run)))
-            parts.append("t = %.2f s" % tt)
-            ax.plot(x, h, label=", ".join(parts))
+            if panels:
+                ax = axes[k]
+                ax.set_title("t = %.2f s" % tt, fontsize=9)
+                ax.plot(x, h, color=colours[r % len(colours)], label=", ".join(parts))
+            else:
+                ax = axes[0]
+                parts.append("t = %.2f s" % tt)
+                ax.plot(x, h, label=", ".join(parts))
     if a.reference:
         curves = {}
         with open(a.reference) as f:
@@ -84,12 +98,16 @@ def main():
                     continue  # header or blank line
                 curves.setdefault(row[2] if len(row) > 2 else "reference", []).append((x, h))
         for name, pts in curves.items():
-            ax.plot([p[0] for p in pts], [p[1] for p in pts], "k.", ms=3, label=name)
-    ax.set_xlabel("x (m)")
-    ax.set_ylabel("deposit height h (m)")
-    ax.set_ylim(bottom=0)
-    ax.legend(fontsize=7)
-    ax.grid(alpha=0.3)
+            for ax in axes:
+                ax.plot([p[0] for p in pts], [p[1] for p in pts], "k.", ms=3, label=name)
+    for ax in axes:
+        ax.set_ylabel("deposit height h (m)")
+        ax.set_ylim(bottom=0)
+        if a.xmax:
+            ax.set_xlim(0, a.xmax)
+        ax.grid(alpha=0.3)
+    axes[0].legend(fontsize=7)
+    axes[-1].set_xlabel("x (m)")
     fig.tight_layout()
     save_atomically(fig, a.out)
     print(a.out)

@@ -108,6 +108,13 @@ class Extract(unittest.TestCase):
                            capture_output=True, text=True, env={**os.environ, "MIXSPH_BIN": BIN})
         self.assertEqual(r.returncode, 0, r.stderr)
         valid_png(self, fig, 960, 420)
+        # several runs at several times: a panel per time (8 x (2.5 n + 0.5) in at 120 dpi)
+        panels = os.path.join(self.tmp.name, "panels.png")
+        r = subprocess.run(["/usr/bin/python3", os.path.join(SRC, "tools", "plot_profiles.py"), self.rundir,
+                            self.rundir, "--times", "0,0.2", "--xmax", "0.12", "--out", panels],
+                           capture_output=True, text=True, env={**os.environ, "MIXSPH_BIN": BIN})
+        self.assertEqual(r.returncode, 0, r.stderr)
+        valid_png(self, panels, 960, 660)
         fig10 = os.path.join(self.tmp.name, "fig10.png")
         r = subprocess.run(["/usr/bin/python3", os.path.join(SRC, "tools", "plot_fig10.py"), "--series", "loose",
                             self.rundir, "--series", "again", self.rundir, "--out", fig10],
