@@ -6,6 +6,7 @@
 // the particle order before the sort: identical for any thread count or restart.
 #include "core/column.hpp"
 
+#include <cassert>
 #include <cstdint>
 #include <vector>
 
@@ -138,6 +139,7 @@ class RowRangesByCell {
     RowRangesByCell(const CellTable& sources, const CellGrid& grid)
         : sources_(sources), grid_(grid) {}
     const RowRanges& around(int target_cell, double x, double y) {
+        assert(target_cell == grid_.cell_of(x, y) && "the target moved since its sort");
         if (target_cell != cell_) {
             rows_ = sources_.rows_around(grid_, x, y);
             cell_ = target_cell;
