@@ -88,12 +88,9 @@ int main(int argc, char** argv) {
     tools::ExtractOptions extract;
     auto* extract_cmd =
         app.add_subcommand("extract", "numbers and pictures from a run's frames (docs/tools.md)");
-    extract_cmd
-        ->add_option("what", extract.what,
-                     "profile, runout, series, field, consolidation or pressure")
+    extract_cmd->add_option("what", extract.what, tools::extraction_names_text(" or "))
         ->required()
-        ->check(
-            CLI::IsMember({"profile", "runout", "series", "field", "consolidation", "pressure"}));
+        ->check(CLI::IsMember(tools::extraction_names()));
     extract_cmd->add_option("run_dir", extract.run_dir, "run directory");
     extract_cmd->add_option("--campaign", extract.campaign,
                             "runout: one row per case of this campaign manifest");

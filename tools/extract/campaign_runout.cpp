@@ -2,35 +2,16 @@
 
 #include "jobs/case_state.hpp"
 #include "jobs/manifest.hpp"
+#include "tools/extract/csv_format.hpp"
 #include "tools/extract/runout.hpp"
 
 #include <nlohmann/json.hpp>
 
 #include <cmath>
-#include <cstdio>
 #include <optional>
 #include <set>
 
 namespace mixsph::tools {
-
-namespace {
-
-std::string csv_field(const std::string& s) {
-    if (s.find_first_of(",\"\n") == std::string::npos) return s;
-    std::string q = "\"";
-    for (const char c : s)
-        q += c == '"' ? std::string("\"\"") : std::string(1, c);
-    return q + "\"";
-}
-
-std::string num(double v) {
-    if (std::isnan(v)) return "";
-    char b[40];
-    std::snprintf(b, sizeof b, "%.6g", v);
-    return b;
-}
-
-} // namespace
 
 std::string campaign_runout(const std::string& manifest_path, const std::string& root, double time,
                             bool json) {
@@ -79,7 +60,7 @@ std::string campaign_runout(const std::string& manifest_path, const std::string&
                      {"aspect_ratio", aspect},
                      {"runout", r->runout}}) {
                 row[key] = v;
-                csv += "," + num(v);
+                csv += "," + csv_number(v, "");
             }
             row["stopped"] = r->stopped;
             csv += std::string(",") + (r->stopped ? "true" : "false");

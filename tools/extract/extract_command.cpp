@@ -1,6 +1,7 @@
 #include "tools/extract/extract_command.hpp"
 #include "tools/extract/campaign_runout.hpp"
 #include "tools/extract/consolidation.hpp"
+#include "tools/extract/csv_format.hpp"
 #include "tools/extract/pore_pressure.hpp"
 #include "tools/extract/runout.hpp"
 
@@ -15,6 +16,7 @@
 #include <iostream>
 #include <optional>
 #include <sstream>
+#include <vector>
 
 namespace mixsph::tools {
 
@@ -25,9 +27,7 @@ std::size_t pick(const RunFrames& r, double t) {
 }
 
 std::string num(double v) {
-    char b[40];
-    std::snprintf(b, sizeof b, "%.6g", v);
-    return b;
+    return csv_number(v);
 }
 
 void emit(const ExtractOptions& o, const std::string& text) {
@@ -134,7 +134,59 @@ std::string pressure_csv(const ExtractOptions& o, const RunFrames& r) {
     return pore_pressure_csv(r, box, reference, only);
 }
 
+/// Every extraction, once: the CLI's choices, its help and the unknown-name message all read
+/// this table, so a new extraction is one row here.
+struct Extraction {
+    const char* name;
+    int (*run)(const ExtractOptions&, const RunFrames&);
+};
+
+const Extraction kExtractions[] = {
+    {"profile",
+     [](const ExtractOptions& o, const RunFrames& r) {
+         emit(o, profile_csv(r, pick(r, o.time)));
+         return 0;
+     }},
+    {"runout",
+     [](const ExtractOptions& o, const RunFrames& r) {
+         emit(o, runout_text(r, pick(r, o.time), o.json));
+         return 0;
+     }},
+    {"series",
+     [](const ExtractOptions& o, const RunFrames& r) {
+         emit(o, series_csv(r));
+         return 0;
+     }},
+    {"field",
+     [](const ExtractOptions& o, const RunFrames& r) { return field_png(o, r, pick(r, o.time)); }},
+    {"consolidation",
+     [](const ExtractOptions& o, const RunFrames& r) {
+         emit(o, consolidation_csv(r));
+         return 0;
+     }},
+    {"pressure",
+     [](const ExtractOptions& o, const RunFrames& r) {
+         emit(o, pressure_csv(o, r));
+         return 0;
+     }},
+};
+
 } // namespace
+
+std::vector<std::string> extraction_names() {
+    std::vector<std::string> names;
+    for (const auto& e : kExtractions)
+        names.emplace_back(e.name);
+    return names;
+}
+
+std::string extraction_names_text(const std::string& last_separator) {
+    const auto names = extraction_names();
+    std::string text;
+    for (std::size_t i = 0; i < names.size(); ++i)
+        text += (i == 0 ? "" : i + 1 == names.size() ? last_separator : ", ") + names[i];
+    return text;
+}
 
 int extract_command(const ExtractOptions& o) {
     if (!o.campaign.empty()) {
@@ -157,23 +209,12 @@ int extract_command(const ExtractOptions& o) {
         return 2;
     }
     try {
-        const RunFrames r = open_run(o.run_dir);
-        if (o.what == "profile")
-            emit(o, profile_csv(r, pick(r, o.time)));
-        else if (o.what == "runout")
-            emit(o, runout_text(r, pick(r, o.time), o.json));
-        else if (o.what == "series")
-            emit(o, series_csv(r));
-        else if (o.what == "field")
-            return field_png(o, r, pick(r, o.time));
-        else if (o.what == "consolidation")
-            emit(o, consolidation_csv(r));
-        else if (o.what == "pressure")
-            emit(o, pressure_csv(o, r));
-        else
-            throw ExtractError("unknown extraction '" + o.what +
-                               "' (profile, runout, series, field, consolidation, pressure)");
-        return 0;
+        const auto* e = std::find_if(std::begin(kExtractions), std::end(kExtractions),
+                                     [&](const Extraction& x) { return o.what == x.name; });
+        if (e == std::end(kExtractions))
+            throw ExtractError("unknown extraction '" + o.what + "' (" +
+                               extraction_names_text(", ") + ")");
+        return e->run(o, open_run(o.run_dir));
     } catch (const ExtractError& e) {
         std::cerr << "mixsph extract: " << e.what() << "\n";
         return 2;

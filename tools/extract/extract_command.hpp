@@ -3,6 +3,7 @@
 // docs/tools.md).
 #include <limits>
 #include <string>
+#include <vector>
 
 namespace mixsph::tools {
 
@@ -19,6 +20,11 @@ struct ExtractOptions {
     std::string box;         ///< pressure: "x0,x1,y0,y1" (m); empty: the initial column
     std::string relative_to; ///< pressure: a reference box, or empty for none
 };
+
+/// The extractions, in the order help lists them.
+std::vector<std::string> extraction_names();
+/// "profile, runout, ..." with `last_separator` before the last name (", " or " or ").
+std::string extraction_names_text(const std::string& last_separator);
 
 /// 0 done, 2 bad input (message on stderr; nothing written).
 int extract_command(const ExtractOptions& o);

@@ -1,8 +1,8 @@
 #include "tools/extract/pore_pressure.hpp"
+#include "tools/extract/csv_format.hpp"
 
 #include <algorithm>
 #include <cmath>
-#include <cstdio>
 #include <sstream>
 #include <vector>
 
@@ -29,11 +29,9 @@ BoxStats stats_in(const io::FramePhase& w, const Box& b) {
     return s;
 }
 
+// An empty box has no mean: an empty cell, not a made-up number.
 std::string num(double v) {
-    if (std::isnan(v)) return ""; // an empty box: no number, not a made-up one
-    char b[40];
-    std::snprintf(b, sizeof b, "%.6g", v);
-    return b;
+    return csv_number(v, "");
 }
 
 } // namespace
