@@ -1,6 +1,7 @@
 #include "jobs/jobs_command.hpp"
 
 #include "io/atomic_file.hpp"
+#include "io/child_process.hpp"
 #include "jobs/manifest.hpp"
 #include "jobs/queue_runner.hpp"
 #include "jobs/slurm_script.hpp"
@@ -39,22 +40,14 @@ int slurm_command(const Manifest& m, const JobsOptions& opt) {
     ::chmod(s.path.c_str(), 0755);
     std::cout << s.path << ": " << s.indices.size() << " array task(s)\n";
     if (!opt.submit) return 0;
-    const std::string cmd = "sbatch --parsable '" + s.path + "' 2>&1";
-    FILE* p = ::popen(cmd.c_str(), "r");
-    if (!p) {
-        std::cerr << "mixsph jobs slurm: cannot run sbatch\n";
+    // no shell: the campaign root may hold any character
+    const io::ChildResult r = io::run_child({"sbatch", "--parsable", s.path}, true);
+    if (r.exit_code != 0) {
+        std::cerr << "mixsph jobs slurm: sbatch failed (exit " << r.exit_code << "): " << r.output
+                  << (r.output.empty() || r.output.back() == '\n' ? "" : "\n");
         return 2;
     }
-    std::string out;
-    char buf[256];
-    while (std::fgets(buf, sizeof buf, p))
-        out += buf;
-    const int rc = ::pclose(p);
-    if (rc != 0) {
-        std::cerr << "mixsph jobs slurm: sbatch failed: " << out;
-        return 2;
-    }
-    std::cout << "submitted job " << out;
+    std::cout << "submitted job " << r.output;
     return 0;
 }
 

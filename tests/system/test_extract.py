@@ -122,6 +122,20 @@ class Extract(unittest.TestCase):
         self.assertEqual(r.returncode, 0, r.stderr)
         valid_png(self, fig10, 660, 480)
 
+    def test_paths_with_quotes_and_spaces_are_paths(self):
+        # the plotting script is run without a shell: a quote, a space or a `$` in the run
+        # directory or the picture's path is part of the path, never a command
+        odd = os.path.join(self.tmp.name, "it's a $HOME; run")
+        os.makedirs(odd)
+        run = os.path.join(odd, "run 'one'")
+        os.symlink(self.rundir, run)
+        png = os.path.join(odd, "p'ic $x.png")
+        r = mixsph("extract", "field", run, "--field", "volume_fraction", "--png", png)
+        self.assertEqual(r.returncode, 0, r.stderr)
+        self.assertEqual(r.stdout.strip(), png)
+        valid_png(self, png, 1200, 432)
+        self.assertEqual(sorted(os.listdir(odd)), sorted(["run 'one'", "p'ic $x.png"]))
+
     def test_pressure_is_the_box_mean_a_reader_of_the_frames_gets(self):
         # the column's core against free water at the same depths, frame by frame; the
         # numbers are printed to 6 digits, so they agree to 1e-5 of the largest value

@@ -6,6 +6,7 @@
 #include "tools/extract/runout.hpp"
 
 #include "io/atomic_file.hpp"
+#include "io/child_process.hpp"
 #include "tools/extract/deposit.hpp"
 #include "tools/extract/run_reader.hpp"
 
@@ -116,11 +117,15 @@ int field_png(const ExtractOptions& o, const RunFrames& r, std::size_t k) {
     }
     if (o.png.empty()) throw ExtractError("field needs --png FILE");
     r.read(k); // validates the frame before Python sees it
-    const std::string cmd = "/usr/bin/python3 '" + std::string(MIXSPH_TOOLS_DIR) +
-                            "/plot_field.py' '" + r.files[k] + "' '" + o.field + "' '" + o.png +
-                            "'";
-    const int rc = std::system(cmd.c_str());
-    if (rc != 0) throw ExtractError("plotting failed (" + cmd + ")");
+    // no shell: a quote or a space in a path is part of the path
+    const std::vector<std::string> cmd = {"/usr/bin/python3",
+                                          std::string(MIXSPH_TOOLS_DIR) + "/plot_field.py",
+                                          r.files[k], o.field, o.png};
+    const io::ChildResult rc = io::run_child(cmd, false);
+    if (rc.exit_code != 0)
+        throw ExtractError("plotting failed: " + io::describe_command(cmd) + " exited with " +
+                           std::to_string(rc.exit_code) +
+                           (rc.output.empty() ? "" : " (" + rc.output + ")"));
     std::cout << o.png << "\n";
     return 0;
 }
