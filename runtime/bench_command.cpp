@@ -3,6 +3,7 @@
 #include "core/case_builder.hpp"
 #include "core/simulation.hpp"
 #include "io/case_config.hpp"
+#include "runtime/machine_load.hpp"
 #include "runtime/runner.hpp"
 
 #include <nlohmann/json.hpp>
@@ -10,6 +11,7 @@
 
 #include <sys/resource.h>
 
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <cstdio>
@@ -89,6 +91,12 @@ int bench_command(const BenchOptions& opt) {
         nw = s.water.n;
         ns = s.soil.n;
         nwall = s.walls.n;
+    }
+    // a timing on a busy machine measures the other work: said on stderr, the figures kept
+    if (const auto load = read_machine_load(); load && !opt.threads.empty()) {
+        const int most = *std::max_element(opt.threads.begin(), opt.threads.end());
+        const std::string busy = oversubscription_warning(*load, most);
+        if (!busy.empty()) std::cerr << "mixsph bench: " << busy << "\n";
     }
     for (const int t : opt.threads)
         results.push_back(time_case(cc, t, opt.warmup, opt.steps));

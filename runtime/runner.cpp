@@ -13,6 +13,7 @@
 #include "io/status_writer.hpp"
 #include "mixsph/build_info.hpp"
 #include "runtime/checkpoint_store.hpp"
+#include "runtime/machine_load.hpp"
 #include "runtime/progress.hpp"
 #include "runtime/resume.hpp"
 #include "runtime/run_directory.hpp"
@@ -100,6 +101,7 @@ class Runner {
     int run() {
         const auto& w = sim_.state().water;
         t_start_ = wall_clock();
+        last_load_check_ = t_start_; // the start was checked by run_command
         log_->info("case {} ({}): {} water, {} soil, {} wall particles, dt = {:.3g} s, end = {} s, "
                    "{} thread(s)",
                    cc_.run.name, cc_.config.text("case"), w.n, sim_.state().soil.n,
@@ -154,6 +156,7 @@ class Runner {
                 log_->info("{}", meter.line(t, step));
                 log_->flush(); // for `tail -f`: checkpoints, which also flush, are far apart
                 update_status("running", "", meter.eta_seconds(t));
+                watch_machine_load(now);
             }
             if (const int sig = stop_requested()) return stop("signal " + std::to_string(sig));
             if (std::filesystem::exists(dir_.path("STOP"))) {
@@ -190,6 +193,19 @@ class Runner {
     }
 
   private:
+    /// Another job that starts beside a long run slows both several times over: said
+    /// once when it happens (checked every few minutes, at a progress line).
+    void watch_machine_load(double now) {
+        constexpr double kEverySeconds = 300;
+        if (now - last_load_check_ < kEverySeconds) return;
+        last_load_check_ = now;
+        const auto load = read_machine_load();
+        if (!load) return;
+        const std::string w = busy_machine_warning(*load, omp_get_max_threads());
+        if (!w.empty() && !machine_busy_) log_->warn("{}", w);
+        machine_busy_ = !w.empty();
+    }
+
     void write_output() {
         const auto& it = sim_.state().integrator;
         const auto d = water_diagnostics(sim_.state().water);
@@ -321,8 +337,8 @@ class Runner {
     std::vector<io::FrameRecord> frames_;
     io::RunStatus status_;
     std::string config_sha_, last_checkpoint_;
-    double last_frame_time_ = -1, max_wall_ = 0, t_start_ = 0;
-    bool resumed_ = false;
+    double last_frame_time_ = -1, max_wall_ = 0, t_start_ = 0, last_load_check_ = 0;
+    bool resumed_ = false, machine_busy_ = false;
 };
 
 } // namespace
@@ -406,6 +422,10 @@ int run_command(const RunOptions& opt) {
     auto log = make_logger(dir.path("log.txt"));
     for (const auto& n : notes)
         log->warn("{}", n);
+    if (const auto load = read_machine_load()) {
+        const std::string busy = oversubscription_warning(*load, omp_get_max_threads());
+        if (!busy.empty()) log->warn("{}", busy);
+    }
     if (point) {
         const char* slurm = std::getenv("SLURM_RESTART_COUNT");
         log->info("resumed from {} at step {}, t = {} s (restart #{}{})", point->path,

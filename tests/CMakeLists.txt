@@ -9,7 +9,8 @@ add_executable(unit_tests
   unit/test_config.cpp unit/test_determinism.cpp unit/test_drucker_prager.cpp unit/test_soil_rates.cpp
   unit/test_coupling.cpp unit/test_deposit.cpp unit/test_manifest.cpp
   unit/test_stress_smoothing.cpp unit/test_terzaghi_series.cpp unit/test_thread_split.cpp
-  unit/test_conservation.cpp unit/test_child_process.cpp)
+  unit/test_conservation.cpp unit/test_child_process.cpp
+  unit/test_machine_load.cpp)
 target_link_libraries(unit_tests PRIVATE mixsph_runtime mixsph_tools mixsph_jobs GTest::gtest_main)
 target_compile_definitions(unit_tests PRIVATE ${MIXSPH_TEST_DEFS})
 # ctest -j2 runs two tests at once: one OpenMP thread each, so two tests do not put
