@@ -4,6 +4,7 @@
 #include "jobs/case_lock.hpp"
 #include "jobs/case_record.hpp"
 #include "jobs/case_state.hpp"
+#include "runtime/machine_load.hpp"
 #include "runtime/signals.hpp"
 
 #include <spdlog/sinks/basic_file_sink.h>
@@ -22,7 +23,6 @@
 #include <set>
 #include <sys/prctl.h>
 #include <sys/wait.h>
-#include <thread>
 #include <unistd.h>
 
 namespace fs = std::filesystem;
@@ -428,7 +428,8 @@ class Queue {
 } // namespace
 
 int run_queue(const Manifest& m, const QueueOptions& opt) {
-    const unsigned cores = std::max(1u, std::thread::hardware_concurrency());
+    // the cores this process may use (taskset, cgroups), not all the machine has
+    const auto cores = static_cast<unsigned>(runtime::usable_cores());
     int threads = 1;
     for (const auto& c : m.cases)
         threads = std::max(threads, c.spec.policy.threads);
@@ -439,6 +440,10 @@ int run_queue(const Manifest& m, const QueueOptions& opt) {
                      "or the cases' threads, or pass --oversubscribe\n",
                      workers, threads, workers * threads, cores);
         return 2;
+    }
+    if (const auto load = runtime::read_machine_load()) {
+        const std::string busy = runtime::oversubscription_warning(*load, workers * threads);
+        if (!busy.empty()) std::fprintf(stderr, "mixsph jobs: %s\n", busy.c_str());
     }
     Queue q(m, opt);
     return q.run();

@@ -35,8 +35,12 @@ std::optional<MachineLoad> read_machine_load() {
     char slash = 0;
     if (!(in >> m.load_1min >> five >> fifteen >> m.runnable >> slash) || slash != '/')
         return std::nullopt;
-    m.cores = omp_get_num_procs();
+    m.cores = usable_cores();
     return m;
+}
+
+int usable_cores() {
+    return std::max(1, omp_get_num_procs());
 }
 
 std::string oversubscription_warning(const MachineLoad& m, int threads) {

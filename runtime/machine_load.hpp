@@ -21,6 +21,10 @@ struct MachineLoad {
     double others() const;
 };
 
+/// The cores this process may run on: its affinity mask (taskset, cgroups, a batch
+/// system's allocation), not all the machine has.
+int usable_cores();
+
 /// The machine's load now, or nothing where /proc/loadavg cannot be read.
 std::optional<MachineLoad> read_machine_load();
 
