@@ -441,10 +441,8 @@ int run_queue(const Manifest& m, const QueueOptions& opt) {
                      workers, threads, workers * threads, cores);
         return 2;
     }
-    if (const auto load = runtime::read_machine_load()) {
-        const std::string busy = runtime::oversubscription_warning(*load, workers * threads);
-        if (!busy.empty()) std::fprintf(stderr, "mixsph jobs: %s\n", busy.c_str());
-    }
+    if (const std::string busy = runtime::start_warning(workers * threads); !busy.empty())
+        std::fprintf(stderr, "mixsph jobs: %s\n", busy.c_str());
     Queue q(m, opt);
     return q.run();
 }

@@ -93,10 +93,10 @@ int bench_command(const BenchOptions& opt) {
         nwall = s.walls.n;
     }
     // a timing on a busy machine measures the other work: said on stderr, the figures kept
-    if (const auto load = read_machine_load(); load && !opt.threads.empty()) {
+    if (!opt.threads.empty()) {
         const int most = *std::max_element(opt.threads.begin(), opt.threads.end());
-        const std::string busy = oversubscription_warning(*load, most);
-        if (!busy.empty()) std::cerr << "mixsph bench: " << busy << "\n";
+        if (const std::string busy = start_warning(most); !busy.empty())
+            std::cerr << "mixsph bench: " << busy << "\n";
     }
     for (const int t : opt.threads)
         results.push_back(time_case(cc, t, opt.warmup, opt.steps));

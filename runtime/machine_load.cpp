@@ -48,6 +48,11 @@ std::string oversubscription_warning(const MachineLoad& m, int threads) {
     return advice(m, threads, "the machine is busy");
 }
 
+std::string start_warning(int threads) {
+    const auto load = read_machine_load();
+    return load ? oversubscription_warning(*load, threads) : "";
+}
+
 std::string busy_machine_warning(const MachineLoad& m, int threads) {
     if (std::min(m.load_1min, static_cast<double>(m.runnable)) < m.cores + 1.0) return "";
     return advice(m, threads, "the machine has become busy");

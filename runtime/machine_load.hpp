@@ -32,6 +32,10 @@ std::optional<MachineLoad> read_machine_load();
 /// cores than there are, by at least one whole core; empty otherwise.
 std::string oversubscription_warning(const MachineLoad& m, int threads);
 
+/// The machine as it is now and oversubscription_warning for `threads` more: what a run,
+/// a benchmark or a queue says before it starts (empty: it fits, or the load is unknown).
+std::string start_warning(int threads);
+
 /// While a run goes (its own threads are in the load, as runnable as ever when they spin):
 /// a warning when the load exceeds the cores by at least one whole core; empty otherwise.
 std::string busy_machine_warning(const MachineLoad& m, int threads);

@@ -422,10 +422,8 @@ int run_command(const RunOptions& opt) {
     auto log = make_logger(dir.path("log.txt"));
     for (const auto& n : notes)
         log->warn("{}", n);
-    if (const auto load = read_machine_load()) {
-        const std::string busy = oversubscription_warning(*load, omp_get_max_threads());
-        if (!busy.empty()) log->warn("{}", busy);
-    }
+    if (const std::string busy = start_warning(omp_get_max_threads()); !busy.empty())
+        log->warn("{}", busy);
     if (point) {
         const char* slurm = std::getenv("SLURM_RESTART_COUNT");
         log->info("resumed from {} at step {}, t = {} s (restart #{}{})", point->path,
