@@ -234,7 +234,15 @@ CaseConfig to_case_config(const Config& c) {
                          " m, more than 1e-3 dx (dx = " + num(dx) + " m); use double",
                      "resolution.dx");
     }
-    for (const auto& lim : time_step_limits(p))
+    // the limits are computed from these keys: one that is already wrong would only
+    // make a second, confusing message out of the fallback value
+    const char* limit_inputs[] = {
+        "resolution.dx",     "resolution.h_over_dx", "numerics.cfl",  "numerics.gravity",
+        "water.sound_speed", "water.viscosity",      "water.density", "soil.sound_speed",
+        "column.height",     "tank.water_depth",     "tank.height",   "tank.hydraulic_gradient"};
+    const bool limits_known = std::all_of(std::begin(limit_inputs), std::end(limit_inputs),
+                                          [&](const char* key) { return c.is_valid(key); });
+    for (const auto& lim : limits_known ? time_step_limits(p) : std::vector<TimeStepLimit>{})
         if (p.numerics.dt > lim.limit)
             fail("numerics.dt", "dt = " + num(p.numerics.dt) + " s exceeds the " + lim.name +
                                     " stability limit " + num(lim.limit) + " s (" + lim.why + ")");

@@ -5,8 +5,11 @@
 #include <yaml-cpp/yaml.h>
 
 #include <algorithm>
+#include <cerrno>
 #include <charconv>
 #include <cmath>
+#include <cstring>
+#include <filesystem>
 #include <fstream>
 #include <set>
 #include <sstream>
@@ -15,8 +18,9 @@ namespace mixsph::io {
 
 std::string ConfigError::format() const {
     std::ostringstream o;
-    o << where.file << ':' << where.line << ':' << where.col << ": "
-      << (key.empty() ? "" : key + ": ") << message;
+    o << where.file;
+    if (where.line > 0) o << ':' << where.line << ':' << where.col; // 0: the file as a whole
+    o << ": " << (key.empty() ? "" : key + ": ") << message;
     return o.str();
 }
 
@@ -121,22 +125,24 @@ struct RawEntry {
     SourceLocation where;
 };
 
-void read_yaml(const std::string& text, const std::string& file,
+/// Reads the document's keys into `raw`; false when the document itself could not be
+/// read (syntax, empty, not a mapping), so that no key of it can be called missing.
+bool read_yaml(const std::string& text, const std::string& file,
                std::map<std::string, RawEntry>& raw, std::vector<ConfigError>& errors) {
     YAML::Node root;
     try {
         root = YAML::Load(text);
     } catch (const YAML::ParserException& e) {
         errors.push_back({at(file, e.mark), "", "YAML syntax error: " + e.msg});
-        return;
+        return false;
     }
     if (root.IsNull()) {
         errors.push_back({{file, 1, 1}, "", "the config is empty"});
-        return;
+        return false;
     }
     if (!root.IsMap()) {
         errors.push_back({at(file, root.Mark()), "", "the config must be a mapping of sections"});
-        return;
+        return false;
     }
     std::set<std::string> seen_sections;
     auto add_scalar = [&](const std::string& key, const YAML::Node& keynode, const YAML::Node& v) {
@@ -183,6 +189,7 @@ void read_yaml(const std::string& text, const std::string& file,
             add_scalar(name, keynode, v);
         }
     }
+    return true;
 }
 
 SourceLocation section_location(const std::map<std::string, RawEntry>& raw, const std::string& key,
@@ -201,7 +208,7 @@ Config resolve(const std::string& text, const std::string& path,
                const std::vector<std::string>& overrides) {
     std::vector<ConfigError> errors;
     std::map<std::string, RawEntry> raw;
-    read_yaml(text, path, raw, errors);
+    const bool document_read = read_yaml(text, path, raw, errors);
     for (std::size_t i = 0; i < overrides.size(); ++i) {
         const std::string& o = overrides[i];
         const SourceLocation where{"--set", static_cast<int>(i + 1), 1};
@@ -224,8 +231,9 @@ Config resolve(const std::string& text, const std::string& path,
         std::string source;
         if (it == raw.end()) {
             if (k.required) {
-                errors.push_back(
-                    {section_location(raw, k.key, path), k.key, "required key is missing"});
+                if (document_read)
+                    errors.push_back(
+                        {section_location(raw, k.key, path), k.key, "required key is missing"});
                 continue;
             }
             source = k.default_value;
@@ -344,10 +352,13 @@ Config read_config_text(const std::string& yaml_text, const std::string& path,
 }
 
 Config read_config(const std::string& path, const std::vector<std::string>& overrides) {
+    std::error_code ec;
+    const bool is_directory = std::filesystem::is_directory(path, ec);
     std::ifstream in(path, std::ios::binary);
-    if (!in) {
+    if (!in || is_directory) {
+        const std::string why = is_directory ? "it is a directory" : std::strerror(errno);
         Config c = resolve("{}", path, {});
-        c.errors = {ConfigError({path, 0, 0}, "", "cannot read the config file")};
+        c.errors = {ConfigError({path, 0, 0}, "", "cannot read the config file (" + why + ")")};
         return c;
     }
     std::stringstream ss;

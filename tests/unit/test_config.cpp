@@ -100,6 +100,35 @@ TEST(Config, MissingRequiredKeys) {
     EXPECT_TRUE(has(es, "time.end", "required key is missing"));
 }
 
+TEST(Config, AnUnreadableDocumentGivesOneErrorNotAListOfMissingKeys) {
+    // a syntax error hides every key: calling them missing would bury the one real error
+    const auto syntax = errors_of("case: [\n");
+    ASSERT_EQ(syntax.size(), 1u);
+    EXPECT_NE(syntax[0].message.find("YAML syntax error"), std::string::npos);
+    EXPECT_EQ(syntax[0].where.line, 2);
+    EXPECT_EQ(errors_of("- a list\n").size(), 1u);
+}
+
+TEST(Config, AFileThatCannotBeReadSaysWhy) {
+    const auto missing = io::read_config("no/such/config.yaml", {});
+    ASSERT_EQ(missing.errors.size(), 1u);
+    EXPECT_EQ(missing.errors[0].format(),
+              "no/such/config.yaml: cannot read the config file (No such file or directory)");
+    const auto dir = io::read_config(".", {});
+    ASSERT_EQ(dir.errors.size(), 1u);
+    EXPECT_NE(dir.errors[0].message.find("it is a directory"), std::string::npos);
+}
+
+TEST(Config, AWrongValueIsNotReportedAgainThroughTheChecksThatUseIt) {
+    // dx = -1 falls back to the default for the cross-key checks; the dt limit computed
+    // from that fallback would be a second, misleading error on numerics.dt
+    for (const char* bad : {"resolution.dx=-1", "resolution.dx=4mm", "water.sound_speed=fast"}) {
+        const auto es = errors_of(kValid, {bad, "numerics.dt=1e-3"});
+        ASSERT_EQ(es.size(), 1u) << bad;
+        EXPECT_EQ(es[0].key, std::string(bad).substr(0, std::string(bad).find('=')));
+    }
+}
+
 TEST(Config, CrossKeyChecks) {
     EXPECT_TRUE(has(errors_of(kValid, {"column.length=0.5"}), "column.length", "does not fit"));
     EXPECT_TRUE(
