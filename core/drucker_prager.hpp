@@ -95,29 +95,32 @@ inline StressRate stress_rate(const DruckerPrager& m, const Stress& s, const Vel
 }
 
 /// Return mapping of Bui et al. (2008): tension cut-off, then scaling of the deviator
-/// back onto the yield surface. Returns true when the stress was changed.
+/// back onto the yield surface. Written with selects rather than branches, and by
+/// value, so that the soil's kick and prediction loops vectorise around it.
+inline Stress returned_to_yield(const DruckerPrager& m, const Stress& s) {
+    // 1. tension cut-off: move the apex back, shifting the normal components
+    const double I1_trial = s.xx + s.yy + s.zz;
+    const bool cut = m.alpha > 0.0 && -m.alpha * I1_trial + m.kc < 0.0;
+    const double shift = cut ? (I1_trial - m.kc / m.alpha) / 3.0 : 0.0;
+    const double xx = s.xx - shift, yy = s.yy - shift, zz = s.zz - shift;
+    // 2. scale the deviator by r = (-alpha I1 + kc) / sqrt(J2)
+    const double I1 = xx + yy + zz;
+    const double mean = I1 / 3.0;
+    const double sx = xx - mean, sy = yy - mean, sz = zz - mean;
+    const double J2 = 0.5 * (sx * sx + sy * sy + sz * sz) + s.xy * s.xy;
+    const double limit = -m.alpha * I1 + m.kc;
+    const double root = std::sqrt(J2);
+    const bool scale = J2 > 0.0 && root > limit;
+    const double r = scale ? limit / root : 1.0;
+    if (!scale) return {xx, yy, s.xy, zz};
+    return {mean + r * sx, mean + r * sy, s.xy * r, mean + r * sz};
+}
+
+/// The same in place; true when the stress was changed.
 inline bool return_map(const DruckerPrager& m, Stress& s) {
-    bool changed = false;
-    if (m.alpha > 0.0 && -m.alpha * s.I1() + m.kc < 0.0) {
-        // 1. tension cut-off: move the apex back, shifting the normal components
-        const double shift = (s.I1() - m.kc / m.alpha) / 3.0;
-        s.xx -= shift;
-        s.yy -= shift;
-        s.zz -= shift;
-        changed = true;
-    }
-    const double J2 = s.J2();
-    const double limit = -m.alpha * s.I1() + m.kc;
-    if (J2 > 0.0 && std::sqrt(J2) > limit) {
-        // 2. scale the deviator by r = (-alpha I1 + kc) / sqrt(J2)
-        const double r = limit / std::sqrt(J2);
-        const double mean = s.I1() / 3.0;
-        s.xx = mean + r * (s.xx - mean);
-        s.yy = mean + r * (s.yy - mean);
-        s.zz = mean + r * (s.zz - mean);
-        s.xy *= r;
-        changed = true;
-    }
+    const Stress r = returned_to_yield(m, s);
+    const bool changed = r.xx != s.xx || r.yy != s.yy || r.xy != s.xy || r.zz != s.zz;
+    s = r;
     return changed;
 }
 

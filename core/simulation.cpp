@@ -90,6 +90,13 @@ Simulation::Simulation(const SimulationParams& params, SimulationState state, co
     }
     water_drag_.resize(state_.water.n);
     soil_drag_.resize(state_.soil.n);
+    for (const auto& ph : state_.phases()) {
+        if (ph.name == "walls") continue; // fixed geometry
+        for (const auto& f : ph.registry.real)
+            if (f.role == FieldRole::State)
+                for (const RealColumn* c : f.columns)
+                    health_columns_.push_back({c, ph.live_count});
+    }
     const CouplingParams& cp = params.coupling;
     conductivity_.kozeny_carman = cp.conductivity_model == ConductivityModel::KozenyCarman;
     conductivity_.k = cp.conductivity;
@@ -196,37 +203,26 @@ void Simulation::evaluate_rates() {
     }
 }
 
-namespace {
-/// Non-finite values in a phase's columns: a count the compiler vectorises (|x| <= max is false
-/// for NaN and infinity), the same on any thread count.
-std::size_t count_non_finite(const std::vector<const RealColumn*>& columns, long n) {
+StepHealth Simulation::health() const {
+    // every state field of every moving phase, through the registry: a field a phase
+    // adds is checked without code here. A vectorised count over all of them in one
+    // parallel region (|x| <= max is false for NaN and infinity; an integer sum, the
+    // same on any thread count); only when something is bad, the first bad particle and
+    // field are looked for.
+    StepHealth h;
     std::size_t bad = 0;
-    // one parallel region for all of a phase's columns: a region per column cost more
-    // on 2 threads than the counting (about 20 a step)
 #pragma omp parallel reduction(+ : bad)
-    for (const RealColumn* c : columns) {
-        const double* x = c->data();
+    for (const CheckedColumn& c : health_columns_) {
+        const double* x = c.column->data();
+        const long n = static_cast<long>(*c.count);
 #pragma omp for schedule(static) nowait
         for (long i = 0; i < n; ++i)
             bad += std::fabs(x[i]) <= std::numeric_limits<double>::max() ? 0 : 1;
     }
-    return bad;
-}
-} // namespace
-
-StepHealth Simulation::health() const {
-    // every state field of every moving phase, through the registry: a field a phase
-    // adds is checked without code here. Column by column (a vectorised count); only
-    // when something is bad, the first bad particle and field are looked for.
-    StepHealth h;
+    if (bad == 0) return h;
     for (const auto& ph : const_cast<SimulationState&>(state_).phases()) {
-        if (ph.name == "walls") continue; // fixed geometry
+        if (ph.name == "walls") continue;
         const long n = static_cast<long>(ph.count);
-        std::vector<const RealColumn*> columns;
-        for (const auto& f : ph.registry.real)
-            if (f.role == FieldRole::State)
-                columns.insert(columns.end(), f.columns.begin(), f.columns.end());
-        if (count_non_finite(columns, n) == 0) continue;
         // a particle counts once however many of its values are bad
         std::size_t particles = 0;
         for (long i = 0; i < n; ++i) {
@@ -255,14 +251,23 @@ namespace {
 /// caller's parallel region, without a barrier, so that it meets each particle on the
 /// thread that kicked it (the same split of the same count).
 template <class Phase> void drift(Phase& p, double dt, double period, const ThreadSplit& split) {
-    const long n = static_cast<long>(p.n);
-    for (const long i : split.range(n)) {
-        p.x[i] += dt * p.vx[i];
-        p.y[i] += dt * p.vy[i];
-        if (period > 0) {
-            if (p.x[i] < 0) p.x[i] += period;
-            if (p.x[i] >= period) p.x[i] -= period; // also catches x + period rounding up to it
+    const ThreadSplit::Range part = split.range(static_cast<long>(p.n));
+    double *x = p.x.data(), *y = p.y.data();
+    const double *vx = p.vx.data(), *vy = p.vy.data();
+    if (period > 0) {
+#pragma omp simd
+        for (long i = part.first; i < part.last; ++i) {
+            double xi = x[i] + dt * vx[i];
+            xi = xi < 0 ? xi + period : xi;
+            x[i] = xi >= period ? xi - period : xi; // also catches x + period rounding up to it
+            y[i] += dt * vy[i];
         }
+        return;
+    }
+#pragma omp simd
+    for (long i = part.first; i < part.last; ++i) {
+        x[i] += dt * vx[i];
+        y[i] += dt * vy[i];
     }
 }
 } // namespace

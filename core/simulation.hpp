@@ -33,6 +33,9 @@ struct StepHealth {
 class Simulation {
   public:
     Simulation(const SimulationParams& params, SimulationState state, const CellGrid& grid);
+    // it keeps pointers into its own state (health_columns_)
+    Simulation(const Simulation&) = delete;
+    Simulation& operator=(const Simulation&) = delete;
 
     /// Advances one time step (kick-drift-kick, see integrator.md in docs/).
     StepHealth step();
@@ -127,6 +130,13 @@ class Simulation {
     enum class DragPlacement { BeforeKick, AfterKick, OnPrediction };
     void drag_step(double tau, DragPlacement placement);
     StepHealth health() const;
+    /// The state columns health() scans every step, with their phase's count: taken from
+    /// the registries once, since building those is heap work (20 us a step measured).
+    struct CheckedColumn {
+        const RealColumn* column;
+        const std::size_t* count;
+    };
+    std::vector<CheckedColumn> health_columns_;
 
     SimulationParams params_;
     SimulationState state_;

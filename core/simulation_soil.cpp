@@ -16,44 +16,64 @@ namespace mixsph {
 
 void Simulation::soil_kick(double half_dt) {
     auto& s = state_.soil;
-    const long n = static_cast<long>(s.n);
-    for (const long i : soil_split_.range(n)) {
-        s.vx[i] += half_dt * s.ax[i];
-        s.vy[i] += half_dt * s.ay[i];
-        s.rho[i] += half_dt * s.drho[i];
-        s.eps_p[i] += half_dt * s.deps_p[i];
-        Stress t{s.sxx[i] + half_dt * s.dsxx[i], s.syy[i] + half_dt * s.dsyy[i],
-                 s.sxy[i] + half_dt * s.dsxy[i], s.szz[i] + half_dt * s.dszz[i]};
-        return_map(soil_model_, t); // after every stress update (Bui et al. 2008)
-        s.sxx[i] = t.xx;
-        s.syy[i] = t.yy;
-        s.sxy[i] = t.xy;
-        s.szz[i] = t.zz;
+    const DruckerPrager model = soil_model_;
+    const ThreadSplit::Range part = soil_split_.range(static_cast<long>(s.n));
+    // raw pointers and simd: GCC cannot prove the columns distinct
+    double *vx = s.vx.data(), *vy = s.vy.data(), *rho = s.rho.data(), *eps = s.eps_p.data();
+    double *sxx = s.sxx.data(), *syy = s.syy.data(), *sxy = s.sxy.data(), *szz = s.szz.data();
+    const double *ax = s.ax.data(), *ay = s.ay.data(), *drho = s.drho.data();
+    const double *deps = s.deps_p.data(), *dsxx = s.dsxx.data(), *dsyy = s.dsyy.data();
+    const double *dsxy = s.dsxy.data(), *dszz = s.dszz.data();
+#pragma omp simd
+    for (long i = part.first; i < part.last; ++i) {
+        vx[i] += half_dt * ax[i];
+        vy[i] += half_dt * ay[i];
+        rho[i] += half_dt * drho[i];
+        eps[i] += half_dt * deps[i];
+        // the return mapping follows every stress update (Bui et al. 2008)
+        const Stress t =
+            returned_to_yield(model, {sxx[i] + half_dt * dsxx[i], syy[i] + half_dt * dsyy[i],
+                                      sxy[i] + half_dt * dsxy[i], szz[i] + half_dt * dszz[i]});
+        sxx[i] = t.xx;
+        syy[i] = t.yy;
+        sxy[i] = t.xy;
+        szz[i] = t.zz;
     }
 }
 
 void Simulation::soil_predict(double half_dt) {
     const auto& s = state_.soil;
+    const DruckerPrager model = soil_model_;
     const double inv_rho_s = 1.0 / params_.soil.density;
-    const long n = static_cast<long>(s.n);
-    for (const long i : soil_split_.range(n)) {
-        ssc_.vx[i] = s.vx[i] + half_dt * s.ax[i];
-        ssc_.vy[i] = s.vy[i] + half_dt * s.ay[i];
-        const double rho = s.rho[i] + half_dt * s.drho[i];
-        ssc_.rho[i] = rho;
-        Stress t{s.sxx[i] + half_dt * s.dsxx[i], s.syy[i] + half_dt * s.dsyy[i],
-                 s.sxy[i] + half_dt * s.dsxy[i], s.szz[i] + half_dt * s.dszz[i]};
-        return_map(soil_model_, t);
-        ssc_.sxx[i] = t.xx;
-        ssc_.syy[i] = t.yy;
-        ssc_.sxy[i] = t.xy;
-        ssc_.szz[i] = t.zz;
-        ssc_.vol[i] = s.mass[i] / rho;
+    const ThreadSplit::Range part = soil_split_.range(static_cast<long>(s.n));
+    const double *vx = s.vx.data(), *vy = s.vy.data(), *rho0 = s.rho.data(), *mass = s.mass.data();
+    const double *sxx = s.sxx.data(), *syy = s.syy.data(), *sxy = s.sxy.data();
+    const double *szz = s.szz.data(), *ax = s.ax.data(), *ay = s.ay.data();
+    const double *drho = s.drho.data(), *dsxx = s.dsxx.data(), *dsyy = s.dsyy.data();
+    const double *dsxy = s.dsxy.data(), *dszz = s.dszz.data();
+    double *pvx = ssc_.vx.data(), *pvy = ssc_.vy.data(), *prho = ssc_.rho.data();
+    double *psxx = ssc_.sxx.data(), *psyy = ssc_.syy.data(), *psxy = ssc_.sxy.data();
+    double *pszz = ssc_.szz.data(), *vol = ssc_.vol.data(), *Sxx = ssc_.Sxx.data();
+    double *Syy = ssc_.Syy.data(), *Sxy = ssc_.Sxy.data();
+#pragma omp simd
+    for (long i = part.first; i < part.last; ++i) {
+        pvx[i] = vx[i] + half_dt * ax[i];
+        pvy[i] = vy[i] + half_dt * ay[i];
+        const double r = rho0[i] + half_dt * drho[i];
+        prho[i] = r;
+        const Stress t =
+            returned_to_yield(model, {sxx[i] + half_dt * dsxx[i], syy[i] + half_dt * dsyy[i],
+                                      sxy[i] + half_dt * dsxy[i], szz[i] + half_dt * dszz[i]});
+        psxx[i] = t.xx;
+        psyy[i] = t.yy;
+        psxy[i] = t.xy;
+        pszz[i] = t.zz;
+        vol[i] = mass[i] / r;
         // partial stress phi sigma~ over rho^2, with phi = rho / rho~_s
-        const double f = rho * inv_rho_s / (rho * rho);
-        ssc_.Sxx[i] = f * t.xx;
-        ssc_.Syy[i] = f * t.yy;
-        ssc_.Sxy[i] = f * t.xy;
+        const double f = r * inv_rho_s / (r * r);
+        Sxx[i] = f * t.xx;
+        Syy[i] = f * t.yy;
+        Sxy[i] = f * t.xy;
     }
 }
 

@@ -414,23 +414,33 @@ void Simulation::water_rates_with() {
 void Simulation::water_kick(double half_dt) {
     auto& wp = state_.water;
     const double phi_min = params_.coupling.phi_min;
-    const long n = static_cast<long>(wp.n);
-    for (const long a : water_split_.range(n)) {
-        wp.vx[a] += half_dt * wp.ax[a];
-        wp.vy[a] += half_dt * wp.ay[a];
-        wp.rho[a] += half_dt * wp.drho[a];
-        wp.phi[a] = std::clamp(wp.phi[a] + half_dt * wp.dphi[a], phi_min, 1.0);
+    const ThreadSplit::Range part = water_split_.range(static_cast<long>(wp.n));
+    double *vx = wp.vx.data(), *vy = wp.vy.data(), *rho = wp.rho.data(), *phi = wp.phi.data();
+    const double *ax = wp.ax.data(), *ay = wp.ay.data(), *drho = wp.drho.data(),
+                 *dphi = wp.dphi.data();
+#pragma omp simd
+    for (long a = part.first; a < part.last; ++a) {
+        vx[a] += half_dt * ax[a];
+        vy[a] += half_dt * ay[a];
+        rho[a] += half_dt * drho[a];
+        phi[a] = std::clamp(phi[a] + half_dt * dphi[a], phi_min, 1.0);
     }
 }
 
 void Simulation::water_predict(double half_dt) {
     const auto& wp = state_.water;
-    const long n = static_cast<long>(wp.n);
-    for (const long a : water_split_.range(n)) {
-        wsc_.vx[a] = wp.vx[a] + half_dt * wp.ax[a];
-        wsc_.vy[a] = wp.vy[a] + half_dt * wp.ay[a];
-        wsc_.rho[a] = wp.rho[a] + half_dt * wp.drho[a];
-        wsc_.phi[a] = wp.phi[a] + half_dt * wp.dphi[a];
+    const ThreadSplit::Range part = water_split_.range(static_cast<long>(wp.n));
+    const double *vx = wp.vx.data(), *vy = wp.vy.data(), *rho = wp.rho.data(), *phi = wp.phi.data();
+    const double *ax = wp.ax.data(), *ay = wp.ay.data(), *drho = wp.drho.data(),
+                 *dphi = wp.dphi.data();
+    double *pvx = wsc_.vx.data(), *pvy = wsc_.vy.data(), *prho = wsc_.rho.data(),
+           *pphi = wsc_.phi.data();
+#pragma omp simd
+    for (long a = part.first; a < part.last; ++a) {
+        pvx[a] = vx[a] + half_dt * ax[a];
+        pvy[a] = vy[a] + half_dt * ay[a];
+        prho[a] = rho[a] + half_dt * drho[a];
+        pphi[a] = phi[a] + half_dt * dphi[a];
     }
 }
 
