@@ -45,6 +45,12 @@ int usable_cores() {
 
 std::string oversubscription_warning(const MachineLoad& m, int threads) {
     if (m.others() + threads < m.cores + 1.0) return "";
+    if (threads > m.cores) {
+        char what[128];
+        std::snprintf(what, sizeof what, "%d threads are more than the %d usable core(s)", threads,
+                      m.cores);
+        return advice(m, threads, what);
+    }
     return advice(m, threads, "the machine is busy");
 }
 

@@ -19,7 +19,8 @@ TEST(MachineLoad, AStartWarnsOnlyWhenTheThreadsDoNotFit) {
     EXPECT_NE(w.find("load of 2.0 (3 runnable now) on 2 core(s)"), std::string::npos) << w;
     EXPECT_NE(w.find("--threads"), std::string::npos) << w;
     EXPECT_NE(w.find("OMP_WAIT_POLICY=passive"), std::string::npos) << w;
-    EXPECT_NE(oversubscription_warning({0.0, 1, 2}, 3), ""); // more threads than cores
+    const std::string many = oversubscription_warning({0.0, 1, 2}, 3); // an idle machine
+    EXPECT_NE(many.find("3 threads are more than the 2 usable core(s)"), std::string::npos) << many;
 }
 
 // During the run its own threads are in both counts: only an excess over the cores
