@@ -71,6 +71,14 @@ Simulation::Simulation(const SimulationParams& params, SimulationState state, co
     // Walls never move: sort them once. Their order is part of the built geometry.
     auto& w = state_.walls;
     sort_phase(grid_, w, wall_cells_, sorter_, permute_scratch_, permute_index_scratch_);
+    wall_free_cell_.resize(static_cast<std::size_t>(grid_.num_cells()));
+    for (int cy = 0; cy < grid_.ny; ++cy)
+        for (int cx = 0; cx < grid_.nx; ++cx) // the row ranges depend only on the cell
+            wall_free_cell_[static_cast<std::size_t>(cy * grid_.nx + cx)] =
+                !wall_cells_
+                     .rows_around(grid_, grid_.x0 + (cx + 0.5) * grid_.cell,
+                                  grid_.y0 + (cy + 0.5) * grid_.cell)
+                     .any();
     wsc_.resize(state_.water.n);
     wlsc_.resize(w.n);
     ssc_.resize(state_.soil.n);

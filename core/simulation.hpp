@@ -148,6 +148,9 @@ class Simulation {
     double reference_surface_ = 0;
 
     CellTable water_cells_, soil_cells_, wall_cells_, platen_cells_;
+    /// Per cell: no wall particle within the row ranges of a point in it (the walls
+    /// never move), so support_inside_tank need not search.
+    std::vector<char> wall_free_cell_;
     CellSorter sorter_;
     std::vector<RealColumn> permute_scratch_; ///< one per thread
     IndexColumn permute_index_scratch_;

@@ -62,6 +62,8 @@ void Simulation::volume_fraction_rate() {
 double Simulation::support_inside_tank(double x, double y) const {
     // the walls are a fixed lattice of volume V0: what they take of the support at (x, y)
     // is sum_w V0 W; exactly 0 away from walls. Floored at 1/4 (a point deep in a corner).
+    // Most points are in a cell with no wall particle in reach: the sum is empty there.
+    if (wall_free_cell_[static_cast<std::size_t>(grid_.cell_of(x, y))]) return 1.0;
     const auto& w = state_.walls;
     const auto acc = gather(wall_cells_.rows_around(grid_, x, y),
                             KernelSumEval{kernel_, w.x.data(), w.y.data(), wlsc_.vol.data(), x, y});

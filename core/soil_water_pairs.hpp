@@ -47,7 +47,7 @@ struct SoilWaterPairs {
   private:
     /// One thread's pairs, for a contiguous range of soil particles. The arrays only
     /// grow (`used` of them hold pairs): no allocation or zero-fill once warm.
-    struct Piece {
+    struct alignas(64) Piece { // one cache line or more each: the threads write their own
         std::vector<int> water;
         std::vector<double> rx, ry;
         std::size_t used = 0;
