@@ -68,3 +68,18 @@ TEST(Deposit, AStrayGrainIsNotADeposit) {
     const auto d = deposit_shape(grid(), surface_profile(grid(), xs, ys));
     EXPECT_EQ(d.front, 0.0);
 }
+
+TEST(Deposit, AnUnmovedFrontIsTheColumnLengthExactly) {
+    // the front is a column's right edge, (c + 1) dx; as x_c + dx / 2 it rounded off
+    // it and an unmoved column read as a runout of 1e-16 instead of 0
+    for (const double dx : {0.004, 0.0025, 0.00125}) {
+        const DepositGrid g{dx, 1.5 * dx, 0.30, 0.55 * dx * dx, 0.55};
+        for (int columns = 10; columns <= 60; ++columns) {
+            const double length = columns * dx; // how a config's column of whole dx reads
+            std::vector<SurfacePoint> profile;
+            for (int c = 0; c < 80; ++c)
+                profile.push_back({(c + 0.5) * dx, c < columns ? 2 * dx : 0.0});
+            ASSERT_EQ(deposit_shape(g, profile).front, length) << columns << " x " << dx;
+        }
+    }
+}

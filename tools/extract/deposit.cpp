@@ -73,7 +73,9 @@ DepositShape deposit_shape(const DepositGrid& g, const std::vector<SurfacePoint>
     DepositShape d;
     for (const auto& p : profile) {
         d.height = std::max(d.height, p.height);
-        if (p.height >= g.dx) d.front = std::max(d.front, p.x + 0.5 * g.dx);
+        // the column's right edge by one product, (c + 1) dx: the sum x_c + dx / 2 rounds
+        // off it, and an unmoved front then reads as a runout of 1e-16
+        if (p.height >= g.dx) d.front = std::max(d.front, (std::floor(p.x / g.dx) + 1) * g.dx);
     }
     return d;
 }
