@@ -14,6 +14,20 @@ namespace mixsph {
 // so that each thread keeps the lines its core wrote (docs/performance.md, session 8),
 // sized by the threads' measured times in the soil rates pass.
 
+namespace {
+/// The stress columns and their rates, as raw pointers for the vectorised loops: the
+/// stress advanced by dt before its return mapping.
+struct StressStep {
+    const double *xx, *yy, *xy, *zz, *dxx, *dyy, *dxy, *dzz;
+    explicit StressStep(const SoilParticles& s)
+        : xx(s.sxx.data()), yy(s.syy.data()), xy(s.sxy.data()), zz(s.szz.data()),
+          dxx(s.dsxx.data()), dyy(s.dsyy.data()), dxy(s.dsxy.data()), dzz(s.dszz.data()) {}
+    Stress advanced(long i, double dt) const {
+        return {xx[i] + dt * dxx[i], yy[i] + dt * dyy[i], xy[i] + dt * dxy[i], zz[i] + dt * dzz[i]};
+    }
+};
+} // namespace
+
 void Simulation::soil_kick(double half_dt) {
     auto& s = state_.soil;
     const DruckerPrager model = soil_model_;
@@ -22,8 +36,8 @@ void Simulation::soil_kick(double half_dt) {
     double *vx = s.vx.data(), *vy = s.vy.data(), *rho = s.rho.data(), *eps = s.eps_p.data();
     double *sxx = s.sxx.data(), *syy = s.syy.data(), *sxy = s.sxy.data(), *szz = s.szz.data();
     const double *ax = s.ax.data(), *ay = s.ay.data(), *drho = s.drho.data();
-    const double *deps = s.deps_p.data(), *dsxx = s.dsxx.data(), *dsyy = s.dsyy.data();
-    const double *dsxy = s.dsxy.data(), *dszz = s.dszz.data();
+    const double* deps = s.deps_p.data();
+    const StressStep stress(s);
 #pragma omp simd
     for (long i = part.first; i < part.last; ++i) {
         vx[i] += half_dt * ax[i];
@@ -31,9 +45,7 @@ void Simulation::soil_kick(double half_dt) {
         rho[i] += half_dt * drho[i];
         eps[i] += half_dt * deps[i];
         // the return mapping follows every stress update (Bui et al. 2008)
-        const Stress t =
-            returned_to_yield(model, {sxx[i] + half_dt * dsxx[i], syy[i] + half_dt * dsyy[i],
-                                      sxy[i] + half_dt * dsxy[i], szz[i] + half_dt * dszz[i]});
+        const Stress t = returned_to_yield(model, stress.advanced(i, half_dt));
         sxx[i] = t.xx;
         syy[i] = t.yy;
         sxy[i] = t.xy;
@@ -47,10 +59,8 @@ void Simulation::soil_predict(double half_dt) {
     const double inv_rho_s = 1.0 / params_.soil.density;
     const ThreadSplit::Range part = soil_split_.range(static_cast<long>(s.n));
     const double *vx = s.vx.data(), *vy = s.vy.data(), *rho0 = s.rho.data(), *mass = s.mass.data();
-    const double *sxx = s.sxx.data(), *syy = s.syy.data(), *sxy = s.sxy.data();
-    const double *szz = s.szz.data(), *ax = s.ax.data(), *ay = s.ay.data();
-    const double *drho = s.drho.data(), *dsxx = s.dsxx.data(), *dsyy = s.dsyy.data();
-    const double *dsxy = s.dsxy.data(), *dszz = s.dszz.data();
+    const double *ax = s.ax.data(), *ay = s.ay.data(), *drho = s.drho.data();
+    const StressStep stress(s);
     double *pvx = ssc_.vx.data(), *pvy = ssc_.vy.data(), *prho = ssc_.rho.data();
     double *psxx = ssc_.sxx.data(), *psyy = ssc_.syy.data(), *psxy = ssc_.sxy.data();
     double *pszz = ssc_.szz.data(), *vol = ssc_.vol.data(), *Sxx = ssc_.Sxx.data();
@@ -61,9 +71,7 @@ void Simulation::soil_predict(double half_dt) {
         pvy[i] = vy[i] + half_dt * ay[i];
         const double r = rho0[i] + half_dt * drho[i];
         prho[i] = r;
-        const Stress t =
-            returned_to_yield(model, {sxx[i] + half_dt * dsxx[i], syy[i] + half_dt * dsyy[i],
-                                      sxy[i] + half_dt * dsxy[i], szz[i] + half_dt * dszz[i]});
+        const Stress t = returned_to_yield(model, stress.advanced(i, half_dt));
         psxx[i] = t.xx;
         psyy[i] = t.yy;
         psxy[i] = t.xy;
