@@ -19,22 +19,20 @@ namespace {
 /// columns are permuted in parallel, one whole column per thread at a time (a pure
 /// copy: no result depends on which thread moves which column).
 template <class Phase>
-std::size_t sort_phase(const CellGrid& grid, Phase& p, CellTable& table, CellSorter& sorter,
-                       std::vector<RealColumn>& scratch, IndexColumn& index_scratch) {
+std::size_t sort_phase(const CellGrid& grid, Phase& p, const RegistryColumns& columns,
+                       CellTable& table, CellSorter& sorter, std::vector<RealColumn>& scratch,
+                       IndexColumn& index_scratch) {
     const std::size_t escaped = sorter.sort(grid, p.x.data(), p.y.data(), p.n, table);
     // No particle changed position (most steps of a slow flow): nothing to move
     if (sorter.identity()) return escaped;
-    std::vector<RealColumn*> columns;
-    for (auto& f : p.registry().real)
-        for (auto* c : f.columns)
-            columns.push_back(c);
     scratch.resize(static_cast<std::size_t>(omp_get_max_threads()));
-    const long nc = static_cast<long>(columns.size());
+    const long nc = static_cast<long>(columns.real.size());
 #pragma omp parallel for schedule(dynamic, 1)
     for (long k = 0; k < nc; ++k)
-        sorter.apply(*columns[k], scratch[static_cast<std::size_t>(omp_get_thread_num())]);
-    for (auto& f : p.registry().index)
-        sorter.apply(*f.column, index_scratch);
+        sorter.apply(*columns.real[static_cast<std::size_t>(k)],
+                     scratch[static_cast<std::size_t>(omp_get_thread_num())]);
+    for (IndexColumn* c : columns.index)
+        sorter.apply(*c, index_scratch);
     return escaped;
 }
 } // namespace
@@ -70,7 +68,11 @@ Simulation::Simulation(const SimulationParams& params, SimulationState state, co
 
     // Walls never move: sort them once. Their order is part of the built geometry.
     auto& w = state_.walls;
-    sort_phase(grid_, w, wall_cells_, sorter_, permute_scratch_, permute_index_scratch_);
+    sort_phase(grid_, w, RegistryColumns(w.registry()), wall_cells_, sorter_, permute_scratch_,
+               permute_index_scratch_);
+    water_columns_ = RegistryColumns(state_.water.registry());
+    soil_columns_ = RegistryColumns(state_.soil.registry());
+    platen_columns_ = RegistryColumns(state_.platen.registry());
     wall_free_cell_.resize(static_cast<std::size_t>(grid_.num_cells()));
     for (int cy = 0; cy < grid_.ny; ++cy)
         for (int cx = 0; cx < grid_.nx; ++cx) // the row ranges depend only on the cell
@@ -123,13 +125,13 @@ double Simulation::hydrostatic_density(double y) const {
 StepHealth Simulation::sort_particles() {
     soil_water_pairs_current_ = false; // the pairs hold indices, which the sort permutes
     StepHealth h;
-    h.escaped = sort_phase(grid_, state_.water, water_cells_, sorter_, permute_scratch_,
-                           permute_index_scratch_) +
-                sort_phase(grid_, state_.soil, soil_cells_, sorter_, permute_scratch_,
-                           permute_index_scratch_);
+    h.escaped = sort_phase(grid_, state_.water, water_columns_, water_cells_, sorter_,
+                           permute_scratch_, permute_index_scratch_) +
+                sort_phase(grid_, state_.soil, soil_columns_, soil_cells_, sorter_,
+                           permute_scratch_, permute_index_scratch_);
     if (has_platen())
-        h.escaped += sort_phase(grid_, state_.platen, platen_cells_, sorter_, permute_scratch_,
-                                permute_index_scratch_);
+        h.escaped += sort_phase(grid_, state_.platen, platen_columns_, platen_cells_, sorter_,
+                                permute_scratch_, permute_index_scratch_);
     return h;
 }
 

@@ -33,7 +33,7 @@ struct StepHealth {
 class Simulation {
   public:
     Simulation(const SimulationParams& params, SimulationState state, const CellGrid& grid);
-    // it keeps pointers into its own state (health_columns_)
+    // it keeps pointers into its own state (health_columns_, water_columns_ ...)
     Simulation(const Simulation&) = delete;
     Simulation& operator=(const Simulation&) = delete;
 
@@ -148,6 +148,8 @@ class Simulation {
     double reference_surface_ = 0;
 
     CellTable water_cells_, soil_cells_, wall_cells_, platen_cells_;
+    /// Each moving phase's arrays, which the sort permutes together.
+    RegistryColumns water_columns_, soil_columns_, platen_columns_;
     /// Per cell: no wall particle within the row ranges of a point in it (the walls
     /// never move), so support_inside_tank need not search.
     std::vector<char> wall_free_cell_;
