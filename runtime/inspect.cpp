@@ -74,10 +74,27 @@ int inspect_frame(const std::string& path) {
 }
 } // namespace
 
-int inspect_command(const std::string& path) {
+int inspect_command(const std::string& given) {
     io::hdf5_quiet();
-    if (!std::filesystem::is_regular_file(path)) {
-        std::cerr << "mixsph inspect: " << path << ": no such file\n";
+    std::string path = given;
+    if (std::filesystem::is_directory(given)) {
+        // a run directory: its newest checkpoint, the one a resume would try first
+        const auto dir = std::filesystem::path(given) / "checkpoints";
+        if (!std::filesystem::is_directory(dir)) {
+            std::cerr << "mixsph inspect: " << given
+                      << ": a directory, and not a run directory (no checkpoints/); give a "
+                         "checkpoint or frame file\n";
+            return kBadInput;
+        }
+        const auto files = CheckpointStore(dir.string(), 1).list();
+        if (files.empty()) {
+            std::cerr << "mixsph inspect: " << given << ": the run has no checkpoint yet\n";
+            return kBadInput;
+        }
+        path = files.front();
+        std::cout << given << ": newest of " << files.size() << " checkpoint(s)\n";
+    } else if (!std::filesystem::is_regular_file(given)) {
+        std::cerr << "mixsph inspect: " << given << ": no such file\n";
         return kBadInput;
     }
     try {

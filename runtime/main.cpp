@@ -83,7 +83,10 @@ int main(int argc, char** argv) {
     std::string inspect_path;
     auto* inspect_cmd =
         app.add_subcommand("inspect", "what a checkpoint or frame holds (verified)");
-    inspect_cmd->add_option("file", inspect_path, "checkpoint or frame (.h5)")->required();
+    inspect_cmd
+        ->add_option("file", inspect_path,
+                     "checkpoint or frame (.h5), or a run directory (its newest checkpoint)")
+        ->required();
 
     tools::ExtractOptions extract;
     auto* extract_cmd =

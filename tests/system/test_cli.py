@@ -121,6 +121,17 @@ class Cli(unittest.TestCase):
         self.assertEqual(len(kept), 1)
         self.assertEqual(before["series.csv"], slurp(os.path.join(self.tmp.name, kept[0], "series.csv"), "rb"))
 
+    def test_inspect_takes_a_run_directory_as_its_newest_checkpoint(self):
+        self.assertEqual(mixsph("run", DAM, "--out", self.out, *COARSE).returncode, 0)
+        r = mixsph("inspect", self.out)
+        self.assertEqual(r.returncode, 0, r.stderr)
+        newest = sorted(f for f in os.listdir(os.path.join(self.out, "checkpoints")) if f.endswith(".h5"))[-1]
+        self.assertIn("newest of", r.stdout)
+        self.assertIn(newest + ": mixsph checkpoint", r.stdout)
+        r = mixsph("inspect", self.tmp.name)  # a directory that holds a run but is none
+        self.assertEqual(r.returncode, 2)
+        self.assertIn("not a run directory", r.stderr)
+
     def test_sigterm_stops_cleanly_with_exit_3(self):
         p = subprocess.Popen([BIN, "run", DAM, "--out", self.out, "--threads", "1", "--set", "time.end=100"],
                              stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True)
