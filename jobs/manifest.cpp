@@ -6,6 +6,8 @@
 
 #include <yaml-cpp/yaml.h>
 
+#include <cerrno>
+#include <cstring>
 #include <filesystem>
 #include <fstream>
 #include <set>
@@ -192,7 +194,13 @@ Manifest load_manifest(const std::string& path, const std::string& root_override
     std::string text;
     {
         std::ifstream in(path, std::ios::binary);
-        if (!in) throw io::ConfigErrors({{{path, 0, 0}, "", "cannot read the manifest"}});
+        const bool is_directory = fs::is_directory(path);
+        if (!in || is_directory)
+            throw io::ConfigErrors(
+                {{{path, 0, 0},
+                  "",
+                  std::string("cannot read the manifest (") +
+                      (is_directory ? "it is a directory" : std::strerror(errno)) + ")"}});
         std::ostringstream ss;
         ss << in.rdbuf();
         text = ss.str();

@@ -67,3 +67,19 @@ TEST(Manifest, UnsafeNamesAreRefused) {
     EXPECT_THROW(jobs::load_manifest(write_manifest("cases:\n  - name: ../../etc\n")),
                  io::ConfigErrors);
 }
+
+TEST(Manifest, AManifestThatCannotBeReadSaysWhy) {
+    const auto message = [](const std::string& path) {
+        try {
+            jobs::load_manifest(path);
+        } catch (const io::ConfigErrors& e) {
+            return e.errors.at(0).format();
+        }
+        return std::string("no error");
+    };
+    EXPECT_EQ(message("no/such/m.yaml"),
+              "no/such/m.yaml: cannot read the manifest (No such file or directory)");
+    EXPECT_EQ(message(fs::temp_directory_path().string()),
+              fs::temp_directory_path().string() +
+                  ": cannot read the manifest (it is a directory)");
+}
