@@ -1,16 +1,13 @@
 #include "io/config.hpp"
 
 #include "io/config_schema.hpp"
+#include "io/file_bytes.hpp"
 
 #include <yaml-cpp/yaml.h>
 
 #include <algorithm>
-#include <cerrno>
 #include <charconv>
 #include <cmath>
-#include <cstring>
-#include <filesystem>
-#include <fstream>
 #include <set>
 #include <sstream>
 
@@ -352,18 +349,14 @@ Config read_config_text(const std::string& yaml_text, const std::string& path,
 }
 
 Config read_config(const std::string& path, const std::vector<std::string>& overrides) {
-    std::error_code ec;
-    const bool is_directory = std::filesystem::is_directory(path, ec);
-    std::ifstream in(path, std::ios::binary);
-    if (!in || is_directory) {
-        const std::string why = is_directory ? "it is a directory" : std::strerror(errno);
+    std::string why;
+    const auto text = read_file_bytes(path, &why);
+    if (!text) {
         Config c = resolve("{}", path, {});
         c.errors = {ConfigError({path, 0, 0}, "", "cannot read the config file (" + why + ")")};
         return c;
     }
-    std::stringstream ss;
-    ss << in.rdbuf();
-    return resolve(ss.str(), path, overrides);
+    return resolve(*text, path, overrides);
 }
 
 namespace {

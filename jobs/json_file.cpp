@@ -1,19 +1,15 @@
 #include "jobs/json_file.hpp"
 
 #include "io/atomic_file.hpp"
-
-#include <fstream>
-#include <sstream>
+#include "io/file_bytes.hpp"
 
 namespace mixsph::jobs {
 
 std::optional<nlohmann::json> read_json_file(const std::string& path) {
-    std::ifstream in(path);
-    if (!in) return std::nullopt;
-    std::ostringstream ss;
-    ss << in.rdbuf();
+    const auto text = io::read_file_bytes(path);
+    if (!text) return std::nullopt;
     try {
-        return nlohmann::json::parse(ss.str());
+        return nlohmann::json::parse(*text);
     } catch (const std::exception&) {
         return std::nullopt;
     }

@@ -2,16 +2,13 @@
 
 #include "io/case_config.hpp"
 #include "io/config_schema.hpp"
+#include "io/file_bytes.hpp"
 #include "io/sha256.hpp"
 
 #include <yaml-cpp/yaml.h>
 
-#include <cerrno>
-#include <cstring>
 #include <filesystem>
-#include <fstream>
 #include <set>
-#include <sstream>
 
 namespace fs = std::filesystem;
 
@@ -191,20 +188,11 @@ Manifest load_manifest(const std::string& path, const std::string& root_override
     Reader r{path, {}};
     Manifest m;
     m.path = path;
-    std::string text;
-    {
-        std::ifstream in(path, std::ios::binary);
-        const bool is_directory = fs::is_directory(path);
-        if (!in || is_directory)
-            throw io::ConfigErrors(
-                {{{path, 0, 0},
-                  "",
-                  std::string("cannot read the manifest (") +
-                      (is_directory ? "it is a directory" : std::strerror(errno)) + ")"}});
-        std::ostringstream ss;
-        ss << in.rdbuf();
-        text = ss.str();
-    }
+    std::string why;
+    const auto read = io::read_file_bytes(path, &why);
+    if (!read)
+        throw io::ConfigErrors({{{path, 0, 0}, "", "cannot read the manifest (" + why + ")"}});
+    const std::string& text = *read;
     m.sha256 = io::sha256_hex(text);
     YAML::Node root;
     try {
@@ -369,13 +357,7 @@ Manifest load_manifest(const std::string& path, const std::string& root_override
     }
 
     // Resolve every case against the base; override errors point into the manifest.
-    std::string base_text_bytes;
-    {
-        std::ifstream in(m.base_path, std::ios::binary);
-        std::ostringstream ss;
-        ss << in.rdbuf();
-        base_text_bytes = ss.str();
-    }
+    const std::string base_text_bytes = io::read_file_bytes(m.base_path).value_or("");
     std::set<std::string> reported;
     std::map<std::string, std::string> name_of_id;
     for (auto& s : specs) {

@@ -1,6 +1,7 @@
 #include "runtime/checkpoint_store.hpp"
 
 #include "io/atomic_file.hpp"
+#include "io/file_bytes.hpp"
 #include "io/sha256.hpp"
 
 #include <algorithm>
@@ -9,7 +10,6 @@
 #include <cstring>
 #include <filesystem>
 #include <fstream>
-#include <sstream>
 
 namespace fs = std::filesystem;
 
@@ -17,11 +17,10 @@ namespace mixsph::runtime {
 
 namespace {
 std::string file_bytes(const std::string& path) {
-    std::ifstream in(path, std::ios::binary);
-    if (!in) throw std::runtime_error("cannot read " + path);
-    std::ostringstream ss;
-    ss << in.rdbuf();
-    return ss.str();
+    std::string why;
+    auto bytes = io::read_file_bytes(path, &why);
+    if (!bytes) throw std::runtime_error("cannot read " + path + " (" + why + ")");
+    return std::move(*bytes);
 }
 
 bool is_checkpoint_name(const std::string& name) {
