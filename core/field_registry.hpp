@@ -40,16 +40,20 @@ struct FieldRegistry {
     }
 };
 
-/// Every column of a registry, gathered once: for the loops that walk all of a phase's
-/// arrays every step (the sort's permutation), since building a registry is heap work.
-/// The pointers stay valid as long as the particle arrays' owner does.
+/// Every column of a registry, gathered once: for the loops that walk a phase's arrays
+/// every step (the sort's permutation, the health check), since building a registry is
+/// heap work. The pointers stay valid as long as the particle arrays' owner does.
 struct RegistryColumns {
     std::vector<RealColumn*> real;
+    std::vector<const RealColumn*> state; ///< the real columns of role State
     std::vector<IndexColumn*> index;
     RegistryColumns() = default;
     explicit RegistryColumns(const FieldRegistry& r) {
-        for (const auto& f : r.real)
+        for (const auto& f : r.real) {
             real.insert(real.end(), f.columns.begin(), f.columns.end());
+            if (f.role == FieldRole::State)
+                state.insert(state.end(), f.columns.begin(), f.columns.end());
+        }
         for (const auto& f : r.index)
             index.push_back(f.column);
     }

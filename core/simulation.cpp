@@ -11,6 +11,7 @@
 #include <limits>
 #include <omp.h>
 #include <string>
+#include <utility>
 
 namespace mixsph {
 
@@ -100,13 +101,6 @@ Simulation::Simulation(const SimulationParams& params, SimulationState state, co
     }
     water_drag_.resize(state_.water.n);
     soil_drag_.resize(state_.soil.n);
-    for (const auto& ph : state_.phases()) {
-        if (ph.name == "walls") continue; // fixed geometry
-        for (const auto& f : ph.registry.real)
-            if (f.role == FieldRole::State)
-                for (const RealColumn* c : f.columns)
-                    health_columns_.push_back({c, ph.live_count});
-    }
     const CouplingParams& cp = params.coupling;
     conductivity_.kozeny_carman = cp.conductivity_model == ConductivityModel::KozenyCarman;
     conductivity_.k = cp.conductivity;
@@ -220,15 +214,20 @@ StepHealth Simulation::health() const {
     // same on any thread count); only when something is bad, the first bad particle and
     // field are looked for.
     StepHealth h;
+    // the moving phases (the walls are fixed geometry)
+    const std::pair<const RegistryColumns*, long> moving[] = {
+        {&water_columns_, static_cast<long>(state_.water.n)},
+        {&soil_columns_, static_cast<long>(state_.soil.n)},
+        {&platen_columns_, static_cast<long>(state_.platen.n)}};
     std::size_t bad = 0;
 #pragma omp parallel reduction(+ : bad)
-    for (const CheckedColumn& c : health_columns_) {
-        const double* x = c.column->data();
-        const long n = static_cast<long>(*c.count);
+    for (const auto& [columns, n] : moving)
+        for (const RealColumn* c : columns->state) {
+            const double* x = c->data();
 #pragma omp for schedule(static) nowait
-        for (long i = 0; i < n; ++i)
-            bad += std::fabs(x[i]) <= std::numeric_limits<double>::max() ? 0 : 1;
-    }
+            for (long i = 0; i < n; ++i)
+                bad += std::fabs(x[i]) <= std::numeric_limits<double>::max() ? 0 : 1;
+        }
     if (bad == 0) return h;
     for (const auto& ph : const_cast<SimulationState&>(state_).phases()) {
         if (ph.name == "walls") continue;

@@ -33,7 +33,7 @@ struct StepHealth {
 class Simulation {
   public:
     Simulation(const SimulationParams& params, SimulationState state, const CellGrid& grid);
-    // it keeps pointers into its own state (health_columns_, water_columns_ ...)
+    // it keeps pointers into its own state (water_columns_ ...)
     Simulation(const Simulation&) = delete;
     Simulation& operator=(const Simulation&) = delete;
 
@@ -130,13 +130,6 @@ class Simulation {
     enum class DragPlacement { BeforeKick, AfterKick, OnPrediction };
     void drag_step(double tau, DragPlacement placement);
     StepHealth health() const;
-    /// The state columns health() scans every step, with their phase's count: taken from
-    /// the registries once, since building those is heap work (20 us a step measured).
-    struct CheckedColumn {
-        const RealColumn* column;
-        const std::size_t* count;
-    };
-    std::vector<CheckedColumn> health_columns_;
 
     SimulationParams params_;
     SimulationState state_;
@@ -148,7 +141,8 @@ class Simulation {
     double reference_surface_ = 0;
 
     CellTable water_cells_, soil_cells_, wall_cells_, platen_cells_;
-    /// Each moving phase's arrays, which the sort permutes together.
+    /// Each moving phase's arrays, which the sort permutes together and health() scans
+    /// (gathered once: building the registries every step was 20 us of heap work).
     RegistryColumns water_columns_, soil_columns_, platen_columns_;
     /// Per cell: no wall particle within the row ranges of a point in it (the walls
     /// never move), so support_inside_tank need not search.

@@ -23,8 +23,6 @@ struct PhaseView {
     std::size_t count;
     /// Absent from checkpoints written before the phase existed: read as empty.
     bool optional = false;
-    /// The phase's own count, for code that keeps the registry's columns across steps.
-    const std::size_t* live_count = nullptr;
 };
 
 struct SimulationState {
@@ -36,10 +34,10 @@ struct SimulationState {
 
     /// Every phase, in a fixed order. The one list checkpoint code walks.
     std::vector<PhaseView> phases() {
-        return {{"water", water.registry(), water.n, false, &water.n},
-                {"soil", soil.registry(), soil.n, false, &soil.n},
-                {"walls", walls.registry(), walls.n, false, &walls.n},
-                {"platen", platen.registry(), platen.n, true, &platen.n}};
+        return {{"water", water.registry(), water.n},
+                {"soil", soil.registry(), soil.n},
+                {"walls", walls.registry(), walls.n},
+                {"platen", platen.registry(), platen.n, true}};
     }
     void resize_phase(const std::string& name, std::size_t n) {
         if (name == "water") water.resize(n);
