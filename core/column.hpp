@@ -24,11 +24,12 @@ template <class T, std::size_t Alignment = 64> struct AlignedAllocator {
     bool operator!=(const AlignedAllocator&) const noexcept { return false; }
 };
 
-using RealColumn = std::vector<double, AlignedAllocator<double>>;
+template <class T> using ColumnOf = std::vector<T, AlignedAllocator<T>>;
+using RealColumn = ColumnOf<double>;
 /// Single-precision mirrors of state, for the passes whose accuracy allows it
 /// (docs/performance.md lists which).
-using FloatColumn = std::vector<float, AlignedAllocator<float>>;
-using IndexColumn = std::vector<std::int64_t, AlignedAllocator<std::int64_t>>;
+using FloatColumn = ColumnOf<float>;
+using IndexColumn = ColumnOf<std::int64_t>;
 
 /// Lanes per block in the neighbour loops; also the padding every gathered array
 /// carries past its last particle, so a block may read past the end safely.

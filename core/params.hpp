@@ -35,8 +35,8 @@ enum class ViscousStressTime { Lagged, Current };
 ///   renormalised gradients of that departure (a pass of its own): a field that is
 ///   quadratic across the pair is not diffused, a particle-scale ripple is.
 enum class DeltaCorrection { Hydrostatic, Gradient };
-/// Arithmetic of a phase's own pair passes: water-water, soil-soil (docs/performance.md,
-/// "Precision").
+/// Arithmetic of a family of pair passes: water-water, soil-soil, soil-water
+/// (docs/performance.md, "Precision").
 enum class PairPrecision { Single, Double };
 /// How a surcharge reaches the soil: as body forces on its top rows, or through a rigid
 /// loading platen resting on it (docs/coupling.md, "Terzaghi consolidation").
@@ -136,6 +136,8 @@ struct CouplingParams {
     ConductivityModel conductivity_model = ConductivityModel::Constant;
     double conductivity = 0.005;    ///< hydraulic conductivity k, m/s (constant model)
     double grain_diameter = 225e-6; ///< d of Kozeny-Carman (P-24), m
+    /// storage of the soil-water pair arrays; their sums and the impulses stay double
+    PairPrecision pair_precision = PairPrecision::Single;
 };
 
 struct WallParams {

@@ -27,9 +27,13 @@ void DragScratch::resize(std::size_t n) {
         fit(*c, n, 0.0);
 }
 
-void PairScratch::resize(std::size_t pairs) {
-    for (auto* c : {&relax, &lead, &jx, &jy, &term})
-        c->resize(pairs);
+void PairScratch::resize(std::size_t pairs, PairPrecision precision) {
+    const auto sized = [pairs](auto& f) {
+        for (auto* c : {&f.relax, &f.lead, &f.term})
+            c->resize(pairs);
+    };
+    precision == PairPrecision::Single ? sized(single_) : sized(double_);
+    jx.resize(pairs), jy.resize(pairs);
 }
 
 void WallScratch::resize(std::size_t n) {

@@ -2,8 +2,10 @@
 // Per-step derived arrays. Recomputed from the state after every sort, never saved:
 // a restart re-derives them in the same fixed order (RUNTIME_NOTES.md).
 #include "core/column.hpp"
+#include "core/params.hpp"
 
 #include <cstddef>
+#include <type_traits>
 #include <vector>
 
 namespace mixsph {
@@ -40,12 +42,25 @@ struct DragScratch {
     void resize(std::size_t n);
 };
 
-/// Per soil-water pair (core/soil_water_pairs.hpp): the drag's f(lambda) K and forcing
-/// lead c (FORMULATION.md §5, docs/coupling.md), the impulse of the current drag
-/// half-step, and the pair's term of the volume-fraction rate (P-20).
+/// Per soil-water pair, in the storage precision of the pair list's geometry: the drag's
+/// f(lambda) K and forcing lead c (FORMULATION.md §5, docs/coupling.md) and the pair's
+/// term of the volume-fraction rate (P-20).
+template <class Real> struct PairFactors { ColumnOf<Real> relax, lead, term; };
+
+/// Per soil-water pair (core/soil_water_pairs.hpp): its factors, and the impulse of the
+/// current drag half-step, always double (both particles receive it: the exchange stays
+/// equal and opposite to the last bit).
 struct PairScratch {
-    RealColumn relax, lead, jx, jy, term;
-    void resize(std::size_t pairs);
+    PairFactors<double> double_;
+    PairFactors<float> single_;
+    RealColumn jx, jy;
+    template <class Real> PairFactors<Real>& factors() {
+        if constexpr (std::is_same_v<Real, float>)
+            return single_;
+        else
+            return double_;
+    }
+    void resize(std::size_t pairs, PairPrecision precision);
 };
 
 struct WallScratch {

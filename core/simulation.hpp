@@ -116,19 +116,25 @@ class Simulation {
     void platen_sources();
     void platen_acceleration();
     // coupling passes (simulation_coupling.cpp)
+    /// The soil-water pair arrays are stored in float (coupling.pair_precision).
+    bool coupling_pairs_single() const;
     void volume_fraction_rate();
+    template <class Real> void volume_fraction_rate_with();
     void reinitialise_volume_fraction();
     /// 1 - the part of the kernel support at (x, y) the walls take (docs/coupling.md).
     double support_inside_tank(double x, double y) const;
     void initial_mixture();
     void pore_pressure_gradient();
+    template <class Real> void pore_pressure_gradient_with();
     /// Lists the soil-water pairs and the walls' share of their supports (after a drift).
     void soil_water_pair_list();
     void drag_stiffness(double tau);
+    template <class Real> void drag_stiffness_with(double tau);
     /// Where the half-step of drag sits against the kick by the other forces; on the
     /// prediction it acts on the predicted velocities the rates are evaluated with.
     enum class DragPlacement { BeforeKick, AfterKick, OnPrediction };
     void drag_step(double tau, DragPlacement placement);
+    template <class Real> void drag_step_with(double tau, DragPlacement placement);
     StepHealth health() const;
 
     SimulationParams params_;

@@ -21,12 +21,21 @@ constexpr int kChunk = 256;
 
 } // namespace
 
+bool Simulation::coupling_pairs_single() const {
+    return params_.coupling.pair_precision == PairPrecision::Single;
+}
+
 void Simulation::volume_fraction_rate() {
+    if (!soil_water_pairs_current_) soil_water_pair_list();
+    coupling_pairs_single() ? volume_fraction_rate_with<float>()
+                            : volume_fraction_rate_with<double>();
+}
+
+template <class Real> void Simulation::volume_fraction_rate_with() {
     // P-20 over the soil-water pairs: each pair's m_i F ((v_a - v_i) . r_ai) once, in a
     // soil-major loop that reads the pairs' geometry in one stream, then each water
     // particle's sum in water-major order. Water with no soil in its support keeps the
     // 0 the rates pass gave it.
-    if (!soil_water_pairs_current_) soil_water_pair_list();
     auto& wp = state_.water;
     const auto& s = state_.soil;
     const SoilWaterPairs& sw = soil_water_pairs_;
@@ -34,9 +43,10 @@ void Simulation::volume_fraction_rate() {
     const int *soil_begin = sw.soil_begin.data(), *pair_water = sw.water.data();
     const int *water_begin = sw.water_begin.data(), *by_water = sw.by_water.data();
     const int* contact = sw.contact.data();
-    const double *F = sw.F.data(), *rx = sw.rx.data(), *ry = sw.ry.data();
+    const SoilWaterGeometry<Real>& g = sw.geometry<Real>();
+    const Real *F = g.F.data(), *rx = g.rx.data(), *ry = g.ry.data();
     const double *wvx = wsc_.vx.data(), *wvy = wsc_.vy.data();
-    double* term = pair_scratch_.term.data();
+    Real* term = pair_scratch_.factors<Real>().term.data();
     const long ns = static_cast<long>(s.n), nc = static_cast<long>(sw.contact.size());
 #pragma omp parallel
     {
@@ -45,7 +55,8 @@ void Simulation::volume_fraction_rate() {
             for (int p = soil_begin[i]; p < soil_begin[i + 1]; ++p) {
                 const long a = pair_water[p];
                 // r_ai = -r_ia: (v_a - v_i) . r_ai = (v_i - v_a) . r_ia exactly
-                term[p] = mi * F[p] * ((vxi - wvx[a]) * rx[p] + (vyi - wvy[a]) * ry[p]);
+                term[p] = static_cast<Real>(mi * F[p] *
+                                            ((vxi - wvx[a]) * rx[p] + (vyi - wvy[a]) * ry[p]));
             }
         }
 #pragma omp barrier
@@ -125,16 +136,22 @@ void Simulation::initial_mixture() {
 }
 
 void Simulation::pore_pressure_gradient() {
+    if (!soil_water_pairs_current_) soil_water_pair_list();
+    coupling_pairs_single() ? pore_pressure_gradient_with<float>()
+                            : pore_pressure_gradient_with<double>();
+}
+
+template <class Real> void Simulation::pore_pressure_gradient_with() {
     // grad p at a soil particle in the difference form sum V_b (p_b - p*) grad W, p* the
     // Shepard pore pressure, over water (the pair list) and walls (whose Adami pressure
     // completes the support at the floor, so a hydrostatic field has its exact gradient
     // there too).
-    if (!soil_water_pairs_current_) soil_water_pair_list();
     const auto& s = state_.soil;
     const auto& w = state_.walls;
     const SoilWaterPairs& sw = soil_water_pairs_;
     const int *soil_begin = sw.soil_begin.data(), *pair_water = sw.water.data();
-    const double *W = sw.W.data(), *F = sw.F.data(), *rx = sw.rx.data(), *ry = sw.ry.data();
+    const SoilWaterGeometry<Real>& g = sw.geometry<Real>();
+    const Real *W = g.W.data(), *F = g.F.data(), *rx = g.rx.data(), *ry = g.ry.data();
     const double *vol = wsc_.vol.data(), *p = wsc_.p.data();
     const long n = static_cast<long>(s.n);
 #pragma omp parallel
@@ -172,7 +189,8 @@ void Simulation::soil_water_pair_list() {
     auto& s = state_.soil;
     soil_water_pairs_.build(kernel_, grid_, s.x.data(), s.y.data(), soil_cells_.keys.data(),
                             static_cast<long>(s.n), wp.x.data(), wp.y.data(),
-                            static_cast<long>(wp.n), water_cells_, pair_split_);
+                            static_cast<long>(wp.n), water_cells_, pair_split_,
+                            params_.coupling.pair_precision);
     // Near a wall the kernel sums of the other phase miss the part of the support the
     // wall takes, s = 1 - sum_w V0 W (as for phi, P-19), and the drag would lose that
     // share: water would slip past a layer along the walls. Each weight is divided by
@@ -193,16 +211,20 @@ void Simulation::soil_water_pair_list() {
             water_drag_.share[a] = wall_share(wp.x[a], wp.y[a]);
         }
     }
-    pair_scratch_.resize(soil_water_pairs_.size());
+    pair_scratch_.resize(soil_water_pairs_.size(), params_.coupling.pair_precision);
     soil_water_pairs_current_ = true;
 }
 
 void Simulation::drag_stiffness(double tau) {
+    if (!soil_water_pairs_current_) soil_water_pair_list();
+    coupling_pairs_single() ? drag_stiffness_with<float>(tau) : drag_stiffness_with<double>(tau);
+}
+
+template <class Real> void Simulation::drag_stiffness_with(double tau) {
     // Lambda_a = w_a sum_i w_i W_ai / m_a and its mirror for the soil, with w = C V for
     // water and V for soil (each times its wall share), so that K_ai = w_a w_i W_ai;
     // then each pair's relaxation factor and forcing lead, which depend on
     // lambda_ai = Lambda_a + Lambda_i.
-    if (!soil_water_pairs_current_) soil_water_pair_list();
     auto& wp = state_.water;
     auto& s = state_.soil;
     const SoilWaterPairs& sw = soil_water_pairs_;
@@ -214,11 +236,12 @@ void Simulation::drag_stiffness(double tau) {
     const int *contact = sw.contact.data(), *pair_water = sw.water.data();
     const int *pair_soil = sw.soil.data(), *soil_begin = sw.soil_begin.data();
     const int *water_begin = sw.water_begin.data(), *by_water = sw.by_water.data();
-    const double* W = sw.W.data();
+    const Real* W = sw.geometry<Real>().W.data();
     const double *w_weight = dw.weight.data(), *w_lambda = dw.lambda.data();
     const double *w_decay = dw.decay.data(), *s_weight = ds.weight.data();
     const double *s_lambda = ds.lambda.data(), *s_decay = ds.decay.data();
-    double *relax = pair_scratch_.relax.data(), *lead = pair_scratch_.lead.data();
+    PairFactors<Real>& factors = pair_scratch_.factors<Real>();
+    Real *relax = factors.relax.data(), *lead = factors.lead.data();
 #pragma omp parallel
     {
         // only the water in contact is set: the pairs and the contact list, the only
@@ -255,20 +278,27 @@ void Simulation::drag_stiffness(double tau) {
             const long a = pair_water[p], i = pair_soil[p];
             const double K = (w_weight[a] * s_weight[i]) * W[p];
             const double lam = w_lambda[a] + s_lambda[i];
-            relax[p] = K * drag_relaxation(lam, tau, w_decay[a], s_decay[i]);
-            lead[p] = drag_forcing_lead(lam, tau, w_decay[a], s_decay[i]);
+            relax[p] = static_cast<Real>(K * drag_relaxation(lam, tau, w_decay[a], s_decay[i]));
+            lead[p] = static_cast<Real>(drag_forcing_lead(lam, tau, w_decay[a], s_decay[i]));
         }
     }
 }
 
 void Simulation::drag_step(double tau, DragPlacement placement) {
+    if (!drag_stiffness_current_) drag_stiffness(tau);
+    coupling_pairs_single() ? drag_step_with<float>(tau, placement)
+                            : drag_step_with<double>(tau, placement);
+    pair_split_.rebalance();
+    contact_split_.rebalance();
+}
+
+template <class Real> void Simulation::drag_step_with(double tau, DragPlacement placement) {
     // Implicit Darcy drag over tau (docs/coupling.md): every pair's relative velocity is
     // relaxed with the exact exponential of its stiffness lambda_ai = Lambda_a + Lambda_i,
     // Lambda = sum K / m the particle's own. A two-body pair then relaxes exactly as the
     // analytic solution, a uniform mixture relaxes its mean relative velocity exactly, and
     // no k, however small, makes the step overshoot. Jacobi: all changes from the old
     // velocities.
-    if (!drag_stiffness_current_) drag_stiffness(tau);
     auto& wp = state_.water;
     auto& s = state_.soil;
     const bool predicted = placement == DragPlacement::OnPrediction;
@@ -285,7 +315,8 @@ void Simulation::drag_step(double tau, DragPlacement placement) {
     const int *contact = sw.contact.data(), *pair_water = sw.water.data();
     const int *soil_begin = sw.soil_begin.data(), *water_begin = sw.water_begin.data();
     const int* by_water = sw.by_water.data();
-    const double *relax = pair_scratch_.relax.data(), *lead = pair_scratch_.lead.data();
+    const PairFactors<Real>& factors = pair_scratch_.factors<Real>();
+    const Real *relax = factors.relax.data(), *lead = factors.lead.data();
     double *jx = pair_scratch_.jx.data(), *jy = pair_scratch_.jy.data();
     const long ns = static_cast<long>(s.n), nc = static_cast<long>(sw.contact.size());
 #pragma omp parallel
@@ -326,8 +357,6 @@ void Simulation::drag_step(double tau, DragPlacement placement) {
             wvy[a] -= sy / wp.mass[a];
         }
     }
-    pair_split_.rebalance();
-    contact_split_.rebalance();
 }
 
 } // namespace mixsph

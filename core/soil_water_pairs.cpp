@@ -13,6 +13,28 @@ void copy_into(const std::vector<T>& from, std::size_t n, U& to, std::size_t at)
     std::copy(from.begin(), from.begin() + static_cast<long>(n),
               to.begin() + static_cast<long>(at));
 }
+
+template <class Real> void resize_geometry(SoilWaterGeometry<Real>& g, std::size_t n) {
+    for (auto* v : {&g.W, &g.F, &g.rx, &g.ry})
+        v->resize(n);
+}
+
+/// The kernel values of n pairs from their double separations, stored from slot `at`
+/// in Real: one vectorised loop.
+template <class Real>
+void store_geometry(const WendlandQuintic2D& kernel, const double* rx, const double* ry,
+                    std::size_t n, SoilWaterGeometry<Real>& g, std::size_t at) {
+    Real *pW = g.W.data() + at, *pF = g.F.data() + at;
+    Real *px = g.rx.data() + at, *py = g.ry.data() + at;
+#pragma omp simd
+    for (std::size_t k = 0; k < n; ++k) {
+        const PairGeometry e = pair_geometry(kernel, rx[k], ry[k], 0.0, 0.0, true);
+        pW[k] = static_cast<Real>(e.W);
+        pF[k] = static_cast<Real>(e.F);
+        px[k] = static_cast<Real>(rx[k]);
+        py[k] = static_cast<Real>(ry[k]);
+    }
+}
 } // namespace
 
 /// Appends the water of one row range inside the support (r^2 < (2h)^2), without a
@@ -41,7 +63,9 @@ void SoilWaterPairs::Piece::scan(double support2, double xi, double yi, const do
 void SoilWaterPairs::build(const WendlandQuintic2D& kernel, const CellGrid& grid,
                            const double* soil_x, const double* soil_y, const int* soil_cell,
                            long num_soil, const double* water_x, const double* water_y,
-                           long num_water, const CellTable& water_cells, const ThreadSplit& split) {
+                           long num_water, const CellTable& water_cells, const ThreadSplit& split,
+                           PairPrecision precision) {
+    const bool single = precision == PairPrecision::Single;
     pieces_.resize(static_cast<std::size_t>(omp_get_max_threads()));
     soil_begin.assign(static_cast<std::size_t>(num_soil) + 1, 0);
 #pragma omp parallel
@@ -79,26 +103,19 @@ void SoilWaterPairs::build(const WendlandQuintic2D& kernel, const CellGrid& grid
             soil_begin[static_cast<std::size_t>(num_soil)] = static_cast<int>(offset);
             const auto np = static_cast<std::size_t>(offset);
             water.resize(np), soil.resize(np);
-            for (auto* v : {&W, &F, &rx, &ry})
-                v->resize(np);
+            single ? resize_geometry(single_, np) : resize_geometry(double_, np);
         }
         const auto at = static_cast<std::size_t>(soil_begin[static_cast<std::size_t>(mine.first)]);
         copy_into(f.water, f.used, water, at);
-        copy_into(f.rx, f.used, rx, at), copy_into(f.ry, f.used, ry, at);
         for (long i = mine.first; i < mine.last; ++i)
             std::fill(soil.begin() + soil_begin[static_cast<std::size_t>(i)],
                       soil.begin() + soil_begin[static_cast<std::size_t>(i) + 1],
                       static_cast<int>(i));
         // the kernel values of the pairs just copied (each thread its own piece)
-        const auto to = static_cast<long>(at + f.used);
-        const double *px = rx.data(), *py = ry.data();
-        double *pW = W.data(), *pF = F.data();
-#pragma omp simd
-        for (long p = static_cast<long>(at); p < to; ++p) {
-            const PairGeometry g = pair_geometry(kernel, px[p], py[p], 0.0, 0.0, true);
-            pW[p] = g.W;
-            pF[p] = g.F;
-        }
+        if (single)
+            store_geometry(kernel, f.rx.data(), f.ry.data(), f.used, single_, at);
+        else
+            store_geometry(kernel, f.rx.data(), f.ry.data(), f.used, double_, at);
     }
     build_water_major(num_water, split);
 }

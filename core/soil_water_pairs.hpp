@@ -15,34 +15,50 @@
 #include "core/cell_grid.hpp"
 #include "core/column.hpp"
 #include "core/kernel.hpp"
+#include "core/params.hpp"
 #include "core/thread_split.hpp"
 
+#include <type_traits>
 #include <vector>
 
 namespace mixsph {
+
+/// The pairs' kernel geometry in the precision coupling.pair_precision stores it in:
+/// computed in double from the double separation, then rounded once.
+template <class Real> struct SoilWaterGeometry {
+    ColumnOf<Real> W;      ///< per pair: W_ia (> 0)
+    ColumnOf<Real> F;      ///< per pair: (dW/dr) / r
+    ColumnOf<Real> rx, ry; ///< per pair: x_i - x_a (soil minus water, across an edge when
+                           ///< periodic)
+};
 
 struct SoilWaterPairs {
     std::vector<int> soil_begin;  ///< soil i's pairs: [soil_begin[i], soil_begin[i + 1])
     std::vector<int> water;       ///< per pair: its water particle
     std::vector<int> soil;        ///< per pair: its soil particle
-    RealColumn W;                 ///< per pair: W_ia (> 0)
-    RealColumn F;                 ///< per pair: (dW/dr) / r
-    RealColumn rx, ry;            ///< per pair: x_i - x_a (soil minus water, across an edge
-                                  ///< when periodic)
     std::vector<int> water_begin; ///< water a's pairs: by_water[water_begin[a] .. [a + 1])
     std::vector<int> by_water;    ///< pair indices, water-major
     std::vector<int> contact;     ///< water particles with at least one pair, ascending
 
     std::size_t size() const { return water.size(); }
 
+    /// The geometry in the precision the list was built in (the other one stays empty).
+    template <class Real> const SoilWaterGeometry<Real>& geometry() const {
+        if constexpr (std::is_same_v<Real, float>)
+            return single_;
+        else
+            return double_;
+    }
+
     /// Lists every (soil i, water a) with |x_i - x_a|^2 < (2h)^2. `split` gives each
     /// thread its range of the soil to scan and of the pairs to sort; the list is the
     /// same for any split (the pieces join in thread order). `soil_cell` is each soil
-    /// particle's cell (the soil's CellTable::keys for the positions given).
+    /// particle's cell (the soil's CellTable::keys for the positions given); `precision`
+    /// the geometry's storage.
     void build(const WendlandQuintic2D& kernel, const CellGrid& grid, const double* soil_x,
                const double* soil_y, const int* soil_cell, long num_soil, const double* water_x,
                const double* water_y, long num_water, const CellTable& water_cells,
-               const ThreadSplit& split = {});
+               const ThreadSplit& split = {}, PairPrecision precision = PairPrecision::Double);
 
   private:
     /// One thread's pairs, for a contiguous range of soil particles. The arrays only
@@ -55,6 +71,8 @@ struct SoilWaterPairs {
         void scan(double support2, double xi, double yi, const double* wx, const double* wy,
                   int begin, int end, int& n);
     };
+    SoilWaterGeometry<double> double_;
+    SoilWaterGeometry<float> single_;
     std::vector<Piece> pieces_;          ///< one per thread
     std::vector<std::vector<int>> fill_; ///< per thread: next water-major slot per water
     void build_water_major(long num_water, const ThreadSplit& split);

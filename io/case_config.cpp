@@ -71,6 +71,8 @@ CaseConfig to_case_config(const Config& c) {
                                 : ConductivityModel::Constant;
     cp.conductivity = c.real("coupling.conductivity");
     cp.grain_diameter = c.real("coupling.grain_diameter");
+    cp.pair_precision = c.text("coupling.pair_precision") == "double" ? PairPrecision::Double
+                                                                      : PairPrecision::Single;
     sp.floor = c.text("soil.floor") == "rough" ? WallSlip::NoSlip : WallSlip::FreeSlip;
     sp.side_walls = c.text("soil.side_walls") == "no_slip" ? WallSlip::NoSlip : WallSlip::FreeSlip;
     sp.pair_precision =
@@ -267,9 +269,10 @@ ConfigDrift config_drift(const Config& stored, const Config& now) {
     for (const auto& k : config_schema()) {
         const auto a = stored.values.find(k.key), b = now.values.find(k.key);
         std::string was = a == stored.values.end() ? "(absent)" : a->second.text, note;
-        // a key the stored config predates: the run had the old behaviour (a soil key's
-        // only where there was soil)
-        const bool applies = stored_has_soil || k.key.rfind("soil.", 0) != 0;
+        // a key the stored config predates: the run had the old behaviour (a soil or
+        // coupling key's only where there was soil)
+        const bool soil_only = k.key.rfind("soil.", 0) == 0 || k.key.rfind("coupling.", 0) == 0;
+        const bool applies = stored_has_soil || !soil_only;
         if (a != stored.values.end() && a->second.is_default && !k.legacy_value.empty() &&
             applies) {
             was = k.legacy_value;

@@ -131,9 +131,9 @@ std::vector<KeySpec> build_schema() {
                        "Arithmetic of the water-water pair passes (rates and viscous stress): "
                        "single (float on mirrors of the double state, which stays double; about "
                        "20% faster; each pair term to about 1e-5 of itself, as if the particles "
-                       "sat 1e-5 dx from where they are) or double. Walls and coupling "
-                       "are always double; soil.pair_precision is the soil's (docs/performance.md, "
-                       "\"Precision\")."));
+                       "sat 1e-5 dx from where they are) or double. Walls are always double; "
+                       "soil.pair_precision and coupling.pair_precision are the soil's and the "
+                       "coupling's (docs/performance.md, \"Precision\")."));
     s.push_back(positive("soil.density", "2700", "kg/m^3",
                          "True (intrinsic) density of the grains, rho~_s."));
     s.push_back(positive("soil.youngs_modulus", "150.0e6", "Pa", "Young's modulus E."));
@@ -261,6 +261,17 @@ std::vector<KeySpec> build_schema() {
                          "Hydraulic conductivity k of the Darcy drag C = phi_f^2 rho~_f g / k."));
     s.push_back(
         positive("coupling.grain_diameter", "225e-6", "m", "Grain diameter d of Kozeny-Carman."));
+    {
+        KeySpec k = choice(
+            "coupling.pair_precision", "single", {"single", "double"},
+            "Storage of the soil-water pair arrays (each pair's kernel value, gradient factor, "
+            "separation, drag factors and P-20 term): single (float, half the memory traffic "
+            "of the coupling, which grows with the case; the sums, the drag impulses and the "
+            "state stay double) or double (docs/performance.md, \"Precision\"). Runs made "
+            "before this key existed used double.");
+        k.legacy_value = "double";
+        s.push_back(k);
+    }
     s.push_back(non_negative("walls.repulsion_strength", "0.01", "m^2/s^2",
                              "D of the repulsive wall force D[(r0/r)^12 - (r0/r)^4] r/r^2."));
     s.push_back(non_negative("walls.repulsion_radius", "0", "m",

@@ -108,6 +108,7 @@ int bench_command(const BenchOptions& opt) {
     };
     const char* precision = name(cc.sim.water.pair_precision);
     const char* soil_precision = name(cc.sim.soil.pair_precision);
+    const char* coupling_precision = name(cc.sim.coupling.pair_precision);
     if (opt.json) {
         nlohmann::ordered_json j;
         j["case"] = cc.run.name;
@@ -117,6 +118,7 @@ int bench_command(const BenchOptions& opt) {
         j["wall_particles"] = nwall;
         j["water_pair_precision"] = precision;
         j["soil_pair_precision"] = soil_precision;
+        j["coupling_pair_precision"] = coupling_precision;
         j["steps"] = opt.steps;
         j["peak_rss_bytes"] = rss;
         j["bytes_per_particle"] = rss / n;
@@ -135,9 +137,10 @@ int bench_command(const BenchOptions& opt) {
     }
     std::printf(
         "case %s: %zu water + %zu soil = %zu particles (+ %zu wall), dx = %.4g m, %ld steps "
-        "after %ld warm-up, water pairs in %s precision, soil pairs in %s\n",
+        "after %ld warm-up, water pairs in %s precision, soil pairs in %s, soil-water pairs "
+        "in %s\n",
         cc.run.name.c_str(), nw, ns, nw + ns, nwall, cc.sim.resolution.dx, opt.steps, opt.warmup,
-        precision, soil_precision);
+        precision, soil_precision, coupling_precision);
     std::printf("%7s %12s %9s %8s |", "threads", "ns/part-step", "steps/s", "speed-up");
     for (int p = 0; p < kParts; ++p)
         std::printf(" %8s", step_part_name(static_cast<StepPart>(p)));

@@ -185,12 +185,14 @@ class Cli(unittest.TestCase):
         for precision in ("single", "double"):
             r = mixsph("bench", loose, "--particles", "3000", "--steps", "4", "--warmup", "1",
                        "--threads", "1", "2", "--json", "--set", "water.pair_precision=" + precision,
-                       "--set", "soil.pair_precision=" + precision)
+                       "--set", "soil.pair_precision=" + precision,
+                       "--set", "coupling.pair_precision=" + precision)
             self.assertEqual(r.returncode, 0, r.stderr[-2000:])
             runs[precision] = json.loads(r.stdout)
         for precision, j in runs.items():
             self.assertEqual(j["water_pair_precision"], precision)
             self.assertEqual(j["soil_pair_precision"], precision)
+            self.assertEqual(j["coupling_pair_precision"], precision)
             n = j["water_particles"] + j["soil_particles"]
             # the lattice rounds tank and column to whole particles: within 20% of the ask
             self.assertLess(abs(n - 3000), 600, n)

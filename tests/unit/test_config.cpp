@@ -265,7 +265,7 @@ TEST(Config, SinglePrecisionIsRefusedWhereAFloatCannotResolveTheTank) {
 // resuming it under the new default is a change of physics and is refused, naming the
 // --set that continues it as it was (docs/restart.md).
 TEST(Config, AResumeComparesAKeyTheStoredConfigPredatesWithItsLegacyValue) {
-    // a soil key's legacy value is the soil's: an older dam break resumes as it is
+    // a soil or coupling key's legacy value is the soil's: an older dam break resumes as it is
     const io::Config dam = io::read_config_text(kValid, "config.yaml", {});
     ASSERT_TRUE(dam.errors.empty());
     EXPECT_TRUE(io::config_drift(dam, dam).refused.empty());
@@ -275,8 +275,8 @@ TEST(Config, AResumeComparesAKeyTheStoredConfigPredatesWithItsLegacyValue) {
     ASSERT_TRUE(stored.errors.empty());
     const io::Config now = io::read_config_text(soil_case, "case.yaml", {});
     const io::ConfigDrift drift = io::config_drift(stored, now);
-    // the two keys with a legacy value, in the schema's order
-    ASSERT_EQ(drift.refused.size(), 2u);
+    // the three keys with a legacy value, in the schema's order
+    ASSERT_EQ(drift.refused.size(), 3u);
     EXPECT_NE(drift.refused[0].find("soil.stress_smoothing: was shepard, now linear"),
               std::string::npos)
         << drift.refused[0];
@@ -285,12 +285,18 @@ TEST(Config, AResumeComparesAKeyTheStoredConfigPredatesWithItsLegacyValue) {
               std::string::npos)
         << drift.refused[1];
     EXPECT_NE(drift.refused[1].find("--set soil.pair_precision=double"), std::string::npos);
-    const io::Config as_was = io::read_config_text(
-        soil_case, "case.yaml", {"soil.stress_smoothing=shepard", "soil.pair_precision=double"});
+    EXPECT_NE(drift.refused[2].find("coupling.pair_precision: was double, now single"),
+              std::string::npos)
+        << drift.refused[2];
+    const io::Config as_was =
+        io::read_config_text(soil_case, "case.yaml",
+                             {"soil.stress_smoothing=shepard", "soil.pair_precision=double",
+                              "coupling.pair_precision=double"});
     EXPECT_TRUE(io::config_drift(stored, as_was).refused.empty());
     // a stored config that names the key is compared as written
     const io::Config named = io::read_config_text(
-        soil_case + "soil: {stress_smoothing: linear, pair_precision: single}\n", "config.yaml",
-        {});
+        soil_case + "soil: {stress_smoothing: linear, pair_precision: single}\n"
+                    "coupling: {pair_precision: single}\n",
+        "config.yaml", {});
     EXPECT_TRUE(io::config_drift(named, now).refused.empty());
 }

@@ -1,7 +1,7 @@
 // The coupling's building blocks (FORMULATION.md §5, docs/coupling.md): the implicit
 // drag against the analytic two-body solution, its stability for a tiny conductivity,
 // the drag's pair list against a brute-force search, Kozeny-Carman, the critical-state
-// dilatancy, and the wall correction of the volume fraction.
+// dilatancy, the wall correction of the volume fraction, and the pair arrays in float.
 #include "../test_support.hpp"
 
 #include "core/coupling_terms.hpp"
@@ -12,9 +12,13 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <map>
+#include <memory>
 #include <omp.h>
 #include <random>
+#include <string>
+#include <tuple>
 
 using namespace mixsph;
 
@@ -22,10 +26,12 @@ namespace {
 /// One water and one soil particle at the same point, free of walls: gravity moves
 /// both alike and the water's pressure is zero (intrinsic density rho0), so only the
 /// drag changes their relative velocity.
-std::unique_ptr<Simulation> two_body(double k, double dt, double w0, double soil_load = 0) {
+std::unique_ptr<Simulation> two_body(double k, double dt, double w0, double soil_load,
+                                     PairPrecision precision) {
     SimulationParams p;
     p.kind = CaseKind::ColumnCollapse;
     p.coupling.conductivity = k;
+    p.coupling.pair_precision = precision;
     p.coupling.phi_reinit_every = 0; // keep phi as built
     p.numerics.dt = dt;
     const double dx = p.resolution.dx;
@@ -63,33 +69,46 @@ double pair_stiffness(const Simulation& sim) {
     const double K = C * (w.mass[0] / w.rho[0]) * (s.mass[0] / s.rho[0]) * sim.kernel().value(0.0);
     return K * (1.0 / w.mass[0] + 1.0 / s.mass[0]);
 }
+
+/// What separates a step of the two bodies from the exact solution after n steps, per
+/// unit of the solution: round-off in double; in single (coupling.pair_precision) each
+/// step's two stored factors are rounded to float, 2^-24 of themselves, and the lead
+/// enters as lead - tau, which for a stiff pair is -1/lambda: its rounding weighs
+/// lambda dt times more. The errors of n steps add at most.
+double two_body_tolerance(PairPrecision precision, double lambda_dt, int n) {
+    return precision == PairPrecision::Double ? 1e-9 : n * std::ldexp(2.0 + lambda_dt, -24);
+}
 } // namespace
 
 TEST(Drag, TwoBodiesRelaxAsTheAnalyticSolution) {
     // k = 5e-3 m/s: lambda dt << 1, the drag is resolved by the step
-    for (double k : {5e-3, 5e-6}) {
-        // a tiny relative speed, so the pair stays at r = 0 (W(r) would change as (r/h)^2)
-        const double dt = 2.5e-6, w0 = 1e-6;
-        auto sim = two_body(k, dt, w0);
-        const double lambda = pair_stiffness(*sim);
-        const auto& w = sim->state().water;
-        const auto& s = sim->state().soil;
-        const double m_a = w.mass[0], m_i = s.mass[0];
-        const double p0 = m_a * w.vx[0] + m_i * s.vx[0];
-        const int steps = 40;
-        for (int n = 1; n <= steps; ++n) {
-            ASSERT_TRUE(sim->step().ok());
-            const double rel = w.vx[0] - s.vx[0];
-            const double exact = w0 * std::exp(-lambda * n * dt);
-            // exact integration of the linear relaxation: only round-off separates them
-            ASSERT_NEAR(rel, exact, 1e-12 * w0 + 1e-9 * exact) << "k " << k << " step " << n;
-            // the exchange is equal and opposite: horizontal momentum is conserved
-            ASSERT_NEAR(m_a * w.vx[0] + m_i * s.vx[0], p0, 1e-14 * std::abs(p0));
+    for (const PairPrecision precision : {PairPrecision::Double, PairPrecision::Single})
+        for (double k : {5e-3, 5e-6}) {
+            // a tiny relative speed, so the pair stays at r = 0 (W(r) would change as (r/h)^2)
+            const double dt = 2.5e-6, w0 = 1e-6;
+            auto sim = two_body(k, dt, w0, 0.0, precision);
+            const double lambda = pair_stiffness(*sim);
+            const auto& w = sim->state().water;
+            const auto& s = sim->state().soil;
+            const double m_a = w.mass[0], m_i = s.mass[0];
+            const double p0 = m_a * w.vx[0] + m_i * s.vx[0];
+            const int steps = 40;
+            for (int n = 1; n <= steps; ++n) {
+                ASSERT_TRUE(sim->step().ok());
+                const double rel = w.vx[0] - s.vx[0];
+                const double exact = w0 * std::exp(-lambda * n * dt);
+                // exact integration of the linear relaxation: only rounding separates them
+                ASSERT_NEAR(rel, exact,
+                            1e-12 * w0 + two_body_tolerance(precision, lambda * dt, n) * exact)
+                    << "k " << k << " step " << n;
+                // the exchange is equal and opposite in either precision (the impulses
+                // stay double): horizontal momentum is conserved
+                ASSERT_NEAR(m_a * w.vx[0] + m_i * s.vx[0], p0, 1e-14 * std::abs(p0));
+            }
+            if (k == 5e-6) {
+                EXPECT_GT(lambda * dt, 0.5); // stiff: an explicit drag would diverge
+            }
         }
-        if (k == 5e-6) {
-            EXPECT_GT(lambda * dt, 0.5); // stiff: an explicit drag would diverge
-        }
-    }
 }
 
 TEST(Drag, ForcedPairSlipsAtItsTerminalVelocity) {
@@ -98,23 +117,25 @@ TEST(Drag, ForcedPairSlipsAtItsTerminalVelocity) {
     // stiffness. A drag split from the kicks without the forcing lead ends each step
     // near 0 for a stiff pair and drifts at A dt / 2 whatever k is (60 times the Darcy
     // slip in the k = 5e-7 m/s consolidation run, docs/coupling.md).
-    for (double k : {5e-3, 5e-6, 5e-8}) {
-        const double dt = 2.5e-6, A = 1.0;
-        auto sim = two_body(k, dt, 0.0, -A);
-        const double lambda = pair_stiffness(*sim);
-        const auto& w = sim->state().water;
-        const auto& s = sim->state().soil;
-        for (int n = 1; n <= 40; ++n) {
-            ASSERT_TRUE(sim->step().ok());
-            const double rel = w.vy[0] - s.vy[0];
-            const double exact = A / lambda * -std::expm1(-lambda * n * dt);
-            // exact for a force constant over the step: only round-off separates them
-            ASSERT_NEAR(rel, exact, 1e-9 * exact) << "k " << k << " step " << n;
+    for (const PairPrecision precision : {PairPrecision::Double, PairPrecision::Single})
+        for (double k : {5e-3, 5e-6, 5e-8}) {
+            const double dt = 2.5e-6, A = 1.0;
+            auto sim = two_body(k, dt, 0.0, -A, precision);
+            const double lambda = pair_stiffness(*sim);
+            const auto& w = sim->state().water;
+            const auto& s = sim->state().soil;
+            for (int n = 1; n <= 40; ++n) {
+                ASSERT_TRUE(sim->step().ok());
+                const double rel = w.vy[0] - s.vy[0];
+                const double exact = A / lambda * -std::expm1(-lambda * n * dt);
+                // exact for a force constant over the step: only rounding separates them
+                ASSERT_NEAR(rel, exact, two_body_tolerance(precision, lambda * dt, n) * exact)
+                    << "k " << k << " step " << n;
+            }
+            if (k == 5e-8) {
+                EXPECT_GT(lambda * dt, 50.0); // far stiffer than the step
+            }
         }
-        if (k == 5e-8) {
-            EXPECT_GT(lambda * dt, 50.0); // far stiffer than the step
-        }
-    }
 }
 
 TEST(Drag, TinyConductivityStaysStableInAMixture) {
@@ -177,7 +198,9 @@ TEST(Drag, PairListHoldsExactlyThePairsInsideTheSupport) {
         ASSERT_EQ(one.water, two.water);
         ASSERT_EQ(one.soil, two.soil);
         ASSERT_EQ(one.by_water, two.by_water);
-        ASSERT_TRUE(std::equal(one.W.begin(), one.W.end(), two.W.begin(), two.W.end()));
+        const SoilWaterGeometry<double>& g = one.geometry<double>();
+        const SoilWaterGeometry<double>& g2 = two.geometry<double>();
+        ASSERT_TRUE(std::equal(g.W.begin(), g.W.end(), g2.W.begin(), g2.W.end()));
         std::map<std::pair<int, int>, double> expected;
         for (long i = 0; i < ns; ++i)
             for (long a = 0; a < nw; ++a) {
@@ -196,14 +219,14 @@ TEST(Drag, PairListHoldsExactlyThePairsInsideTheSupport) {
                 const auto it = expected.find({static_cast<int>(i), one.water[p]});
                 ASSERT_NE(it, expected.end()) << "periodic " << periodic << ", pair " << p;
                 // the loops' W (t^3 t) against value()'s (t^2 t^2): round-off apart
-                EXPECT_NEAR(one.W[p], it->second, 1e-12 * kernel.alpha_d);
+                EXPECT_NEAR(g.W[p], it->second, 1e-12 * kernel.alpha_d);
                 // the separation soil minus water, across the edge when periodic, and F
                 double rx = s.x[i] - w.x[one.water[p]];
                 if (periodic) rx -= length * std::round(rx / length);
                 const double ry = s.y[i] - w.y[one.water[p]];
-                EXPECT_NEAR(one.rx[p], rx, 1e-15);
-                EXPECT_NEAR(one.ry[p], ry, 1e-15);
-                EXPECT_NEAR(one.F[p], kernel.gradient_over_r(std::hypot(rx, ry)),
+                EXPECT_NEAR(g.rx[p], rx, 1e-15);
+                EXPECT_NEAR(g.ry[p], ry, 1e-15);
+                EXPECT_NEAR(g.F[p], kernel.gradient_over_r(std::hypot(rx, ry)),
                             1e-12 * std::abs(kernel.gradient_over_r(0.0)));
             }
         // the water-major view: every pair once, grouped by water, soil ascending
@@ -223,6 +246,22 @@ TEST(Drag, PairListHoldsExactlyThePairsInsideTheSupport) {
         EXPECT_TRUE(std::all_of(seen.begin(), seen.end(), [](int n) { return n == 1; }));
         EXPECT_EQ(one.contact, contact);
         EXPECT_LT(contact.size(), static_cast<std::size_t>(nw) * 2 / 3);
+        // coupling.pair_precision: single lists the same pairs, its geometry the double
+        // one rounded once to float (computed in double, then stored)
+        SoilWaterPairs single;
+        single.build(kernel, grid, s.x.data(), s.y.data(), soil_cells.keys.data(), ns, w.x.data(),
+                     w.y.data(), nw, water_cells, {}, PairPrecision::Single);
+        ASSERT_EQ(single.water, one.water);
+        ASSERT_EQ(single.by_water, one.by_water);
+        const SoilWaterGeometry<float>& f = single.geometry<float>();
+        ASSERT_EQ(f.W.size(), one.size());
+        EXPECT_TRUE(single.geometry<double>().W.empty()); // only the precision in use
+        for (std::size_t p = 0; p < one.size(); ++p) {
+            ASSERT_EQ(f.W[p], static_cast<float>(g.W[p]));
+            ASSERT_EQ(f.F[p], static_cast<float>(g.F[p]));
+            ASSERT_EQ(f.rx[p], static_cast<float>(g.rx[p]));
+            ASSERT_EQ(f.ry[p], static_cast<float>(g.ry[p]));
+        }
     }
 }
 
@@ -334,4 +373,73 @@ TEST(Surcharge, RampRisesSmoothlyFromZeroToTheFullLoad) {
     EXPECT_NEAR(sp.surcharge_factor(t), lead, 1e-3 * lead);
     sp.surcharge_ramp = 0.0; // no ramp: the whole load from the first step
     EXPECT_DOUBLE_EQ(sp.surcharge_factor(0.0), 1.0);
+}
+
+// The soil-water pair arrays in float (coupling.pair_precision: single, the default;
+// docs/performance.md, "Precision") against double, with every other pass in double, on
+// the shipped loose column at dx = 2.5 mm with a random velocity field of 0.05 m/s in
+// both phases, so that the drag, P-20 and the pore-pressure gradient all act; for the
+// paper's k and for a drag 10^4 times stiffer than the step. What float changes is each
+// pair's stored factors, by 2^-24 of themselves; the sums and the impulses stay double.
+// Asserted for every particle: the soil's acceleration (the pore-pressure gradient)
+// within 1e-4 g, three hundred times below the 3% of the weight a layer at rest is
+// allowed; d(phi)/dt within 1e-5 of phi_s0 v / h, the size of its terms; the velocities
+// after a step (the drag) within 1e-6 v: each pair's impulse carries two roundings,
+// 2^-23 of it, and a particle's impulses sum to at most its relative velocity, 2 sqrt(2) v.
+TEST(Coupling, SinglePrecisionPairsAgreeWithDouble) {
+    const double v = 0.05;
+    for (const char* k : {"0.005", "5e-8"}) {
+        const auto run = [&](const char* precision) {
+            auto cc = test::shipped_config(
+                "submerged_loose.yaml",
+                {"resolution.dx=0.0025", std::string("coupling.conductivity=") + k,
+                 "water.pair_precision=double", "soil.pair_precision=double",
+                 std::string("coupling.pair_precision=") + precision});
+            SimulationState s = build_case(cc.sim);
+            unsigned seed = 2024;
+            const auto random = [&] {
+                seed = seed * 1103515245u + 12345u;
+                return static_cast<double>(seed >> 8 & 0xffff) / 65535.0 - 0.5;
+            };
+            for (std::size_t i = 0; i < s.soil.n; ++i)
+                s.soil.vx[i] = 2 * v * random(), s.soil.vy[i] = 2 * v * random();
+            for (std::size_t a = 0; a < s.water.n; ++a)
+                s.water.vx[a] = 2 * v * random(), s.water.vy[a] = 2 * v * random();
+            auto sim = std::make_unique<Simulation>(cc.sim, std::move(s), domain_grid(cc.sim));
+            sim->prepare();
+            SimulationState rates = sim->state(); // the rates at the start
+            EXPECT_TRUE(sim->step().ok());
+            return std::make_tuple(std::move(rates), std::move(sim), cc.sim);
+        };
+        const auto [rd, d, p] = run("double");
+        const auto [rf, f, pf] = run("single");
+        ASSERT_EQ(rd.soil.n, rf.soil.n);
+        ASSERT_GT(rd.soil.n, 400u);
+        const double g = p.numerics.gravity;
+        const double dphi_scale = p.soil.volume_fraction * v / p.h();
+        double worst_a = 0, worst_dphi = 0, largest_dphi = 0, worst_v = 0;
+        for (std::size_t i = 0; i < rd.soil.n; ++i)
+            worst_a = std::max({worst_a, std::abs(rd.soil.ax[i] - rf.soil.ax[i]),
+                                std::abs(rd.soil.ay[i] - rf.soil.ay[i])});
+        for (std::size_t a = 0; a < rd.water.n; ++a) {
+            worst_dphi = std::max(worst_dphi, std::abs(rd.water.dphi[a] - rf.water.dphi[a]));
+            largest_dphi = std::max(largest_dphi, std::abs(rd.water.dphi[a]));
+        }
+        const SimulationState& sd = d->state();
+        const SimulationState& sf = f->state();
+        for (std::size_t i = 0; i < sd.soil.n; ++i)
+            worst_v = std::max({worst_v, std::abs(sd.soil.vx[i] - sf.soil.vx[i]),
+                                std::abs(sd.soil.vy[i] - sf.soil.vy[i])});
+        for (std::size_t a = 0; a < sd.water.n; ++a)
+            worst_v = std::max({worst_v, std::abs(sd.water.vx[a] - sf.water.vx[a]),
+                                std::abs(sd.water.vy[a] - sf.water.vy[a])});
+        std::printf("k %s: largest difference: soil acceleration %.3g g, d(phi)/dt %.3g of "
+                    "phi_s0 v / h (largest rate %.3g of it), velocity after a step %.3g v\n",
+                    k, worst_a / g, worst_dphi / dphi_scale, largest_dphi / dphi_scale,
+                    worst_v / v);
+        EXPECT_GT(largest_dphi, 0.1 * dphi_scale); // the field does move the soil's fraction
+        EXPECT_LT(worst_a, 1e-4 * g);
+        EXPECT_LT(worst_dphi, 1e-5 * dphi_scale);
+        EXPECT_LT(worst_v, 1e-6 * v);
+    }
 }
