@@ -51,9 +51,8 @@ template <class Real> struct PairFactors { ColumnOf<Real> relax, lead, term; };
 /// current drag half-step, always double (both particles receive it: the exchange stays
 /// equal and opposite to the last bit).
 struct PairScratch {
-    PairFactors<double> double_;
-    PairFactors<float> single_;
     RealColumn jx, jy;
+    /// The factors in the precision the scratch was sized for (the other stays empty).
     template <class Real> PairFactors<Real>& factors() {
         if constexpr (std::is_same_v<Real, float>)
             return single_;
@@ -61,6 +60,10 @@ struct PairScratch {
             return double_;
     }
     void resize(std::size_t pairs, PairPrecision precision);
+
+  private:
+    PairFactors<double> double_;
+    PairFactors<float> single_;
 };
 
 struct WallScratch {
