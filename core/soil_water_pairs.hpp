@@ -6,7 +6,9 @@
 // rate and the pore-pressure gradient. Listing each pair with its kernel geometry once
 // replaces a neighbour search and a kernel evaluation per pair in each of them, and each
 // pair's drag impulse is computed once for both of its particles, so the exchange is
-// equal and opposite by construction.
+// equal and opposite by construction. The geometry is stored in float by default
+// (coupling.pair_precision): the passes stream it, and at a few hundred thousand
+// particles it outgrows the caches.
 //
 // Order (FORMULATION.md §8): soil-major, soil particles ascending, each one's water in
 // the neighbour loop's row order; the water-major view lists each water particle's pairs
