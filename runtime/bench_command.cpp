@@ -16,6 +16,7 @@
 #include <cmath>
 #include <cstdio>
 #include <iostream>
+#include <optional>
 
 namespace mixsph::runtime {
 
@@ -27,7 +28,25 @@ struct BenchResult {
     int threads = 1;
     double ns_per_particle_step = 0, steps_per_second = 0;
     double part_ns[kParts] = {};
+    std::vector<double> positions; ///< every particle's x and y after the timed steps
 };
+
+/// N one-thread copies of the case stepped at the same time, one per thread.
+struct SideBySide {
+    int copies = 1;
+    double ns_per_particle_step = 0; ///< a copy's, the slowest copy's wall time
+    double alone_ns = 0;             ///< one copy's with the other threads idle
+    /// the copies' work per second over one copy's alone (copies: perfect)
+    double throughput() const { return copies * alone_ns / ns_per_particle_step; }
+    bool same_positions = true; ///< every copy ended where the one-thread run did
+};
+
+std::vector<double> final_positions(const SimulationState& s) {
+    std::vector<double> p;
+    for (const auto* c : {&s.water.x, &s.water.y, &s.soil.x, &s.soil.y})
+        p.insert(p.end(), c->begin(), c->end());
+    return p;
+}
 
 double peak_rss_bytes() {
     struct rusage u {};
@@ -61,6 +80,57 @@ BenchResult time_case(const io::CaseConfig& cc, int threads, long warmup, long s
     r.steps_per_second = static_cast<double>(steps) / wall;
     for (int p = 0; p < kParts; ++p)
         r.part_ns[p] = sim.timings().seconds[p] * 1e9 / (static_cast<double>(steps) * n);
+    r.positions = final_positions(sim.state());
+    return r;
+}
+
+/// What this machine gives `copies` independent one-thread runs of the case, each on
+/// its own thread: the ceiling of a `copies`-thread speed-up here. Two vCPUs that are
+/// one core's hardware threads, or a host that shares its cores, give far less than
+/// `copies` (docs/performance.md, "Session 20"); a speed-up is the code's only as a
+/// fraction of this.
+SideBySide time_side_by_side(const io::CaseConfig& cc, int copies, long warmup, long steps,
+                             const std::vector<double>& one_thread_positions) {
+    std::vector<double> wall(static_cast<std::size_t>(copies), 0.0);
+    std::vector<char> same(static_cast<std::size_t>(copies), 0);
+    std::vector<std::string> failed(static_cast<std::size_t>(copies));
+    const double n = static_cast<double>(one_thread_positions.size()) / 2.0;
+#pragma omp parallel num_threads(copies)
+    {
+        const auto i = static_cast<std::size_t>(omp_get_thread_num());
+        // this thread's own parallel regions, the copy's passes, then run on it alone
+        omp_set_num_threads(1);
+        std::optional<Simulation> sim;
+        // an exception must not leave the parallel region, and every thread must meet
+        // the barrier: a copy that fails records why and still waits there
+        try {
+            sim.emplace(cc.sim, build_case(cc.sim), domain_grid(cc.sim));
+            sim->prepare();
+            for (long s = 0; s < warmup; ++s)
+                sim->step();
+        } catch (const std::exception& e) {
+            failed[i] = e.what();
+        }
+#pragma omp barrier
+        if (failed[i].empty()) try {
+                const auto t0 = std::chrono::steady_clock::now();
+                for (long s = 0; s < steps; ++s)
+                    if (!sim->step().ok())
+                        throw std::runtime_error("a copy failed while being timed");
+                wall[i] =
+                    std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+                same[i] = final_positions(sim->state()) == one_thread_positions;
+            } catch (const std::exception& e) {
+                failed[i] = e.what();
+            }
+    }
+    for (const std::string& f : failed)
+        if (!f.empty()) throw std::runtime_error(f);
+    SideBySide r;
+    r.copies = copies;
+    r.ns_per_particle_step =
+        *std::max_element(wall.begin(), wall.end()) * 1e9 / (static_cast<double>(steps) * n);
+    r.same_positions = std::all_of(same.begin(), same.end(), [](char c) { return c != 0; });
     return r;
 }
 
@@ -100,7 +170,21 @@ int bench_command(const BenchOptions& opt) {
     }
     for (const int t : opt.threads)
         results.push_back(time_case(cc, t, opt.warmup, opt.steps));
+    // before the copies, which hold one case each
     const double rss = peak_rss_bytes();
+    std::vector<SideBySide> side;
+    if (opt.side_by_side) {
+        const auto one = std::find_if(results.begin(), results.end(),
+                                      [](const BenchResult& r) { return r.threads == 1; });
+        const BenchResult alone =
+            one != results.end() ? *one : time_case(cc, 1, opt.warmup, opt.steps);
+        for (const auto& r : results)
+            if (r.threads > 1) {
+                side.push_back(
+                    time_side_by_side(cc, r.threads, opt.warmup, opt.steps, alone.positions));
+                side.back().alone_ns = alone.ns_per_particle_step;
+            }
+    }
     const double n = static_cast<double>(nw + ns);
     // the figures depend on it (docs/performance.md, "Precision"): say which was measured
     const auto name = [](PairPrecision q) {
@@ -130,6 +214,12 @@ int bench_command(const BenchOptions& opt) {
             e["speed_up"] = results.front().ns_per_particle_step / r.ns_per_particle_step;
             for (int p = 0; p < kParts; ++p)
                 e["parts_ns"][step_part_name(static_cast<StepPart>(p))] = r.part_ns[p];
+            for (const auto& b : side)
+                if (b.copies == r.threads) {
+                    e["side_by_side"]["ns_per_particle_step"] = b.ns_per_particle_step;
+                    e["side_by_side"]["throughput"] = b.throughput();
+                    e["side_by_side"]["same_positions"] = b.same_positions;
+                }
             j["results"].push_back(e);
         }
         std::cout << j.dump(2) << "\n";
@@ -153,6 +243,11 @@ int bench_command(const BenchOptions& opt) {
             std::printf(" %8.1f", r.part_ns[p]);
         std::printf("\n");
     }
+    for (const auto& b : side)
+        std::printf("side by side: %d one-thread copies took %.1f ns each, %.2f times one "
+                    "copy's throughput (the ceiling of a %d-thread speed-up here)%s\n",
+                    b.copies, b.ns_per_particle_step, b.throughput(), b.copies,
+                    b.same_positions ? "" : "; THE COPIES' RESULTS DIFFER");
     std::printf("peak resident memory %.1f MB, %.0f bytes per particle\n", rss / 1048576.0,
                 rss / n);
     return kDone;

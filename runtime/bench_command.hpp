@@ -15,6 +15,9 @@ struct BenchOptions {
     long warmup = 50;
     std::vector<int> threads = {1, 2};
     bool json = false;
+    /// also time, for each thread count N > 1, N one-thread copies at once: what the
+    /// machine gives N independent runs, the ceiling of an N-thread speed-up on it
+    bool side_by_side = false;
 };
 
 int bench_command(const BenchOptions& opt);

@@ -177,14 +177,15 @@ class Cli(unittest.TestCase):
 
     def test_bench_reports_its_parts_and_precision_as_json(self):
         # `mixsph bench` (docs/performance.md) on the coupled quick case scaled to about
-        # 3000 particles: one result per thread count, the parts of the step (which the
+        # 3000 particles: one result per thread count (and for 2, two one-thread copies), the parts of the step (which the
         # step is made of, timed around each group of passes) adding up to the total
         # within 10% (the untimed glue between groups), the precision it ran in said.
         loose = os.path.join(SRC, "configs", "submerged_loose_quick.yaml")
         runs = {}
         for precision in ("single", "double"):
             r = mixsph("bench", loose, "--particles", "3000", "--steps", "4", "--warmup", "1",
-                       "--threads", "1", "2", "--json", "--set", "water.pair_precision=" + precision,
+                       "--threads", "1", "2", "--json", "--side-by-side",
+                       "--set", "water.pair_precision=" + precision,
                        "--set", "soil.pair_precision=" + precision,
                        "--set", "coupling.pair_precision=" + precision)
             self.assertEqual(r.returncode, 0, r.stderr[-2000:])
@@ -207,6 +208,14 @@ class Cli(unittest.TestCase):
                 self.assertLessEqual(sum(parts.values()), 1.01 * total)
                 self.assertGreaterEqual(sum(parts.values()), 0.9 * total)
             self.assertGreater(j["peak_rss_bytes"], 0)
+            # --side-by-side: two one-thread copies at once, each ending bit for bit where
+            # the one-thread run did (same inputs, same bits: nothing shared between
+            # simulations in one process); throughput is measured, so only its sign is
+            self.assertNotIn("side_by_side", j["results"][0])
+            side = j["results"][1]["side_by_side"]
+            self.assertTrue(side["same_positions"])
+            self.assertGreater(side["throughput"], 0)
+            self.assertGreater(side["ns_per_particle_step"], 0)
         # a bad config is refused as by run and check
         r = mixsph("bench", loose, "--set", "resolution.dx=-1")
         self.assertEqual(r.returncode, 2)
