@@ -60,20 +60,28 @@ std::string shortest(double v) {
     return b;
 }
 
-BenchResult time_case(const io::CaseConfig& cc, int threads, long warmup, long steps) {
-    omp_set_num_threads(threads);
-    Simulation sim(cc.sim, build_case(cc.sim), domain_grid(cc.sim));
+void warm_up(Simulation& sim, long warmup) {
     sim.prepare();
     for (long s = 0; s < warmup; ++s)
         sim.step();
-    sim.timings().reset();
-    sim.timings().enabled = true;
-    const double n = static_cast<double>(sim.state().water.n + sim.state().soil.n);
+}
+
+/// Wall seconds of `steps` steps; a step that fails ends the timing with an exception.
+double timed_steps(Simulation& sim, long steps) {
     const auto t0 = std::chrono::steady_clock::now();
     for (long s = 0; s < steps; ++s)
         if (!sim.step().ok()) throw std::runtime_error("the case failed while being timed");
-    const double wall =
-        std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+    return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+}
+
+BenchResult time_case(const io::CaseConfig& cc, int threads, long warmup, long steps) {
+    omp_set_num_threads(threads);
+    Simulation sim(cc.sim, build_case(cc.sim), domain_grid(cc.sim));
+    warm_up(sim, warmup);
+    sim.timings().reset();
+    sim.timings().enabled = true;
+    const double n = static_cast<double>(sim.state().water.n + sim.state().soil.n);
+    const double wall = timed_steps(sim, steps);
     BenchResult r;
     r.threads = threads;
     r.ns_per_particle_step = wall * 1e9 / (static_cast<double>(steps) * n);
@@ -105,20 +113,13 @@ SideBySide time_side_by_side(const io::CaseConfig& cc, int copies, long warmup, 
         // the barrier: a copy that fails records why and still waits there
         try {
             sim.emplace(cc.sim, build_case(cc.sim), domain_grid(cc.sim));
-            sim->prepare();
-            for (long s = 0; s < warmup; ++s)
-                sim->step();
+            warm_up(*sim, warmup);
         } catch (const std::exception& e) {
             failed[i] = e.what();
         }
 #pragma omp barrier
         if (failed[i].empty()) try {
-                const auto t0 = std::chrono::steady_clock::now();
-                for (long s = 0; s < steps; ++s)
-                    if (!sim->step().ok())
-                        throw std::runtime_error("a copy failed while being timed");
-                wall[i] =
-                    std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+                wall[i] = timed_steps(*sim, steps);
                 same[i] = final_positions(sim->state()) == one_thread_positions;
             } catch (const std::exception& e) {
                 failed[i] = e.what();
