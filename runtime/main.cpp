@@ -6,6 +6,7 @@
 #include "jobs/jobs_command.hpp"
 #include "mixsph/build_info.hpp"
 #include "runtime/bench_command.hpp"
+#include "runtime/case_plan.hpp"
 #include "runtime/inspect.hpp"
 #include "runtime/runner.hpp"
 #include "tools/extract/extract_command.hpp"
@@ -40,6 +41,8 @@ int check_command(const std::string& path, const std::vector<std::string>& overr
     try {
         const auto cc = io::load_case_config(path, overrides);
         std::cout << cc.config.canonical_yaml();
+        // on stderr: stdout stays the resolved config, valid YAML to save and run
+        std::cerr << "mixsph check: " << path << ": " << runtime::case_plan(cc) << "\n";
         return runtime::kDone;
     } catch (const io::ConfigErrors& e) {
         std::cerr << e.format() << "mixsph: " << e.errors.size() << " error(s) in " << path << "\n";

@@ -12,6 +12,7 @@
 #include "io/sha256.hpp"
 #include "io/status_writer.hpp"
 #include "mixsph/build_info.hpp"
+#include "runtime/case_plan.hpp"
 #include "runtime/checkpoint_store.hpp"
 #include "runtime/machine_load.hpp"
 #include "runtime/progress.hpp"
@@ -128,7 +129,7 @@ class Runner {
         update_status("running", "", -1);
         const double dt = sim_.state().integrator.dt;
         // the last step may overshoot end_time by less than dt/2 (fixed dt)
-        const std::int64_t last_step = std::llround(std::ceil(cc_.run.end_time / dt - 1e-9));
+        const std::int64_t last_step = steps_to(cc_.run.end_time, dt);
         const std::int64_t first_step = sim_.state().integrator.step;
         double wall_last_checkpoint = wall_clock();
         while (sim_.state().integrator.step < last_step) {

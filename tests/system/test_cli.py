@@ -2,6 +2,7 @@
 (read with h5py, a client we did not write) and the XDMF index (parsed as XML)."""
 import json
 import os
+import re
 import signal
 import subprocess
 import tempfile
@@ -71,6 +72,20 @@ class Cli(unittest.TestCase):
         series = np.genfromtxt(os.path.join(self.out, "series.csv"), delimiter=",", names=True)
         frames = sorted(os.listdir(os.path.join(self.out, "frames")))
         self.assertEqual(len(frames), 6)  # t = 0, 0.01, ..., 0.05
+        # check's plan (on stderr) said beforehand what the run then did: its particles
+        # (as the run's log counts them), its steps and its frames
+        plan = re.search(r"(\d+) water \+ (\d+) soil particles \(\+ (\d+) wall\); (\d+) steps"
+                         r".*: ([0-9.e+]+) particle-steps.* (\d+) frames", again.stderr)
+        self.assertIsNotNone(plan, again.stderr)
+        water, soil, wall, steps, particle_steps, nframes = plan.groups()
+        logged = re.search(r"(\d+) water, (\d+) soil, (\d+) wall particles",
+                           slurp(os.path.join(self.out, "log.txt")))
+        self.assertEqual((water, soil, wall), logged.groups())
+        self.assertEqual(int(steps), status["step"])
+        self.assertEqual(int(nframes), len(frames))
+        # printed to 3 significant digits
+        self.assertAlmostEqual(float(particle_steps) / (int(steps) * (int(water) + int(soil))), 1,
+                               delta=0.005)
         self.assertEqual(len(series), len(frames))
         self.assertTrue(np.all(np.diff(series["time"]) > 0))
         # frame schema (CLI.md)

@@ -1,0 +1,34 @@
+#include "runtime/case_plan.hpp"
+
+#include "core/case_builder.hpp"
+
+#include <cmath>
+#include <cstdio>
+
+namespace mixsph::runtime {
+
+std::int64_t steps_to(double end_time, double dt) {
+    return std::llround(std::ceil(end_time / dt - 1e-9));
+}
+
+std::string case_plan(const io::CaseConfig& cc) {
+    const SimulationState s = build_case(cc.sim);
+    const double dt = cc.sim.numerics.dt;
+    const std::int64_t steps = steps_to(cc.run.end_time, dt);
+    const double particle_steps =
+        static_cast<double>(steps) * static_cast<double>(s.water.n + s.soil.n);
+    // a frame at t = 0 and one each output interval to the end
+    const long frames =
+        static_cast<long>(std::floor(cc.run.end_time / cc.run.output_every + 1e-9)) + 1;
+    char line[512];
+    std::snprintf(line, sizeof line,
+                  "%zu water + %zu soil particles (+ %zu wall); %lld steps of %.3g s to t = %g s: "
+                  "%.3g particle-steps, %.2f h of wall time for each 100 ns per particle-step "
+                  "(mixsph bench measures it); %ld frames, a checkpoint every %g s",
+                  s.water.n, s.soil.n, s.walls.n, static_cast<long long>(steps), dt,
+                  cc.run.end_time, particle_steps, particle_steps * 100e-9 / 3600.0, frames,
+                  cc.run.checkpoint_every);
+    return line;
+}
+
+} // namespace mixsph::runtime

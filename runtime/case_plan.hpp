@@ -1,0 +1,20 @@
+#pragma once
+// What a run of a case will be, from its config alone, before any of it is spent: its
+// particles, its steps and their product (what `mixsph bench` prices per unit), and the
+// frames and checkpoints it will write. `mixsph check` prints it.
+#include "io/case_config.hpp"
+
+#include <cstdint>
+#include <string>
+
+namespace mixsph::runtime {
+
+/// The step count of a run from t = 0 to end_time at a fixed dt: the last step may
+/// overshoot end_time by less than dt / 2.
+std::int64_t steps_to(double end_time, double dt);
+
+/// One line: particles of each phase, steps, particle-steps and what each 100 ns per
+/// particle-step of them costs in hours, frames and checkpoints.
+std::string case_plan(const io::CaseConfig& cc);
+
+} // namespace mixsph::runtime
