@@ -117,6 +117,7 @@ double Simulation::hydrostatic_density(double y) const {
 }
 
 StepHealth Simulation::sort_particles() {
+    const PassTimer pass(timings_, "sort_particles");
     soil_water_pairs_current_ = false; // the pairs hold indices, which the sort permutes
     StepHealth h;
     h.escaped = sort_phase(grid_, state_.water, water_columns_, water_cells_, sorter_,
@@ -282,6 +283,7 @@ template <class Phase> void drift(Phase& p, double dt, double period, const Thre
 } // namespace
 
 void Simulation::predict(double half_dt) {
+    const PassTimer pass(timings_, "predict");
 #pragma omp parallel
     {
         water_predict(half_dt);
@@ -307,6 +309,7 @@ StepHealth Simulation::step() {
     // closing kick.
     {
         PartTimer t(timings_, StepPart::Update);
+        const PassTimer pass(timings_, "kick_and_drift");
         // one parallel region for the streaming loops (each region is a barrier, and on
         // these VMs a barrier waits for the slower vCPU)
 #pragma omp parallel
@@ -343,6 +346,7 @@ StepHealth Simulation::step() {
     {
         // Closing kick with the new rates.
         PartTimer t(timings_, StepPart::Update);
+        const PassTimer pass(timings_, "closing_kick");
 #pragma omp parallel
         {
             water_kick(0.5 * dt);
@@ -369,7 +373,11 @@ StepHealth Simulation::step() {
     it.time = static_cast<double>(it.step + 1) * dt;
     ++it.step;
     PartTimer t(timings_, StepPart::Update);
-    StepHealth h = health();
+    StepHealth h;
+    {
+        const PassTimer pass(timings_, "health"); // health() is const
+        h = health();
+    }
     h.escaped = escaped.escaped;
     return h;
 }

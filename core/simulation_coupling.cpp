@@ -26,6 +26,7 @@ bool Simulation::coupling_pairs_single() const {
 }
 
 void Simulation::volume_fraction_rate() {
+    const PassTimer pass(timings_, "volume_fraction_rate");
     if (!soil_water_pairs_current_) soil_water_pair_list();
     coupling_pairs_single() ? volume_fraction_rate_with<float>()
                             : volume_fraction_rate_with<double>();
@@ -82,6 +83,7 @@ double Simulation::support_inside_tank(double x, double y) const {
 }
 
 void Simulation::reinitialise_volume_fraction() {
+    const PassTimer pass(timings_, "reinitialise_volume_fraction");
     // P-19 with the wall correction: near a wall the soil sum sees only the part of the
     // kernel support inside the tank, 1 - sum_w V0 W_aw (walls are a fixed lattice), so
     // the sum is divided by it. Away from walls the divisor is exactly 1.
@@ -136,6 +138,7 @@ void Simulation::initial_mixture() {
 }
 
 void Simulation::pore_pressure_gradient() {
+    const PassTimer pass(timings_, "pore_pressure_gradient");
     if (!soil_water_pairs_current_) soil_water_pair_list();
     coupling_pairs_single() ? pore_pressure_gradient_with<float>()
                             : pore_pressure_gradient_with<double>();
@@ -184,6 +187,7 @@ template <class Real> void Simulation::pore_pressure_gradient_with() {
 }
 
 void Simulation::soil_water_pair_list() {
+    const PassTimer pass(timings_, "soil_water_pair_list");
     // the pairs and the walls' share of each support: positions only, so once per drift
     auto& wp = state_.water;
     auto& s = state_.soil;
@@ -217,6 +221,7 @@ void Simulation::soil_water_pair_list() {
 
 void Simulation::drag_stiffness(double tau) {
     if (!soil_water_pairs_current_) soil_water_pair_list();
+    const PassTimer pass(timings_, "drag_stiffness"); // the pair list timed on its own
     coupling_pairs_single() ? drag_stiffness_with<float>(tau) : drag_stiffness_with<double>(tau);
 }
 
@@ -286,6 +291,7 @@ template <class Real> void Simulation::drag_stiffness_with(double tau) {
 
 void Simulation::drag_step(double tau, DragPlacement placement) {
     if (!drag_stiffness_current_) drag_stiffness(tau);
+    const PassTimer pass(timings_, "drag_step");
     coupling_pairs_single() ? drag_step_with<float>(tau, placement)
                             : drag_step_with<double>(tau, placement);
     pair_split_.rebalance();

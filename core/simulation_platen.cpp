@@ -45,6 +45,7 @@ void Simulation::platen_predict(double half_dt) {
 }
 
 void Simulation::platen_sources() {
+    const PassTimer pass(timings_, "platen_sources");
     const auto& pl = state_.platen;
     const SoilParams& sp = params_.soil;
     const double rho = sp.volume_fraction * sp.density;
@@ -72,6 +73,7 @@ void Simulation::platen_sources() {
 }
 
 void Simulation::platen_acceleration() {
+    const PassTimer pass(timings_, "platen_acceleration");
     auto& pl = state_.platen;
     const auto& s = state_.soil;
     // the soil's pair forces on the platen, summed in particle order: the same sum on

@@ -92,6 +92,7 @@ bool Simulation::soil_pairs_single() const {
 }
 
 void Simulation::soil_mirrors() {
+    const PassTimer pass(timings_, "soil_mirrors");
     const auto& s = state_.soil;
     const double rho0 = params_.soil.volume_fraction * params_.soil.density;
     const auto f = [](double v) { return static_cast<float>(v); };
@@ -132,6 +133,7 @@ WallSoilExtrapolationEval Simulation::soil_extrapolation_at(double x, double y) 
 }
 
 void Simulation::soil_wall_extrapolation() {
+    const PassTimer pass(timings_, "soil_wall_extrapolation");
     const auto& w = state_.walls;
     const double inv_rho_s = 1.0 / params_.soil.density;
     const bool floor_rough = params_.soil.floor == WallSlip::NoSlip;
@@ -179,6 +181,7 @@ void Simulation::soil_wall_extrapolation() {
 }
 
 void Simulation::soil_velocity_gradient() {
+    const PassTimer pass(timings_, "soil_velocity_gradient");
     const auto& s = state_.soil;
     const auto& w = state_.walls;
     const VelocitySourceView soil{s.x.data(), s.y.data(), ssc_.vol.data(), ssc_.vx.data(),
@@ -235,6 +238,7 @@ void Simulation::soil_velocity_gradient() {
 }
 
 void Simulation::soil_stress_rates() {
+    const PassTimer pass(timings_, "soil_stress_rates");
     auto& s = state_.soil;
     const long n = static_cast<long>(s.n);
     const double inv_sqrt3 = 1.0 / std::sqrt(3.0);
@@ -260,6 +264,7 @@ void Simulation::soil_stress_rates() {
 }
 
 void Simulation::soil_rates() {
+    const PassTimer pass(timings_, "soil_rates");
     if (soil_constants_.hourglass_mu > 0)
         soil_rates_with<true, double>();
     else if (soil_pairs_single())
@@ -343,6 +348,7 @@ template <bool Hourglass, class Real> void Simulation::soil_rates_with() {
 }
 
 void Simulation::soil_smooth_stress() {
+    const PassTimer pass(timings_, "soil_smooth_stress");
     auto& s = state_.soil;
     const SmoothingForm form = params_.soil.stress_smoothing_form;
     // the linear form's correction is at most the dry bulk weight over a support radius

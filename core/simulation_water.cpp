@@ -23,6 +23,7 @@ constexpr int kChunk = 256;
 } // namespace
 
 void Simulation::water_equation_of_state() {
+    const PassTimer pass(timings_, "water_equation_of_state");
     // gamma = 7 with every depth of the grid inside the Newton inverse's range (all the
     // shipped cases): a branch-free body that vectorises; else the general one
     const bool tait7 = eos_.gamma == 7.0 &&
@@ -100,6 +101,7 @@ void Simulation::water_equation_of_state_with(Tait7, Mirrors) {
 }
 
 void Simulation::wall_extrapolation() {
+    const PassTimer pass(timings_, "wall_extrapolation");
     const auto& w = state_.walls;
     const auto& wp = state_.water;
     const WallExtrapolationSource src{wp.x.data(),       wp.y.data(),    wsc_.p.data(),
@@ -198,6 +200,7 @@ bool Simulation::lagged_viscous_stress() const {
 }
 
 void Simulation::viscous_stresses(bool water_targets) {
+    const PassTimer pass(timings_, "viscous_stresses");
     if (params_.water.pair_precision == PairPrecision::Single)
         viscous_stresses_with<float>(water_targets);
     else
@@ -248,6 +251,7 @@ template <class Real> void Simulation::viscous_stresses_with(bool water_targets)
 }
 
 void Simulation::water_rates() {
+    const PassTimer pass(timings_, "water_rates");
     const bool single = params_.water.pair_precision == PairPrecision::Single;
     if (params_.water.delta_correction == DeltaCorrection::Gradient) {
         if (single)
@@ -271,6 +275,7 @@ template <class Real, bool DeltaGradient> void Simulation::water_rates_in() {
 }
 
 void Simulation::delta_gradient_mirrors() {
+    const PassTimer pass(timings_, "delta_gradient_mirrors");
     if (params_.water.pair_precision != PairPrecision::Single) return;
     const auto& wp = state_.water;
     const long n = static_cast<long>(wp.n);
@@ -288,6 +293,7 @@ void Simulation::delta_gradient_mirrors() {
 }
 
 void Simulation::delta_gradient() {
+    const PassTimer pass(timings_, "delta_gradient");
     if (params_.water.pair_precision == PairPrecision::Single)
         delta_gradient_with<float>();
     else

@@ -28,6 +28,7 @@ struct BenchResult {
     int threads = 1;
     double ns_per_particle_step = 0, steps_per_second = 0;
     double part_ns[kParts] = {};
+    std::vector<std::pair<std::string, double>> pass_ns; ///< each pass, in step order
     std::vector<double> positions; ///< every particle's x and y after the timed steps
 };
 
@@ -88,6 +89,8 @@ BenchResult time_case(const io::CaseConfig& cc, int threads, long warmup, long s
     r.steps_per_second = static_cast<double>(steps) / wall;
     for (int p = 0; p < kParts; ++p)
         r.part_ns[p] = sim.timings().seconds[p] * 1e9 / (static_cast<double>(steps) * n);
+    for (const auto& [name, seconds] : sim.timings().pass_seconds)
+        r.pass_ns.emplace_back(name, seconds * 1e9 / (static_cast<double>(steps) * n));
     r.positions = final_positions(sim.state());
     return r;
 }
@@ -133,6 +136,31 @@ SideBySide time_side_by_side(const io::CaseConfig& cc, int copies, long warmup, 
         *std::max_element(wall.begin(), wall.end()) * 1e9 / (static_cast<double>(steps) * n);
     r.same_positions = std::all_of(same.begin(), same.end(), [](char c) { return c != 0; });
     return r;
+}
+
+/// One row a pass, one column a thread count, and each count's speed-up over the first.
+void print_passes(const std::vector<BenchResult>& results) {
+    std::printf("\n%-30s", "pass (ns per particle-step)");
+    for (const auto& r : results)
+        std::printf(" %7d thr", r.threads);
+    for (std::size_t k = 1; k < results.size(); ++k)
+        std::printf("  speed-up %d", results[k].threads);
+    std::printf("\n");
+    const auto ns_of = [](const BenchResult& r, const std::string& name) {
+        for (const auto& [n, v] : r.pass_ns)
+            if (n == name) return v;
+        return 0.0;
+    };
+    for (const auto& [name, first] : results.front().pass_ns) {
+        std::printf("%-30s", name.c_str());
+        for (const auto& r : results)
+            std::printf(" %11.2f", ns_of(r, name));
+        for (std::size_t k = 1; k < results.size(); ++k) {
+            const double v = ns_of(results[k], name);
+            std::printf(" %11.2f", v > 0 ? first / v : 0.0);
+        }
+        std::printf("\n");
+    }
 }
 
 } // namespace
@@ -215,6 +243,9 @@ int bench_command(const BenchOptions& opt) {
             e["speed_up"] = results.front().ns_per_particle_step / r.ns_per_particle_step;
             for (int p = 0; p < kParts; ++p)
                 e["parts_ns"][step_part_name(static_cast<StepPart>(p))] = r.part_ns[p];
+            if (opt.passes)
+                for (const auto& [name, ns] : r.pass_ns)
+                    e["passes_ns"][name] = ns;
             for (const auto& b : side)
                 if (b.copies == r.threads) {
                     e["side_by_side"]["ns_per_particle_step"] = b.ns_per_particle_step;
@@ -244,6 +275,7 @@ int bench_command(const BenchOptions& opt) {
             std::printf(" %8.1f", r.part_ns[p]);
         std::printf("\n");
     }
+    if (opt.passes) print_passes(results);
     for (const auto& b : side)
         std::printf("side by side: %d one-thread copies took %.1f ns each, %.2f times one "
                     "copy's throughput (the ceiling of a %d-thread speed-up here)%s\n",

@@ -18,6 +18,8 @@ struct BenchOptions {
     /// also time, for each thread count N > 1, N one-thread copies at once: what the
     /// machine gives N independent runs, the ceiling of an N-thread speed-up on it
     bool side_by_side = false;
+    /// also each pass's time by name (core's PassTimer), per thread count
+    bool passes = false;
 };
 
 int bench_command(const BenchOptions& opt);

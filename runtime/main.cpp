@@ -127,6 +127,8 @@ int main(int argc, char** argv) {
     bench_cmd->add_option("--threads", bench.threads, "thread counts, e.g. --threads 1 2")
         ->check(CLI::Range(1, 4096));
     bench_cmd->add_flag("--json", bench.json, "as JSON");
+    bench_cmd->add_flag("--passes", bench.passes,
+                        "also each pass's time and speed-up (which loops the parts are)");
     bench_cmd->add_flag("--side-by-side", bench.side_by_side,
                         "also time N one-thread copies at once for each N > 1 asked: the "
                         "ceiling of an N-thread speed-up on this machine");

@@ -199,7 +199,7 @@ class Cli(unittest.TestCase):
         runs = {}
         for precision in ("single", "double"):
             r = mixsph("bench", loose, "--particles", "3000", "--steps", "4", "--warmup", "1",
-                       "--threads", "1", "2", "--json", "--side-by-side",
+                       "--threads", "1", "2", "--json", "--side-by-side", "--passes",
                        "--set", "water.pair_precision=" + precision,
                        "--set", "soil.pair_precision=" + precision,
                        "--set", "coupling.pair_precision=" + precision)
@@ -222,6 +222,13 @@ class Cli(unittest.TestCase):
                     self.assertGreater(parts[name], 0, name)
                 self.assertLessEqual(sum(parts.values()), 1.01 * total)
                 self.assertGreaterEqual(sum(parts.values()), 0.9 * total)
+                # --passes: the passes by name partition the step as the parts do (a pass
+                # timed inside another would count twice and break the upper bound)
+                passes = e["passes_ns"]
+                for name in ("water_rates", "soil_rates", "drag_step", "soil_water_pair_list"):
+                    self.assertGreater(passes[name], 0, name)
+                self.assertLessEqual(sum(passes.values()), 1.01 * total)
+                self.assertGreaterEqual(sum(passes.values()), 0.9 * total)
             self.assertGreater(j["peak_rss_bytes"], 0)
             # --side-by-side: two one-thread copies at once, each ending bit for bit where
             # the one-thread run did (same inputs, same bits: nothing shared between
