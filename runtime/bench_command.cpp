@@ -101,7 +101,8 @@ BenchResult time_case(const io::CaseConfig& cc, int threads, long warmup, long s
 /// `copies` (docs/performance.md, "Session 20"); a speed-up is the code's only as a
 /// fraction of this.
 SideBySide time_side_by_side(const io::CaseConfig& cc, int copies, long warmup, long steps,
-                             const std::vector<double>& one_thread_positions) {
+                             const BenchResult& alone) {
+    const std::vector<double>& one_thread_positions = alone.positions;
     std::vector<double> wall(static_cast<std::size_t>(copies), 0.0);
     std::vector<char> same(static_cast<std::size_t>(copies), 0);
     std::vector<std::string> failed(static_cast<std::size_t>(copies));
@@ -132,6 +133,7 @@ SideBySide time_side_by_side(const io::CaseConfig& cc, int copies, long warmup, 
         if (!f.empty()) throw std::runtime_error(f);
     SideBySide r;
     r.copies = copies;
+    r.alone_ns = alone.ns_per_particle_step;
     r.ns_per_particle_step =
         *std::max_element(wall.begin(), wall.end()) * 1e9 / (static_cast<double>(steps) * n);
     r.same_positions = std::all_of(same.begin(), same.end(), [](char c) { return c != 0; });
@@ -208,11 +210,8 @@ int bench_command(const BenchOptions& opt) {
         const BenchResult alone =
             one != results.end() ? *one : time_case(cc, 1, opt.warmup, opt.steps);
         for (const auto& r : results)
-            if (r.threads > 1) {
-                side.push_back(
-                    time_side_by_side(cc, r.threads, opt.warmup, opt.steps, alone.positions));
-                side.back().alone_ns = alone.ns_per_particle_step;
-            }
+            if (r.threads > 1)
+                side.push_back(time_side_by_side(cc, r.threads, opt.warmup, opt.steps, alone));
     }
     const double n = static_cast<double>(nw + ns);
     // the figures depend on it (docs/performance.md, "Precision"): say which was measured
