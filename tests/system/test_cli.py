@@ -222,13 +222,14 @@ class Cli(unittest.TestCase):
                     self.assertGreater(parts[name], 0, name)
                 self.assertLessEqual(sum(parts.values()), 1.01 * total)
                 self.assertGreaterEqual(sum(parts.values()), 0.9 * total)
-                # --passes: the passes by name partition the step as the parts do (a pass
-                # timed inside another would count twice and break the upper bound)
+                # --passes: no pass is timed inside another (it would count twice and break
+                # the upper bound). No lower bound: the glue between passes is untimed, and
+                # on a loaded CI machine one 4 ms preemption there is most of these 4 steps
+                # (seen: passes 241 of 582 ns); StepTimings.* tests the sums themselves
                 passes = e["passes_ns"]
                 for name in ("water_rates", "soil_rates", "drag_step", "soil_water_pair_list"):
                     self.assertGreater(passes[name], 0, name)
                 self.assertLessEqual(sum(passes.values()), 1.01 * total)
-                self.assertGreaterEqual(sum(passes.values()), 0.9 * total)
             self.assertGreater(j["peak_rss_bytes"], 0)
             # --side-by-side: two one-thread copies at once, each ending bit for bit where
             # the one-thread run did (same inputs, same bits: nothing shared between
