@@ -44,6 +44,9 @@ def run_config(run_dir, cases=None, needs=None):
     import yaml
     path = os.path.join(run_dir, "config.yaml")
     if not os.path.isfile(path):
+        if os.path.isfile(os.path.join(run_dir, "run", "config.yaml")):  # docs/jobs.md
+            fail("%s: a campaign case's directory; its run is %s"
+                 % (run_dir, os.path.join(run_dir, "run")))
         fail("%s: not a run directory (no config.yaml)" % run_dir)
     with open(path) as f:
         cfg = yaml.safe_load(f)

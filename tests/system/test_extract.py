@@ -252,6 +252,14 @@ class Extract(unittest.TestCase):
         r = mixsph("extract", "profile", self.tmp.name, "--out", out)  # not a run
         self.assertEqual(r.returncode, 2)
         self.assertIn("not a mixsph run directory", r.stderr)
+        # a campaign's case directory, given for its run: the message names the run
+        case = os.path.join(self.tmp.name, "case-0123abcd")
+        os.makedirs(case, exist_ok=True)
+        if not os.path.exists(os.path.join(case, "run")):
+            os.symlink(self.rundir, os.path.join(case, "run"))
+        r = mixsph("extract", "profile", case, "--out", out)
+        self.assertEqual(r.returncode, 2)
+        self.assertIn("its run is " + os.path.join(case, "run"), r.stderr)
         r = mixsph("extract", "profile", self.rundir, "--time", "7", "--out", out)
         self.assertEqual(r.returncode, 2)
         self.assertIn("outside the run's frames", r.stderr)

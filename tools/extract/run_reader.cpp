@@ -15,8 +15,13 @@ namespace mixsph::tools {
 RunFrames open_run(const std::string& dir) {
     const fs::path d(dir), cfg = d / "config.yaml", frames = d / "frames";
     if (!fs::is_directory(d)) throw ExtractError(dir + ": no such directory");
-    if (!fs::is_regular_file(cfg) || !fs::is_directory(frames))
+    if (!fs::is_regular_file(cfg) || !fs::is_directory(frames)) {
+        // a campaign's case directory holds its run one level down (docs/jobs.md)
+        if (fs::is_regular_file(d / "run" / "config.yaml"))
+            throw ExtractError(dir + ": a campaign case's directory; its run is " +
+                               (d / "run").string());
         throw ExtractError(dir + ": not a mixsph run directory (no config.yaml or frames/)");
+    }
     RunFrames r{dir,
                 [&] {
                     try {
