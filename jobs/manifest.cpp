@@ -5,9 +5,11 @@
 #include "io/file_bytes.hpp"
 #include "io/sha256.hpp"
 #include "io/text_list.hpp"
+#include "jobs/json_file.hpp"
 
 #include <yaml-cpp/yaml.h>
 
+#include <algorithm>
 #include <filesystem>
 #include <set>
 
@@ -179,6 +181,34 @@ bool is_safe_relative_path(const std::string& p) {
         if (s == ".." || !is_safe_name(s)) return false;
     }
     return true;
+}
+
+/// A case renamed in the manifest keeps the run it had. Its directory is named
+/// <name>-<first 8 of id>, so a new name alone would start it again from t = 0 beside its
+/// finished run; the old directory's job.json holds the whole id, which decides.
+void keep_renamed_cases_runs(Manifest& m) {
+    std::error_code ec;
+    const auto missing = [&](const ResolvedCase& c) { return !fs::exists(c.dir, ec); };
+    if (std::none_of(m.cases.begin(), m.cases.end(), missing)) return;
+    std::vector<fs::path> dirs;
+    for (const auto& e : fs::directory_iterator(m.root, ec))
+        if (e.is_directory(ec)) dirs.push_back(e.path());
+    std::sort(dirs.begin(), dirs.end()); // the first of two old names, on any file system
+    std::map<std::string, fs::path> dir_of_id;
+    for (const auto& d : dirs)
+        if (const auto j = read_json_file((d / "job.json").string()); j && j->contains("id"))
+            if (const auto& id = (*j)["id"]; id.is_string()) dir_of_id.emplace(id, d);
+    std::set<std::string> taken;
+    for (const auto& c : m.cases)
+        taken.insert(c.dir);
+    for (auto& c : m.cases) {
+        const auto it = dir_of_id.find(c.id);
+        if (!missing(c) || it == dir_of_id.end() || taken.count(it->second.string())) continue;
+        c.dir = it->second.string();
+        m.duplicates.push_back("case " + c.spec.name +
+                               " ran before under another name: it goes on in " +
+                               it->second.filename().string());
+    }
 }
 
 } // namespace
@@ -412,6 +442,7 @@ Manifest load_manifest(const std::string& path, const std::string& root_override
         io::sort_errors(r.errors);
         throw io::ConfigErrors(r.errors);
     }
+    keep_renamed_cases_runs(m);
     return m;
 }
 

@@ -53,7 +53,8 @@ struct Manifest {
     std::string base_path; ///< absolute path of the base config
     SlurmSettings slurm;
     std::vector<ResolvedCase> cases; ///< unique configs, manifest order
-    /// "case B resolves to the same config as case A": run once, as A.
+    /// Notes on which run a case is: "case B resolves to the same config as case A" (run
+    /// once, as A), "case B ran before under another name" (it goes on in that directory).
     std::vector<std::string> duplicates;
 };
 

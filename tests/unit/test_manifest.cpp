@@ -72,6 +72,32 @@ TEST(Manifest, IdFollowsTheResolvedConfigNotTheSpelling) {
     EXPECT_EQ(again.cases[0].id, m.cases[1].id);
 }
 
+TEST(Manifest, ARenamedCaseGoesOnInTheDirectoryItRanIn) {
+    const auto first = jobs::load_manifest(
+        write_manifest("cases:\n  - {name: old, set: {water.viscosity: 0.002}}\n"));
+    const std::string old_dir = first.cases.at(0).dir, id = first.cases.at(0).id;
+    fs::create_directories(old_dir);
+    std::ofstream(fs::path(old_dir) / "job.json")
+        << "{\"id\": \"" << id << "\", \"name\": \"old\"}";
+    // a directory with the same 8 digits but another id is not taken for it
+    fs::create_directories(fs::path(first.root) / ("other-" + id.substr(0, 8)));
+    std::ofstream(fs::path(first.root) / ("other-" + id.substr(0, 8)) / "job.json")
+        << "{\"id\": \"" << id.substr(0, 8) << "ffff\"}";
+    const auto renamed = jobs::load_manifest(write_manifest(
+        "cases:\n  - {name: new, set: {water.viscosity: 0.002}}\n  - {name: fresh, set: "
+        "{water.viscosity: 0.003}}\n"));
+    ASSERT_EQ(renamed.cases.size(), 2u);
+    EXPECT_EQ(renamed.cases[0].id, id);
+    EXPECT_EQ(renamed.cases[0].dir, old_dir);
+    EXPECT_EQ(fs::path(renamed.cases[1].dir).filename().string(),
+              "fresh-" + renamed.cases[1].id.substr(0, 8));
+    ASSERT_EQ(renamed.duplicates.size(), 1u);
+    EXPECT_NE(
+        renamed.duplicates[0].find("case new ran before under another name: it goes on in old-"),
+        std::string::npos);
+    fs::remove_all(first.root);
+}
+
 TEST(Manifest, UnsafeNamesAreRefused) {
     for (const char* name : {"../x", "/abs", "a/b", ".hidden", "-opt", "sp ace", ""})
         EXPECT_FALSE(jobs::is_safe_name(name)) << name;
