@@ -264,6 +264,18 @@ TEST(Config, ASlowSoundSpeedIsWarnedOfNotRefused) {
     EXPECT_TRUE(test::shipped_config("submerged_loose.yaml").warnings.empty());
 }
 
+TEST(Config, AnOutputIntervalLongerThanTheRunIsWarnedOf) {
+    // valid (a run for its end state and checkpoint), but most likely a slip of a unit
+    const auto warned = io::to_case_config(
+        io::read_config_text(kValid, "case.yaml", {"time.end=0.5", "output.every=1"}));
+    ASSERT_EQ(warned.warnings.size(), 1u);
+    EXPECT_EQ(warned.warnings[0].key, "output.every");
+    EXPECT_NE(warned.warnings[0].message.find("only the frame at t = 0"), std::string::npos);
+    EXPECT_TRUE(io::to_case_config(
+                    io::read_config_text(kValid, "case.yaml", {"time.end=1", "output.every=1"}))
+                    .warnings.empty());
+}
+
 TEST(Config, IdentityHoldsOnlyWhatDiffersFromTheDefaults) {
     // what a campaign's case id hashes: a key left at (or set to) its default is not in
     // it, so a later mixsph that adds a key with a default leaves the id unchanged
