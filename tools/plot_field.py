@@ -2,8 +2,8 @@
 """One field of one frame over the particles, as a PNG (called by `mixsph extract field`).
 
 usage: plot_field.py FRAME.h5 FIELD OUT.png
-FIELD: pressure_excess, volume_fraction (water), speed_water, speed_soil, mean_stress,
-deviatoric_stress, plastic_strain (soil). Axes in m, colour bar with units, time in title.
+FIELD: pressure, pressure_excess, density, volume_fraction, speed_water (water), speed_soil,
+mean_stress, deviatoric_stress, plastic_strain (soil). Axes in m, colour bar with units, time in title.
 """
 import os
 
@@ -17,7 +17,8 @@ import numpy as np  # noqa: E402
 
 
 # each field and the phase it is of
-FIELDS = {"pressure_excess": "water", "volume_fraction": "water", "speed_water": "water",
+FIELDS = {"pressure": "water", "pressure_excess": "water", "density": "water",
+          "volume_fraction": "water", "speed_water": "water",
           "speed_soil": "soil", "mean_stress": "soil", "deviatoric_stress": "soil",
           "plastic_strain": "soil"}
 
@@ -31,7 +32,8 @@ def field_values(frame, name):
             return g["position"][:], v, "water speed (m/s)"
         units = g[name].attrs.get("units", b"")
         units = units.decode() if isinstance(units, bytes) else units
-        label = {"pressure_excess": "excess pore pressure", "volume_fraction": "water volume fraction"}[name]
+        label = {"pressure": "water pressure", "pressure_excess": "excess pore pressure",
+                 "density": "water intrinsic density", "volume_fraction": "water volume fraction"}[name]
         return g["position"][:], g[name][:], "%s (%s)" % (label, units)
     if name == "speed_soil":
         return g["position"][:], np.linalg.norm(g["velocity"][:], axis=1), "soil speed (m/s)"
@@ -60,12 +62,21 @@ def main(frame_path, name, out):
         pos, val, label = field_values(f, name)
         t = float(f.attrs["time"])
         others = [f[p]["position"][:] for p in ("water", "soil") if p in f]
-    fig, ax = plt.subplots(figsize=(10, 3.6), dpi=120)
     allpos = np.vstack(others)
-    xr = allpos[:, 0].max() - allpos[:, 0].min()
-    # a marker about one particle spacing across, so the field reads as a surface
-    spacing = np.sqrt(xr * (allpos[:, 1].max() - allpos[:, 1].min()) / len(allpos))
-    size = (0.75 * 10 * 72 * spacing / xr) ** 2
+    (x0, y0), (x1, y1) = allpos.min(axis=0), allpos.max(axis=0)
+    # about one particle spacing across each marker, so the field reads as a surface
+    spacing = np.sqrt(max(x1 - x0, 1e-9) * max(y1 - y0, 1e-9) / len(allpos))
+    xr, yr = x1 - x0 + 2 * spacing, y1 - y0 + 2 * spacing
+    # the plot's longer side 8 inches whatever the domain's shape (a wide tank, or a
+    # dam break's column before it has spread), so the markers are sized from the
+    # actual scale, not the figure's width
+    side = 8.0
+    w, h = (side, max(side * yr / xr, 1.0)) if xr >= yr else (max(side * xr / yr, 1.0), side)
+    fig, ax = plt.subplots(figsize=(w + 2.4, h + 1.2), dpi=120)
+    ax.set_xlim(x0 - spacing, x1 + spacing)
+    ax.set_ylim(y0 - spacing, y1 + spacing)
+    points_per_metre = 72.0 * min(w / xr, h / yr)
+    size = (0.9 * spacing * points_per_metre) ** 2
     for o in others:  # context: every particle in light grey
         ax.scatter(o[:, 0], o[:, 1], s=0.3 * size, c="0.85", linewidths=0)
     # colour limits from the 1st-99th percentiles: a few outliers do not wash it out
@@ -75,11 +86,14 @@ def main(frame_path, name, out):
         lim = max(abs(lo), abs(hi), 1e-12)
         lo, hi, cmap = -lim, lim, "RdBu_r"
     sc = ax.scatter(pos[:, 0], pos[:, 1], c=val, s=size, cmap=cmap, vmin=lo, vmax=hi, linewidths=0)
-    fig.colorbar(sc, ax=ax, label=label)
+    fig.colorbar(sc, ax=ax, label=label, fraction=0.05, pad=0.02)
     ax.set_xlabel("x (m)")
     ax.set_ylabel("y (m)")
     ax.set_aspect("equal")
-    ax.set_title("%s, t = %.3f s" % (os.path.basename(os.path.dirname(os.path.dirname(os.path.abspath(frame_path)))), t))
+    run = os.path.dirname(os.path.dirname(os.path.abspath(frame_path)))
+    if os.path.basename(run) == "run":  # a campaign case's run: name the case (docs/jobs.md)
+        run = os.path.dirname(run)
+    ax.set_title("%s, t = %.3f s" % (os.path.basename(run), t))
     fig.tight_layout()
     save_atomically(fig, out)
 

@@ -116,8 +116,10 @@ class Extract(unittest.TestCase):
         png = os.path.join(self.tmp.name, "p.png")
         r = mixsph("extract", "field", self.rundir, "--time", "0.2", "--field", "pressure_excess", "--png", png)
         self.assertEqual(r.returncode, 0, r.stderr)
-        valid_png(self, png, 1200, 432)
-        for field in ("volume_fraction", "speed_soil", "mean_stress", "deviatoric_stress", "plastic_strain"):
+        # the plot's longer side is 8 in at 120 dpi plus the colour bar's and labels' room:
+        # the particles span about 0.30 x 0.08 m, a picture of 1248 x 416 pixels
+        valid_png(self, png, 1248, 416)
+        for field in ("pressure", "density", "volume_fraction", "speed_soil", "mean_stress", "deviatoric_stress", "plastic_strain"):
             self.assertEqual(mixsph("extract", "field", self.rundir, "--field", field, "--png", png).returncode, 0)
         ref = os.path.join(self.tmp.name, "ref.csv")
         with open(ref, "w") as f:
@@ -173,7 +175,7 @@ class Extract(unittest.TestCase):
         r = mixsph("extract", "field", run, "--field", "volume_fraction", "--png", png)
         self.assertEqual(r.returncode, 0, r.stderr)
         self.assertEqual(r.stdout.strip(), png)
-        valid_png(self, png, 1200, 432)
+        valid_png(self, png, 1248, 416)
         self.assertEqual(sorted(os.listdir(odd)), sorted(["run 'one'", "p'ic $x.png"]))
 
     def test_pressure_is_the_box_mean_a_reader_of_the_frames_gets(self):

@@ -114,8 +114,8 @@ std::string series_csv(const RunFrames& r) {
 
 int field_png(const ExtractOptions& o, const RunFrames& r, std::size_t k) {
     static const std::vector<std::string> known = {
-        "pressure_excess", "volume_fraction",   "speed_water",   "speed_soil",
-        "mean_stress",     "deviatoric_stress", "plastic_strain"};
+        "pressure",   "pressure_excess", "density",           "volume_fraction", "speed_water",
+        "speed_soil", "mean_stress",     "deviatoric_stress", "plastic_strain"};
     if (std::find(known.begin(), known.end(), o.field) == known.end()) {
         throw ExtractError((o.field.empty() ? std::string("field needs --field NAME")
                                             : "unknown field '" + o.field + "'") +
