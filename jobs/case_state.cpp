@@ -8,6 +8,7 @@
 
 #include <nlohmann/json.hpp>
 
+#include <algorithm>
 #include <filesystem>
 #include <fstream>
 #include <sstream>
@@ -62,6 +63,8 @@ CaseView inspect_case(const ResolvedCase& c, double now) {
     v.end_time = c.end_time;
     v.has_record = read_record(c.dir, v.record);
     v.attempts = static_cast<int>(v.record.attempts.size());
+    for (const auto& a : v.record.attempts)
+        if (a.end > a.start) v.wall_seconds += a.end - a.start;
     std::string run_state, run_message;
     const auto status = read_run_status(c);
     if (const auto& s = status) {
@@ -76,6 +79,8 @@ CaseView inspect_case(const ResolvedCase& c, double now) {
     v.lock = read_lock(c.dir);
     const bool live = v.lock && lock_is_live(*v.lock, now, kStaleLockSeconds);
     if (live) {
+        if (v.attempts > 0 && v.record.attempts.back().end == 0)
+            v.wall_seconds += std::max(now - v.record.attempts.back().start, 0.0);
         v.state = "running";
         v.message =
             "by " + v.lock->holder + ", pid " + std::to_string(v.lock->pid) + " on " + v.lock->host;

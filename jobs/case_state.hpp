@@ -23,10 +23,13 @@ std::string run_message(const ResolvedCase& c);
 struct CaseView {
     std::string state; ///< pending | running | done | failed | interrupted | lost
     double time = 0, end_time = 0;
-    long restarts = 0;            ///< resumes from a checkpoint (run/status.json)
-    int attempts = 0;             ///< `mixsph run` processes started by the queue
-    double checkpoint_age = -1;   ///< s since the last checkpoint; < 0 none
-    double eta = -1;              ///< s; < 0 unknown
+    long restarts = 0;          ///< resumes from a checkpoint (run/status.json)
+    int attempts = 0;           ///< `mixsph run` processes started by the queue
+    double checkpoint_age = -1; ///< s since the last checkpoint; < 0 none
+    double eta = -1;            ///< s; < 0 unknown
+    /// Wall time of the queue's `mixsph run` processes for it, the running one so far;
+    /// an attempt whose runner died unrecorded is not counted.
+    double wall_seconds = 0;
     std::string message;          ///< failure reason, or what the case waits for
     std::optional<LockInfo> lock; ///< who holds it (running) or held it (lost)
     bool has_record = false;

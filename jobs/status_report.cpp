@@ -33,25 +33,34 @@ std::string status_table(const Manifest& m) {
     for (const auto& c : m.cases)
         width = std::max(width, static_cast<int>(fs::path(c.dir).filename().string().size()));
     char line[512];
-    std::snprintf(line, sizeof line, "%-*s %-11s %15s %8s %9s %8s  %s\n", width, "CASE", "STATE",
-                  "TIME/END (s)", "RESTARTS", "CKPT AGE", "ETA", "MESSAGE");
+    std::snprintf(line, sizeof line, "%-*s %-11s %15s %8s %9s %8s %9s  %s\n", width, "CASE",
+                  "STATE", "TIME/END (s)", "RESTARTS", "CKPT AGE", "ETA", "WALL", "MESSAGE");
     out += line;
     std::map<std::string, int> counts;
+    double wall = 0, core_seconds = 0;
     for (const auto& c : m.cases) {
         const CaseView v = inspect_case(c, now);
         ++counts[v.state];
+        wall += v.wall_seconds;
+        core_seconds += v.wall_seconds * c.spec.policy.threads;
         char progress[64];
         std::snprintf(progress, sizeof progress, "%.3g/%.3g", v.time, v.end_time);
-        std::snprintf(line, sizeof line, "%-*s %-11s %15s %8ld %9s %8s  %s\n", width,
+        std::snprintf(line, sizeof line, "%-*s %-11s %15s %8ld %9s %8s %9s  %s\n", width,
                       fs::path(c.dir).filename().c_str(), v.state.c_str(), progress, v.restarts,
                       duration(v.checkpoint_age).c_str(), duration(v.eta).c_str(),
-                      v.message.c_str());
+                      duration(v.wall_seconds).c_str(), v.message.c_str());
         out += line;
     }
     std::string summary;
     for (const auto& [state, n] : counts)
         summary += (summary.empty() ? "" : ", ") + std::to_string(n) + " " + state;
     out += summary + "\n";
+    // what a cluster's accounting will charge: each case's wall time times its threads
+    char cost[160];
+    std::snprintf(cost, sizeof cost,
+                  "wall time of the queue's runs so far: %s, %.3g core-hours at their threads\n",
+                  duration(wall).c_str(), core_seconds / 3600.0);
+    out += cost;
     for (const auto& d : m.duplicates)
         out += "note: " + d + "\n";
     return out;
@@ -80,6 +89,8 @@ std::string status_json(const Manifest& m) {
         e["checkpoint_age_seconds"] =
             v.checkpoint_age >= 0 ? nlohmann::ordered_json(v.checkpoint_age) : nullptr;
         e["eta_seconds"] = v.eta >= 0 ? nlohmann::ordered_json(v.eta) : nullptr;
+        e["wall_seconds"] = v.wall_seconds;
+        e["threads"] = c.spec.policy.threads;
         e["message"] = v.message;
         e["parameters"] = c.spec.parameters;
         if (v.lock)

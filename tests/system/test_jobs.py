@@ -155,9 +155,15 @@ class Jobs(unittest.TestCase):
         # a later time.end gave every case a new id, and `jobs run` ran them all again
         # from t = 0 in new directories (until session 22)
         self.write(manifest_text(sweep="sweep:\n  water.viscosity: [0.001, 0.002]\n", end=0.08))
+        started = time.time()
         self.assertEqual(jobs("run", self.manifest, "--workers", "2").returncode, 0)
+        elapsed = time.time() - started
         before = status(self.manifest)["cases"]
         self.assertEqual([c["state"] for c in before], ["done", "done"])
+        # each case's wall time is its process's, inside the queue's own
+        for c in before:
+            self.assertTrue(0 < c["wall_seconds"] <= elapsed, (c["wall_seconds"], elapsed))
+        self.assertIn("wall time of the queue's runs so far", jobs("status", self.manifest).stdout)
         self.write(manifest_text(sweep="sweep:\n  water.viscosity: [0.001, 0.002]\n", end=0.16))
         after = status(self.manifest)["cases"]
         self.assertEqual([c["dir"] for c in after], [c["dir"] for c in before])
