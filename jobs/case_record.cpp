@@ -6,6 +6,7 @@
 
 #include <nlohmann/json.hpp>
 
+#include <algorithm>
 #include <csignal>
 #include <filesystem>
 #include <sys/wait.h>
@@ -79,6 +80,19 @@ std::string record_path(const std::string& case_dir) {
     return (fs::path(case_dir) / "job.json").string();
 }
 } // namespace
+
+std::vector<RecordedCase> recorded_cases(const std::string& root) {
+    std::error_code ec;
+    std::vector<std::filesystem::path> dirs;
+    for (const auto& e : std::filesystem::directory_iterator(root, ec))
+        if (e.is_directory(ec)) dirs.push_back(e.path());
+    std::sort(dirs.begin(), dirs.end());
+    std::vector<RecordedCase> found;
+    for (const auto& d : dirs)
+        if (const auto j = read_json_file(record_path(d.string())); j && j->contains("id"))
+            if (const auto& id = (*j)["id"]; id.is_string()) found.push_back({d.string(), id});
+    return found;
+}
 
 bool read_record(const std::string& case_dir, CaseRecord& r) {
     const auto parsed = read_json_file(record_path(case_dir));

@@ -51,4 +51,12 @@ CaseRecord new_record(const Manifest& m, const ResolvedCase& c);
 bool read_record(const std::string& case_dir, CaseRecord& out);
 void write_record(const std::string& case_dir, const CaseRecord& r);
 
+/// A directory under a campaign root whose job.json names its case's id.
+struct RecordedCase {
+    std::string dir, id;
+};
+/// Every such directory under ROOT, in name order (the same on any file system); none
+/// when ROOT does not exist.
+std::vector<RecordedCase> recorded_cases(const std::string& root);
+
 } // namespace mixsph::jobs

@@ -5,7 +5,7 @@
 #include "io/file_bytes.hpp"
 #include "io/sha256.hpp"
 #include "io/text_list.hpp"
-#include "jobs/json_file.hpp"
+#include "jobs/case_record.hpp"
 
 #include <yaml-cpp/yaml.h>
 
@@ -190,24 +190,19 @@ void keep_renamed_cases_runs(Manifest& m) {
     std::error_code ec;
     const auto missing = [&](const ResolvedCase& c) { return !fs::exists(c.dir, ec); };
     if (std::none_of(m.cases.begin(), m.cases.end(), missing)) return;
-    std::vector<fs::path> dirs;
-    for (const auto& e : fs::directory_iterator(m.root, ec))
-        if (e.is_directory(ec)) dirs.push_back(e.path());
-    std::sort(dirs.begin(), dirs.end()); // the first of two old names, on any file system
-    std::map<std::string, fs::path> dir_of_id;
-    for (const auto& d : dirs)
-        if (const auto j = read_json_file((d / "job.json").string()); j && j->contains("id"))
-            if (const auto& id = (*j)["id"]; id.is_string()) dir_of_id.emplace(id, d);
+    std::map<std::string, std::string> dir_of_id; // the first of two old names
+    for (const auto& r : recorded_cases(m.root))
+        dir_of_id.emplace(r.id, r.dir);
     std::set<std::string> taken;
     for (const auto& c : m.cases)
         taken.insert(c.dir);
     for (auto& c : m.cases) {
         const auto it = dir_of_id.find(c.id);
-        if (!missing(c) || it == dir_of_id.end() || taken.count(it->second.string())) continue;
-        c.dir = it->second.string();
+        if (!missing(c) || it == dir_of_id.end() || taken.count(it->second)) continue;
+        c.dir = it->second;
         m.duplicates.push_back("case " + c.spec.name +
                                " ran before under another name: it goes on in " +
-                               it->second.filename().string());
+                               fs::path(it->second).filename().string());
     }
 }
 

@@ -1,6 +1,8 @@
 #include "jobs/status_report.hpp"
 
+#include "io/text_list.hpp"
 #include "jobs/case_lock.hpp"
+#include "jobs/case_record.hpp"
 #include "jobs/case_state.hpp"
 #include "runtime/progress.hpp"
 
@@ -10,6 +12,7 @@
 #include <cstdio>
 #include <filesystem>
 #include <map>
+#include <set>
 
 namespace fs = std::filesystem;
 
@@ -20,6 +23,19 @@ namespace {
 /// h:mm:ss as the run's own progress line prints it; "-" when unknown.
 std::string duration(double s) {
     return s < 0 ? "-" : runtime::format_duration(s);
+}
+
+/// Case directories under the root that no case of this manifest names: runs of settings
+/// since edited, or of cases since removed. They are left as they are; status says so.
+std::vector<std::string> other_case_directories(const Manifest& m) {
+    std::set<fs::path> dirs;
+    for (const auto& c : m.cases)
+        dirs.insert(fs::path(c.dir).lexically_normal());
+    std::vector<std::string> other;
+    for (const auto& r : recorded_cases(m.root))
+        if (!dirs.count(fs::path(r.dir).lexically_normal()))
+            other.push_back(fs::path(r.dir).filename().string());
+    return other;
 }
 
 } // namespace
@@ -63,6 +79,13 @@ std::string status_table(const Manifest& m) {
     out += cost;
     for (const auto& d : m.duplicates)
         out += "note: " + d + "\n";
+    if (const auto other = other_case_directories(m); !other.empty())
+        out += "note: " + std::to_string(other.size()) + " case director" +
+               (other.size() == 1 ? "y" : "ies") + " in " + m.root +
+               (other.size() == 1 ? " belongs" : " belong") +
+               " to no case of this manifest (settings since changed, or cases "
+               "removed; left as they are): " +
+               io::joined(other) + "\n";
     return out;
 }
 
@@ -101,6 +124,7 @@ std::string status_json(const Manifest& m) {
         j["cases"].push_back(e);
     }
     j["duplicates"] = m.duplicates;
+    j["other_case_directories"] = other_case_directories(m);
     return j.dump(2) + "\n";
 }
 

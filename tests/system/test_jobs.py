@@ -181,6 +181,27 @@ class Jobs(unittest.TestCase):
             self.write(manifest_text(sweep="sweep:\n  water.viscosity: [0.001, 0.002]\n", end=end))
             self.assertEqual([c["state"] for c in status(self.manifest)["cases"]], ["done", "done"], end)
 
+    def test_a_renamed_case_goes_on_where_it_ran_and_an_edited_one_leaves_its_old_run(self):
+        # renaming a case used to start it again from t = 0 in a new directory
+        self.write(manifest_text(cases="cases:\n  - {name: one, set: {water.viscosity: 0.002}}\n"))
+        self.assertEqual(jobs("run", self.manifest).returncode, 0)
+        ran = status(self.manifest)["cases"][0]
+        self.write(manifest_text(cases="cases:\n  - {name: uno, set: {water.viscosity: 0.002}}\n"))
+        renamed = status(self.manifest)
+        self.assertEqual((renamed["cases"][0]["dir"], renamed["cases"][0]["state"]), (ran["dir"], "done"))
+        self.assertIn("case uno ran before under another name: it goes on in " + os.path.basename(ran["dir"]),
+                      renamed["duplicates"])
+        self.assertEqual(renamed["other_case_directories"], [])
+        r = jobs("run", self.manifest)
+        self.assertEqual(r.returncode, 0, r.stderr)
+        self.assertEqual(status(self.manifest)["cases"][0]["attempts"], 1)  # nothing ran again
+        # an edited setting is another case: the old run is named, and left as it is
+        self.write(manifest_text(cases="cases:\n  - {name: uno, set: {water.viscosity: 0.003}}\n"))
+        edited = status(self.manifest)
+        self.assertEqual(edited["cases"][0]["state"], "pending")
+        self.assertEqual(edited["other_case_directories"], [os.path.basename(ran["dir"])])
+        self.assertIn("belongs to no case of this manifest", jobs("status", self.manifest).stdout)
+
     def test_a_case_whose_run_directory_is_busy_waits_and_is_not_failed(self):
         # a `mixsph run` still in the case's run directory (a killed runner's process
         # writing its last checkpoint, or a user's own) makes the case's run exit 5; the
