@@ -119,9 +119,18 @@ int inspect_command(const std::string& given) {
     io::hdf5_quiet();
     std::string path = given;
     if (std::filesystem::is_directory(given)) {
-        // a run directory: its newest checkpoint, the one a resume would try first
-        const auto dir = std::filesystem::path(given) / "checkpoints";
-        if (!std::filesystem::is_directory(dir)) {
+        // a run directory: its newest checkpoint, the one a resume would try first. Also
+        // its checkpoints/ given itself, and a campaign case's directory (its run is run/)
+        const std::filesystem::path g(given);
+        std::filesystem::path dir;
+        if (std::filesystem::is_directory(g / "checkpoints"))
+            dir = g / "checkpoints";
+        else if (std::filesystem::is_regular_file(g / "job.json") &&
+                 std::filesystem::is_directory(g / "run" / "checkpoints"))
+            dir = g / "run" / "checkpoints"; // the queue's record marks a case directory
+
+        if (dir.empty() && !CheckpointStore(given, 1).list().empty()) dir = g;
+        if (dir.empty()) {
             std::cerr << "mixsph inspect: " << given
                       << ": a directory, and not a run directory (no checkpoints/); give a "
                          "checkpoint or frame file\n";

@@ -252,6 +252,10 @@ class Cli(unittest.TestCase):
         newest = sorted(f for f in os.listdir(os.path.join(self.out, "checkpoints")) if f.endswith(".h5"))[-1]
         self.assertIn("newest of", r.stdout)
         self.assertIn(newest + ": mixsph checkpoint", r.stdout)
+        # the same newest checkpoint from the run's checkpoints/ itself
+        r = mixsph("inspect", os.path.join(self.out, "checkpoints"))
+        self.assertEqual(r.returncode, 0, r.stderr)
+        self.assertIn(newest + ": mixsph checkpoint", r.stdout)
         r = mixsph("inspect", self.tmp.name)  # a directory that holds a run but is none
         self.assertEqual(r.returncode, 2)
         self.assertIn("not a run directory", r.stderr)
