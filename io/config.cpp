@@ -302,6 +302,15 @@ Config resolve(const std::string& text, const std::string& path,
         check_value(k, fallback, v.text, why);
         cfg.values[k.key] = v;
     }
+    // a campaign manifest where a case config goes: one error that says so, rather than
+    // every key a case config lacks
+    const auto manifest_key = std::find_if(errors.begin(), errors.end(), [&](const auto& e) {
+        return e.key == "campaign" && e.where.file == path;
+    });
+    if (manifest_key != errors.end() && !raw.count("case"))
+        errors = {{manifest_key->where, "campaign",
+                   "this is a campaign manifest, not a case config: give it to `mixsph jobs "
+                   "run` (or `jobs status`, `jobs slurm`)"}};
     cfg.errors = std::move(errors);
     return cfg;
 }

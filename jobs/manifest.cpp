@@ -228,6 +228,13 @@ Manifest load_manifest(const std::string& path, const std::string& root_override
     }
     if (!root.IsMap())
         throw io::ConfigErrors({{{path, 1, 1}, "", "the manifest must be a mapping"}});
+    // a case config where a manifest goes: one error that says so
+    if (root["case"] && !root["campaign"])
+        throw io::ConfigErrors(
+            {{{path, root["case"].Mark().line + 1, 1},
+              "case",
+              "this is a case config, not a campaign manifest: run it with `mixsph run " + path +
+                  "`, or name it as a manifest's `base:`"}});
     r.only_keys(root, "",
                 {"campaign", "root", "base", "defaults", "cases", "sweep", "zip", "slurm"});
     const fs::path manifest_dir = fs::absolute(path).parent_path();

@@ -264,6 +264,20 @@ TEST(Config, ASlowSoundSpeedIsWarnedOfNotRefused) {
     EXPECT_TRUE(test::shipped_config("submerged_loose.yaml").warnings.empty());
 }
 
+TEST(Config, ACampaignManifestGivenAsAConfigIsOneErrorThatSaysSo) {
+    const io::Config c = io::read_config_text(
+        "campaign: k\nroot: runs/k\nbase: case.yaml\ncases:\n  - {name: a}\n", "m.yaml", {});
+    ASSERT_EQ(c.errors.size(), 1u) << c.errors.size();
+    EXPECT_EQ(c.errors[0].where.line, 1);
+    EXPECT_NE(c.errors[0].message.find("a campaign manifest, not a case config"),
+              std::string::npos);
+    // a case config with a stray campaign key is a config with an unknown key
+    const io::Config stray =
+        io::read_config_text(std::string(kValid) + "campaign: k\n", "case.yaml", {});
+    ASSERT_EQ(stray.errors.size(), 1u);
+    EXPECT_NE(stray.errors[0].message.find("unknown key"), std::string::npos);
+}
+
 TEST(Config, AnOutputIntervalLongerThanTheRunIsWarnedOf) {
     // valid (a run for its end state and checkpoint), but most likely a slip of a unit
     const auto warned = io::to_case_config(

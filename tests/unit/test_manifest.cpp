@@ -98,6 +98,17 @@ TEST(Manifest, ARenamedCaseGoesOnInTheDirectoryItRanIn) {
     fs::remove_all(first.root);
 }
 
+TEST(Manifest, ACaseConfigGivenAsAManifestIsOneErrorThatSaysSo) {
+    try {
+        jobs::load_manifest(std::string(MIXSPH_SOURCE_DIR) + "/configs/dam_break.yaml");
+        FAIL() << "a case config was read as a manifest";
+    } catch (const io::ConfigErrors& e) {
+        ASSERT_EQ(e.errors.size(), 1u);
+        EXPECT_EQ(e.errors[0].key, "case");
+        EXPECT_NE(e.errors[0].message.find("run it with `mixsph run"), std::string::npos);
+    }
+}
+
 TEST(Manifest, UnsafeNamesAreRefused) {
     for (const char* name : {"../x", "/abs", "a/b", ".hidden", "-opt", "sp ace", ""})
         EXPECT_FALSE(jobs::is_safe_name(name)) << name;
