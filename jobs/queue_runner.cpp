@@ -99,8 +99,8 @@ class Queue {
                 stopping = true;
                 // the same signal goes on (SLURM's USR1 shows as USR1 in the case's log)
                 const int sig = runtime::stop_requested();
-                log_->warn("signal {}: asking {} running case(s) to checkpoint and stop", sig,
-                           running_.size());
+                log_->warn("{}: asking {} running case(s) to checkpoint and stop",
+                           runtime::signal_name(sig), running_.size());
                 for (auto& r : running_)
                     signal_case(r, sig);
             }
@@ -375,14 +375,14 @@ class Queue {
         case Outcome::InternalError:
             retry_or_fail("internal error (" +
                               (WIFSIGNALED(status)
-                                   ? "signal " + std::to_string(WTERMSIG(status))
+                                   ? runtime::signal_name(WTERMSIG(status))
                                    : "exit " + std::to_string(WEXITSTATUS(status))) +
                               "): " + tail_lines(out, 2),
                           true);
             break;
         case Outcome::Killed:
-            retry_or_fail("killed by signal " + std::to_string(WTERMSIG(status)) +
-                              " from outside the queue; resumes from its last checkpoint",
+            retry_or_fail("killed by " + runtime::signal_name(WTERMSIG(status)) +
+                              ", from outside the queue; resumes from its last checkpoint",
                           true);
             break;
         case Outcome::Busy: {

@@ -188,7 +188,7 @@ class Runner {
                 update_status("running", "", meter.eta_seconds(t));
                 watch_machine_load(now);
             }
-            if (const int sig = stop_requested()) return stop("signal " + std::to_string(sig));
+            if (const int sig = stop_requested()) return stop(signal_name(sig));
             if (std::filesystem::exists(dir_.path("STOP"))) {
                 std::filesystem::remove(dir_.path("STOP"));
                 return stop("STOP file");
@@ -199,7 +199,8 @@ class Runner {
                     (now - t_start_) / std::max<std::int64_t>(1, step - first_step);
                 const double margin = 1.5 * store_.last_write_seconds() + 3 * per_step + 0.5;
                 if (now - t_start_ + margin >= max_wall_)
-                    return stop("wall-clock limit of " + std::to_string(max_wall_) + " s");
+                    return stop("wall-clock limit of " + format_duration(max_wall_) +
+                                " (h:mm:ss, --max-wall " + io::canonical_real(max_wall_) + ")");
             }
         }
         if (meta_.frames_written == 0 || last_frame_time_ < sim_.state().integrator.time - 0.5 * dt)

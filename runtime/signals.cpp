@@ -2,6 +2,7 @@
 
 #include <atomic>
 #include <csignal>
+#include <cstring>
 
 namespace mixsph::runtime {
 
@@ -27,6 +28,12 @@ void install_stop_signal_handlers() {
     sa.sa_flags = 0; // no SA_RESTART: a blocking write returns EINTR and we look at the flag
     for (int s : stop_signals())
         sigaction(s, &sa, nullptr);
+}
+
+std::string signal_name(int sig) {
+    const char* abbrev = sigabbrev_np(sig); // glibc 2.32: "TERM"
+    return (abbrev ? "SIG" + std::string(abbrev) + ", " : std::string()) + "signal " +
+           std::to_string(sig);
 }
 
 int stop_requested() {

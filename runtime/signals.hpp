@@ -1,6 +1,7 @@
 #pragma once
 // The stop signals only set a flag; the run loop looks at it between steps and does the
 // logging and writing itself (spdlog and HDF5 are not async-signal-safe).
+#include <string>
 #include <vector>
 
 namespace mixsph::runtime {
@@ -18,6 +19,9 @@ int stop_requested();
 
 /// Number of SIGINTs received (a second one means: stop now, no new checkpoint).
 int interrupt_count();
+
+/// "SIGTERM, signal 15": how a log, status.json or the queue names a signal.
+std::string signal_name(int sig);
 
 /// For tests: forget any received signal.
 void reset_stop_request();
