@@ -298,8 +298,10 @@ std::vector<KeySpec> build_schema() {
                              "Magnitude of gravity, acting along -y."));
     s.push_back(
         restartable(positive("time.end", "", "s", "Simulated time at which the run ends.")));
-    s.push_back(restartable(positive("output.every", "0.02", "s",
-                                     "Simulated time between output rows of series.csv.")));
+    s.push_back(
+        restartable(positive("output.every", "0.02", "s",
+                             "Simulated time between output frames (frames/frame_NNNNNN.h5), each "
+                             "with its row of series.csv.")));
     s.push_back(restartable(positive("output.progress_every", "10", "s",
                                      "Wall-clock seconds between progress lines in the log.")));
     s.push_back(restartable(
