@@ -15,7 +15,7 @@ import h5py
 import matplotlib.image as mpimg
 import numpy as np
 
-from support import BIN, SRC
+from support import BIN, SRC, spit
 
 LOOSE = os.path.join(SRC, "configs", "submerged_loose.yaml")
 SMALL = ["--set", "resolution.dx=0.005", "--set", "numerics.dt=1e-5", "--set", "time.end=0.2",
@@ -262,6 +262,17 @@ class Extract(unittest.TestCase):
         r = mixsph("extract", "profile", case, "--out", out)
         self.assertEqual(r.returncode, 2)
         self.assertIn("its run is " + os.path.join(case, "run"), r.stderr)
+        # a manifest where a run directory goes, and a campaign's root (its queue.log)
+        manifest = os.path.join(self.tmp.name, "campaign.yaml")
+        spit(manifest, "campaign: c\n")
+        r = mixsph("extract", "runout", manifest)
+        self.assertEqual(r.returncode, 2)
+        self.assertIn("for a campaign manifest: --campaign " + manifest, r.stderr)
+        spit(os.path.join(self.tmp.name, "queue.log"), "")
+        r = mixsph("extract", "runout", self.tmp.name)
+        self.assertEqual(r.returncode, 2)
+        self.assertIn("a campaign's root; give its manifest with --campaign", r.stderr)
+        os.remove(os.path.join(self.tmp.name, "queue.log"))
         r = mixsph("extract", "profile", self.rundir, "--time", "7", "--out", out)
         self.assertEqual(r.returncode, 2)
         self.assertIn("outside the run's frames", r.stderr)

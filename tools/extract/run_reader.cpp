@@ -14,12 +14,24 @@ namespace mixsph::tools {
 
 RunFrames open_run(const std::string& dir) {
     const fs::path d(dir), cfg = d / "config.yaml", frames = d / "frames";
+    // a file where a run directory goes: a manifest most likely (extract runout m.yaml)
+    if (fs::is_regular_file(d))
+        throw ExtractError(dir + ": a file, not a run directory (a run's --out)" +
+                           (d.extension() == ".yaml" || d.extension() == ".yml"
+                                ? std::string("; for a campaign manifest: --campaign ") + dir
+                                : std::string()));
     if (!fs::is_directory(d)) throw ExtractError(dir + ": no such directory");
     if (!fs::is_regular_file(cfg) || !fs::is_directory(frames)) {
-        // a campaign's case directory holds its run one level down (docs/jobs.md)
+        // a campaign's case directory holds its run one level down, and its root holds
+        // the queue's log (docs/jobs.md)
         if (fs::is_regular_file(d / "run" / "config.yaml"))
             throw ExtractError(dir + ": a campaign case's directory; its run is " +
                                (d / "run").string());
+        if (fs::is_regular_file(d / "queue.log"))
+            throw ExtractError(dir +
+                               ": a campaign's root; give its manifest with --campaign, or one "
+                               "case's run (" +
+                               dir + "/<case>/run)");
         throw ExtractError(dir + ": not a mixsph run directory (no config.yaml or frames/)");
     }
     RunFrames r{dir,
