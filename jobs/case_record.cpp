@@ -1,5 +1,6 @@
 #include "jobs/case_record.hpp"
 
+#include "io/campaign_layout.hpp"
 #include "io/sha256.hpp"
 #include "jobs/json_file.hpp"
 #include "mixsph/build_info.hpp"
@@ -77,7 +78,7 @@ CaseRecord new_record(const Manifest& m, const ResolvedCase& c) {
 
 namespace {
 std::string record_path(const std::string& case_dir) {
-    return (fs::path(case_dir) / "job.json").string();
+    return (fs::path(case_dir) / io::kCaseRecordFile).string();
 }
 } // namespace
 

@@ -1,6 +1,7 @@
 #include "jobs/case_state.hpp"
 
 #include "io/atomic_file.hpp"
+#include "io/campaign_layout.hpp"
 #include "io/case_config.hpp"
 #include "io/file_bytes.hpp"
 #include "jobs/json_file.hpp"
@@ -18,10 +19,10 @@ namespace fs = std::filesystem;
 namespace mixsph::jobs {
 
 std::string case_config_path(const ResolvedCase& c) {
-    return (fs::path(c.dir) / "case.yaml").string();
+    return (fs::path(c.dir) / io::kCaseConfigFile).string();
 }
 std::string case_run_dir(const ResolvedCase& c) {
-    return (fs::path(c.dir) / "run").string();
+    return (fs::path(c.dir) / io::kCaseRunDir).string();
 }
 
 namespace {

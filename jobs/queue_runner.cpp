@@ -1,6 +1,7 @@
 #include "jobs/queue_runner.hpp"
 
 #include "io/atomic_file.hpp"
+#include "io/campaign_layout.hpp"
 #include "io/sha256.hpp"
 #include "jobs/case_lock.hpp"
 #include "jobs/case_record.hpp"
@@ -73,7 +74,7 @@ class Queue {
         fs::create_directories(m.root);
         auto console = std::make_shared<spdlog::sinks::stderr_color_sink_mt>();
         auto file = std::make_shared<spdlog::sinks::basic_file_sink_mt>(
-            (fs::path(m.root) / "queue.log").string(), false);
+            (fs::path(m.root) / io::kQueueLogFile).string(), false);
         log_ = std::make_shared<spdlog::logger>("queue", spdlog::sinks_init_list{console, file});
         log_->set_pattern("[%Y-%m-%d %H:%M:%S] [%l] %v");
         log_->flush_on(spdlog::level::info);

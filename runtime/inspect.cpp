@@ -1,6 +1,7 @@
 #include "runtime/inspect.hpp"
 
 #include "core/simulation_state.hpp"
+#include "io/campaign_layout.hpp"
 #include "io/checkpoint.hpp"
 #include "io/frame_reader.hpp"
 #include "io/hdf5_handle.hpp"
@@ -125,10 +126,8 @@ int inspect_command(const std::string& given) {
         std::filesystem::path dir;
         if (std::filesystem::is_directory(g / "checkpoints"))
             dir = g / "checkpoints";
-        else if (std::filesystem::is_regular_file(g / "job.json") &&
-                 std::filesystem::is_directory(g / "run" / "checkpoints"))
-            dir = g / "run" / "checkpoints"; // the queue's record marks a case directory
-
+        else if (const auto run = io::campaign_case_run(g))
+            dir = *run / "checkpoints";
         if (dir.empty() && !CheckpointStore(given, 1).list().empty()) dir = g;
         if (dir.empty()) {
             std::cerr << "mixsph inspect: " << given

@@ -259,6 +259,7 @@ class Extract(unittest.TestCase):
         os.makedirs(case, exist_ok=True)
         if not os.path.exists(os.path.join(case, "run")):
             os.symlink(self.rundir, os.path.join(case, "run"))
+        spit(os.path.join(case, "job.json"), "{}")  # the queue's record marks a case directory
         r = mixsph("extract", "profile", case, "--out", out)
         self.assertEqual(r.returncode, 2)
         self.assertIn("its run is " + os.path.join(case, "run"), r.stderr)

@@ -1,5 +1,6 @@
 #include "tools/extract/run_reader.hpp"
 
+#include "io/campaign_layout.hpp"
 #include "io/frame_writer.hpp"
 
 #include <algorithm>
@@ -24,10 +25,9 @@ RunFrames open_run(const std::string& dir) {
     if (!fs::is_regular_file(cfg) || !fs::is_directory(frames)) {
         // a campaign's case directory holds its run one level down, and its root holds
         // the queue's log (docs/jobs.md)
-        if (fs::is_regular_file(d / "run" / "config.yaml"))
-            throw ExtractError(dir + ": a campaign case's directory; its run is " +
-                               (d / "run").string());
-        if (fs::is_regular_file(d / "queue.log"))
+        if (const auto run = io::campaign_case_run(d))
+            throw ExtractError(dir + ": a campaign case's directory; its run is " + run->string());
+        if (io::is_campaign_root(d))
             throw ExtractError(dir +
                                ": a campaign's root; give its manifest with --campaign, or one "
                                "case's run (" +
