@@ -44,7 +44,8 @@ def run_config(run_dir, cases=None, needs=None):
     import yaml
     path = os.path.join(run_dir, "config.yaml")
     if not os.path.isfile(path):
-        if os.path.isfile(os.path.join(run_dir, "run", "config.yaml")):  # docs/jobs.md
+        # a campaign case's directory, known by the queue's job.json (io/campaign_layout.hpp)
+        if os.path.isfile(os.path.join(run_dir, "job.json")) and os.path.isdir(os.path.join(run_dir, "run")):
             fail("%s: a campaign case's directory; its run is %s"
                  % (run_dir, os.path.join(run_dir, "run")))
         fail("%s: not a run directory (no config.yaml)" % run_dir)
