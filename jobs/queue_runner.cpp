@@ -374,16 +374,16 @@ class Queue {
             log_->info("case {}: stopped after a checkpoint", c.spec.name);
             break;
         case Outcome::InternalError:
-            retry_or_fail("internal error (" +
+            retry_or_fail("internal error, " +
                               (WIFSIGNALED(status)
                                    ? runtime::signal_name(WTERMSIG(status))
                                    : "exit " + std::to_string(WEXITSTATUS(status))) +
-                              "): " + tail_lines(out, 2),
+                              ": " + tail_lines(out, 2),
                           true);
             break;
         case Outcome::Killed:
             retry_or_fail("killed by " + runtime::signal_name(WTERMSIG(status)) +
-                              ", from outside the queue; resumes from its last checkpoint",
+                              " from outside the queue; resumes from its last checkpoint",
                           true);
             break;
         case Outcome::Busy: {

@@ -32,8 +32,8 @@ void install_stop_signal_handlers() {
 
 std::string signal_name(int sig) {
     const char* abbrev = sigabbrev_np(sig); // glibc 2.32: "TERM"
-    return (abbrev ? "SIG" + std::string(abbrev) + ", " : std::string()) + "signal " +
-           std::to_string(sig);
+    const std::string number = "signal " + std::to_string(sig);
+    return abbrev ? "SIG" + std::string(abbrev) + " (" + number + ")" : number;
 }
 
 int stop_requested() {

@@ -20,7 +20,7 @@ int stop_requested();
 /// Number of SIGINTs received (a second one means: stop now, no new checkpoint).
 int interrupt_count();
 
-/// "SIGTERM, signal 15": how a log, status.json or the queue names a signal.
+/// "SIGTERM (signal 15)": how a log, status.json or the queue names a signal.
 std::string signal_name(int sig);
 
 /// For tests: forget any received signal.

@@ -339,7 +339,7 @@ class Jobs(unittest.TestCase):
         self.assertEqual(cases["killed"]["restarts"], 1)
         self.assertEqual(cases["fine"]["state"], "done")
         self.assertEqual(cases["crashed"]["state"], "failed")  # retries: 0
-        self.assertIn("internal error (SIGSEGV, signal 11)", cases["crashed"]["message"])
+        self.assertIn("internal error, SIGSEGV (signal 11)", cases["crashed"]["message"])
         rec = json.loads(slurp(os.path.join(killed_dir, "job.json")))
         self.assertEqual([a["outcome"] for a in rec["attempts"]], ["killed", "done"])
         table = jobs("status", self.manifest)
