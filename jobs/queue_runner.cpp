@@ -207,11 +207,33 @@ class Queue {
         ::kill(r.pid, sig);
     }
 
+    /// A job.json that exists but cannot be read (a disk that filled mid-write on a system
+    /// without atomic rename, a hand edit) is moved aside, not overwritten: the case starts a
+    /// new record, and its run resumes from its own checkpoints.
+    void keep_damaged_record(const ResolvedCase& c) {
+        const fs::path record = fs::path(c.dir) / io::kCaseRecordFile;
+        std::error_code ec;
+        if (!fs::exists(record, ec)) return;
+        fs::path aside = record;
+        aside += ".damaged";
+        for (int k = 1; fs::exists(aside, ec); ++k) {
+            aside = record;
+            aside += ".damaged-" + std::to_string(k);
+        }
+        fs::rename(record, aside, ec);
+        log_->warn("case {}: its {} cannot be read; kept as {}, and a new record starts (the "
+                   "run resumes from its own checkpoints)",
+                   c.spec.name, record.string(), aside.filename().string());
+    }
+
     StartResult try_start(std::size_t i) {
         const ResolvedCase& c = m_.cases[i];
         QueueMutex mutex(m_.root);
         CaseRecord rec;
-        if (!read_record(c.dir, rec)) rec = new_record(m_, c);
+        if (!read_record(c.dir, rec)) {
+            rec = new_record(m_, c);
+            keep_damaged_record(c);
+        }
         const double now = epoch_seconds();
         const bool extended = runs_further(c); // done, but the manifest's end moved on since
         if (!rec.final_state.empty() && !extended) return StartResult::Finished;

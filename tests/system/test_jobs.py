@@ -202,6 +202,19 @@ class Jobs(unittest.TestCase):
         self.assertEqual(edited["other_case_directories"], [os.path.basename(ran["dir"])])
         self.assertIn("belongs to no case of this manifest", jobs("status", self.manifest).stdout)
 
+    def test_a_damaged_job_record_is_kept_aside_and_the_case_goes_on(self):
+        # an unreadable job.json was overwritten by a fresh record, its contents lost
+        self.write(manifest_text(cases="cases:\n  - name: one\n"))
+        self.assertEqual(jobs("run", self.manifest).returncode, 0)
+        case = status(self.manifest)["cases"][0]
+        spit(os.path.join(case["dir"], "job.json"), "{\"attempts\": [")
+        r = jobs("run", self.manifest)
+        self.assertEqual(r.returncode, 0, r.stderr)
+        self.assertIn("job.json cannot be read; kept as job.json.damaged", r.stderr)
+        self.assertEqual(slurp(os.path.join(case["dir"], "job.json.damaged")), "{\"attempts\": [")
+        after = status(self.manifest)["cases"][0]
+        self.assertEqual((after["state"], after["restarts"]), ("done", 1))  # resumed, not run again
+
     def test_a_case_whose_run_directory_is_busy_waits_and_is_not_failed(self):
         # a `mixsph run` still in the case's run directory (a killed runner's process
         # writing its last checkpoint, or a user's own) makes the case's run exit 5; the
