@@ -137,7 +137,18 @@ std::vector<std::string> sync_case_config(const ResolvedCase& c) {
     if (!stored_text || *stored_text == c.config_yaml) return {};
     const io::Config stored = io::read_config_text(*stored_text, path, {});
     const io::Config now = io::read_config_text(c.config_yaml, c.spec.name, {});
-    if (!stored.errors.empty() || !now.errors.empty()) return {};
+    if (!now.errors.empty()) return {};
+    if (!stored.errors.empty()) {
+        // the queue wrote it from the manifest, which still says what it was: written
+        // again, the unreadable one kept beside it (a hand edit is not lost)
+        std::string aside = path + ".damaged";
+        for (int k = 1; fs::exists(aside); ++k)
+            aside = path + ".damaged-" + std::to_string(k);
+        fs::rename(path, aside);
+        io::write_file_atomically(path, c.config_yaml);
+        return {"it could not be read (" + stored.errors.front().format() + "); kept as " +
+                fs::path(aside).filename().string() + " and written again from the manifest"};
+    }
     const io::ConfigDrift drift = io::config_drift(stored, now);
     if (!drift.refused.empty() || drift.allowed.empty()) return {};
     io::write_file_atomically(path, c.config_yaml);

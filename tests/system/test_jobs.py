@@ -202,7 +202,7 @@ class Jobs(unittest.TestCase):
         self.assertEqual(edited["other_case_directories"], [os.path.basename(ran["dir"])])
         self.assertIn("belongs to no case of this manifest", jobs("status", self.manifest).stdout)
 
-    def test_a_damaged_job_record_is_kept_aside_and_the_case_goes_on(self):
+    def test_a_damaged_job_record_or_case_config_is_kept_aside_and_the_case_goes_on(self):
         # an unreadable job.json was overwritten by a fresh record, its contents lost
         self.write(manifest_text(cases="cases:\n  - name: one\n"))
         self.assertEqual(jobs("run", self.manifest).returncode, 0)
@@ -214,6 +214,15 @@ class Jobs(unittest.TestCase):
         self.assertEqual(slurp(os.path.join(case["dir"], "job.json.damaged")), "{\"attempts\": [")
         after = status(self.manifest)["cases"][0]
         self.assertEqual((after["state"], after["restarts"]), ("done", 1))  # resumed, not run again
+        # an unreadable case.yaml failed the case as bad input; the queue wrote it from the
+        # manifest, which still holds it: written again, the damaged one kept
+        spit(os.path.join(case["dir"], "case.yaml"), "case: [broken")
+        self.write(manifest_text(cases="cases:\n  - name: one\n", end=0.2))
+        r = jobs("run", self.manifest)
+        self.assertEqual(r.returncode, 0, r.stderr)
+        self.assertIn("kept as case.yaml.damaged and written again from the manifest", r.stderr)
+        self.assertEqual(slurp(os.path.join(case["dir"], "case.yaml.damaged")), "case: [broken")
+        self.assertEqual(status(self.manifest)["cases"][0]["state"], "done")
 
     def test_a_case_whose_run_directory_is_busy_waits_and_is_not_failed(self):
         # a `mixsph run` still in the case's run directory (a killed runner's process
