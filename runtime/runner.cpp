@@ -42,6 +42,27 @@ namespace mixsph::runtime {
 
 namespace {
 
+/// DIR/config.yaml that cannot be read (a hand edit, a copy cut short) is given back by
+/// the newest checkpoint whose config matches the SHA-256 it records beside it; the
+/// damaged file is kept as config.yaml.damaged. Returns the checkpoint, or "" if none can.
+std::string restore_run_config(const RunDirectory& dir) {
+    for (const auto& path : CheckpointStore(dir.path("checkpoints"), 1).list()) {
+        try {
+            const io::CheckpointMeta m = io::read_checkpoint_meta(path);
+            if (m.config_yaml.empty() || io::sha256_hex(m.config_yaml) != m.config_sha256) continue;
+            std::string aside = dir.path("config.yaml.damaged");
+            for (int k = 1; std::filesystem::exists(aside); ++k)
+                aside = dir.path("config.yaml.damaged-" + std::to_string(k));
+            std::filesystem::rename(dir.path("config.yaml"), aside);
+            io::write_file_atomically(dir.path("config.yaml"), m.config_yaml);
+            return path;
+        } catch (const std::exception&) {
+            // a damaged checkpoint: the next older one may hold it
+        }
+    }
+    return "";
+}
+
 double wall_clock() {
     using namespace std::chrono;
     return duration<double>(steady_clock::now().time_since_epoch()).count();
@@ -468,7 +489,18 @@ int run_command(const RunOptions& opt) {
     const bool resume = holds_run(dir.root) && !opt.fresh;
     std::optional<ResumePoint> point;
     if (resume) {
-        const io::Config stored = io::read_config(dir.path("config.yaml"), {});
+        io::Config stored = io::read_config(dir.path("config.yaml"), {});
+        if (!stored.errors.empty() && std::filesystem::exists(dir.path("config.yaml"))) {
+            if (const std::string from = restore_run_config(dir); !from.empty()) {
+                const std::string why = stored.errors.front().format();
+                std::cerr << "mixsph: " << dir.path("config.yaml") << " could not be read (" << why
+                          << "); restored from " << from
+                          << ", the damaged copy kept as config.yaml.damaged\n";
+                notes.push_back("config.yaml could not be read (" + why + "); restored from " +
+                                from);
+                stored = io::read_config(dir.path("config.yaml"), {});
+            }
+        }
         if (!stored.errors.empty()) {
             std::cerr << "mixsph: " << dir.path("config.yaml") << " cannot be read back:\n";
             for (const auto& e : stored.errors)

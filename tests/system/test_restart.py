@@ -326,6 +326,19 @@ class Restart(unittest.TestCase):
         self.assertEqual(r.returncode, 0, r.stderr)
         self.assertEqual(len(frames(out)), 21)
 
+    def test_a_damaged_config_yaml_is_restored_from_the_checkpoint(self):
+        # the run directory was unusable (exit 2) until someone rebuilt config.yaml by hand;
+        # every checkpoint holds the config it was written under, with its SHA-256
+        out = self.out
+        stop_midway(out, 800)
+        spit(os.path.join(out, "config.yaml"), "case: [cut short")
+        r = run(out)
+        self.assertEqual(r.returncode, 0, r.stderr)
+        self.assertIn("config.yaml could not be read", r.stderr)
+        self.assertIn("the damaged copy kept as config.yaml.damaged", r.stderr)
+        self.assertEqual(slurp(os.path.join(out, "config.yaml.damaged")), "case: [cut short")
+        self.assertSameRun(out, self.ref[1])
+
     def test_stop_file_and_wall_clock_limit(self):
         out = self.out
         p = start(out)
