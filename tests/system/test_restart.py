@@ -339,6 +339,27 @@ class Restart(unittest.TestCase):
         self.assertEqual(slurp(os.path.join(out, "config.yaml.damaged")), "case: [cut short")
         self.assertSameRun(out, self.ref[1])
 
+    def test_a_series_cut_short_keeps_its_whole_rows(self):
+        # a series.csv shorter than its checkpoint recorded had the resumed rows appended
+        # to its cut row: one line with two rows' fields run together
+        out = self.out
+        stop_midway(out, 2200)
+        series = os.path.join(out, "series.csv")
+        text = slurp(series)
+        cut = text.rfind("\n", 0, len(text) - 1) + 6  # five characters into the last row
+        spit(series, text[:cut])
+        r = run(out)
+        self.assertEqual(r.returncode, 0, r.stderr)
+        self.assertIn("series.csv: ", r.stderr)
+        self.assertIn("kept as series.csv.damaged", r.stderr)
+        self.assertEqual(slurp(series + ".damaged"), text[:cut])
+        lines = slurp(series).splitlines()
+        width = len(lines[0].split(","))
+        self.assertTrue(all(len(l.split(",")) == width for l in lines), lines)
+        ref = slurp(os.path.join(self.ref[1], "series.csv")).splitlines()
+        self.assertEqual(lines, [l for l in ref if l in lines])  # the straight run's rows, one missing
+        self.assertEqual(len(lines), len(ref) - 1)
+
     def test_stop_file_and_wall_clock_limit(self):
         out = self.out
         p = start(out)
