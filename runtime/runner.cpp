@@ -341,7 +341,20 @@ class Runner {
                 f.data.clear();
         for (std::int64_t k = 0; k < meta_.frames_written; ++k) {
             const std::string rel = "frames/" + io::frame_name(k);
-            last_frame_time_ = io::read_frame_time(dir_.path(rel));
+            try {
+                last_frame_time_ = io::read_frame_time(dir_.path(rel));
+            } catch (const std::exception& e) {
+                // deleted or damaged since it was written: the index leaves it out, and the
+                // run goes on (its state at that time is gone; the checkpoint is not)
+                std::error_code ec;
+                const bool there = std::filesystem::exists(dir_.path(rel), ec);
+                if (there) std::filesystem::rename(dir_.path(rel), dir_.path(rel + ".damaged"), ec);
+                log_->warn("frame {} {}; frames.xdmf leaves it out", rel,
+                           there ? "cannot be read (" + std::string(e.what()) + "): kept as " +
+                                       rel + ".damaged"
+                                 : std::string("is missing"));
+                continue;
+            }
             frames_.push_back({rel, last_frame_time_, layout});
         }
         io::write_xdmf(dir_.path("frames.xdmf"), frames_);

@@ -12,6 +12,7 @@ import subprocess
 import tempfile
 import time
 import unittest
+import xml.etree.ElementTree as ET
 
 import h5py
 import numpy as np
@@ -359,6 +360,26 @@ class Restart(unittest.TestCase):
         ref = slurp(os.path.join(self.ref[1], "series.csv")).splitlines()
         self.assertEqual(lines, [l for l in ref if l in lines])  # the straight run's rows, one missing
         self.assertEqual(len(lines), len(ref) - 1)
+
+    def test_a_frame_deleted_or_damaged_before_the_resume_is_left_out_and_the_run_goes_on(self):
+        # the frame index was rebuilt by reading every frame, and one it could not read was
+        # an internal error (exit 1) on every resume: the run directory could not go on
+        out = self.out
+        stop_midway(out, 2200)
+        frame = lambda k: os.path.join(out, "frames", "frame_%06d.h5" % k)
+        os.remove(frame(1))
+        spit(frame(2), "not hdf5")
+        r = run(out)
+        self.assertEqual(r.returncode, 0, r.stderr)
+        self.assertIn("frame frames/frame_000001.h5 is missing; frames.xdmf leaves it out", r.stderr)
+        self.assertIn("kept as frames/frame_000002.h5.damaged", r.stderr)
+        self.assertEqual(slurp(frame(2) + ".damaged"), "not hdf5")
+        indexed = [g.get("Name") for g in ET.parse(os.path.join(out, "frames.xdmf")).getroot().iter("Grid")
+                   if (g.get("Name") or "").startswith("frames/")]
+        want = ["frames/" + f for f in frames(self.ref[1]) if f not in ("frame_000001.h5", "frame_000002.h5")]
+        self.assertEqual(indexed, want)
+        for f in want:  # the others are the straight run's, byte for byte
+            self.assertEqual(slurp(os.path.join(out, f), "rb"), slurp(os.path.join(self.ref[1], f), "rb"), f)
 
     def test_stop_file_and_wall_clock_limit(self):
         out = self.out
