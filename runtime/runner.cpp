@@ -23,6 +23,7 @@
 #include "runtime/run_lock.hpp"
 #include "runtime/signals.hpp"
 
+#include <nlohmann/json.hpp>
 #include <spdlog/sinks/basic_file_sink.h>
 #include <spdlog/sinks/stdout_color_sinks.h>
 #include <spdlog/spdlog.h>
@@ -31,6 +32,7 @@
 #include <cmath>
 #include <cstdlib>
 #include <filesystem>
+#include <fstream>
 #include <iostream>
 #include <limits>
 #include <omp.h>
@@ -61,6 +63,14 @@ std::string restore_run_config(const RunDirectory& dir) {
         }
     }
     return "";
+}
+
+/// The checkpoint DIR/status.json names as its last, or "" (none yet, or no status.json).
+std::string checkpoint_named_by_status(const RunDirectory& dir) {
+    std::ifstream in(dir.path("status.json"));
+    const auto j = nlohmann::json::parse(in, nullptr, false);
+    if (j.is_discarded() || !j.is_object() || !j.contains("last_checkpoint")) return "";
+    return j["last_checkpoint"].is_string() ? j["last_checkpoint"].get<std::string>() : "";
 }
 
 double wall_clock() {
@@ -543,6 +553,15 @@ int run_command(const RunOptions& opt) {
                 std::cerr << "mixsph: " << dir.root << " holds " << found.candidates
                           << " checkpoint(s) and none is usable; refusing to start over silently. "
                              "Use --fresh to start again (the old run is kept).\n";
+                return kBadInput;
+            }
+            // checkpoints/ emptied or deleted since (to free the disk?): starting again
+            // would delete every frame the run has written before it wrote them again
+            if (const std::string named = checkpoint_named_by_status(dir); !named.empty()) {
+                std::cerr << "mixsph: " << dir.root << ": its checkpoints are gone (status.json "
+                          << "names " << named << ", and checkpoints/ holds none), so the run "
+                          << "cannot be continued; its frames and series are left as they are. "
+                             "Use --fresh to run it again from t = 0 (the old run is kept).\n";
                 return kBadInput;
             }
             notes.push_back(

@@ -381,6 +381,21 @@ class Restart(unittest.TestCase):
         for f in want:  # the others are the straight run's, byte for byte
             self.assertEqual(slurp(os.path.join(out, f), "rb"), slurp(os.path.join(self.ref[1], f), "rb"), f)
 
+    def test_a_run_whose_checkpoints_were_deleted_is_refused_not_started_over(self):
+        # with checkpoints/ emptied (to free the disk) a resume started again from t = 0,
+        # deleting every frame the run had written before it had written them again
+        out = self.out
+        stop_midway(out, 2200)
+        before = {f: slurp(os.path.join(out, "frames", f), "rb") for f in frames(out)}
+        shutil.rmtree(os.path.join(out, "checkpoints"))
+        r = run(out)
+        self.assertEqual(r.returncode, 2, r.stderr)
+        self.assertIn("its checkpoints are gone", r.stderr)
+        self.assertEqual({f: slurp(os.path.join(out, "frames", f), "rb") for f in frames(out)}, before)
+        r = run(out, "--fresh")  # what the message offers
+        self.assertEqual(r.returncode, 0, r.stderr)
+        self.assertSameRun(out, self.ref[1])
+
     def test_stop_file_and_wall_clock_limit(self):
         out = self.out
         p = start(out)
