@@ -77,6 +77,7 @@ std::optional<LockInfo> read_lock(const std::string& case_dir) {
         // unreadable (a torn write cannot happen: it is replaced atomically): treat as
         // a lock with no live holder so the case is not blocked forever
         l.host = "?";
+        l.readable = false;
     }
     return l;
 }

@@ -16,7 +16,8 @@ struct LockInfo {
     long child_pid = 0; ///< its `mixsph run` process, 0 before it starts
     double start = 0;   ///< seconds since the epoch
     double heartbeat = 0;
-    std::string holder; ///< "local runner", "slurm job 123_4"
+    std::string holder;   ///< "local runner", "slurm job 123_4"
+    bool readable = true; ///< false: the file could not be parsed (no live holder)
 };
 
 std::optional<LockInfo> read_lock(const std::string& case_dir);

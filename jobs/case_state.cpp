@@ -112,9 +112,11 @@ CaseView inspect_case(const ResolvedCase& c, double now) {
         v.has_record && !v.record.attempts.empty() && v.record.attempts.back().end == 0;
     if (v.lock || died) {
         v.state = "lost";
-        v.message = v.lock ? "its runner (pid " + std::to_string(v.lock->pid) + " on " +
-                                 v.lock->host + ") is gone; the next runner takes it over"
-                           : "its runner died; the next runner resumes it";
+        v.message = !v.lock ? "its runner died; the next runner resumes it"
+                    : !v.lock->readable
+                        ? "its lock file could not be read; the next runner takes it over"
+                        : "its runner (pid " + std::to_string(v.lock->pid) + " on " + v.lock->host +
+                              ") is gone; the next runner takes it over";
         return v;
     }
     if (run_state == "interrupted") {

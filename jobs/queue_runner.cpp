@@ -249,7 +249,9 @@ class Queue {
             }
             return StartResult::HeldByOther;
         }
-        if (claim.previous)
+        if (claim.previous && !claim.previous->readable)
+            log_->warn("case {}: took over a lock file that could not be read", c.spec.name);
+        else if (claim.previous)
             log_->warn("case {}: took over the lock of {} (pid {} on {}, heartbeat {:.0f} s ago): "
                        "its holder is gone",
                        c.spec.name, claim.previous->holder, claim.previous->pid,

@@ -328,6 +328,14 @@ class Jobs(unittest.TestCase):
             self.assertIn("took over the lock of " + locks[i]["holder"], r.stderr)
         self.assertEqual([c["state"] for c in status(self.manifest)["cases"]], ["done", "done", "running"])
         self.assertIn("took over the lock", slurp(os.path.join(self.tmp, "camp", "queue.log")))
+        # a lock file that is not JSON holds nothing: said so, not as "pid 0 on ?"
+        spit(os.path.join(cases[2]["dir"], "lock"), "{ torn")
+        lost = status(self.manifest)["cases"][2]
+        self.assertEqual(lost["state"], "lost")
+        self.assertIn("its lock file could not be read", lost["message"])
+        r = jobs("worker", self.manifest, "--index", "2")
+        self.assertEqual(r.returncode, 0, r.stderr)
+        self.assertIn("took over a lock file that could not be read", r.stderr)
 
     def test_failures_are_classified_and_do_not_stop_the_others(self):
         blowup = ("cases:\n  - name: blows_up\n    set: {water.sound_speed: 0.3, numerics.dt: 2.0e-4, numerics.cfl: 1,"
