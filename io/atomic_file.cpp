@@ -4,6 +4,7 @@
 #include <cstdio>
 #include <cstring>
 #include <fcntl.h>
+#include <filesystem>
 #include <stdexcept>
 #include <unistd.h>
 
@@ -59,6 +60,14 @@ void write_file_atomically(const std::string& path, const std::string& content) 
         throw err;
     }
     commit_file(tmp, path);
+}
+
+std::string keep_aside_as_damaged(const std::string& path) {
+    std::string aside = path + ".damaged";
+    for (int k = 1; std::filesystem::exists(aside); ++k)
+        aside = path + ".damaged-" + std::to_string(k);
+    std::filesystem::rename(path, aside);
+    return aside;
 }
 
 } // namespace mixsph::io

@@ -14,4 +14,8 @@ void fsync_path(const std::string& path);
 /// Renames tmp over path and fsyncs the directory.
 void commit_file(const std::string& tmp, const std::string& path);
 
+/// A file found damaged is moved aside, never deleted or overwritten: PATH.damaged, or
+/// PATH.damaged-K when that is taken. Returns the new path; throws when it cannot move.
+std::string keep_aside_as_damaged(const std::string& path);
+
 } // namespace mixsph::io

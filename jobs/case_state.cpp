@@ -143,10 +143,7 @@ std::vector<std::string> sync_case_config(const ResolvedCase& c) {
     if (!stored.errors.empty()) {
         // the queue wrote it from the manifest, which still says what it was: written
         // again, the unreadable one kept beside it (a hand edit is not lost)
-        std::string aside = path + ".damaged";
-        for (int k = 1; fs::exists(aside); ++k)
-            aside = path + ".damaged-" + std::to_string(k);
-        fs::rename(path, aside);
+        const std::string aside = io::keep_aside_as_damaged(path);
         io::write_file_atomically(path, c.config_yaml);
         return {"it could not be read (" + stored.errors.front().format() + "); kept as " +
                 fs::path(aside).filename().string() + " and written again from the manifest"};

@@ -214,13 +214,7 @@ class Queue {
         const fs::path record = fs::path(c.dir) / io::kCaseRecordFile;
         std::error_code ec;
         if (!fs::exists(record, ec)) return;
-        fs::path aside = record;
-        aside += ".damaged";
-        for (int k = 1; fs::exists(aside, ec); ++k) {
-            aside = record;
-            aside += ".damaged-" + std::to_string(k);
-        }
-        fs::rename(record, aside, ec);
+        const fs::path aside = io::keep_aside_as_damaged(record.string());
         log_->warn("case {}: its {} cannot be read; kept as {}, and a new record starts (the "
                    "run resumes from its own checkpoints)",
                    c.spec.name, record.string(), aside.filename().string());

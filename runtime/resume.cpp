@@ -1,7 +1,6 @@
 #include "runtime/resume.hpp"
 
 #include "io/atomic_file.hpp"
-
 #include "io/frame_writer.hpp"
 
 #include <filesystem>
@@ -59,16 +58,16 @@ std::vector<std::string> cut_back_outputs(const RunDirectory& dir, const io::Che
         if (name == "series.csv" && size >= 0 && size < bytes) {
             // shorter than when the checkpoint was written: cut or damaged from outside.
             // Its whole rows stay; appending to a cut row would glue two rows into one.
-            const std::string aside = p + ".damaged";
-            fs::rename(p, aside);
+            const std::string aside = io::keep_aside_as_damaged(p);
             std::ifstream in(aside, std::ios::binary);
             const std::string text((std::istreambuf_iterator<char>(in)),
                                    std::istreambuf_iterator<char>());
             const auto whole = text.rfind('\n');
             if (whole != std::string::npos) io::write_file_atomically(p, text.substr(0, whole + 1));
             removed.push_back(name + ": " + std::to_string(bytes - size) +
-                              " bytes shorter than at the checkpoint (damaged); kept as " + name +
-                              ".damaged, its whole rows kept, the rows since missing");
+                              " bytes shorter than at the checkpoint (damaged); kept as " +
+                              fs::path(aside).filename().string() +
+                              ", its whole rows kept, the rows since missing");
             continue;
         }
         if (size > bytes) {

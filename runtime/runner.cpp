@@ -52,10 +52,7 @@ std::string restore_run_config(const RunDirectory& dir) {
         try {
             const io::CheckpointMeta m = io::read_checkpoint_meta(path);
             if (m.config_yaml.empty() || io::sha256_hex(m.config_yaml) != m.config_sha256) continue;
-            std::string aside = dir.path("config.yaml.damaged");
-            for (int k = 1; std::filesystem::exists(aside); ++k)
-                aside = dir.path("config.yaml.damaged-" + std::to_string(k));
-            std::filesystem::rename(dir.path("config.yaml"), aside);
+            io::keep_aside_as_damaged(dir.path("config.yaml"));
             io::write_file_atomically(dir.path("config.yaml"), m.config_yaml);
             return path;
         } catch (const std::exception&) {
@@ -357,12 +354,15 @@ class Runner {
                 // deleted or damaged since it was written: the index leaves it out, and the
                 // run goes on (its state at that time is gone; the checkpoint is not)
                 std::error_code ec;
-                const bool there = std::filesystem::exists(dir_.path(rel), ec);
-                if (there) std::filesystem::rename(dir_.path(rel), dir_.path(rel + ".damaged"), ec);
+                std::string aside;
+                if (std::filesystem::exists(dir_.path(rel), ec))
+                    aside = std::filesystem::path(io::keep_aside_as_damaged(dir_.path(rel)))
+                                .filename()
+                                .string();
                 log_->warn("frame {} {}; frames.xdmf leaves it out", rel,
-                           there ? "cannot be read (" + std::string(e.what()) + "): kept as " +
-                                       rel + ".damaged"
-                                 : std::string("is missing"));
+                           aside.empty() ? std::string("is missing")
+                                         : "cannot be read (" + std::string(e.what()) +
+                                               "): kept as frames/" + aside);
                 continue;
             }
             frames_.push_back({rel, last_frame_time_, layout});
