@@ -306,11 +306,11 @@ CaseConfig to_case_config(const Config& c) {
     // a run that writes only its t = 0 frame is a day's computing with nothing to show
     if (c.is_valid("output.every") && c.is_valid("time.end") &&
         out.run.output_every > out.run.end_time)
-        out.warnings.push_back({c.where("output.every"), "output.every",
-                                "output interval " + num(out.run.output_every) +
-                                    " s is longer than the run (time.end = " +
-                                    num(out.run.end_time) +
-                                    " s): only the frame at t = 0 will be written"});
+        out.warnings.push_back(
+            {c.where("output.every"), "output.every",
+             "output interval " + num(out.run.output_every) +
+                 " s is longer than the run (time.end = " + num(out.run.end_time) +
+                 " s): only the frame at t = 0 will be written"});
     if (out.run.output_every < p.numerics.dt)
         fail("output.every",
              "output interval " + num(out.run.output_every) + " s is shorter than dt",
