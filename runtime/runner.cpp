@@ -44,20 +44,22 @@ namespace mixsph::runtime {
 
 namespace {
 
-/// DIR/config.yaml that cannot be read (a hand edit, a copy cut short) is given back by
-/// the newest checkpoint whose config matches the SHA-256 it records beside it; the
-/// damaged file is kept as config.yaml.damaged. Returns the checkpoint, or "" if none can.
+/// DIR/config.yaml that cannot be read (a hand edit, a copy cut short) or is gone is
+/// given back by the newest checkpoint whose config matches the SHA-256 it records beside
+/// it; a damaged file is kept as config.yaml.damaged. Returns the checkpoint, or "".
 std::string restore_run_config(const RunDirectory& dir) {
     for (const auto& path : CheckpointStore(dir.path("checkpoints"), 1).list()) {
+        io::CheckpointMeta m;
         try {
-            const io::CheckpointMeta m = io::read_checkpoint_meta(path);
-            if (m.config_yaml.empty() || io::sha256_hex(m.config_yaml) != m.config_sha256) continue;
-            io::keep_aside_as_damaged(dir.path("config.yaml"));
-            io::write_file_atomically(dir.path("config.yaml"), m.config_yaml);
-            return path;
+            m = io::read_checkpoint_meta(path);
         } catch (const std::exception&) {
-            // a damaged checkpoint: the next older one may hold it
+            continue; // a damaged checkpoint: an older one may hold it
         }
+        if (m.config_yaml.empty() || io::sha256_hex(m.config_yaml) != m.config_sha256) continue;
+        if (std::filesystem::exists(dir.path("config.yaml")))
+            io::keep_aside_as_damaged(dir.path("config.yaml"));
+        io::write_file_atomically(dir.path("config.yaml"), m.config_yaml);
+        return path;
     }
     return "";
 }
@@ -513,12 +515,15 @@ int run_command(const RunOptions& opt) {
     std::optional<ResumePoint> point;
     if (resume) {
         io::Config stored = io::read_config(dir.path("config.yaml"), {});
-        if (!stored.errors.empty() && std::filesystem::exists(dir.path("config.yaml"))) {
+        if (!stored.errors.empty()) {
+            const bool there = std::filesystem::exists(dir.path("config.yaml"));
             if (const std::string from = restore_run_config(dir); !from.empty()) {
-                const std::string why = stored.errors.front().format();
+                const std::string why =
+                    there ? stored.errors.front().format() : std::string("it is missing");
                 std::cerr << "mixsph: " << dir.path("config.yaml") << " could not be read (" << why
                           << "); restored from " << from
-                          << ", the damaged copy kept as config.yaml.damaged\n";
+                          << (there ? ", the damaged copy kept as config.yaml.damaged" : "")
+                          << "\n";
                 notes.push_back("config.yaml could not be read (" + why + "); restored from " +
                                 from);
                 stored = io::read_config(dir.path("config.yaml"), {});

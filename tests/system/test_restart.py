@@ -339,6 +339,13 @@ class Restart(unittest.TestCase):
         self.assertIn("the damaged copy kept as config.yaml.damaged", r.stderr)
         self.assertEqual(slurp(os.path.join(out, "config.yaml.damaged")), "case: [cut short")
         self.assertSameRun(out, self.ref[1])
+        # a config.yaml deleted outright is given back the same way
+        resolved = slurp(os.path.join(out, "config.yaml"))
+        os.remove(os.path.join(out, "config.yaml"))
+        r = run(out)
+        self.assertEqual(r.returncode, 0, r.stderr)
+        self.assertIn("config.yaml could not be read (it is missing); restored from", r.stderr)
+        self.assertEqual(slurp(os.path.join(out, "config.yaml")), resolved)
 
     def test_a_series_cut_short_keeps_its_whole_rows(self):
         # a series.csv shorter than its checkpoint recorded had the resumed rows appended
