@@ -555,9 +555,18 @@ int run_command(const RunOptions& opt) {
         }
         if (!found.point) {
             if (found.candidates > 0) {
+                // every one without its checksum file: copied without them, most likely
+                const bool sums_missing =
+                    !found.skipped.empty() &&
+                    std::all_of(found.skipped.begin(), found.skipped.end(), [](const auto& s) {
+                        return s.find(".sha256 is missing") != std::string::npos;
+                    });
                 std::cerr << "mixsph: " << dir.root << " holds " << found.candidates
                           << " checkpoint(s) and none is usable; refusing to start over silently. "
-                             "Use --fresh to start again (the old run is kept).\n";
+                          << (sums_missing ? "If they were copied here without their .sha256 "
+                                             "files, copy those too. "
+                                           : "")
+                          << "Use --fresh to start again (the old run is kept).\n";
                 return kBadInput;
             }
             // checkpoints/ emptied or deleted since (to free the disk?): starting again

@@ -1,6 +1,7 @@
 """Checkpoint/restart as users meet it (issue 5): exact continuation across a stop,
 kill -9 at random moments, damaged checkpoints, config drift, STOP file, wall-clock
 limit, a full disk, and a reader fed mutated checkpoints."""
+import glob
 import hashlib
 import json
 import os
@@ -394,6 +395,12 @@ class Restart(unittest.TestCase):
         out = self.out
         stop_midway(out, 2200)
         before = {f: slurp(os.path.join(out, "frames", f), "rb") for f in frames(out)}
+        # checkpoints copied without their checksum files: refused, and the message says so
+        for f in glob.glob(os.path.join(out, "checkpoints", "*.sha256")):
+            os.remove(f)
+        r = run(out)
+        self.assertEqual(r.returncode, 2, r.stderr)
+        self.assertIn("without their .sha256 files, copy those too", r.stderr)
         shutil.rmtree(os.path.join(out, "checkpoints"))
         r = run(out)
         self.assertEqual(r.returncode, 2, r.stderr)
