@@ -113,21 +113,22 @@ std::string series_csv(const RunFrames& r) {
 }
 
 int field_png(const ExtractOptions& o, const RunFrames& r, std::size_t k) {
-    static const std::vector<std::string> known = {
-        "pressure",   "pressure_excess", "density",           "volume_fraction", "speed_water",
-        "speed_soil", "mean_stress",     "deviatoric_stress", "plastic_strain"};
-    if (std::find(known.begin(), known.end(), o.field) == known.end()) {
-        throw ExtractError((o.field.empty() ? std::string("field needs --field NAME")
-                                            : "unknown field '" + o.field + "'") +
-                           " (known: " + io::joined(known) + ")");
-    }
+    // the fields are plot_field.py's (its FIELDS table): it refuses one it does not know,
+    // exit 2 with the list, and that is passed on as this command's bad input
+    if (o.field.empty()) throw ExtractError("field needs --field NAME");
     if (o.png.empty()) throw ExtractError("field needs --png FILE");
     r.read(k); // validates the frame before Python sees it
     // no shell: a quote or a space in a path is part of the path
     const std::vector<std::string> cmd = {"/usr/bin/python3",
                                           std::string(MIXSPH_TOOLS_DIR) + "/plot_field.py",
                                           r.files[k], o.field, o.png};
-    const io::ChildResult rc = io::run_child(cmd, false);
+    const io::ChildResult rc = io::run_child(cmd, true);
+    if (rc.exit_code == 2) { // the script's own refusal: its one line says why
+        std::string why = rc.output;
+        while (!why.empty() && (why.back() == '\n' || why.back() == '\r'))
+            why.pop_back();
+        throw ExtractError(why);
+    }
     if (rc.exit_code != 0)
         throw ExtractError("plotting failed: " + io::describe_command(cmd) + " exited with " +
                            std::to_string(rc.exit_code) +
