@@ -2,6 +2,9 @@
 
 #include "io/atomic_file.hpp"
 #include "io/frame_writer.hpp"
+#include "io/sha256.hpp"
+
+#include <nlohmann/json.hpp>
 
 #include <filesystem>
 #include <fstream>
@@ -91,6 +94,29 @@ std::vector<std::string> cut_back_outputs(const RunDirectory& dir, const io::Che
         }
     }
     return removed;
+}
+
+std::string restore_run_config(const RunDirectory& dir) {
+    for (const auto& path : CheckpointStore(dir.path("checkpoints"), 1).list()) {
+        io::CheckpointMeta m;
+        try {
+            m = io::read_checkpoint_meta(path);
+        } catch (const std::exception&) {
+            continue; // a damaged checkpoint: an older one may hold it
+        }
+        if (m.config_yaml.empty() || io::sha256_hex(m.config_yaml) != m.config_sha256) continue;
+        if (fs::exists(dir.path("config.yaml"))) io::keep_aside_as_damaged(dir.path("config.yaml"));
+        io::write_file_atomically(dir.path("config.yaml"), m.config_yaml);
+        return path;
+    }
+    return "";
+}
+
+std::string checkpoint_named_by_status(const RunDirectory& dir) {
+    std::ifstream in(dir.path("status.json"));
+    const auto j = nlohmann::json::parse(in, nullptr, false);
+    if (j.is_discarded() || !j.is_object() || !j.contains("last_checkpoint")) return "";
+    return j["last_checkpoint"].is_string() ? j["last_checkpoint"].get<std::string>() : "";
 }
 
 } // namespace mixsph::runtime

@@ -31,4 +31,13 @@ ResumeSearch find_resume_point(const CheckpointStore& store);
 /// not written and any diagnostic frame. Returns what was removed, for the log.
 std::vector<std::string> cut_back_outputs(const RunDirectory& dir, const io::CheckpointMeta& meta);
 
+/// DIR/config.yaml that cannot be read (a hand edit, a copy cut short) or is gone is
+/// given back by the newest checkpoint whose config matches the SHA-256 it records beside
+/// it; a damaged file is kept as config.yaml.damaged. Returns the checkpoint, or "".
+std::string restore_run_config(const RunDirectory& dir);
+
+/// The checkpoint DIR/status.json names as its last, or "" (none yet, or no status.json):
+/// tells a run whose checkpoints were deleted from one stopped before its first.
+std::string checkpoint_named_by_status(const RunDirectory& dir);
+
 } // namespace mixsph::runtime

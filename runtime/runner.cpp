@@ -23,7 +23,6 @@
 #include "runtime/run_lock.hpp"
 #include "runtime/signals.hpp"
 
-#include <nlohmann/json.hpp>
 #include <spdlog/sinks/basic_file_sink.h>
 #include <spdlog/sinks/stdout_color_sinks.h>
 #include <spdlog/spdlog.h>
@@ -32,7 +31,6 @@
 #include <cmath>
 #include <cstdlib>
 #include <filesystem>
-#include <fstream>
 #include <iostream>
 #include <limits>
 #include <omp.h>
@@ -43,34 +41,6 @@
 namespace mixsph::runtime {
 
 namespace {
-
-/// DIR/config.yaml that cannot be read (a hand edit, a copy cut short) or is gone is
-/// given back by the newest checkpoint whose config matches the SHA-256 it records beside
-/// it; a damaged file is kept as config.yaml.damaged. Returns the checkpoint, or "".
-std::string restore_run_config(const RunDirectory& dir) {
-    for (const auto& path : CheckpointStore(dir.path("checkpoints"), 1).list()) {
-        io::CheckpointMeta m;
-        try {
-            m = io::read_checkpoint_meta(path);
-        } catch (const std::exception&) {
-            continue; // a damaged checkpoint: an older one may hold it
-        }
-        if (m.config_yaml.empty() || io::sha256_hex(m.config_yaml) != m.config_sha256) continue;
-        if (std::filesystem::exists(dir.path("config.yaml")))
-            io::keep_aside_as_damaged(dir.path("config.yaml"));
-        io::write_file_atomically(dir.path("config.yaml"), m.config_yaml);
-        return path;
-    }
-    return "";
-}
-
-/// The checkpoint DIR/status.json names as its last, or "" (none yet, or no status.json).
-std::string checkpoint_named_by_status(const RunDirectory& dir) {
-    std::ifstream in(dir.path("status.json"));
-    const auto j = nlohmann::json::parse(in, nullptr, false);
-    if (j.is_discarded() || !j.is_object() || !j.contains("last_checkpoint")) return "";
-    return j["last_checkpoint"].is_string() ? j["last_checkpoint"].get<std::string>() : "";
-}
 
 double wall_clock() {
     using namespace std::chrono;
