@@ -1,6 +1,9 @@
 # core: the physics. Knows nothing of files, YAML, logging, signals or queues.
+# sph/ the method (kernel, cells, pair loop); water/, soil/, coupling/ one phase each.
 add_library(mixsph_core STATIC
-  case_builder.cpp cell_grid.cpp cell_sort.cpp diagnostics.cpp soil_water_pairs.cpp output_fields.cpp particles.cpp scratch.cpp
+  sph/cell_grid.cpp sph/cell_sort.cpp
+  coupling/soil_water_pairs.cpp
+  case_builder.cpp diagnostics.cpp output_fields.cpp particles.cpp scratch.cpp
   simulation_water.cpp simulation_soil.cpp simulation_platen.cpp
   simulation_coupling.cpp
   simulation.cpp stability.cpp)

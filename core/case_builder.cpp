@@ -1,6 +1,6 @@
 #include "core/case_builder.hpp"
 
-#include "core/equation_of_state.hpp"
+#include "core/water/equation_of_state.hpp"
 
 #include <algorithm>
 #include <cmath>

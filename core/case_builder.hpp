@@ -1,9 +1,9 @@
 #pragma once
 // Builds a case's geometry and analytic initial state (FORMULATION.md §6): tank
 // walls, water bodies in hydrostatic equilibrium, zero velocities. No settling run.
-#include "core/cell_grid.hpp"
 #include "core/params.hpp"
 #include "core/simulation_state.hpp"
+#include "core/sph/cell_grid.hpp"
 
 namespace mixsph {
 

@@ -4,7 +4,7 @@
 #include "core/simulation.hpp"
 
 #include "core/case_builder.hpp"
-#include "core/region_guard.hpp"
+#include "core/sph/region_guard.hpp"
 
 #include <algorithm>
 #include <cmath>

@@ -1,20 +1,20 @@
 #pragma once
 // One case advancing in time. Owns the state, the derived constants and the per-step
 // scratch; step() is the only place that knows the order of the passes.
-#include "core/cell_grid.hpp"
-#include "core/cell_sort.hpp"
-#include "core/coupling_terms.hpp"
-#include "core/drucker_prager.hpp"
-#include "core/equation_of_state.hpp"
-#include "core/kernel.hpp"
+#include "core/coupling/coupling_terms.hpp"
+#include "core/coupling/soil_water_pairs.hpp"
 #include "core/params.hpp"
 #include "core/scratch.hpp"
 #include "core/simulation_state.hpp"
-#include "core/soil_rates.hpp"
-#include "core/soil_water_pairs.hpp"
+#include "core/soil/drucker_prager.hpp"
+#include "core/soil/soil_rates.hpp"
+#include "core/sph/cell_grid.hpp"
+#include "core/sph/cell_sort.hpp"
+#include "core/sph/kernel.hpp"
+#include "core/sph/thread_split.hpp"
 #include "core/step_timings.hpp"
-#include "core/thread_split.hpp"
-#include "core/water_rates.hpp"
+#include "core/water/equation_of_state.hpp"
+#include "core/water/water_rates.hpp"
 
 #include <cstddef>
 #include <string>

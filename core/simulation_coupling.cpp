@@ -4,7 +4,7 @@
 // (core/soil_water_pairs.hpp): each particle's sum is taken whole, in the list's fixed
 // order, by one thread; a pair term is written once and read by both sides, never
 // scatter-added (§8).
-#include "core/coupling_terms.hpp"
+#include "core/coupling/coupling_terms.hpp"
 #include "core/simulation.hpp"
 
 #include <algorithm>

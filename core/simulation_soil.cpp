@@ -1,9 +1,9 @@
 // The soil passes of Simulation (FORMULATION.md §4, §6): wall extrapolation, velocity
 // gradient, constitutive update, rates, and the soil's part of the kick-drift-kick.
-#include "core/coupling_terms.hpp"
+#include "core/coupling/coupling_terms.hpp"
 #include "core/simulation.hpp"
-#include "core/stress_smoothing.hpp"
-#include "core/velocity_gradient.hpp"
+#include "core/soil/stress_smoothing.hpp"
+#include "core/sph/velocity_gradient.hpp"
 
 #include <cmath>
 #include <type_traits>

@@ -2,10 +2,10 @@
 // state and its float mirrors, the walls' extrapolated pressure and velocity, the viscous
 // stress, the density gradient of the delta term, the rates, and the water's part of the
 // kick-drift-kick.
-#include "core/density_gradient.hpp"
 #include "core/simulation.hpp"
-#include "core/velocity_gradient.hpp"
-#include "core/wall_boundary.hpp"
+#include "core/sph/velocity_gradient.hpp"
+#include "core/water/density_gradient.hpp"
+#include "core/water/wall_boundary.hpp"
 
 #include <algorithm>
 #include <cmath>

@@ -1,7 +1,7 @@
 #include "core/stability.hpp"
 
 #include "core/case_builder.hpp"
-#include "core/drucker_prager.hpp"
+#include "core/soil/drucker_prager.hpp"
 
 #include <cmath>
 #include <cstdio>

@@ -1,6 +1,6 @@
 #include "io/case_config.hpp"
 
-#include "core/cell_grid.hpp"
+#include "core/sph/cell_grid.hpp"
 #include "core/stability.hpp"
 #include "io/config_schema.hpp"
 

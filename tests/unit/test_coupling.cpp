@@ -4,9 +4,9 @@
 // dilatancy, the wall correction of the volume fraction, and the pair arrays in float.
 #include "../test_support.hpp"
 
-#include "core/coupling_terms.hpp"
+#include "core/coupling/coupling_terms.hpp"
+#include "core/coupling/soil_water_pairs.hpp"
 #include "core/diagnostics.hpp"
-#include "core/soil_water_pairs.hpp"
 
 #include <gtest/gtest.h>
 

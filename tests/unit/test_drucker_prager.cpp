@@ -1,5 +1,5 @@
 // Drucker-Prager constitutive update (FORMULATION.md §4, issue 3).
-#include "core/drucker_prager.hpp"
+#include "core/soil/drucker_prager.hpp"
 
 #include <gtest/gtest.h>
 

@@ -1,5 +1,5 @@
 // Tait equation of state and its inverse (FORMULATION.md §3).
-#include "core/equation_of_state.hpp"
+#include "core/water/equation_of_state.hpp"
 
 #include <gtest/gtest.h>
 

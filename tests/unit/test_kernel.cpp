@@ -1,6 +1,6 @@
 // Wendland quintic kernel: normalisation, gradient, support (FORMULATION.md §2).
-#include "core/kernel.hpp"
-#include "core/pair_loop.hpp"
+#include "core/sph/kernel.hpp"
+#include "core/sph/pair_loop.hpp"
 
 #include <gtest/gtest.h>
 

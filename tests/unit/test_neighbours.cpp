@@ -1,9 +1,9 @@
 // The cell-sorted neighbour search finds exactly the pairs a brute-force search does,
 // and the sort is stable (a re-sort of sorted data is the identity).
-#include "core/cell_grid.hpp"
-#include "core/cell_sort.hpp"
-#include "core/kernel.hpp"
-#include "core/pair_loop.hpp"
+#include "core/sph/cell_grid.hpp"
+#include "core/sph/cell_sort.hpp"
+#include "core/sph/kernel.hpp"
+#include "core/sph/pair_loop.hpp"
 
 #include <gtest/gtest.h>
 

@@ -4,8 +4,8 @@
 // Shepard form does not there, and that bias ratchets the lateral stress of a layer at
 // rest (docs/soil.md). Exactness is asserted to 1e-9 of the stress scale: round-off of
 // sums of a few dozen terms.
-#include "core/pair_loop.hpp"
-#include "core/stress_smoothing.hpp"
+#include "core/soil/stress_smoothing.hpp"
+#include "core/sph/pair_loop.hpp"
 
 #include <gtest/gtest.h>
 

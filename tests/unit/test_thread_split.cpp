@@ -1,6 +1,6 @@
 // The per-thread ranges of core/thread_split.hpp: they tile [0, n) in thread order on
 // grain boundaries, and they move toward the thread that reports the shorter time.
-#include "core/thread_split.hpp"
+#include "core/sph/thread_split.hpp"
 
 #include <gtest/gtest.h>
 

@@ -1,6 +1,6 @@
 // Signs and balances of the water rate equations (FORMULATION.md §3).
 #include "../test_support.hpp"
-#include "core/velocity_gradient.hpp"
+#include "core/sph/velocity_gradient.hpp"
 
 #include <gtest/gtest.h>
 

@@ -1,6 +1,6 @@
 #include "tools/extract/deposit.hpp"
 
-#include "core/kernel.hpp"
+#include "core/sph/kernel.hpp"
 
 #include <algorithm>
 #include <cmath>

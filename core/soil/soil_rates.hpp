@@ -3,7 +3,7 @@
 // partial effective stress and artificial viscosity, FORMULATION.md §4, as one fused
 // pair evaluator for soil and wall sources. The pore-pressure and drag terms of the
 // coupled model are added by the coupling passes (issue 4).
-#include "core/pair_terms.hpp"
+#include "core/sph/pair_terms.hpp"
 
 #include <type_traits>
 

@@ -6,7 +6,7 @@
 // The result is the stable sort by cell, which is unique: whichever way it is reached
 // (an insertion sort of the nearly sorted keys, or the counting sort of cell_grid.hpp
 // when many particles moved), the order, and every sum that follows it, is the same.
-#include "core/cell_grid.hpp"
+#include "core/sph/cell_grid.hpp"
 
 #include <cstddef>
 #include <vector>

@@ -14,11 +14,11 @@
 // the neighbour loop's row order; the water-major view lists each water particle's pairs
 // in soil order. Both are functions of the sorted state only, so every sum over them is
 // the same on any thread count and after a restart.
-#include "core/cell_grid.hpp"
 #include "core/column.hpp"
-#include "core/kernel.hpp"
 #include "core/params.hpp"
-#include "core/thread_split.hpp"
+#include "core/sph/cell_grid.hpp"
+#include "core/sph/kernel.hpp"
+#include "core/sph/thread_split.hpp"
 
 #include <type_traits>
 #include <vector>

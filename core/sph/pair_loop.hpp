@@ -4,9 +4,9 @@
 // to per-lane sums of ONE target particle (gather only, FORMULATION.md §8). The loop
 // walks the contiguous row ranges in fixed-width lane blocks; lane sums are
 // reduced in a fixed order, so results do not depend on threads or alignment.
-#include "core/cell_grid.hpp"
 #include "core/column.hpp"
-#include "core/kernel.hpp"
+#include "core/sph/cell_grid.hpp"
+#include "core/sph/kernel.hpp"
 
 #include <cmath>
 #include <type_traits>

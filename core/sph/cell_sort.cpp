@@ -1,4 +1,4 @@
-#include "core/cell_sort.hpp"
+#include "core/sph/cell_sort.hpp"
 
 #include <algorithm>
 #include <numeric>

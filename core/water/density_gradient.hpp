@@ -4,7 +4,7 @@
 // water.delta_correction: gradient, docs/water.md):
 //   G_a = L_a^-1 sum_b V_b (d_b - d_a) grad_a W_ab,  L_a = sum_b V_b (x_b - x_a) (x) grad_a W_ab,
 // exact for a linear d whatever the support holds. Water sources only, as the delta term.
-#include "core/pair_loop.hpp"
+#include "core/sph/pair_loop.hpp"
 
 namespace mixsph {
 

@@ -1,7 +1,7 @@
-#include "core/soil_water_pairs.hpp"
+#include "core/coupling/soil_water_pairs.hpp"
 
-#include "core/pair_loop.hpp"
-#include "core/region_guard.hpp"
+#include "core/sph/pair_loop.hpp"
+#include "core/sph/region_guard.hpp"
 
 #include <algorithm>
 #include <omp.h>

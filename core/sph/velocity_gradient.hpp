@@ -1,7 +1,7 @@
 #pragma once
 // SPH velocity gradient grad v_a = sum_b V_b (v_b - v_a) (x) grad_a W_ab and the
 // viscous stress tau = mu (grad v + grad v^T - (2/3) div v I), FORMULATION.md §3.
-#include "core/pair_loop.hpp"
+#include "core/sph/pair_loop.hpp"
 
 namespace mixsph {
 

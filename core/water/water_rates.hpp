@@ -2,10 +2,10 @@
 // Continuity with the delta-SPH term and the water momentum equation (P-18 without
 // the drag, which is a separate implicit step), FORMULATION.md §3, as one fused pair evaluator: one
 // neighbour pass feeds d(rho)/dt and dv/dt. Used for water and wall sources alike.
-#include "core/density_gradient.hpp"
-#include "core/pair_terms.hpp"
 #include "core/params.hpp"
-#include "core/velocity_gradient.hpp"
+#include "core/sph/pair_terms.hpp"
+#include "core/sph/velocity_gradient.hpp"
+#include "core/water/density_gradient.hpp"
 
 #include <type_traits>
 

@@ -3,7 +3,7 @@
 // sums (P-19, the drag stiffness), the pore-pressure gradient at a soil particle, the
 // factors of the implicit inter-phase Darcy drag (P-17). The soil-water sums run over
 // the pair list (core/soil_water_pairs.hpp); the evaluators serve the wall sums.
-#include "core/pair_loop.hpp"
+#include "core/sph/pair_loop.hpp"
 
 #include <cmath>
 

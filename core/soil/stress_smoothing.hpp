@@ -5,9 +5,9 @@
 // order). Only the first-order form reproduces a linear field — the geostatic state —
 // at a free surface or where the particle volumes vary; a Shepard bias there, repeated
 // every few steps, ratchets the lateral stress of a layer at rest (docs/soil.md).
-#include "core/drucker_prager.hpp"
-#include "core/pair_loop.hpp"
 #include "core/params.hpp"
+#include "core/soil/drucker_prager.hpp"
+#include "core/sph/pair_loop.hpp"
 
 #include <algorithm>
 

@@ -3,7 +3,7 @@
 // particle takes the Shepard-interpolated pressure of its water neighbours plus the
 // hydrostatic term, and for the viscous term the mirrored (no-slip) or copied
 // (free-slip) velocity.
-#include "core/pair_loop.hpp"
+#include "core/sph/pair_loop.hpp"
 
 namespace mixsph {
 

@@ -1,4 +1,4 @@
-#include "core/cell_grid.hpp"
+#include "core/sph/cell_grid.hpp"
 
 #include <algorithm>
 #include <cmath>
