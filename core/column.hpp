@@ -35,4 +35,9 @@ using IndexColumn = ColumnOf<std::int64_t>;
 /// carries past its last particle, so a block may read past the end safely.
 inline constexpr int kLanes = 8;
 
+/// Sizes a column for n particles and the padding, every entry `pad`.
+template <class T> void assign_padded(ColumnOf<T>& c, std::size_t n, T pad) {
+    c.assign(n + kLanes, pad);
+}
+
 } // namespace mixsph

@@ -1,6 +1,5 @@
-// Simulation: the step and its order (FORMULATION.md §7), the cell sort, the start and
-// the resume, the health check. The passes of each phase live beside it:
-// simulation_water.cpp, simulation_soil.cpp, simulation_coupling.cpp, simulation_platen.cpp.
+// Simulation: the step and its order, the cell sort, the start and the resume, the
+// health check. The passes are the phases': core/water/, core/soil/, core/coupling/.
 #include "core/simulation.hpp"
 
 #include "core/case_builder.hpp"
@@ -46,90 +45,34 @@ std::size_t sort_phase(const CellGrid& grid, Phase& p, const RegistryColumns& co
 
 Simulation::Simulation(const SimulationParams& params, SimulationState state, const CellGrid& grid)
     : params_(params), state_(std::move(state)), grid_(grid), kernel_(params.h()),
-      eos_(params.water.density, params.water.sound_speed, params.water.gamma),
-      gravity_(params.numerics.gravity), reference_surface_(reference_water_surface(params)) {
-    auto& rc = rate_constants_;
-    rc.kernel = kernel_;
-    rc.h = kernel_.h;
-    rc.eta2 = 0.01 * kernel_.h * kernel_.h;
-    rc.av_alpha = params.water.av_alpha;
-    rc.av_beta = params.water.av_beta;
-    rc.sound_speed = params.water.sound_speed;
-    rc.delta_coeff = 2.0 * params.water.delta * kernel_.h * params.water.sound_speed;
-    rc.repulsion_D = params.walls.repulsion_strength;
-    rc.repulsion_r0 = params.repulsion_radius();
-    rc.viscosity = params.water.viscosity;
+      wall_cells_(sorted_walls()), water_columns_(state_.water.registry()),
+      soil_columns_(state_.soil.registry()), platen_columns_(state_.platen.registry()),
+      water_(params_, grid_, kernel_, state_.water, water_cells_, state_.walls, wall_cells_,
+             timings_),
+      soil_(params_, grid_, kernel_, state_.soil, soil_cells_, state_.platen, platen_cells_,
+            state_.walls, wall_cells_, timings_),
+      coupling_(params_, grid_, kernel_, state_.water.n, state_.soil.n, state_.walls, wall_cells_,
+                timings_) {
     state_.integrator.dt = params.numerics.dt;
-    const SoilParams& sp = params.soil;
-    soil_model_ = DruckerPrager::from_material(
-        sp.youngs_modulus, sp.poisson_ratio, sp.friction_angle_deg, sp.cohesion,
-        sp.associated ? FlowRule::Associated : FlowRule::NonAssociated, sp.dilatancy_angle_deg);
-    soil_constants_ = {{kernel_, kernel_.h, 0.01 * kernel_.h * kernel_.h, sp.av_alpha, sp.av_beta,
-                        sp.sound_speed, rc.repulsion_D, rc.repulsion_r0}};
-    soil_delta_coeff_ = 2.0 * sp.delta * kernel_.h * sp.sound_speed;
-    // mu_hg = zeta rho~_s phi_s0 c_s h: a viscosity of the artificial viscosity's scale
-    soil_constants_.hourglass_mu =
-        2.0 * sp.hourglass_viscosity * sp.density * sp.volume_fraction * sp.sound_speed * kernel_.h;
-    soil_constants_f_ = soil_constants_.as<float>();
+}
 
-    // Walls never move: sort them once. Their order is part of the built geometry.
+CellTable Simulation::sorted_walls() {
+    CellTable table;
     auto& w = state_.walls;
-    sort_phase(grid_, w, RegistryColumns(w.registry()), wall_cells_, sorter_, permute_scratch_,
+    sort_phase(grid_, w, RegistryColumns(w.registry()), table, sorter_, permute_scratch_,
                permute_index_scratch_);
-    water_columns_ = RegistryColumns(state_.water.registry());
-    soil_columns_ = RegistryColumns(state_.soil.registry());
-    platen_columns_ = RegistryColumns(state_.platen.registry());
-    wall_free_cell_.resize(static_cast<std::size_t>(grid_.num_cells()));
-    for (int cy = 0; cy < grid_.ny; ++cy)
-        for (int cx = 0; cx < grid_.nx; ++cx) // the row ranges depend only on the cell
-            wall_free_cell_[static_cast<std::size_t>(cy * grid_.nx + cx)] =
-                !wall_cells_
-                     .rows_around(grid_, grid_.x0 + (cx + 0.5) * grid_.cell,
-                                  grid_.y0 + (cy + 0.5) * grid_.cell)
-                     .any();
-    wsc_.resize(state_.water.n);
-    wlsc_.resize(w.n);
-    ssc_.resize(state_.soil.n);
-    wssc_.resize(w.n);
-    psc_.resize(state_.platen.n);
-    platen_fy_.assign(state_.soil.n + kLanes, 0.0);
-    // a wall particle's volume is fixed (Adami et al. 2012), for both phases' views of
-    // it; set here, not by the wall passes, because the drag that opens a step reads it
-    // before any pass of the step has run
-    for (auto* vol : {&wlsc_.vol, &wssc_.vol})
-        std::fill(vol->begin(), vol->begin() + static_cast<long>(w.n),
-                  params.wall_particle_volume());
-    for (std::size_t k = 0; k < w.n; ++k) { // the fixed part of the walls' float mirrors
-        wlsc_.xf[k] = static_cast<float>(w.x[k]);
-        wlsc_.yf[k] = static_cast<float>(w.y[k]);
-        wlsc_.volf[k] = static_cast<float>(wlsc_.vol[k]);
-    }
-    water_drag_.resize(state_.water.n);
-    soil_drag_.resize(state_.soil.n);
-    const CouplingParams& cp = params.coupling;
-    conductivity_.kozeny_carman = cp.conductivity_model == ConductivityModel::KozenyCarman;
-    conductivity_.k = cp.conductivity;
-    conductivity_.kc_factor = cp.grain_diameter * cp.grain_diameter * params.water.density *
-                              gravity_ / (150.0 * params.water.viscosity);
-}
-
-double Simulation::hydrostatic_pressure(double y) const {
-    return eos_.rho0 * gravity_ * (reference_surface_ - y);
-}
-
-double Simulation::hydrostatic_density(double y) const {
-    return tait_density_fast(eos_, hydrostatic_pressure(y));
+    return table;
 }
 
 StepHealth Simulation::sort_particles() {
     const PassTimer pass(timings_, "sort_particles");
-    soil_water_pairs_current_ = false; // the pairs hold indices, which the sort permutes
+    coupling_.particles_sorted();
     StepHealth h;
     h.escaped = sort_phase(grid_, state_.water, water_columns_, water_cells_, sorter_,
                            permute_scratch_, permute_index_scratch_) +
                 sort_phase(grid_, state_.soil, soil_columns_, soil_cells_, sorter_,
                            permute_scratch_, permute_index_scratch_);
-    if (has_platen())
+    if (soil_.has_platen())
         h.escaped += sort_phase(grid_, state_.platen, platen_columns_, platen_cells_, sorter_,
                                 permute_scratch_, permute_index_scratch_);
     if (h.escaped) h.first_escape = describe_first_escape();
@@ -156,17 +99,18 @@ std::string Simulation::describe_first_escape() const {
     };
     look("water", state_.water);
     look("soil", state_.soil);
-    if (has_platen()) look("platen", state_.platen);
+    if (soil_.has_platen()) look("platen", state_.platen);
     return text;
 }
 
 StepHealth Simulation::prepare() {
-    drag_stiffness_current_ = false;
     StepHealth h = sort_particles();
     // A fresh coupled case: the water's volume fraction and partial density come from
-    // the soil around it (P-19), which needs the cell sort.
-    if (params_.coupled() && !state_.integrator.rates_valid && state_.integrator.step == 0)
-        initial_mixture();
+    // the soil around it, which needs the cell sort.
+    if (params_.coupled() && !state_.integrator.rates_valid && state_.integrator.step == 0) {
+        coupling_.reinitialise_volume_fraction(water_.for_coupling(), soil_.for_coupling());
+        water_.start_hydrostatic_mixture();
+    }
     predict(0.0);
     evaluate_rates();
     state_.integrator.rates_valid = true;
@@ -177,64 +121,34 @@ StepHealth Simulation::prepare() {
 StepHealth Simulation::resume() {
     // The arrays were saved in the order of their last sort, which only the drift
     // changes; the stable sort therefore leaves them as they are.
-    drag_stiffness_current_ = false;
     StepHealth h = sort_particles();
-    // A checkpoint written before a lagged field (the viscous stress, the gradient form's
-    // gradients) was carried reads it as NaN: the next rates evaluation derives it from
-    // the state instead.
-    auto& wp = state_.water;
-    const auto carried = [&](std::initializer_list<RealColumn*> columns) {
-        if (wp.n == 0 || !std::isnan((*columns.begin())->front())) return true;
-        for (auto* c : columns)
-            std::fill(c->begin(), c->end(), 0.0);
-        return false;
-    };
-    viscous_stress_valid_ = carried({&wp.txx, &wp.txy, &wp.tyy});
-    delta_gradient_valid_ = carried({&wp.Gx, &wp.Gy});
+    water_.resumed();
     if (h.escaped) return h;
     return health();
 }
 
 void Simulation::evaluate_rates() {
-    const bool coupled = state_.water.n > 0 && state_.soil.n > 0;
+    const WaterForCoupling water = water_.for_coupling();
+    const SoilForCoupling soil = soil_.for_coupling();
     if (state_.water.n > 0) {
         {
             PartTimer t(timings_, StepPart::Water);
-            water_equation_of_state();
-            // the gradient form's gradients: from the previous rates pass, or (the first
-            // step, an older checkpoint) from a pass of their own
-            if (params_.water.delta_correction == DeltaCorrection::Gradient) {
-                if (delta_gradient_valid_)
-                    delta_gradient_mirrors();
-                else
-                    delta_gradient();
-            }
-            wall_extrapolation();
-            // the Morris form sums its viscous term in the rates pass itself; lagged, the
-            // water's stress is the one the previous rates pass computed
-            if (params_.water.viscous_form == ViscousForm::VelocityGradient)
-                viscous_stresses(!lagged_viscous_stress() || !viscous_stress_valid_);
-            water_rates();
+            water_.rates();
         }
         PartTimer t(timings_, StepPart::Coupling);
-        if (coupled) volume_fraction_rate();
+        if (coupled()) coupling_.volume_fraction_rate(water, soil);
     }
     if (state_.soil.n > 0) {
-        {
-            PartTimer t(timings_, StepPart::Soil);
-            if (soil_pairs_single()) soil_mirrors();
-            soil_wall_extrapolation();
-            if (has_platen()) platen_sources();
-            soil_velocity_gradient();
-            soil_stress_rates();
-        }
-        if (coupled) {
+        if (coupled()) {
+            // reads only the water and the soil's positions: no soil pass before it
+            // changes what it reads, or reads what it writes
             PartTimer t(timings_, StepPart::Coupling);
-            pore_pressure_gradient();
+            coupling_.pore_pressure_gradient(water, soil);
         }
         PartTimer t(timings_, StepPart::Soil);
-        soil_rates();
-        if (has_platen()) platen_acceleration();
+        const auto& it = state_.integrator;
+        // the rates are evaluated at t_{n+1}
+        soil_.rates({coupling_.pore_pressure_gradient(), static_cast<double>(it.step + 1) * it.dt});
     }
 }
 
@@ -285,56 +199,33 @@ StepHealth Simulation::health() const {
     return h;
 }
 
-namespace {
-/// x += dt v for every particle of a phase (velocities already at the half step); in a
-/// periodic grid x is brought back into [0, period). An orphaned loop: inside the
-/// caller's parallel region, without a barrier, so that it meets each particle on the
-/// thread that kicked it (the same split of the same count).
-template <class Phase> void drift(Phase& p, double dt, double period, const ThreadSplit& split) {
-    const ThreadSplit::Range part = split.range(static_cast<long>(p.n));
-    double *x = p.x.data(), *y = p.y.data();
-    const double *vx = p.vx.data(), *vy = p.vy.data();
-    if (period > 0) {
-#pragma omp simd
-        for (long i = part.first; i < part.last; ++i) {
-            double xi = x[i] + dt * vx[i];
-            xi = xi < 0 ? xi + period : xi;
-            x[i] = xi >= period ? xi - period : xi; // also catches x + period rounding up to it
-            y[i] += dt * vy[i];
-        }
-        return;
-    }
-#pragma omp simd
-    for (long i = part.first; i < part.last; ++i) {
-        x[i] += dt * vx[i];
-        y[i] += dt * vy[i];
-    }
-}
-} // namespace
-
 void Simulation::predict(double half_dt) {
     const PassTimer pass(timings_, "predict");
 #pragma omp parallel
     {
-        water_predict(half_dt);
-        soil_predict(half_dt);
+        water_.predict(half_dt);
+        soil_.predict(half_dt);
     }
-    platen_predict(half_dt); // serial: a few particles
+    soil_.platen_predict(half_dt); // serial: a few particles
+}
+
+void Simulation::drag_step(double tau, Coupling::DragPlacement placement) {
+    coupling_.drag_step(tau, placement, water_.for_coupling(), soil_.for_coupling());
 }
 
 StepHealth Simulation::step() {
-    for (ThreadSplit* split : {&water_split_, &soil_split_, &pair_split_, &contact_split_})
-        split->reserve(omp_get_max_threads());
+    water_.reserve_threads(omp_get_max_threads());
+    soil_.reserve_threads(omp_get_max_threads());
+    coupling_.reserve_threads(omp_get_max_threads());
     auto& it = state_.integrator;
     const double dt = it.dt;
-    const bool coupled = state_.water.n > 0 && state_.soil.n > 0;
+    const bool coupled = this->coupled();
     // The drag is split off (Strang): half a step of implicit drag on either side of
     // the kick-drift-kick, so that it is stable for any conductivity (docs/coupling.md).
     if (coupled) {
         PartTimer t(timings_, StepPart::Coupling);
-        drag_step(0.5 * dt, DragPlacement::BeforeKick);
+        drag_step(0.5 * dt, Coupling::DragPlacement::BeforeKick);
     }
-    drag_stiffness_current_ = false; // the drift moves the particles
     // Kick (half) and drift. v, rho (and stress) hold their half-step values until the
     // closing kick.
     {
@@ -344,14 +235,14 @@ StepHealth Simulation::step() {
         // these VMs a barrier waits for the slower vCPU)
 #pragma omp parallel
         {
-            water_kick(0.5 * dt);
-            drift(state_.water, dt, grid_.period_x, water_split_);
-            soil_kick(0.5 * dt);
-            drift(state_.soil, dt, grid_.period_x, soil_split_);
+            water_.kick(0.5 * dt);
+            water_.drift(dt);
+            soil_.kick(0.5 * dt);
+            soil_.drift(dt);
         }
         // serial (an orphaned loop outside a region): a platen is a few particles
-        platen_kick(0.5 * dt);
-        drift(state_.platen, dt, grid_.period_x, water_split_);
+        soil_.platen_kick(0.5 * dt);
+        soil_.platen_drift(dt);
     }
     StepHealth escaped;
     {
@@ -369,8 +260,7 @@ StepHealth Simulation::step() {
         // a drainage the positions never make (docs/coupling.md). The stiffness is
         // computed again at the end of the step, from the state a restart also has.
         PartTimer t(timings_, StepPart::Coupling);
-        drag_step(0.5 * dt, DragPlacement::OnPrediction);
-        drag_stiffness_current_ = false;
+        drag_step(0.5 * dt, Coupling::DragPlacement::OnPrediction);
     }
     evaluate_rates();
     {
@@ -379,25 +269,27 @@ StepHealth Simulation::step() {
         const PassTimer pass(timings_, "closing_kick");
 #pragma omp parallel
         {
-            water_kick(0.5 * dt);
-            soil_kick(0.5 * dt);
+            water_.kick(0.5 * dt);
+            soil_.kick(0.5 * dt);
         }
-        platen_kick(0.5 * dt);
+        soil_.platen_kick(0.5 * dt);
     }
     // stress regularisation on a fixed step schedule (a function of the step count only,
     // so a restart reproduces it)
     const int every = params_.soil.stress_smoothing_every;
     if (state_.soil.n > 0 && every > 0 && (it.step + 1) % every == 0) {
         PartTimer t(timings_, StepPart::Soil);
-        soil_smooth_stress();
+        soil_.smooth_stress();
     }
     const int reinit = params_.coupling.phi_reinit_every;
     {
         PartTimer t(timings_, StepPart::Coupling);
-        if (coupled && reinit > 0 && (it.step + 1) % reinit == 0) reinitialise_volume_fraction();
+        if (coupled && reinit > 0 && (it.step + 1) % reinit == 0)
+            coupling_.reinitialise_volume_fraction(water_.for_coupling(), soil_.for_coupling());
         if (coupled) {
-            drag_step(0.5 * dt, DragPlacement::AfterKick);
-            drag_stiffness_current_ = true; // positions, phi and rho stay until the next drift
+            // the stiffness it leaves holds for the next step's first drag: positions, phi
+            // and rho stay until the next drift
+            drag_step(0.5 * dt, Coupling::DragPlacement::AfterKick);
         }
     }
     it.time = static_cast<double>(it.step + 1) * dt;

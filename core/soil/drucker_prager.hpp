@@ -132,4 +132,11 @@ inline bool return_map(const DruckerPrager& m, Stress& s) {
     return changed;
 }
 
+/// Dilatancy angle of the critical-state option (P-21 to P-23):
+/// tan psi = K3 (phi_s - phi_eq); returns the flow-rule coefficient b = 3 sin psi.
+inline double critical_state_flow_coefficient(double phi_s, double k3, double phi_eq) {
+    const double t = k3 * (phi_s - phi_eq);
+    return 3.0 * t / std::sqrt(1.0 + t * t);
+}
+
 } // namespace mixsph

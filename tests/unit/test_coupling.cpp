@@ -7,6 +7,7 @@
 #include "core/coupling/coupling_terms.hpp"
 #include "core/coupling/soil_water_pairs.hpp"
 #include "core/diagnostics.hpp"
+#include "core/soil/drucker_prager.hpp"
 
 #include <gtest/gtest.h>
 

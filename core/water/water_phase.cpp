@@ -1,14 +1,15 @@
-// The water passes of Simulation (FORMULATION.md §3, docs/water.md): the equation of
-// state and its float mirrors, the walls' extrapolated pressure and velocity, the viscous
-// stress, the density gradient of the delta term, the rates, and the water's part of the
-// kick-drift-kick.
-#include "core/simulation.hpp"
+// The water phase's passes (docs/water.md).
+#include "core/water/water_phase.hpp"
+
+#include "core/case_builder.hpp"
+#include "core/sph/drift.hpp"
 #include "core/sph/velocity_gradient.hpp"
 #include "core/water/density_gradient.hpp"
 #include "core/water/wall_boundary.hpp"
 
 #include <algorithm>
 #include <cmath>
+#include <initializer_list>
 #include <type_traits>
 
 namespace mixsph {
@@ -22,7 +23,99 @@ namespace {
 constexpr int kChunk = 256;
 } // namespace
 
-void Simulation::water_equation_of_state() {
+WaterPhase::WaterPhase(const SimulationParams& params, const CellGrid& grid,
+                       const WendlandQuintic2D& kernel, WaterParticles& water,
+                       const CellTable& cells, const WallParticles& walls,
+                       const CellTable& wall_cells, StepTimings& timings)
+    : params_(params), grid_(grid), kernel_(kernel), particles_(water), cells_(cells),
+      walls_(walls), wall_cells_(wall_cells), timings_(timings),
+      eos_(params.water.density, params.water.sound_speed, params.water.gamma),
+      gravity_(params.numerics.gravity), reference_surface_(reference_water_surface(params)) {
+    auto& rc = rate_constants_;
+    rc.kernel = kernel_;
+    rc.h = kernel_.h;
+    rc.eta2 = 0.01 * kernel_.h * kernel_.h;
+    rc.av_alpha = params.water.av_alpha;
+    rc.av_beta = params.water.av_beta;
+    rc.sound_speed = params.water.sound_speed;
+    rc.delta_coeff = 2.0 * params.water.delta * kernel_.h * params.water.sound_speed;
+    rc.repulsion_D = params.walls.repulsion_strength;
+    rc.repulsion_r0 = params.repulsion_radius();
+    rc.viscosity = params.water.viscosity;
+    scratch_.resize(particles_.n);
+    wall_scratch_.resize(walls_.n);
+    // a wall particle's volume is fixed (Adami et al. 2012); set here, not by the wall
+    // passes, because the drag that opens a step reads it before any pass of the step
+    std::fill(wall_scratch_.vol.begin(), wall_scratch_.vol.begin() + static_cast<long>(walls_.n),
+              params.wall_particle_volume());
+    for (std::size_t k = 0; k < walls_.n; ++k) { // the fixed part of the walls' float mirrors
+        wall_scratch_.xf[k] = static_cast<float>(walls_.x[k]);
+        wall_scratch_.yf[k] = static_cast<float>(walls_.y[k]);
+        wall_scratch_.volf[k] = static_cast<float>(wall_scratch_.vol[k]);
+    }
+}
+
+double WaterPhase::hydrostatic_pressure(double y) const {
+    return eos_.rho0 * gravity_ * (reference_surface_ - y);
+}
+
+double WaterPhase::hydrostatic_density(double y) const {
+    return tait_density_fast(eos_, hydrostatic_pressure(y));
+}
+
+void WaterPhase::resumed() {
+    // A checkpoint written before a lagged field (the viscous stress, the gradient form's
+    // gradients) was carried reads it as NaN: the next rates evaluation derives it from
+    // the state instead.
+    auto& wp = particles_;
+    const auto carried = [&](std::initializer_list<RealColumn*> columns) {
+        if (wp.n == 0 || !std::isnan((*columns.begin())->front())) return true;
+        for (auto* c : columns)
+            std::fill(c->begin(), c->end(), 0.0);
+        return false;
+    };
+    viscous_stress_valid_ = carried({&wp.txx, &wp.txy, &wp.tyy});
+    delta_gradient_valid_ = carried({&wp.Gx, &wp.Gy});
+}
+
+void WaterPhase::start_hydrostatic_mixture() {
+    auto& wp = particles_;
+    const double v0 = params_.resolution.dx * params_.resolution.dx;
+    for (std::size_t a = 0; a < wp.n; ++a) {
+        wp.rho[a] = wp.phi[a] * hydrostatic_density(wp.y[a]);
+        wp.mass[a] = wp.rho[a] * v0;
+        wp.dphi[a] = 0.0;
+    }
+}
+
+void WaterPhase::rates() {
+    equation_of_state();
+    // the gradient form's gradients: from the previous rates pass, or (the first step, an
+    // older checkpoint) from a pass of their own
+    if (params_.water.delta_correction == DeltaCorrection::Gradient) {
+        if (delta_gradient_valid_)
+            delta_gradient_mirrors();
+        else
+            delta_gradient();
+    }
+    wall_extrapolation();
+    // the Morris form sums its viscous term in the rates pass itself; lagged, the water's
+    // stress is the one the previous rates pass computed
+    if (params_.water.viscous_form == ViscousForm::VelocityGradient)
+        viscous_stresses(!lagged_viscous_stress() || !viscous_stress_valid_);
+    rates_pass();
+}
+
+WaterForCoupling WaterPhase::for_coupling() {
+    return {particles_,   cells_,     scratch_.vx,       scratch_.vy,
+            scratch_.vol, scratch_.p, wall_scratch_.vol, wall_scratch_.p};
+}
+
+void WaterPhase::drift(double dt) {
+    mixsph::drift(particles_, dt, grid_.period_x, split_);
+}
+
+void WaterPhase::equation_of_state() {
     const PassTimer pass(timings_, "water_equation_of_state");
     // gamma = 7 with every depth of the grid inside the Newton inverse's range (all the
     // shipped cases): a branch-free body that vectorises; else the general one
@@ -32,41 +125,42 @@ void Simulation::water_equation_of_state() {
     const bool mirrors = params_.water.pair_precision == PairPrecision::Single;
     using std::false_type, std::true_type;
     if (tait7 && mirrors)
-        water_equation_of_state_with(true_type{}, true_type{});
+        equation_of_state_with(true_type{}, true_type{});
     else if (tait7)
-        water_equation_of_state_with(true_type{}, false_type{});
+        equation_of_state_with(true_type{}, false_type{});
     else if (mirrors)
-        water_equation_of_state_with(false_type{}, true_type{});
+        equation_of_state_with(false_type{}, true_type{});
     else
-        water_equation_of_state_with(false_type{}, false_type{});
+        equation_of_state_with(false_type{}, false_type{});
 }
 
-template <class Tait7, class Mirrors>
-void Simulation::water_equation_of_state_with(Tait7, Mirrors) {
-    const auto& wp = state_.water;
+template <class Tait7, class Mirrors> void WaterPhase::equation_of_state_with(Tait7, Mirrors) {
+    const auto& wp = particles_;
     const long n = static_cast<long>(wp.n);
 #pragma omp parallel
     {
         // raw pointers, private to each thread: with the columns' own, or shared ones, GCC
         // reloads them every iteration and does not vectorise
-        const double *rho = wsc_.rho.data(), *phi = wsc_.phi.data(), *y = wp.y.data();
-        const double *mass = wp.mass.data(), *x = wp.x.data(), *vx = wsc_.vx.data();
-        const double *vy = wsc_.vy.data(), *txx = wp.txx.data(), *txy = wp.txy.data();
+        const double *rho = scratch_.rho.data(), *phi = scratch_.phi.data(), *y = wp.y.data();
+        const double *mass = wp.mass.data(), *x = wp.x.data(), *vx = scratch_.vx.data();
+        const double *vy = scratch_.vy.data(), *txx = wp.txx.data(), *txy = wp.txy.data();
         const double* tyy = wp.tyy.data();
-        double *rho_t = wsc_.rho_t.data(), *p = wsc_.p.data(), *rho_dev = wsc_.rho_dev.data();
-        double *p_rho = wsc_.p_rho.data(), *inv_rho = wsc_.inv_rho.data();
-        double *phi_rho2 = wsc_.phi_rho2.data(), *vol = wsc_.vol.data();
-        float *xf = wsc_.xf.data(), *yf = wsc_.yf.data(), *mf = wsc_.mf.data();
-        float *rhof = wsc_.rhof.data(), *rho_devf = wsc_.rho_devf.data(),
-              *p_rhof = wsc_.p_rhof.data();
-        float *inv_rhof = wsc_.inv_rhof.data(), *phi_rho2f = wsc_.phi_rho2f.data();
-        float *volf = wsc_.volf.data(), *vxf = wsc_.vxf.data(), *vyf = wsc_.vyf.data();
-        float *txxf = wsc_.txxf.data(), *txyf = wsc_.txyf.data(), *tyyf = wsc_.tyyf.data();
-        float* phif = wsc_.phif.data();
+        double *rho_t = scratch_.rho_t.data(), *p = scratch_.p.data(),
+               *rho_dev = scratch_.rho_dev.data();
+        double *p_rho = scratch_.p_rho.data(), *inv_rho = scratch_.inv_rho.data();
+        double *phi_rho2 = scratch_.phi_rho2.data(), *vol = scratch_.vol.data();
+        float *xf = scratch_.xf.data(), *yf = scratch_.yf.data(), *mf = scratch_.mf.data();
+        float *rhof = scratch_.rhof.data(), *rho_devf = scratch_.rho_devf.data(),
+              *p_rhof = scratch_.p_rhof.data();
+        float *inv_rhof = scratch_.inv_rhof.data(), *phi_rho2f = scratch_.phi_rho2f.data();
+        float *volf = scratch_.volf.data(), *vxf = scratch_.vxf.data(), *vyf = scratch_.vyf.data();
+        float *txxf = scratch_.txxf.data(), *txyf = scratch_.txyf.data(),
+              *tyyf = scratch_.tyyf.data();
+        float* phif = scratch_.phif.data();
         const TaitEOS eos = eos_;
         const double g_rho0 = eos_.rho0 * gravity_, surface = reference_surface_;
         // simd: the columns are distinct arrays; GCC cannot prove it (too many alias checks)
-        const ThreadSplit::Range part = water_split_.range(n);
+        const ThreadSplit::Range part = split_.range(n);
 #pragma omp simd
         for (long a = part.first; a < part.last; ++a) {
             const double rt = rho[a] / phi[a];
@@ -100,19 +194,19 @@ void Simulation::water_equation_of_state_with(Tait7, Mirrors) {
     }
 }
 
-void Simulation::wall_extrapolation() {
+void WaterPhase::wall_extrapolation() {
     const PassTimer pass(timings_, "wall_extrapolation");
-    const auto& w = state_.walls;
-    const auto& wp = state_.water;
-    const WallExtrapolationSource src{wp.x.data(),       wp.y.data(),    wsc_.p.data(),
-                                      wsc_.rho_t.data(), wsc_.vx.data(), wsc_.vy.data(),
-                                      wsc_.phi.data()};
+    const auto& w = walls_;
+    const auto& wp = particles_;
+    const WallExtrapolationSource src{wp.x.data(),           wp.y.data(),        scratch_.p.data(),
+                                      scratch_.rho_t.data(), scratch_.vx.data(), scratch_.vy.data(),
+                                      scratch_.phi.data()};
     const double slip = params_.walls.water_slip == WallSlip::NoSlip ? -1.0 : 1.0;
     const long n = static_cast<long>(w.n);
 #pragma omp parallel for schedule(dynamic, kChunk)
     for (long k = 0; k < n; ++k) {
         const WallExtrapolationEval ev{kernel_, src, w.x[k], w.y[k], 0.0, -gravity_};
-        const auto acc = gather(water_cells_.rows_around(grid_, w.x[k], w.y[k]), ev);
+        const auto acc = gather(cells_.rows_around(grid_, w.x[k], w.y[k]), ev);
         const double sw = acc.total(0);
         double p = 0, vx = 0, vy = 0, phi = 1;
         if (sw > 1e-12 * kernel_.alpha_d) {
@@ -121,25 +215,25 @@ void Simulation::wall_extrapolation() {
             vy = slip * acc.total(4) / sw;
             phi = acc.total(5) / sw;
         }
-        wlsc_.phi[k] = phi;
-        wlsc_.wet[k] = sw > 0.0;
+        wall_scratch_.phi[k] = phi;
+        wall_scratch_.wet[k] = sw > 0.0;
         // Not clamped at zero: near the free surface the water itself sits at slightly
         // negative pressure, and a clamped wall pushed harder than the water it replaces.
-        wlsc_.p[k] = p;
-        const double rho = tait_density_fast(eos_, p) * wlsc_.phi[k];
-        wlsc_.rho[k] = rho;
-        wlsc_.p_rho[k] = p / rho;
-        wlsc_.inv_rho[k] = 1.0 / rho;
-        wlsc_.phi_rho2[k] = wlsc_.phi[k] / (rho * rho);
+        wall_scratch_.p[k] = p;
+        const double rho = tait_density_fast(eos_, p) * wall_scratch_.phi[k];
+        wall_scratch_.rho[k] = rho;
+        wall_scratch_.p_rho[k] = p / rho;
+        wall_scratch_.inv_rho[k] = 1.0 / rho;
+        wall_scratch_.phi_rho2[k] = wall_scratch_.phi[k] / (rho * rho);
         // Fixed volume (the lattice cell), mass from the extrapolated density, as in
         // Adami et al. (2012): a wall particle then pushes exactly as the water it
         // replaces would. (A fixed mass instead made water creep up the side walls.)
-        wlsc_.mass[k] = rho * wlsc_.vol[k];
-        wlsc_.vx[k] = vx;
-        wlsc_.vy[k] = vy;
+        wall_scratch_.mass[k] = rho * wall_scratch_.vol[k];
+        wall_scratch_.vx[k] = vx;
+        wall_scratch_.vy[k] = vy;
         // the viscous pass's float mirror (position and volume are fixed: set once)
-        wlsc_.vxf[k] = static_cast<float>(vx);
-        wlsc_.vyf[k] = static_cast<float>(vy);
+        wall_scratch_.vxf[k] = static_cast<float>(vx);
+        wall_scratch_.vyf[k] = static_cast<float>(vy);
     }
 }
 
@@ -193,13 +287,13 @@ WaterSourceViewT<Real> water_source_view(const WaterParticles& wp, const WaterSc
 
 } // namespace
 
-bool Simulation::lagged_viscous_stress() const {
+bool WaterPhase::lagged_viscous_stress() const {
     return params_.water.viscous_form == ViscousForm::VelocityGradient &&
            params_.water.viscous_stress_time == ViscousStressTime::Lagged &&
            params_.water.viscosity > 0;
 }
 
-void Simulation::viscous_stresses(bool water_targets) {
+void WaterPhase::viscous_stresses(bool water_targets) {
     const PassTimer pass(timings_, "viscous_stresses");
     if (params_.water.pair_precision == PairPrecision::Single)
         viscous_stresses_with<float>(water_targets);
@@ -209,81 +303,83 @@ void Simulation::viscous_stresses(bool water_targets) {
 
 /// In single precision by default (docs/performance.md): a viscous stress good to about
 /// 1e-5 of itself, for less arithmetic.
-template <class Real> void Simulation::viscous_stresses_with(bool water_targets) {
+template <class Real> void WaterPhase::viscous_stresses_with(bool water_targets) {
     const double mu = params_.water.viscosity;
-    auto& wp = state_.water;
-    const auto& w = state_.walls;
+    auto& wp = particles_;
+    const auto& w = walls_;
     if (mu == 0.0) return; // the stresses stay zero
     VelocitySourceViewT<Real> water, walls;
     if constexpr (std::is_same_v<Real, float>) {
         // the water's mirrors were made with its equation of state, the walls' with
         // their extrapolation
-        water = {wsc_.xf.data(), wsc_.yf.data(), wsc_.volf.data(), wsc_.vxf.data(),
-                 wsc_.vyf.data()};
-        walls = {wlsc_.xf.data(), wlsc_.yf.data(), wlsc_.volf.data(), wlsc_.vxf.data(),
-                 wlsc_.vyf.data()};
+        water = {scratch_.xf.data(), scratch_.yf.data(), scratch_.volf.data(), scratch_.vxf.data(),
+                 scratch_.vyf.data()};
+        walls = {wall_scratch_.xf.data(), wall_scratch_.yf.data(), wall_scratch_.volf.data(),
+                 wall_scratch_.vxf.data(), wall_scratch_.vyf.data()};
     } else {
-        water = {wp.x.data(), wp.y.data(), wsc_.vol.data(), wsc_.vx.data(), wsc_.vy.data()};
-        walls = {w.x.data(), w.y.data(), wlsc_.vol.data(), wlsc_.vx.data(), wlsc_.vy.data()};
+        water = {wp.x.data(), wp.y.data(), scratch_.vol.data(), scratch_.vx.data(),
+                 scratch_.vy.data()};
+        walls = {w.x.data(), w.y.data(), wall_scratch_.vol.data(), wall_scratch_.vx.data(),
+                 wall_scratch_.vy.data()};
     }
     if (water_targets)
         velocity_gradient_into(
-            kernel_, grid_, static_cast<long>(wp.n), wp.x.data(), wp.y.data(), water, water_cells_,
-            water, wall_cells_, walls, mu, [](long) { return true; },
+            kernel_, grid_, static_cast<long>(wp.n), wp.x.data(), wp.y.data(), water, cells_, water,
+            wall_cells_, walls, mu, [](long) { return true; },
             [&](long a, const ViscousStress& t) {
                 wp.txx[a] = t.xx;
                 wp.txy[a] = t.xy;
                 wp.tyy[a] = t.yy;
                 // the mirrors the single-precision rates pass reads
-                wsc_.txxf[a] = static_cast<float>(t.xx);
-                wsc_.txyf[a] = static_cast<float>(t.xy);
-                wsc_.tyyf[a] = static_cast<float>(t.yy);
+                scratch_.txxf[a] = static_cast<float>(t.xx);
+                scratch_.txyf[a] = static_cast<float>(t.xy);
+                scratch_.tyyf[a] = static_cast<float>(t.yy);
             });
     // the dry walls (most of a dam break's floor, early) are skipped: no water reads them
     velocity_gradient_into(
-        kernel_, grid_, static_cast<long>(w.n), w.x.data(), w.y.data(), walls, water_cells_, water,
-        wall_cells_, walls, mu, [&](long k) { return wlsc_.wet[k] != 0; },
+        kernel_, grid_, static_cast<long>(w.n), w.x.data(), w.y.data(), walls, cells_, water,
+        wall_cells_, walls, mu, [&](long k) { return wall_scratch_.wet[k] != 0; },
         [&](long k, const ViscousStress& t) {
-            wlsc_.txx[k] = t.xx;
-            wlsc_.txy[k] = t.xy;
-            wlsc_.tyy[k] = t.yy;
+            wall_scratch_.txx[k] = t.xx;
+            wall_scratch_.txy[k] = t.xy;
+            wall_scratch_.tyy[k] = t.yy;
         });
 }
 
-void Simulation::water_rates() {
+void WaterPhase::rates_pass() {
     const PassTimer pass(timings_, "water_rates");
     const bool single = params_.water.pair_precision == PairPrecision::Single;
     if (params_.water.delta_correction == DeltaCorrection::Gradient) {
         if (single)
-            water_rates_in<float, true>();
+            rates_pass_in<float, true>();
         else
-            water_rates_in<double, true>();
+            rates_pass_in<double, true>();
     } else if (single) {
-        water_rates_in<float, false>();
+        rates_pass_in<float, false>();
     } else {
-        water_rates_in<double, false>();
+        rates_pass_in<double, false>();
     }
 }
 
-template <class Real, bool DeltaGradient> void Simulation::water_rates_in() {
+template <class Real, bool DeltaGradient> void WaterPhase::rates_pass_in() {
     if (params_.water.viscous_form == ViscousForm::Morris)
-        water_rates_with<ViscousForm::Morris, false, Real, DeltaGradient>();
+        rates_pass_with<ViscousForm::Morris, false, Real, DeltaGradient>();
     else if (lagged_viscous_stress())
-        water_rates_with<ViscousForm::VelocityGradient, true, Real, DeltaGradient>();
+        rates_pass_with<ViscousForm::VelocityGradient, true, Real, DeltaGradient>();
     else
-        water_rates_with<ViscousForm::VelocityGradient, false, Real, DeltaGradient>();
+        rates_pass_with<ViscousForm::VelocityGradient, false, Real, DeltaGradient>();
 }
 
-void Simulation::delta_gradient_mirrors() {
+void WaterPhase::delta_gradient_mirrors() {
     const PassTimer pass(timings_, "delta_gradient_mirrors");
     if (params_.water.pair_precision != PairPrecision::Single) return;
-    const auto& wp = state_.water;
+    const auto& wp = particles_;
     const long n = static_cast<long>(wp.n);
     const double *Gx = wp.Gx.data(), *Gy = wp.Gy.data();
-    float *Gxf = wsc_.Gxf.data(), *Gyf = wsc_.Gyf.data();
+    float *Gxf = scratch_.Gxf.data(), *Gyf = scratch_.Gyf.data();
 #pragma omp parallel
     {
-        const ThreadSplit::Range part = water_split_.range(n);
+        const ThreadSplit::Range part = split_.range(n);
 #pragma omp simd
         for (long a = part.first; a < part.last; ++a) {
             Gxf[a] = static_cast<float>(Gx[a]);
@@ -292,7 +388,7 @@ void Simulation::delta_gradient_mirrors() {
     }
 }
 
-void Simulation::delta_gradient() {
+void WaterPhase::delta_gradient() {
     const PassTimer pass(timings_, "delta_gradient");
     if (params_.water.pair_precision == PairPrecision::Single)
         delta_gradient_with<float>();
@@ -300,23 +396,23 @@ void Simulation::delta_gradient() {
         delta_gradient_with<double>();
 }
 
-template <class Real> void Simulation::delta_gradient_with() {
-    auto& wp = state_.water;
+template <class Real> void WaterPhase::delta_gradient_with() {
+    auto& wp = particles_;
     const long n = static_cast<long>(wp.n);
-    const WaterSourceViewT<Real> w = water_source_view<Real>(wp, wsc_);
+    const WaterSourceViewT<Real> w = water_source_view<Real>(wp, scratch_);
     const DensitySourceViewT<Real> src{w.x, w.y, w.vol, w.rho_dev};
     const KernelFor<Real> kernel(kernel_);
 #pragma omp parallel
-    for (const long a : water_split_.range(n)) {
+    for (const long a : split_.range(n)) {
         const auto e =
-            gather(water_cells_.rows_around(grid_, wp.x[a], wp.y[a]),
+            gather(cells_.rows_around(grid_, wp.x[a], wp.y[a]),
                    DensityGradientEvalT<Real>{kernel, src, w.x[a], w.y[a], w.rho_dev[a]});
         const auto t = [&](int k) { return static_cast<double>(e.total(k)); };
         const DensityGradient G = renormalised_density_gradient(t(0), t(1), t(2), t(3), t(4));
         wp.Gx[a] = G.x;
         wp.Gy[a] = G.y;
-        wsc_.Gxf[a] = static_cast<float>(G.x);
-        wsc_.Gyf[a] = static_cast<float>(G.y);
+        scratch_.Gxf[a] = static_cast<float>(G.x);
+        scratch_.Gyf[a] = static_cast<float>(G.y);
     }
     delta_gradient_valid_ = true;
 }
@@ -324,20 +420,31 @@ template <class Real> void Simulation::delta_gradient_with() {
 /// NextStress: the pass also sums each target's velocity gradient and leaves the viscous
 /// stress it gives for the next step's pass (docs/water.md, "one step behind").
 template <ViscousForm Viscous, bool NextStress, class Real, bool DeltaGradient>
-void Simulation::water_rates_with() {
-    auto& wp = state_.water;
-    const auto& w = state_.walls;
+void WaterPhase::rates_pass_with() {
+    auto& wp = particles_;
+    const auto& w = walls_;
     // Water sources in the pass's precision (docs/performance.md, "Precision"), walls in
     // double
-    const WaterSourceViewT<Real> water = water_source_view<Real>(wp, wsc_);
+    const WaterSourceViewT<Real> water = water_source_view<Real>(wp, scratch_);
     // Walls: their own (zero) velocity for continuity and AV, the extrapolated one (no or
     // free slip) for the viscous term; the delta term is water-water.
-    const WaterSourceView walls{
-        w.x.data(),       w.y.data(),         wlsc_.mass.data(),    wlsc_.rho.data(),
-        wlsc_.rho.data(), wlsc_.p_rho.data(), wlsc_.inv_rho.data(), wlsc_.phi_rho2.data(),
-        wlsc_.vol.data(), wlsc_.zero.data(),  wlsc_.zero.data(),    wlsc_.txx.data(),
-        wlsc_.txy.data(), wlsc_.tyy.data(),   wlsc_.vx.data(),      wlsc_.vy.data(),
-        wlsc_.phi.data()};
+    const WaterSourceView walls{w.x.data(),
+                                w.y.data(),
+                                wall_scratch_.mass.data(),
+                                wall_scratch_.rho.data(),
+                                wall_scratch_.rho.data(),
+                                wall_scratch_.p_rho.data(),
+                                wall_scratch_.inv_rho.data(),
+                                wall_scratch_.phi_rho2.data(),
+                                wall_scratch_.vol.data(),
+                                wall_scratch_.zero.data(),
+                                wall_scratch_.zero.data(),
+                                wall_scratch_.txx.data(),
+                                wall_scratch_.txy.data(),
+                                wall_scratch_.tyy.data(),
+                                wall_scratch_.vx.data(),
+                                wall_scratch_.vy.data(),
+                                wall_scratch_.phi.data()};
     const auto& c = rate_constants_;
     const auto cr = rate_constants_.as<Real>();
     const double mu = params_.water.viscosity;
@@ -350,9 +457,9 @@ void Simulation::water_rates_with() {
     // session 8). This pass, the step's largest, times the split for all of them.
 #pragma omp parallel
     {
-        const ThreadSplit::Busy busy(water_split_);
-        RowRangesByCell water_rows(water_cells_, grid_), wall_rows(wall_cells_, grid_);
-        const int* cell_of = water_cells_.keys.data();
+        const ThreadSplit::Busy busy(split_);
+        RowRangesByCell water_rows(cells_, grid_), wall_rows(wall_cells_, grid_);
+        const int* cell_of = cells_.keys.data();
         using FromWater = WaterRateEval<true, false, Viscous, NextStress, Real, DeltaGradient>;
         using FromWalls = WaterRateEval<false, true, Viscous, NextStress>;
         // one evaluator of each kind per thread, moved from target to target
@@ -362,11 +469,11 @@ void Simulation::water_rates_with() {
         FromWalls from_walls{};
         from_walls.c = c;
         from_walls.s = walls;
-        for (const long a : water_split_.range(n)) {
-            const double ra = wsc_.rho[a];
-            const double fa = wsc_.phi_rho2[a];
+        for (const long a : split_.range(n)) {
+            const double ra = scratch_.rho[a];
+            const double fa = scratch_.phi_rho2[a];
             const double xa = wp.x[a], ya = wp.y[a];
-            const double phi_a = wsc_.phi[a];
+            const double phi_a = scratch_.phi[a];
             const auto R = [](double v) { return static_cast<Real>(v); };
             // the target as the water sources hold it (element a of the same view)
             from_water.set_target(water.x[a], water.y[a], water.vx[a], water.vy[a], water.rho[a],
@@ -375,9 +482,9 @@ void Simulation::water_rates_with() {
                                   water.phi[a], DeltaGradient ? water.Gx[a] : Real(0),
                                   DeltaGradient ? water.Gy[a] : Real(0));
             const auto ew = gather(water_rows.around(cell_of[a], xa, ya), from_water);
-            from_walls.set_target(xa, ya, wsc_.vx[a], wsc_.vy[a], ra, wsc_.rho_dev[a],
-                                  wsc_.p_rho[a], wsc_.inv_rho[a], fa * wp.txx[a], fa * wp.txy[a],
-                                  fa * wp.tyy[a], phi_a, 0.0, 0.0);
+            from_walls.set_target(xa, ya, scratch_.vx[a], scratch_.vy[a], ra, scratch_.rho_dev[a],
+                                  scratch_.p_rho[a], scratch_.inv_rho[a], fa * wp.txx[a],
+                                  fa * wp.txy[a], fa * wp.tyy[a], phi_a, 0.0, 0.0);
             const auto ek = gather(wall_rows.around(cell_of[a], xa, ya), from_walls);
             const auto tot = [&](int k) { return ew.total(k) + ek.total(k); };
             if constexpr (NextStress) {
@@ -385,9 +492,9 @@ void Simulation::water_rates_with() {
                     return ew.total(FromWater::kGradient + k) + ek.total(FromWalls::kGradient + k);
                 };
                 const ViscousStress t = viscous_stress(mu, L(0), L(1), L(2), L(3));
-                wsc_.txx_next[a] = t.xx;
-                wsc_.txy_next[a] = t.xy;
-                wsc_.tyy_next[a] = t.yy;
+                scratch_.txx_next[a] = t.xx;
+                scratch_.txy_next[a] = t.xy;
+                scratch_.tyy_next[a] = t.yy;
             }
             wp.ax[a] = -phi_a * tot(0) + tot(2) + ek.total(6) + gx;
             wp.ay[a] = -phi_a * tot(1) + tot(3) + ek.total(7) - g;
@@ -399,33 +506,33 @@ void Simulation::water_rates_with() {
                 };
                 const DensityGradient G =
                     renormalised_density_gradient(S(0), S(1), S(2), S(3), S(4));
-                wsc_.Gx_next[a] = G.x;
-                wsc_.Gy_next[a] = G.y;
+                scratch_.Gx_next[a] = G.x;
+                scratch_.Gy_next[a] = G.y;
             }
         }
     }
-    water_split_.rebalance();
+    split_.rebalance();
     if constexpr (DeltaGradient) {
         // as the viscous stress below: every target read the previous pass's gradients
-        wp.Gx.swap(wsc_.Gx_next);
-        wp.Gy.swap(wsc_.Gy_next);
+        wp.Gx.swap(scratch_.Gx_next);
+        wp.Gy.swap(scratch_.Gy_next);
         delta_gradient_valid_ = true;
     }
     if constexpr (NextStress) {
         // only now: every target above read the sources' stress of the previous pass.
         // A swap of the buffers, not a copy (same size and zero padding; the registry
         // holds the columns, not their data); the next pass rewrites all of txx_next.
-        wp.txx.swap(wsc_.txx_next);
-        wp.txy.swap(wsc_.txy_next);
-        wp.tyy.swap(wsc_.tyy_next);
+        wp.txx.swap(scratch_.txx_next);
+        wp.txy.swap(scratch_.txy_next);
+        wp.tyy.swap(scratch_.tyy_next);
         viscous_stress_valid_ = true;
     }
 }
 
-void Simulation::water_kick(double half_dt) {
-    auto& wp = state_.water;
+void WaterPhase::kick(double half_dt) {
+    auto& wp = particles_;
     const double phi_min = params_.coupling.phi_min;
-    const ThreadSplit::Range part = water_split_.range(static_cast<long>(wp.n));
+    const ThreadSplit::Range part = split_.range(static_cast<long>(wp.n));
     double *vx = wp.vx.data(), *vy = wp.vy.data(), *rho = wp.rho.data(), *phi = wp.phi.data();
     const double *ax = wp.ax.data(), *ay = wp.ay.data(), *drho = wp.drho.data(),
                  *dphi = wp.dphi.data();
@@ -438,14 +545,14 @@ void Simulation::water_kick(double half_dt) {
     }
 }
 
-void Simulation::water_predict(double half_dt) {
-    const auto& wp = state_.water;
-    const ThreadSplit::Range part = water_split_.range(static_cast<long>(wp.n));
+void WaterPhase::predict(double half_dt) {
+    const auto& wp = particles_;
+    const ThreadSplit::Range part = split_.range(static_cast<long>(wp.n));
     const double *vx = wp.vx.data(), *vy = wp.vy.data(), *rho = wp.rho.data(), *phi = wp.phi.data();
     const double *ax = wp.ax.data(), *ay = wp.ay.data(), *drho = wp.drho.data(),
                  *dphi = wp.dphi.data();
-    double *pvx = wsc_.vx.data(), *pvy = wsc_.vy.data(), *prho = wsc_.rho.data(),
-           *pphi = wsc_.phi.data();
+    double *pvx = scratch_.vx.data(), *pvy = scratch_.vy.data(), *prho = scratch_.rho.data(),
+           *pphi = scratch_.phi.data();
 #pragma omp simd
     for (long a = part.first; a < part.last; ++a) {
         pvx[a] = vx[a] + half_dt * ax[a];

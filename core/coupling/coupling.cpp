@@ -4,8 +4,7 @@
 // (core/soil_water_pairs.hpp): each particle's sum is taken whole, in the list's fixed
 // order, by one thread; a pair term is written once and read by both sides, never
 // scatter-added (§8).
-#include "core/coupling/coupling_terms.hpp"
-#include "core/simulation.hpp"
+#include "core/coupling/coupling.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -21,38 +20,73 @@ constexpr int kChunk = 256;
 
 } // namespace
 
-bool Simulation::coupling_pairs_single() const {
+Coupling::Coupling(const SimulationParams& params, const CellGrid& grid,
+                   const WendlandQuintic2D& kernel, std::size_t water_count, std::size_t soil_count,
+                   const WallParticles& walls, const CellTable& wall_cells, StepTimings& timings)
+    : params_(params), grid_(grid), kernel_(kernel), walls_(walls), wall_cells_(wall_cells),
+      timings_(timings), gravity_(params.numerics.gravity) {
+    wall_free_cell_.resize(static_cast<std::size_t>(grid_.num_cells()));
+    for (int cy = 0; cy < grid_.ny; ++cy)
+        for (int cx = 0; cx < grid_.nx; ++cx) // the row ranges depend only on the cell
+            wall_free_cell_[static_cast<std::size_t>(cy * grid_.nx + cx)] =
+                !wall_cells_
+                     .rows_around(grid_, grid_.x0 + (cx + 0.5) * grid_.cell,
+                                  grid_.y0 + (cy + 0.5) * grid_.cell)
+                     .any();
+    water_drag_.resize(water_count);
+    soil_drag_.resize(soil_count);
+    pore_pressure_.resize(soil_count);
+    const CouplingParams& cp = params.coupling;
+    conductivity_.kozeny_carman = cp.conductivity_model == ConductivityModel::KozenyCarman;
+    conductivity_.k = cp.conductivity;
+    conductivity_.kc_factor = cp.grain_diameter * cp.grain_diameter * params.water.density *
+                              gravity_ / (150.0 * params.water.viscosity);
+}
+
+void Coupling::reserve_threads(int threads) {
+    pair_split_.reserve(threads);
+    contact_split_.reserve(threads);
+}
+
+void Coupling::particles_sorted() {
+    pairs_current_ = false;
+    stiffness_current_ = false;
+}
+
+bool Coupling::pairs_single() const {
     return params_.coupling.pair_precision == PairPrecision::Single;
 }
 
-void Simulation::volume_fraction_rate() {
+void Coupling::volume_fraction_rate(const WaterForCoupling& water, const SoilForCoupling& soil) {
     const PassTimer pass(timings_, "volume_fraction_rate");
-    if (!soil_water_pairs_current_) soil_water_pair_list();
-    coupling_pairs_single() ? volume_fraction_rate_with<float>()
-                            : volume_fraction_rate_with<double>();
+    if (!pairs_current_) pair_list(water, soil);
+    pairs_single() ? volume_fraction_rate_with<float>(water, soil)
+                   : volume_fraction_rate_with<double>(water, soil);
 }
 
-template <class Real> void Simulation::volume_fraction_rate_with() {
+template <class Real>
+void Coupling::volume_fraction_rate_with(const WaterForCoupling& water,
+                                         const SoilForCoupling& soil) {
     // P-20 over the soil-water pairs: each pair's m_i F ((v_a - v_i) . r_ai) once, in a
     // soil-major loop that reads the pairs' geometry in one stream, then each water
     // particle's sum in water-major order. Water with no soil in its support keeps the
     // 0 the rates pass gave it.
-    auto& wp = state_.water;
-    const auto& s = state_.soil;
-    const SoilWaterPairs& sw = soil_water_pairs_;
+    auto& wp = water.particles;
+    const auto& s = soil.particles;
+    const SoilWaterPairs& sw = pairs_;
     const double inv_rho_s = 1.0 / params_.soil.density;
     const int *soil_begin = sw.soil_begin.data(), *pair_water = sw.water.data();
     const int *water_begin = sw.water_begin.data(), *by_water = sw.by_water.data();
     const int* contact = sw.contact.data();
     const SoilWaterGeometry<Real>& g = sw.geometry<Real>();
     const Real *F = g.F.data(), *rx = g.rx.data(), *ry = g.ry.data();
-    const double *wvx = wsc_.vx.data(), *wvy = wsc_.vy.data();
+    const double *wvx = water.vx.data(), *wvy = water.vy.data();
     Real* term = pair_scratch_.factors<Real>().term.data();
     const long ns = static_cast<long>(s.n), nc = static_cast<long>(sw.contact.size());
 #pragma omp parallel
     {
         for (const long i : pair_split_.range(ns)) {
-            const double mi = s.mass[i], vxi = ssc_.vx[i], vyi = ssc_.vy[i];
+            const double mi = s.mass[i], vxi = soil.vx[i], vyi = soil.vy[i];
             for (int p = soil_begin[i]; p < soil_begin[i + 1]; ++p) {
                 const long a = pair_water[p];
                 // r_ai = -r_ia: (v_a - v_i) . r_ai = (v_i - v_a) . r_ia exactly
@@ -71,18 +105,19 @@ template <class Real> void Simulation::volume_fraction_rate_with() {
     }
 }
 
-double Simulation::support_inside_tank(double x, double y) const {
+double Coupling::support_inside_tank(double x, double y, const RealColumn& wall_vol) const {
     // the walls are a fixed lattice of volume V0: what they take of the support at (x, y)
     // is sum_w V0 W; exactly 0 away from walls. Floored at 1/4 (a point deep in a corner).
     // Most points are in a cell with no wall particle in reach: the sum is empty there.
     if (wall_free_cell_[static_cast<std::size_t>(grid_.cell_of(x, y))]) return 1.0;
-    const auto& w = state_.walls;
+    const auto& w = walls_;
     const auto acc = gather(wall_cells_.rows_around(grid_, x, y),
-                            KernelSumEval{kernel_, w.x.data(), w.y.data(), wlsc_.vol.data(), x, y});
+                            KernelSumEval{kernel_, w.x.data(), w.y.data(), wall_vol.data(), x, y});
     return std::max(1.0 - acc.total(0), 0.25);
 }
 
-void Simulation::reinitialise_volume_fraction() {
+void Coupling::reinitialise_volume_fraction(const WaterForCoupling& water,
+                                            const SoilForCoupling& soil) {
     const PassTimer pass(timings_, "reinitialise_volume_fraction");
     // P-19 with the wall correction: near a wall the soil sum sees only the part of the
     // kernel support inside the tank, 1 - sum_w V0 W_aw (walls are a fixed lattice), so
@@ -93,8 +128,8 @@ void Simulation::reinitialise_volume_fraction() {
     // (the soil's edge, a dispersing front) the divisor stays kInterior, so the edge's
     // smooth fall to 0 is kept, 2% high at most, and continuous at the switch.
     constexpr double kInterior = 0.98;
-    auto& wp = state_.water;
-    const auto& s = state_.soil;
+    auto& wp = water.particles;
+    const auto& s = soil.particles;
     const double inv_rho_s = 1.0 / params_.soil.density;
     const double phi_min = params_.coupling.phi_min;
     const bool normalised = params_.coupling.phi_form == VolumeFractionForm::Normalised;
@@ -109,10 +144,10 @@ void Simulation::reinitialise_volume_fraction() {
 #pragma omp parallel for schedule(dynamic, kChunk)
     for (long a = 0; a < n; ++a) {
         const double xa = wp.x[a], ya = wp.y[a];
-        const RowRanges rows = soil_cells_.rows_around(grid_, xa, ya);
+        const RowRanges rows = soil.cells.rows_around(grid_, xa, ya);
         const auto soil =
             gather(rows, KernelSumEval{kernel_, s.x.data(), s.y.data(), s.mass.data(), xa, ya});
-        const double inside = support_inside_tank(xa, ya);
+        const double inside = support_inside_tank(xa, ya, water.wall_vol);
         double divisor = inside;
         if (normalised) {
             const auto filled = gather(
@@ -124,43 +159,32 @@ void Simulation::reinitialise_volume_fraction() {
     }
 }
 
-void Simulation::initial_mixture() {
-    // Fresh start (FORMULATION.md §3, §6): phi_a from P-19, then the hydrostatic partial
-    // density phi_a rho~^H(y) and the mass that goes with the lattice volume dx^2.
-    auto& wp = state_.water;
-    reinitialise_volume_fraction();
-    const double v0 = params_.resolution.dx * params_.resolution.dx;
-    for (std::size_t a = 0; a < wp.n; ++a) {
-        wp.rho[a] = wp.phi[a] * hydrostatic_density(wp.y[a]);
-        wp.mass[a] = wp.rho[a] * v0;
-        wp.dphi[a] = 0.0;
-    }
-}
-
-void Simulation::pore_pressure_gradient() {
+void Coupling::pore_pressure_gradient(const WaterForCoupling& water, const SoilForCoupling& soil) {
     const PassTimer pass(timings_, "pore_pressure_gradient");
-    if (!soil_water_pairs_current_) soil_water_pair_list();
-    coupling_pairs_single() ? pore_pressure_gradient_with<float>()
-                            : pore_pressure_gradient_with<double>();
+    if (!pairs_current_) pair_list(water, soil);
+    pairs_single() ? pore_pressure_gradient_with<float>(water, soil)
+                   : pore_pressure_gradient_with<double>(water, soil);
 }
 
-template <class Real> void Simulation::pore_pressure_gradient_with() {
+template <class Real>
+void Coupling::pore_pressure_gradient_with(const WaterForCoupling& water,
+                                           const SoilForCoupling& soil) {
     // grad p at a soil particle in the difference form sum V_b (p_b - p*) grad W, p* the
     // Shepard pore pressure, over water (the pair list) and walls (whose Adami pressure
     // completes the support at the floor, so a hydrostatic field has its exact gradient
     // there too).
-    const auto& s = state_.soil;
-    const auto& w = state_.walls;
-    const SoilWaterPairs& sw = soil_water_pairs_;
+    const auto& s = soil.particles;
+    const auto& w = walls_;
+    const SoilWaterPairs& sw = pairs_;
     const int *soil_begin = sw.soil_begin.data(), *pair_water = sw.water.data();
     const SoilWaterGeometry<Real>& g = sw.geometry<Real>();
     const Real *W = g.W.data(), *F = g.F.data(), *rx = g.rx.data(), *ry = g.ry.data();
-    const double *vol = wsc_.vol.data(), *p = wsc_.p.data();
+    const double *vol = water.vol.data(), *p = water.p.data();
     const long n = static_cast<long>(s.n);
 #pragma omp parallel
     {
         RowRangesByCell wall_rows(wall_cells_, grid_);
-        const int* cell_of = soil_cells_.keys.data();
+        const int* cell_of = soil.cells.keys.data();
         for (const long i : pair_split_.range(n)) {
             const double x = s.x[i], y = s.y[i];
             double a[PorePressureEval::kSums] = {}; // the sums of PorePressureEval, over the water
@@ -169,9 +193,10 @@ template <class Real> void Simulation::pore_pressure_gradient_with() {
                 add_pore_pressure_terms(vol[j], p[j], W[q], F[q], rx[q], ry[q],
                                         [&](int k, double v) { a[k] += v; });
             }
-            const auto b = gather(wall_rows.around(cell_of[i], x, y),
-                                  PorePressureEval{kernel_, w.x.data(), w.y.data(),
-                                                   wlsc_.vol.data(), wlsc_.p.data(), x, y});
+            const auto b =
+                gather(wall_rows.around(cell_of[i], x, y),
+                       PorePressureEval{kernel_, w.x.data(), w.y.data(), water.wall_vol.data(),
+                                        water.wall_p.data(), x, y});
             const auto t = [&](int k) { return a[k] + b.total(k); };
             const double sum_w = t(0);
             double gx = 0, gy = 0;
@@ -180,32 +205,31 @@ template <class Real> void Simulation::pore_pressure_gradient_with() {
                 gx = t(2) - p_star * t(4);
                 gy = t(3) - p_star * t(5);
             }
-            ssc_.gpx[i] = gx;
-            ssc_.gpy[i] = gy;
+            pore_pressure_.x[i] = gx;
+            pore_pressure_.y[i] = gy;
         }
     }
 }
 
-void Simulation::soil_water_pair_list() {
+void Coupling::pair_list(const WaterForCoupling& water, const SoilForCoupling& soil) {
     const PassTimer pass(timings_, "soil_water_pair_list");
     // the pairs and the walls' share of each support: positions only, so once per drift
-    auto& wp = state_.water;
-    auto& s = state_.soil;
-    soil_water_pairs_.build(kernel_, grid_, s.x.data(), s.y.data(), soil_cells_.keys.data(),
-                            static_cast<long>(s.n), wp.x.data(), wp.y.data(),
-                            static_cast<long>(wp.n), water_cells_, pair_split_,
-                            params_.coupling.pair_precision);
+    auto& wp = water.particles;
+    auto& s = soil.particles;
+    pairs_.build(kernel_, grid_, s.x.data(), s.y.data(), soil.cells.keys.data(),
+                 static_cast<long>(s.n), wp.x.data(), wp.y.data(), static_cast<long>(wp.n),
+                 water.cells, pair_split_, params_.coupling.pair_precision);
     // Near a wall the kernel sums of the other phase miss the part of the support the
     // wall takes, s = 1 - sum_w V0 W (as for phi, P-19), and the drag would lose that
     // share: water would slip past a layer along the walls. Each weight is divided by
     // sqrt(s), so K_ai gains 1 / sqrt(s_a s_i), symmetric in the pair and exactly 1 away
     // from walls.
     const auto wall_share = [&](double x, double y) {
-        return 1.0 / std::sqrt(support_inside_tank(x, y));
+        return 1.0 / std::sqrt(support_inside_tank(x, y, water.wall_vol));
     };
     const long ns = static_cast<long>(s.n);
-    const long nc = static_cast<long>(soil_water_pairs_.contact.size());
-    const int* contact = soil_water_pairs_.contact.data();
+    const long nc = static_cast<long>(pairs_.contact.size());
+    const int* contact = pairs_.contact.data();
 #pragma omp parallel
     {
         for (const long i : pair_split_.range(ns))
@@ -215,24 +239,28 @@ void Simulation::soil_water_pair_list() {
             water_drag_.share[a] = wall_share(wp.x[a], wp.y[a]);
         }
     }
-    pair_scratch_.resize(soil_water_pairs_.size(), params_.coupling.pair_precision);
-    soil_water_pairs_current_ = true;
+    pair_scratch_.resize(pairs_.size(), params_.coupling.pair_precision);
+    pairs_current_ = true;
 }
 
-void Simulation::drag_stiffness(double tau) {
-    if (!soil_water_pairs_current_) soil_water_pair_list();
+void Coupling::drag_stiffness(double tau, const WaterForCoupling& water,
+                              const SoilForCoupling& soil) {
+    if (!pairs_current_) pair_list(water, soil);
     const PassTimer pass(timings_, "drag_stiffness"); // the pair list timed on its own
-    coupling_pairs_single() ? drag_stiffness_with<float>(tau) : drag_stiffness_with<double>(tau);
+    pairs_single() ? drag_stiffness_with<float>(tau, water, soil)
+                   : drag_stiffness_with<double>(tau, water, soil);
 }
 
-template <class Real> void Simulation::drag_stiffness_with(double tau) {
+template <class Real>
+void Coupling::drag_stiffness_with(double tau, const WaterForCoupling& water,
+                                   const SoilForCoupling& soil) {
     // Lambda_a = w_a sum_i w_i W_ai / m_a and its mirror for the soil, with w = C V for
     // water and V for soil (each times its wall share), so that K_ai = w_a w_i W_ai;
     // then each pair's relaxation factor and forcing lead, which depend on
     // lambda_ai = Lambda_a + Lambda_i.
-    auto& wp = state_.water;
-    auto& s = state_.soil;
-    const SoilWaterPairs& sw = soil_water_pairs_;
+    auto& wp = water.particles;
+    auto& s = soil.particles;
+    const SoilWaterPairs& sw = pairs_;
     const double rho_f = params_.water.density;
     const long ns = static_cast<long>(s.n), nc = static_cast<long>(sw.contact.size());
     const long np = static_cast<long>(sw.size());
@@ -289,35 +317,40 @@ template <class Real> void Simulation::drag_stiffness_with(double tau) {
     }
 }
 
-void Simulation::drag_step(double tau, DragPlacement placement) {
-    if (!drag_stiffness_current_) drag_stiffness(tau);
+void Coupling::drag_step(double tau, DragPlacement placement, const WaterForCoupling& water,
+                         const SoilForCoupling& soil) {
+    if (!stiffness_current_) drag_stiffness(tau, water, soil);
     const PassTimer pass(timings_, "drag_step");
-    coupling_pairs_single() ? drag_step_with<float>(tau, placement)
-                            : drag_step_with<double>(tau, placement);
+    pairs_single() ? drag_step_with<float>(tau, placement, water, soil)
+                   : drag_step_with<double>(tau, placement, water, soil);
     pair_split_.rebalance();
     contact_split_.rebalance();
+    // the drag that closes a step leaves a stiffness the next step's first drag may use
+    stiffness_current_ = placement == DragPlacement::AfterKick;
 }
 
-template <class Real> void Simulation::drag_step_with(double tau, DragPlacement placement) {
+template <class Real>
+void Coupling::drag_step_with(double tau, DragPlacement placement, const WaterForCoupling& water,
+                              const SoilForCoupling& soil) {
     // Implicit Darcy drag over tau (docs/coupling.md): every pair's relative velocity is
     // relaxed with the exact exponential of its stiffness lambda_ai = Lambda_a + Lambda_i,
     // Lambda = sum K / m the particle's own. A two-body pair then relaxes exactly as the
     // analytic solution, a uniform mixture relaxes its mean relative velocity exactly, and
     // no k, however small, makes the step overshoot. Jacobi: all changes from the old
     // velocities.
-    auto& wp = state_.water;
-    auto& s = state_.soil;
+    auto& wp = water.particles;
+    auto& s = soil.particles;
     const bool predicted = placement == DragPlacement::OnPrediction;
-    double* wvx = predicted ? wsc_.vx.data() : wp.vx.data();
-    double* wvy = predicted ? wsc_.vy.data() : wp.vy.data();
-    double* svx = predicted ? ssc_.vx.data() : s.vx.data();
-    double* svy = predicted ? ssc_.vy.data() : s.vy.data();
+    double* wvx = predicted ? water.vx.data() : wp.vx.data();
+    double* wvy = predicted ? water.vy.data() : wp.vy.data();
+    double* svx = predicted ? soil.vx.data() : s.vx.data();
+    double* svy = predicted ? soil.vy.data() : s.vy.data();
     const double *wax = wp.ax.data(), *way = wp.ay.data(), *sax = s.ax.data(), *say = s.ay.data();
     // the rates' accelerations a lead the relative velocity (drag_forcing_lead); a kick
     // by a that already happened (the closing kick, or the prediction's) is taken back
     // out of it
     const double shift = placement == DragPlacement::BeforeKick ? 0.0 : tau;
-    const SoilWaterPairs& sw = soil_water_pairs_;
+    const SoilWaterPairs& sw = pairs_;
     const int *contact = sw.contact.data(), *pair_water = sw.water.data();
     const int *soil_begin = sw.soil_begin.data(), *water_begin = sw.water_begin.data();
     const int* by_water = sw.by_water.data();

@@ -1,0 +1,483 @@
+// The soil phase's passes (docs/soil.md); the platen's are in core/soil/platen.cpp.
+#include "core/soil/soil_phase.hpp"
+
+#include "core/soil/stress_smoothing.hpp"
+#include "core/sph/drift.hpp"
+#include "core/sph/velocity_gradient.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <type_traits>
+
+namespace mixsph {
+
+SoilPhase::SoilPhase(const SimulationParams& params, const CellGrid& grid,
+                     const WendlandQuintic2D& kernel, SoilParticles& soil, const CellTable& cells,
+                     PlatenParticles& platen, const CellTable& platen_cells,
+                     const WallParticles& walls, const CellTable& wall_cells, StepTimings& timings)
+    : params_(params), grid_(grid), kernel_(kernel), particles_(soil), cells_(cells),
+      platen_(platen), platen_cells_(platen_cells), walls_(walls), wall_cells_(wall_cells),
+      timings_(timings), gravity_(params.numerics.gravity) {
+    const SoilParams& sp = params.soil;
+    model_ = DruckerPrager::from_material(
+        sp.youngs_modulus, sp.poisson_ratio, sp.friction_angle_deg, sp.cohesion,
+        sp.associated ? FlowRule::Associated : FlowRule::NonAssociated, sp.dilatancy_angle_deg);
+    constants_ = {{kernel_, kernel_.h, 0.01 * kernel_.h * kernel_.h, sp.av_alpha, sp.av_beta,
+                   sp.sound_speed, params.walls.repulsion_strength, params.repulsion_radius()}};
+    delta_coeff_ = 2.0 * sp.delta * kernel_.h * sp.sound_speed;
+    // mu_hg = zeta rho~_s phi_s0 c_s h: a viscosity of the artificial viscosity's scale
+    constants_.hourglass_mu =
+        2.0 * sp.hourglass_viscosity * sp.density * sp.volume_fraction * sp.sound_speed * kernel_.h;
+    constants_f_ = constants_.as<float>();
+    scratch_.resize(particles_.n);
+    wall_scratch_.resize(walls_.n);
+    platen_scratch_.resize(platen_.n);
+    platen_force_y_.assign(particles_.n + kLanes, 0.0);
+    // a wall particle's volume is fixed (Adami et al. 2012)
+    std::fill(wall_scratch_.vol.begin(), wall_scratch_.vol.begin() + static_cast<long>(walls_.n),
+              params.wall_particle_volume());
+}
+
+void SoilPhase::drift(double dt) {
+    mixsph::drift(particles_, dt, grid_.period_x, split_);
+}
+
+SoilForCoupling SoilPhase::for_coupling() {
+    return {particles_, cells_, scratch_.vx, scratch_.vy};
+}
+
+void SoilPhase::rates(const SoilRateInputs& in) {
+    if (pairs_single()) mirrors();
+    wall_extrapolation();
+    if (has_platen()) platen_sources(in.time);
+    velocity_gradient();
+    stress_rates();
+    rates_pass(in.pore_pressure_gradient, in.time);
+    if (has_platen()) platen_acceleration(in.time);
+}
+
+// Every soil loop runs on the soil's split (core/thread_split.hpp): contiguous ranges,
+// so that each thread keeps the lines its core wrote (docs/performance.md, session 8),
+// sized by the threads' measured times in the soil rates pass.
+
+namespace {
+/// The stress columns and their rates, as raw pointers for the vectorised loops: the
+/// stress advanced by dt before its return mapping.
+struct StressStep {
+    const double *xx, *yy, *xy, *zz, *dxx, *dyy, *dxy, *dzz;
+    explicit StressStep(const SoilParticles& s)
+        : xx(s.sxx.data()), yy(s.syy.data()), xy(s.sxy.data()), zz(s.szz.data()),
+          dxx(s.dsxx.data()), dyy(s.dsyy.data()), dxy(s.dsxy.data()), dzz(s.dszz.data()) {}
+    Stress advanced(long i, double dt) const {
+        return {xx[i] + dt * dxx[i], yy[i] + dt * dyy[i], xy[i] + dt * dxy[i], zz[i] + dt * dzz[i]};
+    }
+};
+} // namespace
+
+void SoilPhase::kick(double half_dt) {
+    auto& s = particles_;
+    const DruckerPrager model = model_;
+    const ThreadSplit::Range part = split_.range(static_cast<long>(s.n));
+    // raw pointers and simd: GCC cannot prove the columns distinct
+    double *vx = s.vx.data(), *vy = s.vy.data(), *rho = s.rho.data(), *eps = s.eps_p.data();
+    double *sxx = s.sxx.data(), *syy = s.syy.data(), *sxy = s.sxy.data(), *szz = s.szz.data();
+    const double *ax = s.ax.data(), *ay = s.ay.data(), *drho = s.drho.data();
+    const double* deps = s.deps_p.data();
+    const StressStep stress(s);
+#pragma omp simd
+    for (long i = part.first; i < part.last; ++i) {
+        vx[i] += half_dt * ax[i];
+        vy[i] += half_dt * ay[i];
+        rho[i] += half_dt * drho[i];
+        eps[i] += half_dt * deps[i];
+        // the return mapping follows every stress update (Bui et al. 2008)
+        const Stress t = returned_to_yield(model, stress.advanced(i, half_dt));
+        sxx[i] = t.xx;
+        syy[i] = t.yy;
+        sxy[i] = t.xy;
+        szz[i] = t.zz;
+    }
+}
+
+void SoilPhase::predict(double half_dt) {
+    const auto& s = particles_;
+    const DruckerPrager model = model_;
+    const double inv_rho_s = 1.0 / params_.soil.density;
+    const ThreadSplit::Range part = split_.range(static_cast<long>(s.n));
+    const double *vx = s.vx.data(), *vy = s.vy.data(), *rho0 = s.rho.data(), *mass = s.mass.data();
+    const double *ax = s.ax.data(), *ay = s.ay.data(), *drho = s.drho.data();
+    const StressStep stress(s);
+    double *pvx = scratch_.vx.data(), *pvy = scratch_.vy.data(), *prho = scratch_.rho.data();
+    double *psxx = scratch_.sxx.data(), *psyy = scratch_.syy.data(), *psxy = scratch_.sxy.data();
+    double *pszz = scratch_.szz.data(), *vol = scratch_.vol.data(), *Sxx = scratch_.Sxx.data();
+    double *Syy = scratch_.Syy.data(), *Sxy = scratch_.Sxy.data();
+#pragma omp simd
+    for (long i = part.first; i < part.last; ++i) {
+        pvx[i] = vx[i] + half_dt * ax[i];
+        pvy[i] = vy[i] + half_dt * ay[i];
+        const double r = rho0[i] + half_dt * drho[i];
+        prho[i] = r;
+        const Stress t = returned_to_yield(model, stress.advanced(i, half_dt));
+        psxx[i] = t.xx;
+        psyy[i] = t.yy;
+        psxy[i] = t.xy;
+        pszz[i] = t.zz;
+        vol[i] = mass[i] / r;
+        // partial stress phi sigma~ over rho^2, with phi = rho / rho~_s
+        const double f = r * inv_rho_s / (r * r);
+        Sxx[i] = f * t.xx;
+        Syy[i] = f * t.yy;
+        Sxy[i] = f * t.xy;
+    }
+}
+
+bool SoilPhase::pairs_single() const {
+    // the hourglass term reads the velocity gradients in double: that pass stays double
+    return params_.soil.pair_precision == PairPrecision::Single && !(constants_.hourglass_mu > 0);
+}
+
+void SoilPhase::mirrors() {
+    const PassTimer pass(timings_, "soil_mirrors");
+    const auto& s = particles_;
+    const double rho0 = params_.soil.volume_fraction * params_.soil.density;
+    const auto f = [](double v) { return static_cast<float>(v); };
+    const long n = static_cast<long>(s.n);
+#pragma omp parallel
+    for (const long i : split_.range(n)) {
+        // a pure function of the double state (FORMULATION.md §8)
+        scratch_.xf[i] = f(s.x[i]);
+        scratch_.yf[i] = f(s.y[i]);
+        scratch_.mf[i] = f(s.mass[i]);
+        scratch_.rhof[i] = f(scratch_.rho[i]);
+        scratch_.rho_devf[i] = f(scratch_.rho[i] - rho0);
+        scratch_.volf[i] = f(scratch_.vol[i]);
+        scratch_.vxf[i] = f(scratch_.vx[i]);
+        scratch_.vyf[i] = f(scratch_.vy[i]);
+        scratch_.Sxxf[i] = f(scratch_.Sxx[i]);
+        scratch_.Syyf[i] = f(scratch_.Syy[i]);
+        scratch_.Sxyf[i] = f(scratch_.Sxy[i]);
+    }
+}
+
+WallSoilExtrapolationEval SoilPhase::extrapolation_at(double x, double y) const {
+    const auto& s = particles_;
+    return {kernel_,
+            s.x.data(),
+            s.y.data(),
+            scratch_.rho.data(),
+            scratch_.sxx.data(),
+            scratch_.syy.data(),
+            scratch_.sxy.data(),
+            scratch_.szz.data(),
+            scratch_.vx.data(),
+            scratch_.vy.data(),
+            x,
+            y,
+            0.0,
+            -gravity_};
+}
+
+void SoilPhase::wall_extrapolation() {
+    const PassTimer pass(timings_, "soil_wall_extrapolation");
+    const auto& w = walls_;
+    const double inv_rho_s = 1.0 / params_.soil.density;
+    const bool floor_rough = params_.soil.floor == WallSlip::NoSlip;
+    const bool side_rough = params_.soil.side_walls == WallSlip::NoSlip;
+    const double rho_default = params_.soil.volume_fraction * params_.soil.density;
+    const long n = static_cast<long>(w.n);
+#pragma omp parallel for schedule(static)
+    for (long k = 0; k < n; ++k) {
+        const auto ev = extrapolation_at(w.x[k], w.y[k]);
+        const auto acc = gather(cells_.rows_around(grid_, w.x[k], w.y[k]), ev);
+        const double sw = acc.total(0);
+        double rho = rho_default, sxx = 0, syy = 0, sxy = 0, szz = 0, vx = 0, vy = 0;
+        if (sw > 1e-12 * kernel_.alpha_d) {
+            rho = acc.total(1) / sw;
+            const double xx = acc.total(2) / sw, yy = acc.total(3) / sw, zz = acc.total(8) / sw;
+            // geostatic term, as Adami's hydrostatic one: d sigma_yy = -(rho~_s - rho~_w) g . r
+            // below the still water level, -rho~_s g . r above it; the normal stresses in
+            // the plane and out of it follow in their local ratio
+            const double dyy = -params_.soil_effective_density_at(w.y[k]) * acc.total(5) / sw;
+            syy = yy + dyy;
+            sxx = xx + (yy < 0.0 ? xx / yy : 0.0) * dyy;
+            szz = zz + (yy < 0.0 ? zz / yy : 0.0) * dyy;
+            // a wall mirrors the soil's velocity normal to it (so that the soil's strain rate
+            // sees it confine); a rough wall mirrors the tangential part too, a smooth one
+            // copies it, and mirrors the shear stress, so that it carries none
+            const bool side = w.nx_out[k] != 0, below = w.ny_out[k] < 0;
+            sxy = acc.total(4) / sw;
+            if (side && !side_rough) sxy = -sxy;
+            if (below && !floor_rough) sxy = -sxy;
+            vx = (side || (below && floor_rough) ? -1.0 : 1.0) * acc.total(6) / sw;
+            vy = (below || (side && side_rough) ? -1.0 : 1.0) * acc.total(7) / sw;
+        }
+        wall_scratch_.rho[k] = rho;
+        wall_scratch_.mass[k] = rho * wall_scratch_.vol[k];
+        wall_scratch_.sxx[k] = sxx;
+        wall_scratch_.syy[k] = syy;
+        wall_scratch_.sxy[k] = sxy;
+        wall_scratch_.szz[k] = szz;
+        const double f = rho * inv_rho_s / (rho * rho);
+        wall_scratch_.Sxx[k] = f * sxx;
+        wall_scratch_.Syy[k] = f * syy;
+        wall_scratch_.Sxy[k] = f * sxy;
+        wall_scratch_.vx[k] = vx;
+        wall_scratch_.vy[k] = vy;
+    }
+}
+
+void SoilPhase::velocity_gradient() {
+    const PassTimer pass(timings_, "soil_velocity_gradient");
+    const auto& s = particles_;
+    const auto& w = walls_;
+    const VelocitySourceView soil{s.x.data(), s.y.data(), scratch_.vol.data(), scratch_.vx.data(),
+                                  scratch_.vy.data()};
+    const VelocitySourceView walls{w.x.data(), w.y.data(), wall_scratch_.vol.data(),
+                                   wall_scratch_.vx.data(), wall_scratch_.vy.data()};
+    const auto& pl = platen_;
+    const VelocitySourceView platen{pl.x.data(), pl.y.data(), platen_scratch_.vol.data(),
+                                    platen_scratch_.vx.data(), platen_scratch_.vy.data()};
+    const VelocitySourceViewF soil_f{scratch_.xf.data(), scratch_.yf.data(), scratch_.volf.data(),
+                                     scratch_.vxf.data(), scratch_.vyf.data()};
+    const KernelFor<float> kernel_f(kernel_);
+    const bool single = pairs_single();
+    const bool with_platen = has_platen();
+    const long n = static_cast<long>(s.n);
+#pragma omp parallel
+    {
+        RowRangesByCell soil_rows(cells_, grid_), wall_rows(wall_cells_, grid_);
+        const int* cell_of = cells_.keys.data();
+        for (const long i : split_.range(n)) {
+            const double x = s.x[i], y = s.y[i];
+            const RowRanges& rows = soil_rows.around(cell_of[i], x, y);
+            double L[4];
+            if (single) {
+                const auto a = gather(rows, VelocityGradientEvalF{kernel_f, soil_f, scratch_.xf[i],
+                                                                  scratch_.yf[i], scratch_.vxf[i],
+                                                                  scratch_.vyf[i]});
+                for (int k = 0; k < 4; ++k)
+                    L[k] = a.total(k);
+            } else {
+                const auto a = gather(rows, VelocityGradientEval{kernel_, soil, x, y,
+                                                                 scratch_.vx[i], scratch_.vy[i]});
+                for (int k = 0; k < 4; ++k)
+                    L[k] = a.total(k);
+            }
+            const auto b =
+                gather(wall_rows.around(cell_of[i], x, y),
+                       VelocityGradientEval{kernel_, walls, x, y, scratch_.vx[i], scratch_.vy[i]});
+            for (int k = 0; k < 4; ++k)
+                L[k] += b.total(k);
+            if (with_platen) {
+                const auto c = gather(
+                    platen_cells_.rows_around(grid_, x, y),
+                    VelocityGradientEval{kernel_, platen, x, y, scratch_.vx[i], scratch_.vy[i]});
+                for (int k = 0; k < 4; ++k)
+                    L[k] += c.total(k);
+            }
+            scratch_.Lxx[i] = L[0];
+            scratch_.Lxy[i] = L[1];
+            scratch_.Lyx[i] = L[2];
+            scratch_.Lyy[i] = L[3];
+        }
+    }
+}
+
+void SoilPhase::stress_rates() {
+    const PassTimer pass(timings_, "soil_stress_rates");
+    auto& s = particles_;
+    const long n = static_cast<long>(s.n);
+    const double inv_sqrt3 = 1.0 / std::sqrt(3.0);
+    const SoilParams& sp = params_.soil;
+    const double inv_rho_s = 1.0 / sp.density;
+#pragma omp parallel
+    for (const long i : split_.range(n)) {
+        const Stress t{scratch_.sxx[i], scratch_.syy[i], scratch_.sxy[i], scratch_.szz[i]};
+        DruckerPrager model = model_;
+        if (sp.critical_state)
+            model.b = critical_state_flow_coefficient(
+                scratch_.rho[i] * inv_rho_s, sp.critical_state_k3, sp.critical_state_phi_eq);
+        const StressRate r = stress_rate(
+            model, t, {scratch_.Lxx[i], scratch_.Lxy[i], scratch_.Lyx[i], scratch_.Lyy[i]});
+        s.dsxx[i] = r.rate.xx;
+        s.dsyy[i] = r.rate.yy;
+        s.dsxy[i] = r.rate.xy;
+        s.dszz[i] = r.rate.zz;
+        // equivalent plastic strain rate of the flow lambda. dH/dsigma: deviatoric part lambda. s /
+        // (2 sqrt J2)
+        s.deps_p[i] = r.plastic_multiplier_rate * inv_sqrt3;
+    }
+}
+
+void SoilPhase::rates_pass(const PorePressureGradient& gp, double time) {
+    const PassTimer pass(timings_, "soil_rates");
+    if (constants_.hourglass_mu > 0)
+        rates_pass_with<true, double>(gp, time);
+    else if (pairs_single())
+        rates_pass_with<false, float>(gp, time);
+    else
+        rates_pass_with<false, double>(gp, time);
+}
+
+template <bool Hourglass, class Real>
+void SoilPhase::rates_pass_with(const PorePressureGradient& gp, double time) {
+    auto& s = particles_;
+    const auto& w = walls_;
+    const SoilSourceView soil{s.x.data(),          s.y.data(),          s.mass.data(),
+                              scratch_.rho.data(), scratch_.vol.data(), scratch_.vx.data(),
+                              scratch_.vy.data(),  scratch_.Sxx.data(), scratch_.Syy.data(),
+                              scratch_.Sxy.data(), scratch_.Lxx.data(), scratch_.Lxy.data(),
+                              scratch_.Lyx.data(), scratch_.Lyy.data(), scratch_.rho.data()};
+    const SoilSourceViewT<float> soil_f{scratch_.xf.data(),
+                                        scratch_.yf.data(),
+                                        scratch_.mf.data(),
+                                        scratch_.rhof.data(),
+                                        scratch_.volf.data(),
+                                        scratch_.vxf.data(),
+                                        scratch_.vyf.data(),
+                                        scratch_.Sxxf.data(),
+                                        scratch_.Syyf.data(),
+                                        scratch_.Sxyf.data(),
+                                        nullptr,
+                                        nullptr,
+                                        nullptr,
+                                        nullptr,
+                                        scratch_.rho_devf.data()};
+    // walls: their own (zero) velocity for continuity and AV; stress extrapolated; no
+    // hourglass term (they carry no velocity gradient)
+    const SoilSourceView walls{w.x.data(),
+                               w.y.data(),
+                               wall_scratch_.mass.data(),
+                               wall_scratch_.rho.data(),
+                               wall_scratch_.vol.data(),
+                               wall_scratch_.zero.data(),
+                               wall_scratch_.zero.data(),
+                               wall_scratch_.Sxx.data(),
+                               wall_scratch_.Syy.data(),
+                               wall_scratch_.Sxy.data(),
+                               nullptr,
+                               nullptr,
+                               nullptr,
+                               nullptr};
+    // the platen: its prescribed stress, its velocity (docs/coupling.md)
+    const auto& pl = platen_;
+    const SoilSourceView platen{pl.x.data(),
+                                pl.y.data(),
+                                platen_scratch_.mass.data(),
+                                platen_scratch_.rho.data(),
+                                platen_scratch_.vol.data(),
+                                platen_scratch_.vx.data(),
+                                platen_scratch_.vy.data(),
+                                platen_scratch_.Sxx.data(),
+                                platen_scratch_.Syy.data(),
+                                platen_scratch_.Sxy.data(),
+                                nullptr,
+                                nullptr,
+                                nullptr,
+                                nullptr};
+    const bool with_platen = has_platen();
+    const long n = static_cast<long>(s.n);
+    const double g = gravity_;
+    const double inv_rho_s = 1.0 / params_.soil.density;
+    const double load = surcharge_factor(time);
+#pragma omp parallel
+    {
+        const ThreadSplit::Busy busy(split_);
+        RowRangesByCell soil_rows(cells_, grid_), wall_rows(wall_cells_, grid_);
+        const int* cell_of = cells_.keys.data();
+        for (const long i : split_.range(n)) {
+            const double x = s.x[i], y = s.y[i];
+            const RowRanges& rows = soil_rows.around(cell_of[i], x, y);
+            const auto a = [&] {
+                if constexpr (std::is_same_v<Real, float>)
+                    return gather(rows, SoilRateEval<true, false, false, float>{
+                                            constants_f_, soil_f, scratch_.xf[i], scratch_.yf[i],
+                                            scratch_.vxf[i], scratch_.vyf[i], scratch_.rhof[i],
+                                            scratch_.Sxxf[i], scratch_.Syyf[i], scratch_.Sxyf[i],
+                                            0.0f, 0.0f, 0.0f, 0.0f, scratch_.rho_devf[i]});
+                else
+                    return gather(rows, SoilRateEval<true, false, Hourglass>{
+                                            constants_, soil, x, y, scratch_.vx[i], scratch_.vy[i],
+                                            scratch_.rho[i], scratch_.Sxx[i], scratch_.Syy[i],
+                                            scratch_.Sxy[i], scratch_.Lxx[i], scratch_.Lxy[i],
+                                            scratch_.Lyx[i], scratch_.Lyy[i], scratch_.rho[i]});
+            }();
+            const auto b =
+                gather(wall_rows.around(cell_of[i], x, y),
+                       SoilRateEval<false, true>{constants_, walls, x, y, scratch_.vx[i],
+                                                 scratch_.vy[i], scratch_.rho[i], scratch_.Sxx[i],
+                                                 scratch_.Syy[i], scratch_.Sxy[i]});
+            // buoyancy -(1/rho~_s) grad p (zero without water), and any surcharge
+            s.ax[i] = a.total(0) + b.total(0) + b.total(4) - inv_rho_s * gp.x[i];
+            s.ay[i] = a.total(1) + b.total(1) + b.total(5) - g - inv_rho_s * gp.y[i] +
+                      load * s.load_ay[i];
+            s.drho[i] = a.total(2) + b.total(2) + delta_coeff_ * a.total(3);
+            if (with_platen) {
+                const auto c = gather(platen_cells_.rows_around(grid_, x, y),
+                                      SoilRateEval<false, false>{constants_, platen, x, y,
+                                                                 scratch_.vx[i], scratch_.vy[i],
+                                                                 scratch_.rho[i], scratch_.Sxx[i],
+                                                                 scratch_.Syy[i], scratch_.Sxy[i]});
+                s.ax[i] += c.total(0);
+                s.ay[i] += c.total(1);
+                s.drho[i] += c.total(2);
+                platen_force_y_[i] = s.mass[i] * c.total(1);
+            }
+        }
+    }
+    split_.rebalance();
+}
+
+void SoilPhase::smooth_stress() {
+    const PassTimer pass(timings_, "soil_smooth_stress");
+    auto& s = particles_;
+    const SmoothingForm form = params_.soil.stress_smoothing_form;
+    // the linear form's correction is at most the dry bulk weight over a support radius
+    const double max_correction =
+        params_.soil.volume_fraction * params_.soil.density * gravity_ * kernel_.support;
+    const auto& w = walls_;
+    const auto& pl = platen_;
+    const bool with_platen = has_platen();
+    const long n = static_cast<long>(s.n);
+#pragma omp parallel
+    for (const long i : split_.range(n)) {
+        const double x = s.x[i], y = s.y[i];
+        const auto a = gather(cells_.rows_around(grid_, x, y),
+                              StressSmoothingEval{kernel_, s.x.data(), s.y.data(),
+                                                  scratch_.vol.data(), s.sxx.data(), s.syy.data(),
+                                                  s.sxy.data(), s.szz.data(), x, y});
+        // walls carry the geostatically extrapolated stress, so the floor is no edge
+        const auto b =
+            gather(wall_cells_.rows_around(grid_, x, y),
+                   StressSmoothingEval{kernel_, w.x.data(), w.y.data(), wall_scratch_.vol.data(),
+                                       wall_scratch_.sxx.data(), wall_scratch_.syy.data(),
+                                       wall_scratch_.sxy.data(), wall_scratch_.szz.data(), x, y});
+        double sums[StressSmoothingEval::kSums];
+        for (int k = 0; k < StressSmoothingEval::kSums; ++k)
+            sums[k] = a.total(k) + b.total(k);
+        if (with_platen) { // the platen's prescribed stress, as the walls' extrapolated one
+            const auto c = gather(
+                platen_cells_.rows_around(grid_, x, y),
+                StressSmoothingEval{kernel_, pl.x.data(), pl.y.data(), platen_scratch_.vol.data(),
+                                    platen_scratch_.sxx.data(), platen_scratch_.syy.data(),
+                                    platen_scratch_.sxy.data(), platen_scratch_.szz.data(), x, y});
+            for (int k = 0; k < StressSmoothingEval::kSums; ++k)
+                sums[k] += c.total(k);
+        }
+        Stress t = smoothed_stress(sums, form, max_correction);
+        return_map(model_, t);
+        scratch_.smooth[0][i] = t.xx;
+        scratch_.smooth[1][i] = t.yy;
+        scratch_.smooth[2][i] = t.xy;
+        scratch_.smooth[3][i] = t.zz;
+    }
+#pragma omp parallel
+    for (const long i : split_.range(n)) {
+        s.sxx[i] = scratch_.smooth[0][i];
+        s.syy[i] = scratch_.smooth[1][i];
+        s.sxy[i] = scratch_.smooth[2][i];
+        s.szz[i] = scratch_.smooth[3][i];
+    }
+}
+
+} // namespace mixsph

@@ -1,0 +1,27 @@
+#include "core/soil/soil_scratch.hpp"
+
+namespace mixsph {
+
+void SoilScratch::resize(std::size_t n) {
+    for (auto* c :
+         {&vx, &vy, &sxx, &syy, &sxy, &szz, &Sxx, &Syy, &Sxy, &Lxx, &Lxy, &Lyx, &Lyy, &vol})
+        assign_padded(*c, n, 0.0);
+    assign_padded(rho, n, 1.0);
+    for (auto& c : smooth)
+        assign_padded(c, n, 0.0);
+    for (auto* c : {&xf, &yf, &mf, &rhof, &rho_devf, &volf, &vxf, &vyf, &Sxxf, &Syyf, &Sxyf})
+        assign_padded(*c, n, 0.0f);
+}
+
+void PorePressureGradient::resize(std::size_t n) {
+    assign_padded(x, n, 0.0);
+    assign_padded(y, n, 0.0);
+}
+
+void WallSoilScratch::resize(std::size_t n) {
+    for (auto* c : {&mass, &vol, &sxx, &syy, &sxy, &szz, &Sxx, &Syy, &Sxy, &vx, &vy, &zero})
+        assign_padded(*c, n, 0.0);
+    assign_padded(rho, n, 1.0);
+}
+
+} // namespace mixsph
