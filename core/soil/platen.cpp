@@ -62,8 +62,9 @@ void SoilPhase::platen_sources(double time) {
     for (long k = 0; k < n; ++k) {
         const auto ev = extrapolation_at(pl.x[k], pl.y[k]);
         const auto acc = gather(cells_.rows_around(grid_, pl.x[k], pl.y[k]), ev);
-        const double sw = acc.total(0);
-        platen_scratch_.vx[k] = sw > 1e-12 * kernel_.alpha_d ? acc.total(6) / sw : 0.0;
+        using Sum = WallSoilExtrapolationSum;
+        const double sw = acc.total(Sum::Weight);
+        platen_scratch_.vx[k] = sw > 1e-12 * kernel_.alpha_d ? acc.total(Sum::VelocityX) / sw : 0.0;
         platen_scratch_.rho[k] = rho;
         platen_scratch_.mass[k] = pl.mass[k];
         platen_scratch_.vol[k] = pl.mass[k] / rho;

@@ -161,20 +161,12 @@ void SoilPhase::mirrors() {
 
 WallSoilExtrapolationEval SoilPhase::extrapolation_at(double x, double y) const {
     const auto& s = particles_;
-    return {kernel_,
-            s.x.data(),
-            s.y.data(),
-            scratch_.rho.data(),
-            scratch_.sxx.data(),
-            scratch_.syy.data(),
-            scratch_.sxy.data(),
-            scratch_.szz.data(),
-            scratch_.vx.data(),
-            scratch_.vy.data(),
-            x,
-            y,
-            0.0,
-            -gravity_};
+    const auto& sc = scratch_;
+    SoilExtrapolationSource src;
+    src.x = s.x.data(), src.y = s.y.data(), src.rho = sc.rho.data();
+    src.sxx = sc.sxx.data(), src.syy = sc.syy.data(), src.sxy = sc.sxy.data();
+    src.szz = sc.szz.data(), src.vx = sc.vx.data(), src.vy = sc.vy.data();
+    return {kernel_, src, x, y, 0.0, -gravity_};
 }
 
 void SoilPhase::wall_extrapolation() {
@@ -189,15 +181,18 @@ void SoilPhase::wall_extrapolation() {
     for (long k = 0; k < n; ++k) {
         const auto ev = extrapolation_at(w.x[k], w.y[k]);
         const auto acc = gather(cells_.rows_around(grid_, w.x[k], w.y[k]), ev);
-        const double sw = acc.total(0);
+        using Sum = WallSoilExtrapolationSum;
+        const double sw = acc.total(Sum::Weight);
         double rho = rho_default, sxx = 0, syy = 0, sxy = 0, szz = 0, vx = 0, vy = 0;
         if (sw > 1e-12 * kernel_.alpha_d) {
-            rho = acc.total(1) / sw;
-            const double xx = acc.total(2) / sw, yy = acc.total(3) / sw, zz = acc.total(8) / sw;
+            rho = acc.total(Sum::Density) / sw;
+            const double xx = acc.total(Sum::StressXX) / sw, yy = acc.total(Sum::StressYY) / sw,
+                         zz = acc.total(Sum::StressZZ) / sw;
             // geostatic term, as Adami's hydrostatic one: d sigma_yy = -(rho~_s - rho~_w) g . r
             // below the still water level, -rho~_s g . r above it; the normal stresses in
             // the plane and out of it follow in their local ratio
-            const double dyy = -params_.soil_effective_density_at(w.y[k]) * acc.total(5) / sw;
+            const double dyy =
+                -params_.soil_effective_density_at(w.y[k]) * acc.total(Sum::Geostatic) / sw;
             syy = yy + dyy;
             sxx = xx + (yy < 0.0 ? xx / yy : 0.0) * dyy;
             szz = zz + (yy < 0.0 ? zz / yy : 0.0) * dyy;
@@ -205,11 +200,11 @@ void SoilPhase::wall_extrapolation() {
             // sees it confine); a rough wall mirrors the tangential part too, a smooth one
             // copies it, and mirrors the shear stress, so that it carries none
             const bool side = w.nx_out[k] != 0, below = w.ny_out[k] < 0;
-            sxy = acc.total(4) / sw;
+            sxy = acc.total(Sum::StressXY) / sw;
             if (side && !side_rough) sxy = -sxy;
             if (below && !floor_rough) sxy = -sxy;
-            vx = (side || (below && floor_rough) ? -1.0 : 1.0) * acc.total(6) / sw;
-            vy = (below || (side && side_rough) ? -1.0 : 1.0) * acc.total(7) / sw;
+            vx = (side || (below && floor_rough) ? -1.0 : 1.0) * acc.total(Sum::VelocityX) / sw;
+            vy = (below || (side && side_rough) ? -1.0 : 1.0) * acc.total(Sum::VelocityY) / sw;
         }
         wall_scratch_.rho[k] = rho;
         wall_scratch_.mass[k] = rho * wall_scratch_.vol[k];
@@ -323,58 +318,36 @@ template <bool Hourglass, class Real>
 void SoilPhase::rates_pass_with(const PorePressureGradient& gp, double time) {
     auto& s = particles_;
     const auto& w = walls_;
-    const SoilSourceView soil{s.x.data(),          s.y.data(),          s.mass.data(),
-                              scratch_.rho.data(), scratch_.vol.data(), scratch_.vx.data(),
-                              scratch_.vy.data(),  scratch_.Sxx.data(), scratch_.Syy.data(),
-                              scratch_.Sxy.data(), scratch_.Lxx.data(), scratch_.Lxy.data(),
-                              scratch_.Lyx.data(), scratch_.Lyy.data(), scratch_.rho.data()};
-    const SoilSourceViewT<float> soil_f{scratch_.xf.data(),
-                                        scratch_.yf.data(),
-                                        scratch_.mf.data(),
-                                        scratch_.rhof.data(),
-                                        scratch_.volf.data(),
-                                        scratch_.vxf.data(),
-                                        scratch_.vyf.data(),
-                                        scratch_.Sxxf.data(),
-                                        scratch_.Syyf.data(),
-                                        scratch_.Sxyf.data(),
-                                        nullptr,
-                                        nullptr,
-                                        nullptr,
-                                        nullptr,
-                                        scratch_.rho_devf.data()};
+    SoilSourceView soil;
+    soil.x = s.x.data(), soil.y = s.y.data(), soil.m = s.mass.data();
+    soil.rho = scratch_.rho.data(), soil.vol = scratch_.vol.data();
+    soil.vx = scratch_.vx.data(), soil.vy = scratch_.vy.data();
+    soil.Sxx = scratch_.Sxx.data(), soil.Syy = scratch_.Syy.data(), soil.Sxy = scratch_.Sxy.data();
+    soil.Lxx = scratch_.Lxx.data(), soil.Lxy = scratch_.Lxy.data();
+    soil.Lyx = scratch_.Lyx.data(), soil.Lyy = scratch_.Lyy.data();
+    soil.rho_dev = scratch_.rho.data();
+    SoilSourceViewT<float> soil_f; // the mirrors: no velocity gradient (no hourglass term)
+    soil_f.x = scratch_.xf.data(), soil_f.y = scratch_.yf.data(), soil_f.m = scratch_.mf.data();
+    soil_f.rho = scratch_.rhof.data(), soil_f.vol = scratch_.volf.data();
+    soil_f.vx = scratch_.vxf.data(), soil_f.vy = scratch_.vyf.data();
+    soil_f.Sxx = scratch_.Sxxf.data(), soil_f.Syy = scratch_.Syyf.data();
+    soil_f.Sxy = scratch_.Sxyf.data(), soil_f.rho_dev = scratch_.rho_devf.data();
     // walls: their own (zero) velocity for continuity and AV; stress extrapolated; no
     // hourglass term (they carry no velocity gradient)
-    const SoilSourceView walls{w.x.data(),
-                               w.y.data(),
-                               wall_scratch_.mass.data(),
-                               wall_scratch_.rho.data(),
-                               wall_scratch_.vol.data(),
-                               wall_scratch_.zero.data(),
-                               wall_scratch_.zero.data(),
-                               wall_scratch_.Sxx.data(),
-                               wall_scratch_.Syy.data(),
-                               wall_scratch_.Sxy.data(),
-                               nullptr,
-                               nullptr,
-                               nullptr,
-                               nullptr};
+    const auto& ws = wall_scratch_;
+    SoilSourceView walls;
+    walls.x = w.x.data(), walls.y = w.y.data(), walls.m = ws.mass.data();
+    walls.rho = ws.rho.data(), walls.vol = ws.vol.data();
+    walls.vx = ws.zero.data(), walls.vy = ws.zero.data();
+    walls.Sxx = ws.Sxx.data(), walls.Syy = ws.Syy.data(), walls.Sxy = ws.Sxy.data();
     // the platen: its prescribed stress, its velocity (docs/coupling.md)
     const auto& pl = platen_;
-    const SoilSourceView platen{pl.x.data(),
-                                pl.y.data(),
-                                platen_scratch_.mass.data(),
-                                platen_scratch_.rho.data(),
-                                platen_scratch_.vol.data(),
-                                platen_scratch_.vx.data(),
-                                platen_scratch_.vy.data(),
-                                platen_scratch_.Sxx.data(),
-                                platen_scratch_.Syy.data(),
-                                platen_scratch_.Sxy.data(),
-                                nullptr,
-                                nullptr,
-                                nullptr,
-                                nullptr};
+    const auto& ps = platen_scratch_;
+    SoilSourceView platen;
+    platen.x = pl.x.data(), platen.y = pl.y.data(), platen.m = ps.mass.data();
+    platen.rho = ps.rho.data(), platen.vol = ps.vol.data();
+    platen.vx = ps.vx.data(), platen.vy = ps.vy.data();
+    platen.Sxx = ps.Sxx.data(), platen.Syy = ps.Syy.data(), platen.Sxy = ps.Sxy.data();
     const bool with_platen = has_platen();
     const long n = static_cast<long>(s.n);
     const double g = gravity_;
@@ -388,40 +361,44 @@ void SoilPhase::rates_pass_with(const PorePressureGradient& gp, double time) {
         for (const long i : split_.range(n)) {
             const double x = s.x[i], y = s.y[i];
             const RowRanges& rows = soil_rows.around(cell_of[i], x, y);
+            // the target as the wall and platen sources see it (no hourglass, no delta term)
+            SoilRateTarget t;
+            t.x = x, t.y = y, t.vx = scratch_.vx[i], t.vy = scratch_.vy[i], t.rho = scratch_.rho[i];
+            t.Sxx = scratch_.Sxx[i], t.Syy = scratch_.Syy[i], t.Sxy = scratch_.Sxy[i];
             const auto a = [&] {
-                if constexpr (std::is_same_v<Real, float>)
-                    return gather(rows, SoilRateEval<true, false, false, float>{
-                                            constants_f_, soil_f, scratch_.xf[i], scratch_.yf[i],
-                                            scratch_.vxf[i], scratch_.vyf[i], scratch_.rhof[i],
-                                            scratch_.Sxxf[i], scratch_.Syyf[i], scratch_.Sxyf[i],
-                                            0.0f, 0.0f, 0.0f, 0.0f, scratch_.rho_devf[i]});
-                else
-                    return gather(rows, SoilRateEval<true, false, Hourglass>{
-                                            constants_, soil, x, y, scratch_.vx[i], scratch_.vy[i],
-                                            scratch_.rho[i], scratch_.Sxx[i], scratch_.Syy[i],
-                                            scratch_.Sxy[i], scratch_.Lxx[i], scratch_.Lxy[i],
-                                            scratch_.Lyx[i], scratch_.Lyy[i], scratch_.rho[i]});
+                if constexpr (std::is_same_v<Real, float>) {
+                    SoilRateTargetT<float> tf;
+                    tf.x = scratch_.xf[i], tf.y = scratch_.yf[i];
+                    tf.vx = scratch_.vxf[i], tf.vy = scratch_.vyf[i], tf.rho = scratch_.rhof[i];
+                    tf.Sxx = scratch_.Sxxf[i], tf.Syy = scratch_.Syyf[i], tf.Sxy = scratch_.Sxyf[i];
+                    tf.rho_dev = scratch_.rho_devf[i];
+                    return gather(
+                        rows, SoilRateEval<true, false, false, float>{constants_f_, soil_f, tf});
+                } else {
+                    SoilRateTarget ts = t;
+                    ts.Lxx = scratch_.Lxx[i], ts.Lxy = scratch_.Lxy[i];
+                    ts.Lyx = scratch_.Lyx[i], ts.Lyy = scratch_.Lyy[i];
+                    ts.rho_dev = scratch_.rho[i];
+                    return gather(rows, SoilRateEval<true, false, Hourglass>{constants_, soil, ts});
+                }
             }();
-            const auto b =
-                gather(wall_rows.around(cell_of[i], x, y),
-                       SoilRateEval<false, true>{constants_, walls, x, y, scratch_.vx[i],
-                                                 scratch_.vy[i], scratch_.rho[i], scratch_.Sxx[i],
-                                                 scratch_.Syy[i], scratch_.Sxy[i]});
+            const auto b = gather(wall_rows.around(cell_of[i], x, y),
+                                  SoilRateEval<false, true>{constants_, walls, t});
+            using Sum = SoilRateSum;
             // buoyancy -(1/rho~_s) grad p (zero without water), and any surcharge
-            s.ax[i] = a.total(0) + b.total(0) + b.total(4) - inv_rho_s * gp.x[i];
-            s.ay[i] = a.total(1) + b.total(1) + b.total(5) - g - inv_rho_s * gp.y[i] +
-                      load * s.load_ay[i];
-            s.drho[i] = a.total(2) + b.total(2) + delta_coeff_ * a.total(3);
+            s.ax[i] = a.total(Sum::StressX) + b.total(Sum::StressX) + b.total(Sum::RepulsionX) -
+                      inv_rho_s * gp.x[i];
+            s.ay[i] = a.total(Sum::StressY) + b.total(Sum::StressY) + b.total(Sum::RepulsionY) - g -
+                      inv_rho_s * gp.y[i] + load * s.load_ay[i];
+            s.drho[i] = a.total(Sum::Continuity) + b.total(Sum::Continuity) +
+                        delta_coeff_ * a.total(Sum::Delta);
             if (with_platen) {
                 const auto c = gather(platen_cells_.rows_around(grid_, x, y),
-                                      SoilRateEval<false, false>{constants_, platen, x, y,
-                                                                 scratch_.vx[i], scratch_.vy[i],
-                                                                 scratch_.rho[i], scratch_.Sxx[i],
-                                                                 scratch_.Syy[i], scratch_.Sxy[i]});
-                s.ax[i] += c.total(0);
-                s.ay[i] += c.total(1);
-                s.drho[i] += c.total(2);
-                platen_force_y_[i] = s.mass[i] * c.total(1);
+                                      SoilRateEval<false, false>{constants_, platen, t});
+                s.ax[i] += c.total(Sum::StressX);
+                s.ay[i] += c.total(Sum::StressY);
+                s.drho[i] += c.total(Sum::Continuity);
+                platen_force_y_[i] = s.mass[i] * c.total(Sum::StressY);
             }
         }
     }

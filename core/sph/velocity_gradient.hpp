@@ -1,6 +1,8 @@
 #pragma once
-// SPH velocity gradient grad v_a = sum_b V_b (v_b - v_a) (x) grad_a W_ab and the
-// viscous stress tau = mu (grad v + grad v^T - (2/3) div v I), FORMULATION.md §3.
+// The SPH velocity gradient and the laminar stress it gives (docs/formulation.md
+// "Laminar viscous stress"):
+//   grad v_a = sum_b V_b (v_b - v_a) (x) grad_a W_ab,   V_b = m_b / rho_b
+//   tau_a    = mu (grad v_a + grad v_a^T - (2/3) div v_a I)
 #include "core/sph/pair_loop.hpp"
 
 namespace mixsph {
@@ -9,13 +11,19 @@ namespace mixsph {
 /// V_b (dW/dr)/r and (dvx, dvy) = v_b - v_a, added to sums first .. first+3 (Lxx, Lxy,
 /// Lyx, Lyy) of lane l: shared by the gradient passes and the water rates pass that
 /// sums the gradient alongside (the lagged viscous stress).
+/// The four sums of the velocity gradient L_ab = dv_a/dx_b, from a pass's first one.
+struct VelocityGradientSum {
+    enum : int { Lxx, Lxy, Lyx, Lyy };
+};
+
 template <class Real, int K>
 inline void add_velocity_gradient(Real (&acc)[K][kLanes], int first, int l, Real VF, Real dvx,
                                   Real dvy, Real rx, Real ry) {
-    acc[first + 0][l] += VF * dvx * rx;
-    acc[first + 1][l] += VF * dvx * ry;
-    acc[first + 2][l] += VF * dvy * rx;
-    acc[first + 3][l] += VF * dvy * ry;
+    using Sum = VelocityGradientSum;
+    acc[first + Sum::Lxx][l] += VF * dvx * rx;
+    acc[first + Sum::Lxy][l] += VF * dvx * ry;
+    acc[first + Sum::Lyx][l] += VF * dvy * rx;
+    acc[first + Sum::Lyy][l] += VF * dvy * ry;
 }
 
 template <class Real> struct VelocitySourceViewT {
@@ -24,7 +32,7 @@ template <class Real> struct VelocitySourceViewT {
 using VelocitySourceView = VelocitySourceViewT<double>;
 using VelocitySourceViewF = VelocitySourceViewT<float>;
 
-/// Accumulates L_ab = dv_a/dx_b: 0 Lxx, 1 Lxy, 2 Lyx, 3 Lyy. In double (the soil), or in
+/// Accumulates L_ab = dv_a/dx_b (VelocityGradientSum). In double (the soil), or in
 /// float on float mirrors of the state (the water's viscous stress, docs/performance.md):
 /// the relative difference from the double pass is about 1e-5
 /// (tests/unit/test_water_rates.cpp), far below the discretisation error.

@@ -17,14 +17,21 @@ template <class Real> struct DensitySourceViewT {
 /// first .. first+4: sum VF dd r_ab (x, y), then sum VF r_ab (x) r_ab (xx, xy, yy), which
 /// is -L (grad_a W_ab = F r_ab and x_b - x_a = -r_ab). Shared by the pass below and the
 /// water rates pass that sums them alongside (for the next step's term).
+/// The five sums of the density gradient, from a pass's first one: S = sum VF dd r_ab,
+/// and A = sum VF r_ab (x) r_ab = -L.
+struct DensityGradientSum {
+    enum : int { Sx, Sy, Axx, Axy, Ayy };
+};
+
 template <class Real, int K>
 inline void add_density_gradient(Real (&acc)[K][kLanes], int first, int l, Real VF, Real dd,
                                  Real rx, Real ry) {
-    acc[first + 0][l] += VF * dd * rx;
-    acc[first + 1][l] += VF * dd * ry;
-    acc[first + 2][l] += VF * rx * rx;
-    acc[first + 3][l] += VF * rx * ry;
-    acc[first + 4][l] += VF * ry * ry;
+    using Sum = DensityGradientSum;
+    acc[first + Sum::Sx][l] += VF * dd * rx;
+    acc[first + Sum::Sy][l] += VF * dd * ry;
+    acc[first + Sum::Axx][l] += VF * rx * rx;
+    acc[first + Sum::Axy][l] += VF * rx * ry;
+    acc[first + Sum::Ayy][l] += VF * ry * ry;
 }
 
 /// The pass of its own (the first step, or a checkpoint without the field).

@@ -198,22 +198,24 @@ void WaterPhase::wall_extrapolation() {
     const PassTimer pass(timings_, "wall_extrapolation");
     const auto& w = walls_;
     const auto& wp = particles_;
-    const WallExtrapolationSource src{wp.x.data(),           wp.y.data(),        scratch_.p.data(),
-                                      scratch_.rho_t.data(), scratch_.vx.data(), scratch_.vy.data(),
-                                      scratch_.phi.data()};
+    WallExtrapolationSource src;
+    src.x = wp.x.data(), src.y = wp.y.data(), src.p = scratch_.p.data();
+    src.rho_t = scratch_.rho_t.data(), src.phi = scratch_.phi.data();
+    src.vx = scratch_.vx.data(), src.vy = scratch_.vy.data();
     const double slip = params_.walls.water_slip == WallSlip::NoSlip ? -1.0 : 1.0;
     const long n = static_cast<long>(w.n);
 #pragma omp parallel for schedule(dynamic, kChunk)
     for (long k = 0; k < n; ++k) {
         const WallExtrapolationEval ev{kernel_, src, w.x[k], w.y[k], 0.0, -gravity_};
         const auto acc = gather(cells_.rows_around(grid_, w.x[k], w.y[k]), ev);
-        const double sw = acc.total(0);
+        using Sum = WallExtrapolationSum;
+        const double sw = acc.total(Sum::Weight);
         double p = 0, vx = 0, vy = 0, phi = 1;
         if (sw > 1e-12 * kernel_.alpha_d) {
-            p = (acc.total(1) + acc.total(2)) / sw;
-            vx = slip * acc.total(3) / sw;
-            vy = slip * acc.total(4) / sw;
-            phi = acc.total(5) / sw;
+            p = (acc.total(Sum::Pressure) + acc.total(Sum::Hydrostatic)) / sw;
+            vx = slip * acc.total(Sum::VelocityX) / sw;
+            vy = slip * acc.total(Sum::VelocityY) / sw;
+            phi = acc.total(Sum::VolumeFraction) / sw;
         }
         wall_scratch_.phi[k] = phi;
         wall_scratch_.wet[k] = sw > 0.0;
@@ -263,7 +265,8 @@ void velocity_gradient_into(const WendlandQuintic2D& kernel, const CellGrid& gri
         const auto sum = [&](int k) {
             return static_cast<double>(ew.total(k)) + static_cast<double>(ek.total(k));
         };
-        store(a, viscous_stress(mu, sum(0), sum(1), sum(2), sum(3)));
+        using L = VelocityGradientSum;
+        store(a, viscous_stress(mu, sum(L::Lxx), sum(L::Lxy), sum(L::Lyx), sum(L::Lyy)));
     }
 }
 
@@ -271,18 +274,39 @@ void velocity_gradient_into(const WendlandQuintic2D& kernel, const CellGrid& gri
 /// scratch, or their float mirrors (made with the equation of state).
 template <class Real>
 WaterSourceViewT<Real> water_source_view(const WaterParticles& wp, const WaterScratch& sc) {
-    if constexpr (std::is_same_v<Real, float>)
-        return {sc.xf.data(),       sc.yf.data(),     sc.mf.data(),       sc.rhof.data(),
-                sc.rho_devf.data(), sc.p_rhof.data(), sc.inv_rhof.data(), sc.phi_rho2f.data(),
-                sc.volf.data(),     sc.vxf.data(),    sc.vyf.data(),      sc.txxf.data(),
-                sc.txyf.data(),     sc.tyyf.data(),   sc.vxf.data(),      sc.vyf.data(),
-                sc.phif.data(),     sc.Gxf.data(),    sc.Gyf.data()};
-    else
-        return {wp.x.data(),       wp.y.data(),     wp.mass.data(),    sc.rho.data(),
-                sc.rho_dev.data(), sc.p_rho.data(), sc.inv_rho.data(), sc.phi_rho2.data(),
-                sc.vol.data(),     sc.vx.data(),    sc.vy.data(),      wp.txx.data(),
-                wp.txy.data(),     wp.tyy.data(),   sc.vx.data(),      sc.vy.data(),
-                sc.phi.data(),     wp.Gx.data(),    wp.Gy.data()};
+    WaterSourceViewT<Real> v;
+    if constexpr (std::is_same_v<Real, float>) {
+        v.x = sc.xf.data(), v.y = sc.yf.data(), v.m = sc.mf.data(), v.rho = sc.rhof.data();
+        v.rho_dev = sc.rho_devf.data(), v.p_rho = sc.p_rhof.data();
+        v.inv_rho = sc.inv_rhof.data(), v.phi_rho2 = sc.phi_rho2f.data();
+        v.vol = sc.volf.data(), v.vx = sc.vxf.data(), v.vy = sc.vyf.data();
+        v.txx = sc.txxf.data(), v.txy = sc.txyf.data(), v.tyy = sc.tyyf.data();
+        v.visc_vx = sc.vxf.data(), v.visc_vy = sc.vyf.data(), v.phi = sc.phif.data();
+        v.Gx = sc.Gxf.data(), v.Gy = sc.Gyf.data();
+    } else {
+        v.x = wp.x.data(), v.y = wp.y.data(), v.m = wp.mass.data(), v.rho = sc.rho.data();
+        v.rho_dev = sc.rho_dev.data(), v.p_rho = sc.p_rho.data();
+        v.inv_rho = sc.inv_rho.data(), v.phi_rho2 = sc.phi_rho2.data();
+        v.vol = sc.vol.data(), v.vx = sc.vx.data(), v.vy = sc.vy.data();
+        v.txx = wp.txx.data(), v.txy = wp.txy.data(), v.tyy = wp.tyy.data();
+        v.visc_vx = sc.vx.data(), v.visc_vy = sc.vy.data(), v.phi = sc.phi.data();
+        v.Gx = wp.Gx.data(), v.Gy = wp.Gy.data();
+    }
+    return v;
+}
+
+/// The walls as the water's sources see them: their own (zero) velocity for continuity
+/// and AV, the extrapolated one (no or free slip) for the viscous term; no delta term
+/// (it is water-water), so their density stands in for its difference.
+WaterSourceView wall_source_view(const WallParticles& w, const WallScratch& sc) {
+    WaterSourceView v;
+    v.x = w.x.data(), v.y = w.y.data(), v.m = sc.mass.data(), v.rho = sc.rho.data();
+    v.rho_dev = sc.rho.data(), v.p_rho = sc.p_rho.data();
+    v.inv_rho = sc.inv_rho.data(), v.phi_rho2 = sc.phi_rho2.data();
+    v.vol = sc.vol.data(), v.vx = sc.zero.data(), v.vy = sc.zero.data();
+    v.txx = sc.txx.data(), v.txy = sc.txy.data(), v.tyy = sc.tyy.data();
+    v.visc_vx = sc.vx.data(), v.visc_vy = sc.vy.data(), v.phi = sc.phi.data();
+    return v;
 }
 
 } // namespace
@@ -408,7 +432,9 @@ template <class Real> void WaterPhase::delta_gradient_with() {
             gather(cells_.rows_around(grid_, wp.x[a], wp.y[a]),
                    DensityGradientEvalT<Real>{kernel, src, w.x[a], w.y[a], w.rho_dev[a]});
         const auto t = [&](int k) { return static_cast<double>(e.total(k)); };
-        const DensityGradient G = renormalised_density_gradient(t(0), t(1), t(2), t(3), t(4));
+        using S = DensityGradientSum;
+        const DensityGradient G =
+            renormalised_density_gradient(t(S::Sx), t(S::Sy), t(S::Axx), t(S::Axy), t(S::Ayy));
         wp.Gx[a] = G.x;
         wp.Gy[a] = G.y;
         scratch_.Gxf[a] = static_cast<float>(G.x);
@@ -428,23 +454,7 @@ void WaterPhase::rates_pass_with() {
     const WaterSourceViewT<Real> water = water_source_view<Real>(wp, scratch_);
     // Walls: their own (zero) velocity for continuity and AV, the extrapolated one (no or
     // free slip) for the viscous term; the delta term is water-water.
-    const WaterSourceView walls{w.x.data(),
-                                w.y.data(),
-                                wall_scratch_.mass.data(),
-                                wall_scratch_.rho.data(),
-                                wall_scratch_.rho.data(),
-                                wall_scratch_.p_rho.data(),
-                                wall_scratch_.inv_rho.data(),
-                                wall_scratch_.phi_rho2.data(),
-                                wall_scratch_.vol.data(),
-                                wall_scratch_.zero.data(),
-                                wall_scratch_.zero.data(),
-                                wall_scratch_.txx.data(),
-                                wall_scratch_.txy.data(),
-                                wall_scratch_.tyy.data(),
-                                wall_scratch_.vx.data(),
-                                wall_scratch_.vy.data(),
-                                wall_scratch_.phi.data()};
+    const WaterSourceView walls = wall_source_view(w, wall_scratch_);
     const auto& c = rate_constants_;
     const auto cr = rate_constants_.as<Real>();
     const double mu = params_.water.viscosity;
@@ -476,36 +486,49 @@ void WaterPhase::rates_pass_with() {
             const double phi_a = scratch_.phi[a];
             const auto R = [](double v) { return static_cast<Real>(v); };
             // the target as the water sources hold it (element a of the same view)
-            from_water.set_target(water.x[a], water.y[a], water.vx[a], water.vy[a], water.rho[a],
-                                  water.rho_dev[a], water.p_rho[a], water.inv_rho[a],
-                                  R(fa * wp.txx[a]), R(fa * wp.txy[a]), R(fa * wp.tyy[a]),
-                                  water.phi[a], DeltaGradient ? water.Gx[a] : Real(0),
-                                  DeltaGradient ? water.Gy[a] : Real(0));
+            auto& tw = from_water.a;
+            tw.x = water.x[a], tw.y = water.y[a], tw.vx = water.vx[a], tw.vy = water.vy[a];
+            tw.rho = water.rho[a], tw.rho_dev = water.rho_dev[a], tw.p_rho = water.p_rho[a];
+            tw.inv_rho = water.inv_rho[a];
+            tw.sxx = R(fa * wp.txx[a]), tw.sxy = R(fa * wp.txy[a]), tw.syy = R(fa * wp.tyy[a]);
+            tw.phi = water.phi[a];
+            tw.Gx = DeltaGradient ? water.Gx[a] : Real(0);
+            tw.Gy = DeltaGradient ? water.Gy[a] : Real(0);
             const auto ew = gather(water_rows.around(cell_of[a], xa, ya), from_water);
-            from_walls.set_target(xa, ya, scratch_.vx[a], scratch_.vy[a], ra, scratch_.rho_dev[a],
-                                  scratch_.p_rho[a], scratch_.inv_rho[a], fa * wp.txx[a],
-                                  fa * wp.txy[a], fa * wp.tyy[a], phi_a, 0.0, 0.0);
+            // and in double, as the walls' sources are
+            auto& tk = from_walls.a;
+            tk.x = xa, tk.y = ya, tk.vx = scratch_.vx[a], tk.vy = scratch_.vy[a];
+            tk.rho = ra, tk.rho_dev = scratch_.rho_dev[a], tk.p_rho = scratch_.p_rho[a];
+            tk.inv_rho = scratch_.inv_rho[a];
+            tk.sxx = fa * wp.txx[a], tk.sxy = fa * wp.txy[a], tk.syy = fa * wp.tyy[a];
+            tk.phi = phi_a, tk.Gx = 0.0, tk.Gy = 0.0;
             const auto ek = gather(wall_rows.around(cell_of[a], xa, ya), from_walls);
             const auto tot = [&](int k) { return ew.total(k) + ek.total(k); };
             if constexpr (NextStress) {
                 const auto L = [&](int k) {
                     return ew.total(FromWater::kGradient + k) + ek.total(FromWalls::kGradient + k);
                 };
-                const ViscousStress t = viscous_stress(mu, L(0), L(1), L(2), L(3));
+                using V = VelocityGradientSum;
+                const ViscousStress t =
+                    viscous_stress(mu, L(V::Lxx), L(V::Lxy), L(V::Lyx), L(V::Lyy));
                 scratch_.txx_next[a] = t.xx;
                 scratch_.txy_next[a] = t.xy;
                 scratch_.tyy_next[a] = t.yy;
             }
-            wp.ax[a] = -phi_a * tot(0) + tot(2) + ek.total(6) + gx;
-            wp.ay[a] = -phi_a * tot(1) + tot(3) + ek.total(7) - g;
-            wp.drho[a] = tot(4) + c.delta_coeff * phi_a * ew.total(5);
+            using Sum = WaterRateSum;
+            wp.ax[a] =
+                -phi_a * tot(Sum::PressureX) + tot(Sum::ViscousX) + ek.total(Sum::RepulsionX) + gx;
+            wp.ay[a] =
+                -phi_a * tot(Sum::PressureY) + tot(Sum::ViscousY) + ek.total(Sum::RepulsionY) - g;
+            wp.drho[a] = tot(Sum::Continuity) + c.delta_coeff * phi_a * ew.total(Sum::Delta);
             wp.dphi[a] = 0.0; // volume_fraction_rate() sets it when there is soil
             if constexpr (DeltaGradient) {
                 const auto S = [&](int k) {
                     return static_cast<double>(ew.total(FromWater::kDensityGradient + k));
                 };
-                const DensityGradient G =
-                    renormalised_density_gradient(S(0), S(1), S(2), S(3), S(4));
+                using D = DensityGradientSum;
+                const DensityGradient G = renormalised_density_gradient(
+                    S(D::Sx), S(D::Sy), S(D::Axx), S(D::Axy), S(D::Ayy));
                 scratch_.Gx_next[a] = G.x;
                 scratch_.Gy_next[a] = G.y;
             }
