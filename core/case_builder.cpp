@@ -124,9 +124,9 @@ void build_water(const SimulationParams& p, const std::vector<WaterBody>& bodies
 }
 
 /// Soil on the lattice in [x0, x1) x [y0, y0 + height), at rest under its own weight:
-/// sigma~_yy = -(rho~_s - rho~_w) g (top - y) under water (FORMULATION.md §6), the dry
-/// rho~_s g above the still water level, sigma~_xx = sigma~_zz = K0 sigma~_yy; partial
-/// density phi_s0 rho~_s, m = rho dx^2.
+/// sigma~_yy = -(rho~_s - rho~_w) g (top - y) under water (docs/formulation.md "Walls and initial
+/// state"), the dry rho~_s g above the still water level, sigma~_xx = sigma~_zz = K0 sigma~_yy;
+/// partial density phi_s0 rho~_s, m = rho dx^2.
 void build_soil(const SimulationParams& p, double x0, double x1, double y0, double height,
                 SoilParticles& s) {
     const double dx = p.resolution.dx;
@@ -199,7 +199,7 @@ SimulationState build_case(const SimulationParams& p) {
     case CaseKind::ColumnCollapse:
         build_soil(p, 0.0, p.column.length, 0.0, p.column.height, s.soil);
         // the water fills the tank, the column's pores included: a mixture there, whose
-        // volume fraction and partial density Simulation::prepare derives (P-19)
+        // volume fraction and partial density Simulation::prepare derives (paper Eq. (19))
         if (d > 0) bodies.push_back({0.0, L, 0.0, d, d});
         break;
     case CaseKind::SoilLayer:

@@ -1,6 +1,6 @@
 #pragma once
-// Builds a case's geometry and analytic initial state (FORMULATION.md §6): tank
-// walls, water bodies in hydrostatic equilibrium, zero velocities. No settling run.
+// Builds a case's geometry and analytic initial state (docs/formulation.md "Walls and initial
+// state"): tank walls, water bodies in hydrostatic equilibrium, zero velocities. No settling run.
 #include "core/params.hpp"
 #include "core/simulation_state.hpp"
 #include "core/sph/cell_grid.hpp"

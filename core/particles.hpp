@@ -1,5 +1,5 @@
 #pragma once
-// Per-phase particle storage: one struct of arrays per phase (ARCHITECTURE.md).
+// Per-phase particle storage: one struct of arrays per phase (docs/architecture.md).
 // Every column is padded by kLanes entries past the last particle so the lane-block
 // neighbour loops can read past a range's end; padding holds finite, harmless values.
 #include "core/field_registry.hpp"
@@ -8,7 +8,7 @@
 
 namespace mixsph {
 
-/// Water particles (FORMULATION.md §1): x, v, m, partial density rho, volume
+/// Water particles (docs/formulation.md "Notation"): x, v, m, partial density rho, volume
 /// fraction phi. Intrinsic density is rho / phi.
 struct WaterParticles {
     std::size_t n = 0;
@@ -27,7 +27,7 @@ struct WaterParticles {
     void resize(std::size_t count);
 };
 
-/// Soil particles (FORMULATION.md §1): x, v, m, partial density rho (phi_s = rho /
+/// Soil particles (docs/formulation.md "Notation"): x, v, m, partial density rho (phi_s = rho /
 /// rho~_s), intrinsic effective stress (xx, yy, xy, zz; tension positive) and the
 /// accumulated equivalent plastic strain (a diagnostic).
 struct SoilParticles {

@@ -2,6 +2,9 @@
 // One case advancing in time. Owns the state, its sort by cell and the three phases
 // (water, soil with its platen, and their coupling), which own everything derived from
 // it; step() is the only place that knows the order of the passes.
+//
+// In core/, "paper Eq. (n)" is equation n of Wang, Wang, Peng & Meng (2017), the two-fluid
+// model this code implements; docs/formulation.md gives the equations as implemented.
 #include "core/coupling/coupling.hpp"
 #include "core/params.hpp"
 #include "core/simulation_state.hpp"

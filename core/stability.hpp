@@ -1,6 +1,6 @@
 #pragma once
-// Time-step limits of the explicit scheme (FORMULATION.md §7). A fixed dt is checked
-// against them before a run starts; the caller turns violations into input errors.
+// Time-step limits of the explicit scheme (docs/formulation.md "Time integration"). A fixed dt is
+// checked against them before a run starts; the caller turns violations into input errors.
 #include "core/params.hpp"
 
 #include <string>

@@ -1,9 +1,9 @@
-// The coupling passes of Simulation (FORMULATION.md §5, docs/coupling.md): the water
-// volume fraction (P-19, P-20), the pore-pressure gradient on the soil, and the implicit
-// inter-phase drag (P-17). The soil-water sums run over the pair list
-// (core/soil_water_pairs.hpp): each particle's sum is taken whole, in the list's fixed
+// The coupling's passes (docs/formulation.md "Coupling", docs/coupling.md): the water
+// volume fraction (paper Eqs. (19), (20)), the pore-pressure gradient on the soil, and the implicit
+// inter-phase drag (paper Eq. (17)). The soil-water sums run over the pair list
+// (core/coupling/soil_water_pairs.hpp): each particle's sum is taken whole, in the list's fixed
 // order, by one thread; a pair term is written once and read by both sides, never
-// scatter-added (§8).
+// scatter-added (docs/formulation.md "Determinism").
 #include "core/coupling/coupling.hpp"
 
 #include <algorithm>
@@ -13,8 +13,8 @@ namespace mixsph {
 
 namespace {
 // Loops over the soil, the pairs and the water in contact with soil run on contiguous
-// per-thread ranges (core/thread_split.hpp: the lines stay with the core that wrote
-// them, and the ranges follow the measured times); the loop over all the water for P-19,
+// per-thread ranges (core/sph/thread_split.hpp: the lines stay with the core that wrote
+// them, and the ranges follow the measured times); the loop over all the water for paper Eq. (19),
 // whose work gathers where the soil is, is dynamic.
 constexpr int kChunk = 256;
 
@@ -67,7 +67,7 @@ void Coupling::volume_fraction_rate(const WaterForCoupling& water, const SoilFor
 template <class Real>
 void Coupling::volume_fraction_rate_with(const WaterForCoupling& water,
                                          const SoilForCoupling& soil) {
-    // P-20 over the soil-water pairs: each pair's m_i F ((v_a - v_i) . r_ai) once, in a
+    // Paper Eq. (20) over the soil-water pairs: each pair's m_i F ((v_a - v_i) . r_ai) once, in a
     // soil-major loop that reads the pairs' geometry in one stream, then each water
     // particle's sum in water-major order. Water with no soil in its support keeps the
     // 0 the rates pass gave it.
@@ -113,13 +113,13 @@ double Coupling::support_inside_tank(double x, double y, const RealColumn& wall_
     const auto& w = walls_;
     const auto acc = gather(wall_cells_.rows_around(grid_, x, y),
                             KernelSumEval{kernel_, w.x.data(), w.y.data(), wall_vol.data(), x, y});
-    return std::max(1.0 - acc.total(0), 0.25);
+    return std::max(1.0 - acc.total(KernelSumEval::Total), 0.25);
 }
 
 void Coupling::reinitialise_volume_fraction(const WaterForCoupling& water,
                                             const SoilForCoupling& soil) {
     const PassTimer pass(timings_, "reinitialise_volume_fraction");
-    // P-19 with the wall correction: near a wall the soil sum sees only the part of the
+    // Paper Eq. (19) with the wall correction: near a wall the soil sum sees only the part of the
     // kernel support inside the tank, 1 - sum_w V0 W_aw (walls are a fixed lattice), so
     // the sum is divided by it. Away from walls the divisor is exactly 1.
     // Normalised form: divided instead by what the soil and the walls fill of the
@@ -152,9 +152,9 @@ void Coupling::reinitialise_volume_fraction(const WaterForCoupling& water,
         if (normalised) {
             const auto filled = gather(
                 rows, KernelSumEval{kernel_, s.x.data(), s.y.data(), soil_volume_.data(), xa, ya});
-            divisor = std::max(filled.total(0) + (1.0 - inside), kInterior);
+            divisor = std::max(filled.total(KernelSumEval::Total) + (1.0 - inside), kInterior);
         }
-        const double phi_s = inv_rho_s * soil.total(0) / divisor;
+        const double phi_s = inv_rho_s * soil.total(KernelSumEval::Total) / divisor;
         wp.phi[a] = std::clamp(1.0 - phi_s, phi_min, 1.0);
     }
 }
@@ -198,12 +198,13 @@ void Coupling::pore_pressure_gradient_with(const WaterForCoupling& water,
                        PorePressureEval{kernel_, w.x.data(), w.y.data(), water.wall_vol.data(),
                                         water.wall_p.data(), x, y});
             const auto t = [&](int k) { return a[k] + b.total(k); };
-            const double sum_w = t(0);
+            using Sum = PorePressureSum;
+            const double sum_w = t(Sum::Weight);
             double gx = 0, gy = 0;
-            if (a[0] > 1e-6) { // no water around: no pore pressure (a dry grain)
-                const double p_star = t(1) / sum_w;
-                gx = t(2) - p_star * t(4);
-                gy = t(3) - p_star * t(5);
+            if (a[Sum::Weight] > 1e-6) { // no water around: no pore pressure (a dry grain)
+                const double p_star = t(Sum::PressureWeight) / sum_w;
+                gx = t(Sum::PressureGradientX) - p_star * t(Sum::GradientX);
+                gy = t(Sum::PressureGradientY) - p_star * t(Sum::GradientY);
             }
             pore_pressure_.x[i] = gx;
             pore_pressure_.y[i] = gy;
@@ -220,7 +221,7 @@ void Coupling::pair_list(const WaterForCoupling& water, const SoilForCoupling& s
                  static_cast<long>(s.n), wp.x.data(), wp.y.data(), static_cast<long>(wp.n),
                  water.cells, pair_split_, params_.coupling.pair_precision);
     // Near a wall the kernel sums of the other phase miss the part of the support the
-    // wall takes, s = 1 - sum_w V0 W (as for phi, P-19), and the drag would lose that
+    // wall takes, s = 1 - sum_w V0 W (as for phi, paper Eq. (19)), and the drag would lose that
     // share: water would slip past a layer along the walls. Each weight is divided by
     // sqrt(s), so K_ai gains 1 / sqrt(s_a s_i), symmetric in the pair and exactly 1 away
     // from walls.

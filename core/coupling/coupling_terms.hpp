@@ -1,17 +1,25 @@
 #pragma once
-// Pair terms of the two-fluid coupling, FORMULATION.md §5 and docs/coupling.md: kernel
-// sums (P-19, the drag stiffness), the pore-pressure gradient at a soil particle, the
-// factors of the implicit inter-phase Darcy drag (P-17). The soil-water sums run over
-// the pair list (core/soil_water_pairs.hpp); the evaluators serve the wall sums.
+// Pair terms of the two-fluid coupling (docs/formulation.md "Coupling", docs/coupling.md):
+//
+//   phi_a      = 1 - (1/rho~_s) sum_i m_i W_ai / s_a                (paper Eq. (19))
+//   C          = phi_f^2 rho~_f g / k,  K_ai = C_a V_a V_i W_ai     (paper Eq. (17))
+//   grad p_i   = sum_b V_b (p_b - p*_i) grad_i W_ib,  p*_i = sum_b V_b p_b W_ib / sum_b V_b W_ib
+//   k          = d^2 phi_f^3 / (150 phi_s^2) rho~_f g / mu           (paper Eq. (24))
+//
+// with s_a the part of the kernel support inside the tank: the kernel sums, the
+// pore-pressure gradient at a soil particle, and the factors of the implicit inter-phase
+// Darcy drag. The soil-water sums run over the pair list (core/coupling/soil_water_pairs.hpp);
+// the evaluators serve the wall sums.
 #include "core/sph/pair_loop.hpp"
 
 #include <cmath>
 
 namespace mixsph {
 
-/// sum_j w_j W_aj: the soil mass summation of P-19 (w = m), the walls' share of the
+/// sum_j w_j W_aj: the soil mass summation of paper Eq. (19) (w = m), the walls' share of the
 /// kernel support (w = V0), the drag stiffness sums (w = V or C V).
 struct KernelSumEval {
+    enum Sum : int { Total }; ///< its one sum
     WendlandQuintic2D kernel;
     const double *x, *y, *w;
     double xa, ya;
@@ -20,27 +28,40 @@ struct KernelSumEval {
 
     inline void pair(int j, bool valid, double (&acc)[kSums][kLanes], int l) const {
         const PairGeometry g = pair_geometry(kernel, xa, ya, x[j], y[j], valid);
-        acc[0][l] += w[j] * g.W;
+        acc[Total][l] += w[j] * g.W;
     }
 };
 
-/// One source's terms of the pore-pressure sums below, given its volume, pressure and
-/// the pair's W, F and r_ib = x_i - x_b: for the wall gather and the water's pair list alike.
+/// The sums of the pore pressure at a soil particle, by name: the Shepard p* and the
+/// difference form sum V (p_b - p*) grad W = PressureGradient - p* Gradient, in one pass.
+struct PorePressureSum {
+    enum : int {
+        Weight,            ///< sum V W
+        PressureWeight,    ///< sum V p W
+        PressureGradientX, ///< sum V p grad W
+        PressureGradientY,
+        GradientX, ///< sum V grad W
+        GradientY,
+    };
+};
+
+/// One source's terms of the pore-pressure sums, given its volume, pressure and the
+/// pair's W, F and r_ib = x_i - x_b: for the wall gather and the water's pair list alike.
 template <class Acc>
 inline void add_pore_pressure_terms(double vol, double p, double W, double F, double rx, double ry,
                                     Acc&& add) {
     const double vW = vol * W, vF = vol * F;
-    add(0, vW);
-    add(1, vW * p);
-    add(2, vF * p * rx);
-    add(3, vF * p * ry);
-    add(4, vF * rx);
-    add(5, vF * ry);
+    using Sum = PorePressureSum;
+    add(Sum::Weight, vW);
+    add(Sum::PressureWeight, vW * p);
+    add(Sum::PressureGradientX, vF * p * rx);
+    add(Sum::PressureGradientY, vF * p * ry);
+    add(Sum::GradientX, vF * rx);
+    add(Sum::GradientY, vF * ry);
 }
 
-/// Pore pressure at a soil particle from the water (and wall) particles around it:
-/// 0 sum V W, 1 sum V p W (Shepard p*), 2,3 sum V p grad W, 4,5 sum V grad W, so that
-/// the difference form sum V (p_b - p*) grad W = (2,3) - p* (4,5) needs one pass.
+/// Pore pressure at a soil particle from the water (and wall) particles around it
+/// (PorePressureSum).
 struct PorePressureEval {
     WendlandQuintic2D kernel;
     const double *x, *y, *vol, *p;
@@ -85,7 +106,7 @@ inline double drag_forcing_lead(double lambda, double tau, double e_a, double e_
 }
 
 /// Hydraulic conductivity k at a water volume fraction phi_f: the constant k, or
-/// Kozeny-Carman (P-24) k = K_p rho~_f g / mu, K_p = d^2 phi_f^3 / (150 phi_s^2).
+/// Kozeny-Carman (paper Eq. (24)) k = K_p rho~_f g / mu, K_p = d^2 phi_f^3 / (150 phi_s^2).
 struct Conductivity {
     bool kozeny_carman = false;
     double k = 0;         ///< constant model
@@ -98,7 +119,7 @@ struct Conductivity {
     }
 };
 
-/// Drag coefficient of P-17 with the partial unit weight: C = phi_f^2 rho~_f g / k.
+/// Drag coefficient of paper Eq. (17) with the partial unit weight: C = phi_f^2 rho~_f g / k.
 inline double drag_coefficient(double phi_f, double rho_f, double g, double k) {
     return phi_f * phi_f * rho_f * g / k;
 }

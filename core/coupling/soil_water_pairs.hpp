@@ -10,10 +10,10 @@
 // (coupling.pair_precision): the passes stream it, and at a few hundred thousand
 // particles it outgrows the caches.
 //
-// Order (FORMULATION.md §8): soil-major, soil particles ascending, each one's water in
-// the neighbour loop's row order; the water-major view lists each water particle's pairs
-// in soil order. Both are functions of the sorted state only, so every sum over them is
-// the same on any thread count and after a restart.
+// Order (docs/formulation.md "Determinism"): soil-major, soil particles ascending, each one's water
+// in the neighbour loop's row order; the water-major view lists each water particle's pairs in soil
+// order. Both are functions of the sorted state only, so every sum over them is the same on any
+// thread count and after a restart.
 #include "core/column.hpp"
 #include "core/params.hpp"
 #include "core/sph/cell_grid.hpp"

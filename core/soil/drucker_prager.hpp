@@ -1,6 +1,6 @@
 #pragma once
-// Elastic-perfectly plastic Drucker-Prager soil, FORMULATION.md §4 (P-6 to P-16) and the
-// return mapping of Bui et al. (2008). Plane strain; stress tension positive; the four
+// Elastic-perfectly plastic Drucker-Prager soil, paper Eqs. (6)-(16) (docs/formulation.md "Soil")
+// and the return mapping of Bui et al. (2008). Plane strain; stress tension positive; the four
 // components xx, yy, xy, zz. Pure functions of a stress and a velocity gradient.
 #include <cmath>
 
@@ -29,7 +29,7 @@ inline double bulk_modulus(double youngs_modulus, double poisson) {
 
 struct DruckerPrager {
     double G = 0, K = 0; ///< shear and bulk moduli, Pa
-    double alpha = 0;    ///< alpha_theta = tan(theta) / sqrt(9 + 12 tan^2 theta)  (P-7)
+    double alpha = 0;    ///< alpha_theta = tan(theta) / sqrt(9 + 12 tan^2 theta)  (paper Eq. (7))
     double kc = 0;       ///< 3 c / sqrt(9 + 12 tan^2 theta)
     double b = 0;        ///< flow-rule coefficient: alpha (associated) or 3 sin(psi)
 
@@ -46,7 +46,7 @@ struct DruckerPrager {
         return d;
     }
 
-    /// F = sqrt(J2) + alpha I1 - kc  (P-6); F <= 0 is admissible.
+    /// F = sqrt(J2) + alpha I1 - kc  (paper Eq. (6)); F <= 0 is admissible.
     double yield(const Stress& s) const { return std::sqrt(s.J2()) + alpha * s.I1() - kc; }
 };
 
@@ -60,7 +60,7 @@ struct StressRate {
     double plastic_multiplier_rate = 0; ///< lambda-dot (0 when elastic)
 };
 
-/// Jaumann stress rate (P-11 to P-15), one code path for both flow rules:
+/// Jaumann stress rate (paper Eqs. (11)-(15)), one code path for both flow rules:
 /// sigma. = sigma.omega^T + omega.sigma + 2G e. + K eps_v I - lambda. (3 K b I + G/sqrt(J2) s).
 /// The plastic part applies when the stress is on the yield surface and lambda. > 0.
 inline StressRate stress_rate(const DruckerPrager& m, const Stress& s, const VelocityGradient& L) {
@@ -132,7 +132,7 @@ inline bool return_map(const DruckerPrager& m, Stress& s) {
     return changed;
 }
 
-/// Dilatancy angle of the critical-state option (P-21 to P-23):
+/// Dilatancy angle of the critical-state option (paper Eqs. (21)-(23)):
 /// tan psi = K3 (phi_s - phi_eq); returns the flow-rule coefficient b = 3 sin psi.
 inline double critical_state_flow_coefficient(double phi_s, double k3, double phi_eq) {
     const double t = k3 * (phi_s - phi_eq);

@@ -56,8 +56,8 @@ void SoilPhase::rates(const SoilRateInputs& in) {
     if (has_platen()) platen_acceleration(in.time);
 }
 
-// Every soil loop runs on the soil's split (core/thread_split.hpp): contiguous ranges,
-// so that each thread keeps the lines its core wrote (docs/performance.md, session 8),
+// Every soil loop runs on the soil's split (core/sph/thread_split.hpp): contiguous ranges,
+// so that each thread keeps the lines its core wrote (docs/performance.md),
 // sized by the threads' measured times in the soil rates pass.
 
 namespace {
@@ -144,7 +144,7 @@ void SoilPhase::mirrors() {
     const long n = static_cast<long>(s.n);
 #pragma omp parallel
     for (const long i : split_.range(n)) {
-        // a pure function of the double state (FORMULATION.md §8)
+        // a pure function of the double state (docs/formulation.md "Determinism")
         scratch_.xf[i] = f(s.x[i]);
         scratch_.yf[i] = f(s.y[i]);
         scratch_.mf[i] = f(s.mass[i]);

@@ -1,9 +1,9 @@
 #pragma once
-// Cell-linked list with particles sorted by cell (row-major), FORMULATION.md §2, §8.
-// Row-major order makes the cells of a neighbour row one contiguous index range, so a
-// neighbour loop is a few streams through memory. The sort is a stable counting
-// sort, so the neighbour order (and every floating-point sum) is a pure function of
-// the particle order before the sort: identical for any thread count or restart.
+// Cell-linked list with particles sorted by cell (row-major), docs/formulation.md "Kernel and
+// neighbour search", "Determinism". Row-major order makes the cells of a neighbour row one
+// contiguous index range, so a neighbour loop is a few streams through memory. The sort is a stable
+// counting sort, so the neighbour order (and every floating-point sum) is a pure function of the
+// particle order before the sort: identical for any thread count or restart.
 #include "core/column.hpp"
 
 #include <cassert>

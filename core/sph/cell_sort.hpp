@@ -1,7 +1,7 @@
 #pragma once
-// The per-step re-sort of a particle set by cell (FORMULATION.md §8), made cheap for
-// what a step does to the order: between two steps a particle moves about 1e-3 of a
-// cell, so a few dozen of 20,000 change cell and the rest keep their order.
+// The per-step re-sort of a particle set by cell (docs/formulation.md "Determinism"), made cheap
+// for what a step does to the order: between two steps a particle moves about 1e-3 of a cell, so a
+// few dozen of 20,000 change cell and the rest keep their order.
 //
 // The result is the stable sort by cell, which is unique: whichever way it is reached
 // (an insertion sort of the nearly sorted keys, or the counting sort of cell_grid.hpp

@@ -1,5 +1,5 @@
 #pragma once
-// Wendland quintic (C2) kernel in 2D, FORMULATION.md §2.
+// Wendland quintic (C2) kernel in 2D, docs/formulation.md "Kernel and neighbour search".
 #include <cmath>
 #include <type_traits>
 

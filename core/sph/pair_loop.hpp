@@ -1,9 +1,9 @@
 #pragma once
 // The neighbour loop, written once (after HOOMD-blue's evaluator pattern). A pass is
 // an evaluator struct whose pair(j, valid, acc, lane) adds one source particle's terms
-// to per-lane sums of ONE target particle (gather only, FORMULATION.md §8). The loop
-// walks the contiguous row ranges in fixed-width lane blocks; lane sums are
-// reduced in a fixed order, so results do not depend on threads or alignment.
+// to per-lane sums of ONE target particle (gather only, docs/formulation.md "Determinism"). The
+// loop walks the contiguous row ranges in fixed-width lane blocks; lane sums are reduced in a fixed
+// order, so results do not depend on threads or alignment.
 #include "core/column.hpp"
 #include "core/sph/cell_grid.hpp"
 #include "core/sph/kernel.hpp"

@@ -1,6 +1,7 @@
 #pragma once
 // Pair terms shared by the water and the soil evaluators: Monaghan's artificial
-// viscosity and the paper's repulsive wall force (FORMULATION.md §3, §6).
+// viscosity and the paper's repulsive wall force (docs/formulation.md "Artificial viscosity",
+// "Repulsive force").
 #include "core/sph/pair_loop.hpp"
 
 namespace mixsph {

@@ -2,13 +2,13 @@
 // Contiguous per-thread ranges of a loop, sized by each thread's measured speed.
 //
 // Static halves keep a particle's cache lines on the core that wrote them (kick, EOS,
-// rates, kick again: docs/performance.md, session 8), but on a VM whose vCPUs run at
+// rates, kick again: docs/performance.md), but on a VM whose vCPUs run at
 // different speeds (30% apart for hours here) the fast core then waits at every barrier.
 // The split keeps the ranges contiguous and moves their boundaries toward the slower
 // thread, from the busy time each thread reports for one timed loop a step.
 //
 // No result depends on the split: every loop that uses it writes each index's result
-// whole, from inputs no other index of the loop writes (FORMULATION.md §8).
+// whole, from inputs no other index of the loop writes (docs/formulation.md "Determinism").
 #include <algorithm>
 #include <omp.h>
 #include <vector>

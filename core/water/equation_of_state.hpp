@@ -1,5 +1,5 @@
 #pragma once
-// Tait equation of state on the intrinsic water density, FORMULATION.md §3.
+// Tait equation of state on the intrinsic water density, docs/formulation.md "Water".
 #include <cmath>
 
 namespace mixsph {

@@ -17,7 +17,7 @@ namespace mixsph {
 namespace {
 // Most pair passes are scheduled dynamically: their work is uneven (rows next to walls,
 // the mixture), and static halves left one thread waiting. The water rates pass, the
-// costliest and even, runs on the water's split (core/thread_split.hpp, below). Results
+// costliest and even, runs on the water's split (core/sph/thread_split.hpp, below). Results
 // do not depend on the schedule, because each particle's sums are computed whole, in
 // neighbour order, by whichever thread takes it.
 constexpr int kChunk = 256;
@@ -182,7 +182,8 @@ template <class Tait7, class Mirrors> void WaterPhase::equation_of_state_with(Ta
             phi_rho2[a] = phi[a] * inv_r * inv_r;
             vol[a] = mass[a] * inv_r;
             if constexpr (Mirrors::value) {
-                // the float mirrors, a pure function of the double state (FORMULATION.md §8)
+                // the float mirrors, a pure function of the double state (docs/formulation.md
+                // "Determinism")
                 const auto f = [](double v) { return static_cast<float>(v); };
                 xf[a] = f(x[a]), yf[a] = f(y[a]), mf[a] = f(mass[a]), rhof[a] = f(rho[a]);
                 rho_devf[a] = f(rt - rh), p_rhof[a] = f(pa * inv_r), inv_rhof[a] = f(inv_r);
@@ -463,8 +464,8 @@ void WaterPhase::rates_pass_with() {
     const double gx = params_.tank.hydraulic_gradient * gravity_;
     // The split's contiguous ranges, as the kicks, the drift and the equation of state
     // use: each thread then reads and writes the particles its own core's cache holds;
-    // dynamic chunks handed the lines to and fro between the cores (docs/performance.md,
-    // session 8). This pass, the step's largest, times the split for all of them.
+    // dynamic chunks handed the lines to and fro between the cores (docs/performance.md).
+    // This pass, the step's largest, times the split for all of them.
 #pragma omp parallel
     {
         const ThreadSplit::Busy busy(split_);

@@ -173,8 +173,8 @@ Cloud sorted_cloud(const CellGrid& grid, std::size_t n, double length, double he
 } // namespace
 
 TEST(Drag, PairListHoldsExactlyThePairsInsideTheSupport) {
-    // The drag's pair list (core/soil_water_pairs.hpp) against a brute-force search, bounded
-    // and periodic (minimum image), built on 1 and 2 threads: every soil-water pair with
+    // The drag's pair list (core/coupling/soil_water_pairs.hpp) against a brute-force search,
+    // bounded and periodic (minimum image), built on 1 and 2 threads: every soil-water pair with
     // inside the support once, with its W, in both views, and the same list on any
     // thread count.
     const WendlandQuintic2D kernel(0.002);

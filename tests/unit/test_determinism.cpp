@@ -84,7 +84,7 @@ TEST(Determinism, CoupledStepOnOneTwoAndThreeThreadsIsBitIdentical) {
         omp_set_num_threads(omp_get_num_procs());
         return sim->state();
     };
-    // 3 threads on 2 cores: other range boundaries (core/thread_split.hpp), moved by
+    // 3 threads on 2 cores: other range boundaries (core/sph/thread_split.hpp), moved by
     // other timings
     SimulationState a = steps(1), b = steps(2), c = steps(3);
     for (auto [pa, pb] : {std::pair{a.water.registry(), b.water.registry()},

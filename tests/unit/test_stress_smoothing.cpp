@@ -1,4 +1,4 @@
-// The soil stress regularisation's interpolation (core/stress_smoothing.hpp): the
+// The soil stress regularisation's interpolation (core/soil/stress_smoothing.hpp): the
 // linear (moving least squares) form reproduces a linear stress field exactly wherever
 // its neighbours span the plane, at a free surface and with uneven volumes too; the
 // Shepard form does not there, and that bias ratchets the lateral stress of a layer at

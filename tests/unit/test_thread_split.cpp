@@ -1,4 +1,4 @@
-// The per-thread ranges of core/thread_split.hpp: they tile [0, n) in thread order on
+// The per-thread ranges of core/sph/thread_split.hpp: they tile [0, n) in thread order on
 // grain boundaries, and they move toward the thread that reports the shorter time.
 #include "core/sph/thread_split.hpp"
 
