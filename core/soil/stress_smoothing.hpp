@@ -2,7 +2,11 @@
 // Regularisation of the soil stress (docs/soil.md, "Choice: stress regularisation"): the
 // stress is replaced, every few steps, by its kernel interpolation from the neighbours.
 // Shepard (zeroth order) or moving least squares on the basis (1, rx, ry) (first
-// order). Only the first-order form reproduces a linear field — the geostatic state —
+// order):
+//   sigma_i <- sum_j V_j W_ij beta_i . (1, x_ij, y_ij) sigma_j,
+// beta_i from the moment matrix sum_j V_j W_ij p p^T (linear) or (1 / sum_j V_j W_ij, 0, 0)
+// (Shepard); then the return mapping (docs/formulation.md "Stress regularisation"). Only
+// the first-order form reproduces a linear field — the geostatic state —
 // at a free surface or where the particle volumes vary; a Shepard bias there, repeated
 // every few steps, ratchets the lateral stress of a layer at rest (docs/soil.md).
 #include "core/params.hpp"

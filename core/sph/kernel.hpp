@@ -1,5 +1,6 @@
 #pragma once
-// Wendland quintic (C2) kernel in 2D, docs/formulation.md "Kernel and neighbour search".
+// Wendland quintic (C2) kernel in 2D (docs/formulation.md "Kernel and neighbour search"):
+//   W(r, h) = 7 / (4 pi h^2) (1 - q/2)^4 (2q + 1),   q = r / h <= 2
 #include <cmath>
 #include <type_traits>
 

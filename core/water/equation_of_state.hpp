@@ -1,5 +1,7 @@
 #pragma once
-// Tait equation of state on the intrinsic water density, docs/formulation.md "Water".
+// Tait equation of state on the intrinsic water density rho~ = rho / phi
+// (docs/formulation.md "Equation of state"):
+//   p = B ((rho~ / rho~_0)^gamma - 1),   B = rho~_0 c_f^2 / gamma
 #include <cmath>
 
 namespace mixsph {

@@ -35,8 +35,7 @@ class WaterPhase {
 
     const TaitEOS& eos() const { return eos_; }
     const WaterScratch& scratch() const { return scratch_; }
-    /// The loops' per-thread ranges, and room in them for `threads` threads.
-    const ThreadSplit& split() const { return split_; }
+    /// Room in the loops' per-thread ranges for `threads` threads.
     void reserve_threads(int threads) { split_.reserve(threads); }
 
     /// Hydrostatic intrinsic density and pressure at height y (the case's reference surface).
