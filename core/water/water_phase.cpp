@@ -241,16 +241,28 @@ void WaterPhase::wall_extrapolation() {
 }
 
 namespace {
+/// The sources of the viscous stress pass: the water and the walls, and their cells.
+template <class Real> struct ViscousSources {
+    const WendlandQuintic2D& kernel;
+    const CellGrid& grid;
+    const CellTable& water_cells;
+    VelocitySourceViewT<Real> water;
+    const CellTable& wall_cells;
+    VelocitySourceViewT<Real> walls;
+};
+
 /// The viscous stress of targets 0..n-1 from their velocity gradient over the water and
 /// the walls. `needed(a)`: whether target a's stress is read at all (a wall with no
 /// water in its support is nobody's source); the others get zero, so the scratch stays
 /// a pure function of the state.
 template <class Real, class Needed, class Targets>
-void velocity_gradient_into(const WendlandQuintic2D& kernel, const CellGrid& grid, long n,
-                            const double* x, const double* y, const VelocitySourceViewT<Real>& self,
-                            const CellTable& water_cells, const VelocitySourceViewT<Real>& water,
-                            const CellTable& wall_cells, const VelocitySourceViewT<Real>& walls,
-                            double mu, Needed&& needed, Targets&& store) {
+void velocity_gradient_into(const ViscousSources<Real>& from, long n, const double* x,
+                            const double* y, const VelocitySourceViewT<Real>& self, double mu,
+                            Needed&& needed, Targets&& store) {
+    const WendlandQuintic2D& kernel = from.kernel;
+    const CellGrid& grid = from.grid;
+    const CellTable &water_cells = from.water_cells, &wall_cells = from.wall_cells;
+    const VelocitySourceViewT<Real>&water = from.water, &walls = from.walls;
     using Eval = VelocityGradientEvalT<Real>;
 #pragma omp parallel for schedule(dynamic, kChunk)
     for (long a = 0; a < n; ++a) {
@@ -347,10 +359,11 @@ template <class Real> void WaterPhase::viscous_stresses_with(bool water_targets)
         walls = {w.x.data(), w.y.data(), wall_scratch_.vol.data(), wall_scratch_.vx.data(),
                  wall_scratch_.vy.data()};
     }
+    const ViscousSources<Real> from{kernel_, grid_, cells_, water, wall_cells_, walls};
     if (water_targets)
         velocity_gradient_into(
-            kernel_, grid_, static_cast<long>(wp.n), wp.x.data(), wp.y.data(), water, cells_, water,
-            wall_cells_, walls, mu, [](long) { return true; },
+            from, static_cast<long>(wp.n), wp.x.data(), wp.y.data(), water, mu,
+            [](long) { return true; },
             [&](long a, const ViscousStress& t) {
                 wp.txx[a] = t.xx;
                 wp.txy[a] = t.xy;
@@ -362,8 +375,8 @@ template <class Real> void WaterPhase::viscous_stresses_with(bool water_targets)
             });
     // the dry walls (most of a dam break's floor, early) are skipped: no water reads them
     velocity_gradient_into(
-        kernel_, grid_, static_cast<long>(w.n), w.x.data(), w.y.data(), walls, cells_, water,
-        wall_cells_, walls, mu, [&](long k) { return wall_scratch_.wet[k] != 0; },
+        from, static_cast<long>(w.n), w.x.data(), w.y.data(), walls, mu,
+        [&](long k) { return wall_scratch_.wet[k] != 0; },
         [&](long k, const ViscousStress& t) {
             wall_scratch_.txx[k] = t.xx;
             wall_scratch_.txy[k] = t.xy;
@@ -522,7 +535,7 @@ void WaterPhase::rates_pass_with() {
             wp.ay[a] =
                 -phi_a * tot(Sum::PressureY) + tot(Sum::ViscousY) + ek.total(Sum::RepulsionY) - g;
             wp.drho[a] = tot(Sum::Continuity) + c.delta_coeff * phi_a * ew.total(Sum::Delta);
-            wp.dphi[a] = 0.0; // volume_fraction_rate() sets it when there is soil
+            wp.dphi[a] = 0.0; // the coupling's volume_fraction_rate sets it when there is soil
             if constexpr (DeltaGradient) {
                 const auto S = [&](int k) {
                     return static_cast<double>(ew.total(FromWater::kDensityGradient + k));
