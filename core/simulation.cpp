@@ -205,7 +205,6 @@ void Simulation::predict(double half_dt) {
         water_.predict(half_dt);
         soil_.predict(half_dt);
     }
-    soil_.platen_predict(half_dt); // serial: a few particles
 }
 
 void Simulation::drag_step(double tau, Coupling::DragPlacement placement) {
@@ -239,9 +238,6 @@ StepHealth Simulation::step() {
             soil_.kick(0.5 * dt);
             soil_.drift(dt);
         }
-        // serial (an orphaned loop outside a region): a platen is a few particles
-        soil_.platen_kick(0.5 * dt);
-        soil_.platen_drift(dt);
     }
     StepHealth escaped;
     {
@@ -271,7 +267,6 @@ StepHealth Simulation::step() {
             water_.kick(0.5 * dt);
             soil_.kick(0.5 * dt);
         }
-        soil_.platen_kick(0.5 * dt);
     }
     // stress regularisation on a fixed step schedule (a function of the step count only,
     // so a restart reproduces it)

@@ -38,8 +38,7 @@ void SoilPhase::platen_kick(double half_dt) {
 }
 
 void SoilPhase::platen_drift(double dt) {
-    // serial (an orphaned loop outside a region): the split's range is the whole platen
-    mixsph::drift(platen_, dt, grid_.period_x, split_);
+    drift_range(platen_, dt, grid_.period_x, {0, static_cast<long>(platen_.n)});
 }
 
 void SoilPhase::platen_predict(double half_dt) {

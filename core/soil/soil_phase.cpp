@@ -40,6 +40,10 @@ SoilPhase::SoilPhase(const SimulationParams& params, const CellGrid& grid,
 
 void SoilPhase::drift(double dt) {
     mixsph::drift(particles_, dt, grid_.period_x, split_);
+    if (has_platen()) {
+#pragma omp master
+        platen_drift(dt);
+    }
 }
 
 SoilForCoupling SoilPhase::for_coupling() {
@@ -97,6 +101,11 @@ void SoilPhase::kick(double half_dt) {
         sxy[i] = t.xy;
         szz[i] = t.zz;
     }
+    if (has_platen()) {
+        // on the master thread, as the platen's drift that follows it
+#pragma omp master
+        platen_kick(half_dt);
+    }
 }
 
 void SoilPhase::predict(double half_dt) {
@@ -128,6 +137,10 @@ void SoilPhase::predict(double half_dt) {
         Sxx[i] = f * t.xx;
         Syy[i] = f * t.yy;
         Sxy[i] = f * t.xy;
+    }
+    if (has_platen()) {
+#pragma omp master
+        platen_predict(half_dt);
     }
 }
 

@@ -4,12 +4,12 @@
 // stress regularisation, and the soil's part of the kick-drift-kick. It operates on the
 // soil and platen of the SimulationState and owns everything derived from them.
 //
-// One soil step is the call sequence
-//   kick(dt/2) drift(dt) platen_kick(dt/2) platen_drift(dt)   [the sort]
-//   predict(dt/2) platen_predict(dt/2)   rates({pore-pressure gradient, t_{n+1}})
-//   kick(dt/2) platen_kick(dt/2)   smooth_stress() on its schedule
-// with what it takes of the water given as the inputs of rates(): Simulation::step runs
-// it once per step, interleaved with the water's and the coupling's passes.
+// One soil step, of the soil and its platen, is the call sequence
+//   kick(dt/2)  drift(dt)  [the sort]  predict(dt/2)  rates({grad p, t_{n+1}})  kick(dt/2)
+//   smooth_stress() on its schedule
+// with what it takes of the water as the inputs of rates() (and the drag, which changes
+// the velocities for_coupling() offers): Simulation::step runs it once per step,
+// interleaved with the water's and the coupling's passes.
 #include "core/params.hpp"
 #include "core/particles.hpp"
 #include "core/soil/drucker_prager.hpp"
@@ -49,15 +49,12 @@ class SoilPhase {
     void reserve_threads(int threads) { split_.reserve(threads); }
 
     // The kick, drift and prediction are orphaned loops (`omp for nowait`): the caller
-    // opens the parallel region, so that the phases' loops share one region.
+    // opens the parallel region, so that the phases' loops share one region. The
+    // platen's part (a few particles) runs on the region's master thread.
     void kick(double half_dt);
     void drift(double dt);
     /// The rates' inputs predicted to n+1 (v*, rho*, the stress* after its return mapping).
     void predict(double half_dt);
-    // The platen's, serial (a few particles) and outside any parallel region.
-    void platen_kick(double half_dt);
-    void platen_drift(double dt);
-    void platen_predict(double half_dt);
 
     /// The rates of the soil and the platen at the predicted state.
     void rates(const SoilRateInputs& in);
@@ -78,7 +75,10 @@ class SoilPhase {
     bool pairs_single() const; ///< the soil-soil passes run in float
     /// The float mirrors of the soil sources, after the prediction (and its drag).
     void mirrors();
-    // the loading platen (core/soil/platen.cpp)
+    // the loading platen (core/soil/platen.cpp); serial
+    void platen_kick(double half_dt);
+    void platen_drift(double dt);
+    void platen_predict(double half_dt);
     /// The surcharge's rise f(t) and q f at the time t the rates are evaluated.
     double surcharge_factor(double time) const;
     double surcharge(double time) const;

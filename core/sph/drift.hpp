@@ -4,12 +4,9 @@
 
 namespace mixsph {
 
-/// x += dt v for every particle of a phase (velocities already at the half step); in a
-/// periodic grid x is brought back into [0, period). An orphaned loop: inside the
-/// caller's parallel region, without a barrier, so that it meets each particle on the
-/// thread that kicked it (the same split of the same count).
-template <class Phase> void drift(Phase& p, double dt, double period, const ThreadSplit& split) {
-    const ThreadSplit::Range part = split.range(static_cast<long>(p.n));
+/// x += dt v for the particles [part.first, part.last) of a phase.
+template <class Phase>
+void drift_range(Phase& p, double dt, double period, const ThreadSplit::Range part) {
     double *x = p.x.data(), *y = p.y.data();
     const double *vx = p.vx.data(), *vy = p.vy.data();
     if (period > 0) {
@@ -27,6 +24,14 @@ template <class Phase> void drift(Phase& p, double dt, double period, const Thre
         x[i] += dt * vx[i];
         y[i] += dt * vy[i];
     }
+}
+
+/// x += dt v for every particle of a phase (velocities already at the half step); in a
+/// periodic grid x is brought back into [0, period). An orphaned loop: inside the
+/// caller's parallel region, without a barrier, so that it meets each particle on the
+/// thread that kicked it (the same split of the same count).
+template <class Phase> void drift(Phase& p, double dt, double period, const ThreadSplit& split) {
+    drift_range(p, dt, period, split.range(static_cast<long>(p.n)));
 }
 
 } // namespace mixsph
