@@ -1,7 +1,10 @@
 #pragma once
-// Pair terms shared by the water and the soil evaluators: Monaghan's artificial
-// viscosity and the paper's repulsive wall force (docs/formulation.md "Artificial viscosity",
-// "Repulsive force").
+// Pair terms shared by the water and the soil evaluators (docs/formulation.md
+// "Artificial viscosity", "Repulsive force"):
+//   Pi_ab = (-alpha c mu_ab + beta mu_ab^2) / rho_bar_ab  if v_ab . r_ab < 0, else 0,
+//           mu_ab = h v_ab . r_ab / (r_ab^2 + eta^2)      (Monaghan)
+//   f_ab  = D ((r0 / r)^12 - (r0 / r)^4) r_ab / r^2      for r < r0, else 0
+// the second the paper's repulsive wall force.
 #include "core/sph/pair_loop.hpp"
 
 namespace mixsph {

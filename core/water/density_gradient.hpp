@@ -1,7 +1,8 @@
 #pragma once
 // The renormalised gradient of the water's departure from hydrostatic density, d =
 // rho~ - rho~^H(y), for the gradient-corrected delta term (Antuono et al. 2012;
-// water.delta_correction: gradient, docs/water.md):
+// water.delta_correction: gradient; docs/formulation.md "Continuity and density
+// diffusion", docs/water.md):
 //   G_a = L_a^-1 sum_b V_b (d_b - d_a) grad_a W_ab,  L_a = sum_b V_b (x_b - x_a) (x) grad_a W_ab,
 // exact for a linear d whatever the support holds. Water sources only, as the delta term.
 #include "core/sph/pair_loop.hpp"
