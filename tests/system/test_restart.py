@@ -207,29 +207,37 @@ class Restart(unittest.TestCase):
     def test_kill_9_at_random_moments_always_resumes_to_the_same_end(self):
         random.seed(12345)
         out = self.out
-        # frequent checkpoints so that many kills land inside a checkpoint write; a run
-        # 2.5 times the others' (10,000 steps), so that however fast the binary is, ten
-        # kills land before it is done (4,000 steps ran out after 9 kills once the water
-        # pass went single precision)
-        extra = ["--set", "checkpoint.every_steps=100", "--set", "time.end=0.4"]
+        # Frequent checkpoints, so that many kills land inside a checkpoint write, and a
+        # frame every 50 steps, so that the run's progress can be read. Each kill waits for
+        # a random number of frames past the step the previous process reached, so the
+        # moments are chosen by progress, not by a timer: the 12 kills take at most
+        # 12 x (300 + 100 redone) steps of the 10,000, on a fast machine as on a slow one.
+        extra = ["--set", "checkpoint.every_steps=100", "--set", "time.end=0.4",
+                 "--set", "output.every=0.002"]
         reference = os.path.join(self.tmp, "straight_long")
         if not os.path.isdir(reference):
             r = run(reference, *extra)
             self.assertEqual(r.returncode, 0, r.stderr)
         kills = 0
         for trial in range(12):
+            try:
+                reached = json.loads(slurp(os.path.join(out, "status.json")))["step"]
+            except (OSError, ValueError):
+                reached = 0
             p = start(out, *extra)
-            time.sleep(random.uniform(0.05, 0.6))
-            if p.poll() is None:
-                p.kill()
-                kills += 1
+            wait_for_step(out, reached + 50 * random.randint(1, 6))
+            time.sleep(random.uniform(0, 0.02))
+            self.assertIsNone(p.poll(), "the run ended before its kill, at trial %d" % trial)
+            p.kill()
+            kills += 1
             p.wait()
+            p.stderr.close()
             # whatever state it died in, every remaining checkpoint is valid or detected
             if os.path.isdir(os.path.join(out, "checkpoints")):
                 for f in os.listdir(os.path.join(out, "checkpoints")):
                     self.assertFalse(f.endswith(".h5") and not os.path.exists(os.path.join(out, "checkpoints", f + ".sha256")),
                                      "committed checkpoint without checksum: " + f)
-        self.assertGreaterEqual(kills, 10)
+        self.assertEqual(kills, 12)
         r = run(out, *extra)
         self.assertEqual(r.returncode, 0, r.stderr)
         self.assertSameRun(out, reference)
