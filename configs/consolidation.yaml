@@ -56,13 +56,13 @@ walls:
   water_slip: free_slip
 coupling:
   conductivity: 5.0e-5
-  volume_fraction_reinit_every: 1 # with K_w = 2.5e6 Pa the P-19 re-initialisation every 20
+  volume_fraction_reinit_every: 1 # with K_w = 2.5e6 Pa the Eq. (19) re-initialisation every 20
                          # steps makes pressure pulses (K_w dphi / phi_f) that grow at the
                          # floor within 35 ms; every step they do not
-  volume_fraction_form: summation # P-19 as the paper; at this dx its lattice error is
+  volume_fraction_form: summation # Eq. (19) as the paper; at this dx its lattice error is
                          # offset by the coarse column's flux deficit. Finer (dx 1.25 mm,
                          # dt 5e-6): normalised with soil.delta 0, or the column drains
-                         # 18% fast (docs/coupling.md, "The lattice error of P-19")
+                         # 18% fast (docs/coupling.md, "The lattice error of the summation")
 numerics:
   dt: 1.0e-5             # water acoustic limit 0.3 h / c_f = 2.25e-5 s
 time:

@@ -3,7 +3,7 @@
 # no particle has moved more than 0.1 dx (issue 3). Table 1 soil, theta = 25 deg.
 # The layer is periodic along x: an unbounded layer, the textbook geostatic state.
 # Between the walls that confine (`--set tank.x_boundary=walls`) the rows hold within
-# 0.4% of geostatic too (session 10; with `soil.stress_smoothing: shepard` the rows next
+# 0.4% of geostatic too (with `soil.stress_smoothing: shepard` the rows next
 # to the rough floor drifted to +5% by 0.5 s, driven by the lateral stress ratchet that
 # docs/soil.md explains).
 case: soil_layer

@@ -23,7 +23,7 @@ water:
   artificial_viscosity_alpha: 0.1
   artificial_viscosity_beta: 0
   delta: 0.1
-  delta_correction: gradient # FORMULATION's hydrostatic form diffuses the pore pressure
+  delta_correction: gradient # the default hydrostatic form diffuses the pore pressure
                          # like a conductivity phi_f delta h g / c_f = 7.4e-5 m/s here,
                          # 1.5 times this k (3 times at dx = 2.5 mm): the column's suction
                          # would be a numerical artefact's; the gradient form leaves a
