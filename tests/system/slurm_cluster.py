@@ -1,4 +1,4 @@
-"""A real one-node SLURM cluster for the tests (../shared/design/SLURM_LOCALHOST.md):
+"""A real one-node SLURM cluster for the tests:
 munged, slurmctld and slurmd started by the test with a slurm.conf in a temporary
 directory (SLURM_CONF), and stopped by the PIDs in their pid files. Raises
 unittest.SkipTest, saying why, when the machine cannot run one."""

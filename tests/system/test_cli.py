@@ -40,7 +40,7 @@ class Cli(unittest.TestCase):
         self.assertIn("git revision", r.stdout)
         self.assertIn("HDF5", r.stdout)
         # the revision is the source tree's as of the build, not as of the first cmake
-        # configure (it went stale across commits until session 21)
+        # configure (it once went stale across commits)
         head = subprocess.run(["git", "-C", SRC, "rev-parse", "--short=12", "HEAD"], capture_output=True, text=True)
         if head.returncode == 0:
             self.assertRegex(r.stdout, r"git revision: %s(-dirty)?\n" % head.stdout.strip())
@@ -61,7 +61,7 @@ class Cli(unittest.TestCase):
 
     def test_an_empty_option_value_is_refused_not_read_as_zero(self):
         # CLI11 reads "" as 0 for a number: `extract --time ""` drew frame 0 for a script
-        # that meant "the last frame" (tools/plot_profiles.py did, until session 21)
+        # that meant "the last frame" (tools/plot_profiles.py once did)
         for args in (["extract", "profile", self.tmp.name, "--time", ""],
                      ["run", DAM, "--out", ""],
                      ["bench", DAM, "--set", ""]):
@@ -114,7 +114,7 @@ class Cli(unittest.TestCase):
 
     def test_an_option_that_does_not_apply_is_refused_not_ignored(self):
         # `jobs run --submit` ran the campaign here instead of on SLURM, and
-        # `extract profile --json` printed CSV, without a word (until session 22)
+        # `extract profile --json` printed CSV, without a word (since fixed)
         manifest = os.path.join(SRC, "configs", "campaigns", "fig7_quick.yaml")
         root = os.path.join(self.tmp.name, "campaign")
         for args, message in (
@@ -171,7 +171,7 @@ class Cli(unittest.TestCase):
                                delta=0.005)
         self.assertEqual(len(series), len(frames))
         self.assertTrue(np.all(np.diff(series["time"]) > 0))
-        # frame schema (CLI.md)
+        # frame schema (docs/outputs.md)
         with h5py.File(os.path.join(self.out, "frames", frames[-1]), "r") as f:
             self.assertEqual(f.attrs["schema_version"], 1)
             self.assertAlmostEqual(float(f.attrs["time"]), series["time"][-1])
@@ -221,7 +221,7 @@ class Cli(unittest.TestCase):
 
     def test_a_users_own_config_yaml_in_the_out_directory_is_never_overwritten(self):
         # `run case/config.yaml --out case` replaced the user's commented config with
-        # the resolved one (until session 22): a config.yaml mixsph did not write is
+        # the resolved one (since fixed): a config.yaml mixsph did not write is
         # not a run, and a run does not start on top of it
         os.makedirs(self.out)
         mine = os.path.join(self.out, "config.yaml")
@@ -318,7 +318,7 @@ class Cli(unittest.TestCase):
         self.assertIn("signal 15", err)
 
     def test_a_second_run_in_a_busy_run_directory_is_refused(self):
-        # two runs in one --out interleaved their series.csv rows (until session 22)
+        # two runs in one --out once interleaved their series.csv rows
         p, _ = self.start_long_run()
         series = slurp(os.path.join(self.out, "series.csv"))
         for extra in ([], ["--fresh"]):
@@ -349,7 +349,7 @@ class Cli(unittest.TestCase):
         def nolock(*args):
             return subprocess.run([BIN, *args], capture_output=True, text=True, env=env, timeout=300)
         # HDF5 flocks every file it opens unless told not to: frames failed to write here
-        # ("internal error: HDF5: cannot create frame_000000.h5.tmp") until session 22
+        # ("internal error: HDF5: cannot create frame_000000.h5.tmp") before that was fixed
         r = nolock("run", DAM, "--out", self.out, *COARSE)
         self.assertEqual(r.returncode, 0, r.stderr)
         self.assertIn("this file system has no locks", slurp(os.path.join(self.out, "log.txt")))
@@ -406,7 +406,7 @@ class Cli(unittest.TestCase):
     def test_a_case_too_big_for_the_memory_limit_fails_with_a_message_not_an_abort(self):
         # 680,000 particles under a 400 MB address-space limit: the pair list's growth
         # inside an OpenMP region threw std::bad_alloc there, and std::terminate aborted
-        # the run (exit 134, no status) until session 24
+        # the run (exit 134, no status) before that was fixed
         def limit():
             resource.setrlimit(resource.RLIMIT_AS, (400 << 20, 400 << 20))
         r = subprocess.run([BIN, "run", os.path.join(SRC, "configs", "submerged_loose.yaml"), "--out", self.out,

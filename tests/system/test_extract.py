@@ -152,7 +152,7 @@ class Extract(unittest.TestCase):
         self.assertEqual(r.returncode, 2, r.stderr)
         self.assertIn(ref + ":4: '0.2,abc,lab'", r.stderr)
         self.assertFalse(os.path.exists(os.path.join(self.tmp.name, "bad.png")))
-        # without --times the figure is of the last frame (it drew frame 0 until session 21)
+        # without --times the figure is of the last frame (it once drew frame 0)
         sys.path.insert(0, os.path.join(SRC, "tools"))
         import plot_profiles  # noqa: E402 (the tools directory is not a package)
         self.assertAlmostEqual(plot_profiles.profile(self.rundir)[0], 0.2, places=9)
@@ -218,7 +218,7 @@ class Extract(unittest.TestCase):
 
     def test_a_figure_script_refuses_a_run_of_another_case(self):
         # plot_dam_break.py drew a "surge front" from this column collapse's water, and
-        # plot_hydrostatic.py a pressure profile, without a word (until session 22)
+        # plot_hydrostatic.py a pressure profile, without a word (since fixed)
         for script, args, message in (
                 ("plot_dam_break.py", [], "a column_collapse run; this figure is for dam_break"),
                 ("plot_hydrostatic.py", [], "this figure is for hydrostatic_tank"),

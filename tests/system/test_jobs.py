@@ -153,7 +153,7 @@ class Jobs(unittest.TestCase):
 
     def test_a_campaign_whose_end_time_moves_on_resumes_its_cases(self):
         # a later time.end gave every case a new id, and `jobs run` ran them all again
-        # from t = 0 in new directories (until session 22)
+        # from t = 0 in new directories (before commit 9d4422f)
         self.write(manifest_text(sweep="sweep:\n  water.viscosity: [0.001, 0.002]\n", end=0.08))
         started = time.time()
         self.assertEqual(jobs("run", self.manifest, "--workers", "2").returncode, 0)

@@ -174,7 +174,7 @@ class Restart(unittest.TestCase):
 
     def test_submerged_collapse_stop_and_resume_is_bit_identical(self):
         # the coupled step: volume fraction, pore pressure, the split implicit drag (whose
-        # cached stiffness a restart recomputes) and the P-19 re-initialisation schedule
+        # cached stiffness a restart recomputes) and the volume-fraction re-initialisation schedule
         wet = [os.path.join(SRC, "configs", "submerged_loose.yaml"), "--set", "resolution.dx=0.005", "--set",
                "numerics.dt=1e-5", "--set", "time.end=0.05", "--set", "output.every=0.01", "--set",
                "checkpoint.every=0.02"]
@@ -316,7 +316,7 @@ class Restart(unittest.TestCase):
         self.assertIn("changed on restart: output.progress_every", r.stderr)
         self.assertSameRun(out, self.ref[1])
         # a resume with nothing to do still names the checkpoint it stands on
-        # (status.json said null until session 22)
+        # (status.json once said null)
         r = run(out)
         self.assertEqual(r.returncode, 0, r.stderr)
         status = json.loads(slurp(os.path.join(out, "status.json")))
@@ -445,8 +445,8 @@ class Restart(unittest.TestCase):
         self.assertSameRun(out, self.ref[1])
 
     def test_a_frame_that_cannot_be_written_fails_the_run_resumably(self):
-        # a full disk at a frame, not a checkpoint. Until session 24 HDF5's failure at
-        # close went unchecked: the frame was renamed into place truncated, as if whole,
+        # a full disk at a frame, not a checkpoint. HDF5's failure at close once went
+        # unchecked: the frame was renamed into place truncated, as if whole,
         # and the run went on (or, at the XDMF index, ended as "internal error")
         out = self.out
         stop_midway(out, 1000)

@@ -44,7 +44,7 @@ class Slurm(unittest.TestCase):
 
     def test_array_of_three_cases_completes(self):
         # a space in the campaign's path: sbatch splits an unquoted #SBATCH --output at it
-        # and refused the whole script ("Invalid directive") until session 24
+        # and refused the whole script ("Invalid directive") before the path was quoted
         d = os.path.join(self.tmp, "array with space")
         os.makedirs(d)
         manifest = os.path.join(d, "campaign.yaml")

@@ -1,4 +1,4 @@
-// Strict config validation (issue 2, CLI.md): every error at once, FILE:LINE:COL.
+// Strict config validation (issue 2, docs/cli.md): every error at once, FILE:LINE:COL.
 #include "../test_support.hpp"
 #include "core/stability.hpp"
 #include "io/config_schema.hpp"
@@ -78,9 +78,9 @@ TEST(Config, DuplicateKeysAreErrorsNotSilentlyFirstWins) {
     EXPECT_TRUE(has(es2, "time.end", "duplicate key", 4));
 }
 
-TEST(Config, TheNamesCliMdGivesKeysAreReadAsThoseKeys) {
-    // CLI.md's skeleton says soil.hydraulic_conductivity and its --set example
-    // soil.friction_angle; a config or a script written from it must run
+TEST(Config, TheOlderKeyNamesAreReadAsTheirKeys) {
+    // The older names soil.hydraulic_conductivity and soil.friction_angle (docs/cli.md,
+    // "Overrides"); a config or a script written with them must run
     const std::vector<std::string> contract = {"soil.hydraulic_conductivity=5e-4",
                                                "soil.friction_angle=8"};
     const auto cfg = io::read_config_text(kValid, "case.yaml", contract);

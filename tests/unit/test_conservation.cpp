@@ -1,7 +1,6 @@
-// Conservation of the coupled step (issue 4, FORMULATION.md §5): the mass of each phase
-// is exact, and away from walls the inter-phase drag exchanges momentum in equal and
-// opposite pair impulses, so over thousands of pairs the total momentum changes only by
-// round-off.
+// Conservation of the coupled step (issue 4, docs/formulation.md, "Coupling"): the mass of each
+// phase is exact, and away from walls the inter-phase drag exchanges momentum in equal and opposite
+// pair impulses, so over thousands of pairs the total momentum changes only by round-off.
 #include "../test_support.hpp"
 
 #include <gtest/gtest.h>
@@ -59,7 +58,8 @@ TEST(Conservation, DragExchangeAmongThousandsOfPairsConservesMomentumToRoundOff)
                                   {"coupling.conductivity=5e-6", "soil.initial_stress=zero",
                                    "soil.pair_precision=double"})
                  .sim;
-    // the fresh mixture (P-19, the hydrostatic partial densities and masses) needs B > 0
+    // the fresh mixture (the paper's Eq. (19), the hydrostatic partial densities and masses) needs
+    // B > 0
     Simulation fresh(p, build_case(p), domain_grid(p));
     ASSERT_TRUE(fresh.prepare().ok());
     SimulationState s = fresh.state();

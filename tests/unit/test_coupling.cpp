@@ -1,4 +1,4 @@
-// The coupling's building blocks (FORMULATION.md §5, docs/coupling.md): the implicit
+// The coupling's building blocks (docs/formulation.md, "Coupling"; docs/coupling.md): the implicit
 // drag against the analytic two-body solution, its stability for a tiny conductivity,
 // the drag's pair list against a brute-force search, Kozeny-Carman, the critical-state
 // dilatancy, the wall correction of the volume fraction, and the pair arrays in float.
@@ -266,7 +266,8 @@ TEST(Drag, PairListHoldsExactlyThePairsInsideTheSupport) {
 }
 
 TEST(Coupling, KozenyCarmanMatchesTheFormulationsCheck) {
-    // d = 225e-6 m, phi_s = 0.6, mu = 0.012 Pa s gives k = 4.9e-5 m/s (FORMULATION.md §5)
+    // d = 225e-6 m, phi_s = 0.6, mu = 0.012 Pa s gives k = 4.9e-5 m/s (docs/formulation.md,
+    // "Hydraulic conductivity")
     const double d = 225e-6, mu = 0.012, rho = 1000, g = 9.81;
     Conductivity k{true, 0.0, d * d * rho * g / (150.0 * mu)};
     EXPECT_NEAR(k(0.4), 4.9e-5, 0.05e-5);
@@ -305,8 +306,9 @@ TEST(Coupling, WallCorrectedVolumeFractionHasNoRiseAtTheFloor) {
 }
 
 namespace {
-/// phi_f after P-19 at a water particle in the middle of a uniform soil lattice (24 x 24,
-/// no walls) when the water's lattice sits `offset` spacings above the soil's.
+/// phi_f after the summation (the paper's Eq. (19)) at a water particle in the middle of a uniform
+/// soil lattice (24 x 24, no walls) when the water's lattice sits `offset` spacings above the
+/// soil's.
 double interior_phi(VolumeFractionForm form, double offset) {
     SimulationParams p;
     p.kind = CaseKind::ColumnCollapse;
@@ -340,7 +342,7 @@ double interior_phi(VolumeFractionForm form, double offset) {
 }
 } // namespace
 
-// The normalised P-19 (coupling.volume_fraction_form: normalised) reads a uniform soil's
+// The normalised summation (coupling.volume_fraction_form: normalised) reads a uniform soil's
 // own phi_s wherever the water sits against the soil's lattice; the plain summation reads
 // the kernel's lattice sum, which at h = 1.5 dx moves by 0.5% of phi_s between an offset
 // of 0 and half a spacing (docs/coupling.md: the water sliding past the soil in a
@@ -378,7 +380,7 @@ TEST(Surcharge, RampRisesSmoothlyFromZeroToTheFullLoad) {
 // The soil-water pair arrays in float (coupling.pair_precision: single, the default;
 // docs/performance.md, "Precision") against double, with every other pass in double, on
 // the shipped loose column at dx = 2.5 mm with a random velocity field of 0.05 m/s in
-// both phases, so that the drag, P-20 and the pore-pressure gradient all act; for the
+// both phases, so that the drag, Eq. (20) and the pore-pressure gradient all act; for the
 // paper's k and for a drag 10^4 times stiffer than the step. What float changes is each
 // pair's stored factors, by 2^-24 of themselves; the sums and the impulses stay double.
 // Asserted for every particle: the soil's acceleration (the pore-pressure gradient)

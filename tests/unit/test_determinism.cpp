@@ -1,5 +1,6 @@
 // Bit-identical results for 1 and 2 OpenMP threads, and 3 for the coupled step
-// (FORMULATION.md §8): every array of the field registry is compared byte for byte.
+// (docs/formulation.md, "Determinism"): every array of the field registry is compared byte for
+// byte.
 #include "../test_support.hpp"
 
 #include <gtest/gtest.h>
@@ -73,7 +74,8 @@ TEST(Determinism, OneAndTwoThreadsGiveBitIdenticalState) {
 }
 
 TEST(Determinism, CoupledStepOnOneTwoAndThreeThreadsIsBitIdentical) {
-    // the two-fluid step: volume fraction, pore pressure, implicit drag, P-19 schedule
+    // the two-fluid step: volume fraction, pore pressure, implicit drag, the Eq. (19)
+    // re-initialisation schedule
     const auto steps = [](int threads) {
         const auto cc = test::shipped_config("submerged_loose.yaml",
                                              {"resolution.dx=0.005", "numerics.dt=1e-5"});

@@ -1,4 +1,4 @@
-// Drucker-Prager constitutive update (FORMULATION.md §4, issue 3).
+// Drucker-Prager constitutive update (docs/formulation.md, "Soil"; issue 3).
 #include "core/drucker_prager.hpp"
 
 #include <gtest/gtest.h>
@@ -39,7 +39,7 @@ TEST(DruckerPrager, AlphaThetaOfTheFrictionAngle) {
 }
 
 TEST(DruckerPrager, AssociatedAt25DegreesEqualsNonAssociatedAt2p61) {
-    // P-16: alpha_theta(25 deg) = 3 sin(psi) gives psi = 2.61 deg, and the plastic
+    // The paper's Eq. (16): alpha_theta(25 deg) = 3 sin(psi) gives psi = 2.61 deg, and the plastic
     // responses coincide. 2.61 is the paper's rounding of 2.6096..., so the rates agree
     // to the relative size of that rounding (1e-3), not to machine precision.
     const auto a = table1(FlowRule::Associated, 25);

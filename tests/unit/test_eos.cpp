@@ -1,4 +1,4 @@
-// Tait equation of state and its inverse (FORMULATION.md §3).
+// Tait equation of state and its inverse (docs/formulation.md, "Equation of state").
 #include "core/equation_of_state.hpp"
 
 #include <gtest/gtest.h>

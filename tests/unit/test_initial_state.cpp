@@ -1,5 +1,5 @@
-// The built initial state of a soil (FORMULATION.md §6): geostatic, so that a layer is in
-// equilibrium before it has moved. A layer that stands partly out of the water carries
+// The built initial state of a soil (docs/formulation.md, "Initial state"): geostatic, so that a
+// layer is in equilibrium before it has moved. A layer that stands partly out of the water carries
 // its full weight above the still water level and its submerged weight below it.
 #include "../test_support.hpp"
 

@@ -1,4 +1,5 @@
-// Wendland quintic kernel: normalisation, gradient, support (FORMULATION.md §2).
+// Wendland quintic kernel: normalisation, gradient, support (docs/formulation.md, "Kernel and
+// neighbour search").
 #include "core/kernel.hpp"
 #include "core/pair_loop.hpp"
 

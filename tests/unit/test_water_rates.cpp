@@ -1,4 +1,4 @@
-// Signs and balances of the water rate equations (FORMULATION.md §3).
+// Signs and balances of the water rate equations (docs/formulation.md, "Water").
 #include "../test_support.hpp"
 #include "core/velocity_gradient.hpp"
 

@@ -29,10 +29,10 @@
 //   zero-energy mode: the top row alone lagged the series by 0.10 at T_v = 0.05, the row
 //   under it led). The same budget as U from the pressure. Measured: at most 0.037
 //   (ahead of it at T_v = 0.9), 0.020 behind at T_v = 0.05.
-// At dx = 2.5 mm two errors partly cancel: P-19's lattice error drains the column fast,
-// the coarse column's Darcy flux deficit slows it. At dx = 1.25 mm the config drains
-// about 18% fast; the second test runs that column with the normalised P-19, which
-// removes the lattice error (docs/coupling.md, "The lattice error of P-19").
+// At dx = 2.5 mm two errors partly cancel: the summation's lattice error (Eq. (19)) drains the
+// column fast, the coarse column's Darcy flux deficit slows it. At dx = 1.25 mm the config drains
+// about 18% fast; the second test runs that column with the normalised summation,
+// which removes the lattice error (docs/coupling.md, "The lattice error of the summation").
 #include "../test_support.hpp"
 
 #include "tools/extract/consolidation.hpp"
@@ -136,8 +136,8 @@ TEST(Consolidation, BasePressureAndSettlementFollowTerzaghiToTv1) {
     follows_terzaghi_to_tv1({});
 }
 
-// The same column at half the spacing with the normalised P-19 and no soil delta term
-// (docs/coupling.md, "The lattice error of P-19"): with the config's summation it
+// The same column at half the spacing with the normalised summation and no soil delta
+// term (docs/coupling.md, "The lattice error of the summation"): with the config's summation it
 // drains about 18% fast here (base up to 0.076 B q below the series), the water reading
 // half the soil's compaction as it slides past the soil's lattice. Measured with the
 // normalised form: base within 0.039 B q (below the series at T_v = 0.05, above it at

@@ -1,8 +1,8 @@
 // Dry column collapse, the paper's Fig. 2 (issue 3): the swelling (final soil area over
 // initial, area = sum of m / rho) grows with the dilatancy angle, psi = 0 is plastically
 // incompressible, and the associated rule at theta = 25 deg swells as the non-associated
-// one at psi = 2.61 deg (P-16). Coarse: dx = 3 mm (320 particles), 0.25 s. Measured:
-// 1.084, 1.190, 1.288, 1.409 for psi = 0, 1, 2.61, 5 deg; associated 1.2888.
+// one at psi = 2.61 deg (the paper's Eq. (16)). Coarse: dx = 3 mm (320 particles), 0.25 s.
+// Measured: 1.084, 1.190, 1.288, 1.409 for psi = 0, 1, 2.61, 5 deg; associated 1.2888.
 #include "../test_support.hpp"
 
 #include <gtest/gtest.h>

@@ -6,11 +6,11 @@
 // band 2.5 dx clear of the layer's top and bottom, and averaged.
 // The layer's own speed is not Darcy's: the compressible water under it is still taking
 // up its weight, so the plug rings (+-4 k i at 0.1 s) and then sinks at 1.3 k i while
-// the water below compresses; until session 6 this test averaged the plug's speed over
-// 0.08-0.16 s, which the walls' false friction (docs/soil.md, "Walls confine") had
-// damped to 0.98 k i. Measured: 0.944 k i (samples 0.92-0.97). Tolerance 10%: the band is 7 of the
-// layer's 12 rows, all within a kernel support of its smoothed edges; in the thick periodic layer
-// below the same flux is 0.997 k i.
+// the water below compresses; averaged over 0.08-0.16 s the plug's speed is no measure
+// (a wall friction the soil walls no longer have, docs/soil.md, "Choice: walls confine",
+// once damped it to 0.98 k i). Measured: 0.944 k i (samples 0.92-0.97). Tolerance 10%: the band is
+// 7 of the layer's 12 rows, all within a kernel support of its smoothed edges; in the thick
+// periodic layer below the same flux is 0.997 k i.
 #include "../test_support.hpp"
 
 #include <gtest/gtest.h>
