@@ -21,7 +21,7 @@ set(CMAKE_CXX_FLAGS_RELEASE "-O3 -DNDEBUG")
 add_compile_options(-Wall -Wextra -fno-math-errno)
 # Loop heads and functions on 64-byte lines: without it the water rates loop ran 40%
 # slower in one build and not the next, as code elsewhere in the binary grew or shrank
-# (the same object file, moved; docs/performance.md, session 9).
+# (the same object file, moved; docs/performance.md).
 add_compile_options(-falign-functions=64 -falign-loops=64)
 if(MIXSPH_NATIVE)
   add_compile_options(-march=native)
@@ -48,11 +48,15 @@ add_custom_target(mixsph_git_revision ALL
   BYPRODUCTS ${MIXSPH_GIT_REVISION_HEADER}
   COMMENT "git revision for build_info.hpp")
 
+# Lower layers first; tools/check_layers.py holds the layer table and checks every
+# #include against it (the layers test).
+add_subdirectory(os)
 add_subdirectory(core)
 add_subdirectory(io)
-add_subdirectory(tools/extract)
 add_subdirectory(runtime)
 add_subdirectory(jobs)
+add_subdirectory(extract)
+add_subdirectory(app)
 
 if(MIXSPH_BUILD_BENCH)
   find_package(benchmark QUIET)

@@ -1,7 +1,7 @@
 #include "jobs/case_lock.hpp"
 
 #include "jobs/json_file.hpp"
-#include "runtime/host_name.hpp"
+#include "os/host_name.hpp"
 
 #include <nlohmann/json.hpp>
 
@@ -84,7 +84,7 @@ std::optional<LockInfo> read_lock(const std::string& case_dir) {
 
 bool lock_is_live(const LockInfo& l, double now, double stale_seconds) {
     if (now - l.heartbeat > stale_seconds) return false;
-    if (l.host != runtime::host_name()) return true;
+    if (l.host != os::host_name()) return true;
     return pid_alive(l.pid) || pid_alive(l.child_pid);
 }
 

@@ -1,11 +1,11 @@
 #include "jobs/jobs_command.hpp"
 
 #include "io/atomic_file.hpp"
-#include "io/child_process.hpp"
 #include "jobs/manifest.hpp"
 #include "jobs/queue_runner.hpp"
 #include "jobs/slurm_script.hpp"
 #include "jobs/status_report.hpp"
+#include "os/child_process.hpp"
 
 #include <sys/stat.h>
 #include <unistd.h>
@@ -40,7 +40,7 @@ int slurm_command(const Manifest& m, const JobsOptions& opt) {
     std::cout << s.path << ": " << s.indices.size() << " array task(s)\n";
     if (!opt.submit) return 0;
     // no shell: the campaign root may hold any character
-    const io::ChildResult r = io::run_child({"sbatch", "--parsable", s.path}, true);
+    const os::ChildResult r = os::run_child({"sbatch", "--parsable", s.path}, true);
     if (r.exit_code != 0) {
         std::cerr << "mixsph jobs slurm: sbatch failed (exit " << r.exit_code << "): " << r.output
                   << (r.output.empty() || r.output.back() == '\n' ? "" : "\n");

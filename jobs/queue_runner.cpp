@@ -6,9 +6,9 @@
 #include "jobs/case_lock.hpp"
 #include "jobs/case_record.hpp"
 #include "jobs/case_state.hpp"
-#include "runtime/host_name.hpp"
-#include "runtime/machine_load.hpp"
-#include "runtime/signals.hpp"
+#include "os/host_name.hpp"
+#include "os/machine_load.hpp"
+#include "os/signals.hpp"
 
 #include <spdlog/sinks/basic_file_sink.h>
 #include <spdlog/sinks/stdout_color_sinks.h>
@@ -86,9 +86,9 @@ class Queue {
     }
 
     int run() {
-        runtime::install_stop_signal_handlers();
+        os::install_stop_signal_handlers();
         log_->info("campaign {}: {} case(s) in {}, {} worker(s), pid {} on {}", m_.campaign,
-                   todo_.size(), m_.root, o_.workers, ::getpid(), runtime::host_name());
+                   todo_.size(), m_.root, o_.workers, ::getpid(), os::host_name());
         for (const auto& d : m_.duplicates)
             log_->warn("{}", d);
         double last_scan = -1e300, last_beat = epoch_seconds(), last_progress = last_beat;
@@ -96,17 +96,17 @@ class Queue {
         while (true) {
             const bool freed = reap(stopping);
             const double now = epoch_seconds();
-            if (!stopping && runtime::stop_requested()) {
+            if (!stopping && os::stop_requested()) {
                 stopping = true;
                 // the same signal goes on (SLURM's USR1 shows as USR1 in the case's log)
-                const int sig = runtime::stop_requested();
+                const int sig = os::stop_requested();
                 log_->warn("{}: asking {} running case(s) to checkpoint and stop",
-                           runtime::signal_name(sig), running_.size());
+                           os::signal_name(sig), running_.size());
                 for (auto& r : running_)
                     signal_case(r, sig);
             }
             if (stopping) {
-                if (!escalated && runtime::interrupt_count() >= 2) {
+                if (!escalated && os::interrupt_count() >= 2) {
                     escalated = true; // a second Ctrl-C: the cases stop without a new checkpoint
                     for (auto& r : running_)
                         for (int k = 0; k < 2; ++k)
@@ -233,7 +233,7 @@ class Queue {
         if (!rec.final_state.empty() && !extended) return StartResult::Finished;
         if (rec.not_before > now) return StartResult::Backoff;
         if (self_stops_[i] >= kMaxSelfStopsPerSession) return StartResult::Finished;
-        LockInfo me{runtime::host_name(), static_cast<long>(::getpid()), 0, now, now, o_.holder};
+        LockInfo me{os::host_name(), static_cast<long>(::getpid()), 0, now, now, o_.holder};
         const Claim claim = claim_lock(c.dir, me, kStaleLockSeconds);
         if (!claim.won) {
             if (!reported_holder_.count(i)) {
@@ -284,7 +284,7 @@ class Queue {
         const std::string out = (fs::path(c.dir) / "output.txt").string();
         {
             std::ofstream o(out, std::ios::app);
-            o << "=== attempt " << attempt << " on " << runtime::host_name() << " by " << o_.holder
+            o << "=== attempt " << attempt << " on " << os::host_name() << " by " << o_.holder
               << " at " << static_cast<long>(epoch_seconds()) << " ===\n";
         }
         const std::string threads = std::to_string(c.spec.policy.threads);
@@ -308,7 +308,7 @@ class Queue {
             }
             struct sigaction dfl {};
             dfl.sa_handler = SIG_DFL;
-            for (int s : runtime::stop_signals())
+            for (int s : os::stop_signals())
                 ::sigaction(s, &dfl, nullptr);
             ::execv(exe_.c_str(), const_cast<char* const*>(argv.data()));
             ::_exit(127);
@@ -394,13 +394,13 @@ class Queue {
         case Outcome::InternalError:
             retry_or_fail("internal error, " +
                               (WIFSIGNALED(status)
-                                   ? runtime::signal_name(WTERMSIG(status))
+                                   ? os::signal_name(WTERMSIG(status))
                                    : "exit " + std::to_string(WEXITSTATUS(status))) +
                               ": " + tail_lines(out, 2),
                           true);
             break;
         case Outcome::Killed:
-            retry_or_fail("killed by " + runtime::signal_name(WTERMSIG(status)) +
+            retry_or_fail("killed by " + os::signal_name(WTERMSIG(status)) +
                               " from outside the queue; resumes from its last checkpoint",
                           true);
             break;
@@ -465,7 +465,7 @@ class Queue {
 
 int run_queue(const Manifest& m, const QueueOptions& opt) {
     // the cores this process may use (taskset, cgroups), not all the machine has
-    const auto cores = static_cast<unsigned>(runtime::usable_cores());
+    const auto cores = static_cast<unsigned>(os::usable_cores());
     int threads = 1;
     for (const auto& c : m.cases)
         threads = std::max(threads, c.spec.policy.threads);
@@ -477,7 +477,7 @@ int run_queue(const Manifest& m, const QueueOptions& opt) {
                      workers, threads, workers * threads, cores);
         return 2;
     }
-    if (const std::string busy = runtime::start_warning(workers * threads); !busy.empty())
+    if (const std::string busy = os::start_warning(workers * threads); !busy.empty())
         std::fprintf(stderr, "mixsph jobs: %s\n", busy.c_str());
     Queue q(m, opt);
     return q.run();

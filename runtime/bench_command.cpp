@@ -3,8 +3,8 @@
 #include "core/case_builder.hpp"
 #include "core/simulation.hpp"
 #include "io/case_config.hpp"
-#include "runtime/machine_load.hpp"
-#include "runtime/runner.hpp"
+#include "os/machine_load.hpp"
+#include "runtime/exit_code.hpp"
 
 #include <nlohmann/json.hpp>
 #include <omp.h>
@@ -196,7 +196,7 @@ int bench_command(const BenchOptions& opt) {
     // a timing on a busy machine measures the other work: said on stderr, the figures kept
     if (!opt.threads.empty()) {
         const int most = *std::max_element(opt.threads.begin(), opt.threads.end());
-        if (const std::string busy = start_warning(most); !busy.empty())
+        if (const std::string busy = os::start_warning(most); !busy.empty())
             std::cerr << "mixsph bench: " << busy << "\n";
     }
     for (const int t : opt.threads)

@@ -7,7 +7,7 @@
 #include "io/hdf5_handle.hpp"
 #include "io/sha256.hpp"
 #include "runtime/checkpoint_store.hpp"
-#include "runtime/runner.hpp"
+#include "runtime/exit_code.hpp"
 
 #include <algorithm>
 #include <cmath>

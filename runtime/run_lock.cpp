@@ -1,6 +1,6 @@
 #include "runtime/run_lock.hpp"
 
-#include "runtime/host_name.hpp"
+#include "os/host_name.hpp"
 
 #include <cerrno>
 #include <cstring>
@@ -51,8 +51,8 @@ std::optional<RunLock> RunLock::acquire(const std::string& dir, std::string& hol
     char when[32] = {};
     const std::time_t now = std::time(nullptr);
     std::strftime(when, sizeof when, "%Y-%m-%d %H:%M:%S", std::localtime(&now));
-    const std::string who =
-        "pid " + std::to_string(::getpid()) + " on host " + host_name() + " since " + when + "\n";
+    const std::string who = "pid " + std::to_string(::getpid()) + " on host " + os::host_name() +
+                            " since " + when + "\n";
     if (::ftruncate(fd, 0) == 0) {
         ::lseek(fd, 0, SEEK_SET);
         [[maybe_unused]] const ssize_t n = ::write(fd, who.data(), who.size());

@@ -13,15 +13,15 @@
 #include "io/status_writer.hpp"
 #include "io/text_list.hpp"
 #include "mixsph/build_info.hpp"
+#include "os/host_name.hpp"
+#include "os/machine_load.hpp"
+#include "os/signals.hpp"
 #include "runtime/case_plan.hpp"
 #include "runtime/checkpoint_store.hpp"
-#include "runtime/host_name.hpp"
-#include "runtime/machine_load.hpp"
 #include "runtime/progress.hpp"
 #include "runtime/resume.hpp"
 #include "runtime/run_directory.hpp"
 #include "runtime/run_lock.hpp"
-#include "runtime/signals.hpp"
 
 #include <spdlog/sinks/basic_file_sink.h>
 #include <spdlog/sinks/stdout_color_sinks.h>
@@ -97,7 +97,7 @@ class Runner {
           store_(dir.path("checkpoints"), cc.run.checkpoint_keep) {
         config_sha_ = io::sha256_hex(cc.config.canonical_yaml());
         status_.pid = static_cast<long>(::getpid());
-        status_.host = host_name();
+        status_.host = os::host_name();
         status_.version = std::string(build::kVersion) + "+" + build::kGitRevision;
         status_.config_sha256 = config_sha_;
         status_.end_time = cc.run.end_time;
@@ -188,7 +188,7 @@ class Runner {
                 update_status("running", "", meter.eta_seconds(t));
                 watch_machine_load(now);
             }
-            if (const int sig = stop_requested()) return stop(signal_name(sig));
+            if (const int sig = os::stop_requested()) return stop(os::signal_name(sig));
             if (std::filesystem::exists(dir_.path("STOP"))) {
                 std::filesystem::remove(dir_.path("STOP"));
                 return stop("STOP file");
@@ -230,9 +230,9 @@ class Runner {
         constexpr double kEverySeconds = 300;
         if (now - last_load_check_ < kEverySeconds) return;
         last_load_check_ = now;
-        const auto load = read_machine_load();
+        const auto load = os::read_machine_load();
         if (!load) return;
-        const std::string w = busy_machine_warning(*load, omp_get_max_threads());
+        const std::string w = os::busy_machine_warning(*load, omp_get_max_threads());
         if (!w.empty() && !machine_busy_) log_->warn("{}", w);
         machine_busy_ = !w.empty();
     }
@@ -361,7 +361,8 @@ class Runner {
             log_->flush();
             meta_.log_bytes = file_size_synced(dir_.path("log.txt"));
             const std::vector<io::PhaseRef> phases = sim_.state().phases();
-            last_checkpoint_ = store_.write(meta_, phases, [] { return interrupt_count() >= 2; });
+            last_checkpoint_ =
+                store_.write(meta_, phases, [] { return os::interrupt_count() >= 2; });
             status_.last_checkpoint = last_checkpoint_;
             log_->debug("checkpoint ({}) {} in {:.3f} s", why, last_checkpoint_,
                         store_.last_write_seconds());
@@ -580,11 +581,11 @@ int run_command(const RunOptions& opt) {
     }
     if (opt.threads > 0) omp_set_num_threads(opt.threads);
     io::hdf5_quiet();
-    install_stop_signal_handlers();
+    os::install_stop_signal_handlers();
     auto log = make_logger(dir.path("log.txt"));
     for (const auto& n : notes)
         log->warn("{}", n);
-    if (const std::string busy = start_warning(omp_get_max_threads()); !busy.empty())
+    if (const std::string busy = os::start_warning(omp_get_max_threads()); !busy.empty())
         log->warn("{}", busy);
     if (point) {
         const char* slurm = std::getenv("SLURM_RESTART_COUNT");

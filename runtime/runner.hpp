@@ -2,22 +2,12 @@
 // `mixsph run`: validate, prepare the run directory, then the loop that steps the
 // simulation and decides when to write output, report progress and stop. Knows no
 // SPH formula: it calls core to step and io to write.
+#include "runtime/exit_code.hpp"
+
 #include <string>
 #include <vector>
 
 namespace mixsph::runtime {
-
-/// CLI.md's exit codes, and 5: the run directory is in use by another process, nothing
-/// was changed; the same command works once that process ends (a queue waits and
-/// retries instead of failing the case).
-enum ExitCode {
-    kDone = 0,
-    kInternalError = 1,
-    kBadInput = 2,
-    kStopped = 3,
-    kPhysicsFailure = 4,
-    kBusy = 5
-};
 
 struct RunOptions {
     std::string config_path;

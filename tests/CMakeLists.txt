@@ -11,7 +11,7 @@ add_executable(unit_tests
   unit/test_stress_smoothing.cpp unit/test_terzaghi_series.cpp unit/test_thread_split.cpp
   unit/test_conservation.cpp unit/test_child_process.cpp
   unit/test_machine_load.cpp unit/test_step_timings.cpp unit/test_initial_state.cpp)
-target_link_libraries(unit_tests PRIVATE mixsph_runtime mixsph_tools mixsph_jobs GTest::gtest_main)
+target_link_libraries(unit_tests PRIVATE mixsph_runtime mixsph_extract mixsph_jobs GTest::gtest_main)
 target_compile_definitions(unit_tests PRIVATE ${MIXSPH_TEST_DEFS})
 # ctest -j2 runs two tests at once: one OpenMP thread each, so two tests do not put
 # four spinning threads on two cores. The determinism tests set their own counts.
@@ -25,7 +25,7 @@ add_executable(validation_tests validation/test_consolidation.cpp
   validation/test_dam_break.cpp validation/test_soil_layer.cpp validation/test_dry_collapse.cpp
   validation/test_submerged_layer.cpp validation/test_seepage.cpp
   validation/test_channel_flow.cpp)
-target_link_libraries(validation_tests PRIVATE mixsph_runtime mixsph_tools GTest::gtest_main)
+target_link_libraries(validation_tests PRIVATE mixsph_runtime mixsph_extract GTest::gtest_main)
 target_compile_definitions(validation_tests PRIVATE ${MIXSPH_TEST_DEFS})
 # (DISCOVERY_TIMEOUT before PROPERTIES: after it, it ends the property list and the
 # ENVIRONMENT that follows is lost)

@@ -1,9 +1,9 @@
-// io::run_child: the program and its arguments without a shell in between.
-#include "io/child_process.hpp"
+// os::run_child: the program and its arguments without a shell in between.
+#include "os/child_process.hpp"
 
 #include <gtest/gtest.h>
 
-using mixsph::io::run_child;
+using mixsph::os::run_child;
 
 // A path a user may well have (a quote, spaces, a `$`, a `;`) is one argument, passed on
 // byte for byte: printf echoes it back between bars.

@@ -1,12 +1,12 @@
 // The deposit surface, front and slope on synthetic deposits with a known answer
 // (issue 7): a rectangle and a right triangle of grains on the lattice of a run.
-#include "tools/extract/deposit.hpp"
+#include "extract/deposit.hpp"
 
 #include <gtest/gtest.h>
 
 #include <cmath>
 
-using namespace mixsph::tools;
+using namespace mixsph::extract;
 
 namespace {
 constexpr double kDx = 0.0025;

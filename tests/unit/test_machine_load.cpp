@@ -1,11 +1,11 @@
-// When a run warns that its threads will not fit the machine (runtime/machine_load.hpp).
-#include "runtime/machine_load.hpp"
+// When a run warns that its threads will not fit the machine (os/machine_load.hpp).
+#include "os/machine_load.hpp"
 
 #include <gtest/gtest.h>
 
-using mixsph::runtime::busy_machine_warning;
-using mixsph::runtime::MachineLoad;
-using mixsph::runtime::oversubscription_warning;
+using mixsph::os::busy_machine_warning;
+using mixsph::os::MachineLoad;
+using mixsph::os::oversubscription_warning;
 
 // Before the start: the other work (by the minute's average and by the moment, the
 // smaller) plus the new threads against the cores, with one core of slack.
@@ -34,7 +34,7 @@ TEST(MachineLoad, ARunningRunWarnsWhenTheLoadExceedsTheCores) {
 }
 
 TEST(MachineLoad, ThisMachineIsRead) {
-    const auto m = mixsph::runtime::read_machine_load();
+    const auto m = mixsph::os::read_machine_load();
     ASSERT_TRUE(m.has_value()); // Linux: /proc/loadavg
     EXPECT_GE(m->load_1min, 0.0);
     EXPECT_GE(m->runnable, 1); // this thread

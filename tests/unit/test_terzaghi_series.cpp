@@ -1,10 +1,10 @@
 // Terzaghi's series as the consolidation test and `mixsph extract consolidation` use it
-// (tools/extract/consolidation.hpp), against the textbook values and its own profile.
-#include "tools/extract/consolidation.hpp"
+// (extract/consolidation.hpp), against the textbook values and its own profile.
+#include "extract/consolidation.hpp"
 
 #include <gtest/gtest.h>
 
-using namespace mixsph::tools;
+using namespace mixsph::extract;
 
 namespace {
 TerzaghiColumn column() {

@@ -35,7 +35,7 @@
 // removes the lattice error (docs/coupling.md, "The lattice error of P-19").
 #include "../test_support.hpp"
 
-#include "tools/extract/consolidation.hpp"
+#include "extract/consolidation.hpp"
 
 #include <gtest/gtest.h>
 
@@ -70,7 +70,7 @@ void follows_terzaghi_to_tv1(const std::vector<std::string>& sets) {
     ASSERT_EQ(p.soil.surcharge_mode, SurchargeMode::Platen);
     auto sim = test::make_simulation(p);
     const double H = p.column.height, dx = p.resolution.dx;
-    const auto c = tools::TerzaghiColumn::of(p);
+    const auto c = extract::TerzaghiColumn::of(p);
     const double Bq = c.B * c.surcharge;
     const double dt = p.numerics.dt;
 

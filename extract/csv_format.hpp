@@ -1,0 +1,14 @@
+#pragma once
+// How every extraction writes a number or a text cell into CSV, so that all of them read alike.
+#include <string>
+
+namespace mixsph::extract {
+
+/// Six significant digits: the frames are double, but six digits is what a profile or a
+/// pressure needs and keeps the files diffable. NaN (no value) becomes `missing`.
+std::string csv_number(double v, const char* missing = "nan");
+
+/// A text cell, quoted (RFC 4180) only when it holds a comma, a quote or a newline.
+std::string csv_field(const std::string& s);
+
+} // namespace mixsph::extract

@@ -1,0 +1,34 @@
+#pragma once
+// `mixsph extract profile|runout|series|field|consolidation|pressure RUN_DIR` (CLI.md,
+// docs/tools.md).
+#include <limits>
+#include <string>
+#include <vector>
+
+namespace mixsph::extract {
+
+struct ExtractOptions {
+    std::string what; ///< profile, runout, series, field, consolidation, pressure
+    std::string run_dir;
+    std::string campaign; ///< runout: a campaign manifest instead of one run
+    std::string root;     ///< with campaign: the root `jobs run --root` used
+    double time = std::numeric_limits<double>::quiet_NaN(); ///< NaN: the last frame
+    bool json = false;                                      ///< runout as JSON
+    /// runout: the front where the deposit is this fraction of H_i deep (NaN: dx deep)
+    double front_height = std::numeric_limits<double>::quiet_NaN();
+    std::string out;         ///< write here (atomically) instead of stdout
+    std::string field;       ///< field: which one
+    std::string png;         ///< field: the picture to write
+    std::string box;         ///< pressure: "x0,x1,y0,y1" (m); empty: the initial column
+    std::string relative_to; ///< pressure: a reference box, or empty for none
+};
+
+/// The extractions, in the order help lists them.
+std::vector<std::string> extraction_names();
+/// "profile, runout, ..." with `last_separator` before the last name (", " or " or ").
+std::string extraction_names_text(const std::string& last_separator);
+
+/// 0 done, 2 bad input (message on stderr; nothing written).
+int extract_command(const ExtractOptions& o);
+
+} // namespace mixsph::extract
