@@ -11,7 +11,6 @@
 #include "io/series_writer.hpp"
 #include "io/sha256.hpp"
 #include "io/status_writer.hpp"
-#include "io/text_list.hpp"
 #include "mixsph/build_info.hpp"
 #include "os/host_name.hpp"
 #include "os/machine_load.hpp"
@@ -21,7 +20,7 @@
 #include "runtime/progress.hpp"
 #include "runtime/resume.hpp"
 #include "runtime/run_directory.hpp"
-#include "runtime/run_lock.hpp"
+#include "runtime/start_or_resume.hpp"
 
 #include <spdlog/sinks/basic_file_sink.h>
 #include <spdlog/sinks/stdout_color_sinks.h>
@@ -452,125 +451,38 @@ int run_command(const RunOptions& opt) {
         std::cerr << e.format() << "mixsph: invalid configuration, nothing was written\n";
         return kBadInput;
     }
-    RunDirectory dir{opt.out_dir.empty() ? "runs/" + cc.run.name : opt.out_dir};
-    // refused before anything is written, the lock file included
-    const auto clash = files_a_run_would_replace(dir.root);
-    if (!clash.empty() && !opt.fresh) {
-        std::cerr << "mixsph: " << dir.root << " is not a run directory but holds "
-                  << io::joined(clash)
-                  << ", which a run would overwrite; nothing was written. Use another --out, "
-                     "or --fresh to move "
-                  << dir.root << " aside first.\n";
-        return kBadInput;
+    const RunDirectory dir{opt.out_dir.empty() ? "runs/" + cc.run.name : opt.out_dir};
+    RunStart start = start_or_resume(cc, dir, opt.fresh, std::cerr);
+    std::vector<std::string>& notes = start.notes; // logged once the log is open
+    switch (start.action) {
+    case StartAction::kRefuse:
+        return start.refusal;
+    case StartAction::kResume:
+        for (const auto& r : cut_back_outputs(dir, start.point->meta))
+            notes.push_back("cut back " + r);
+        break;
+    case StartAction::kStartOverAtZero: {
+        io::CheckpointMeta zero; // no frames, no series rows; the log is kept whole
+        zero.log_bytes = std::numeric_limits<std::int64_t>::max();
+        for (const auto& r : cut_back_outputs(dir, zero))
+            notes.push_back("removed " + r);
+        std::filesystem::remove(dir.path("series.csv"));
+        break;
     }
-    std::vector<std::string> notes; // logged once the log is open
-    for (const auto& w : cc.warnings)
-        notes.push_back(w.format());
-    std::optional<RunLock> lock;
-    const auto lock_directory = [&] {
-        std::string holder, warning;
-        lock = RunLock::acquire(dir.root, holder, warning);
-        if (!warning.empty()) notes.push_back(warning);
-        if (!lock)
-            std::cerr << "mixsph: " << dir.root << " is in use by another mixsph run (" << holder
-                      << "); nothing was changed: run it again once that one ends\n";
-        return lock.has_value();
-    };
-    try {
-        if (std::filesystem::is_directory(dir.root) && !lock_directory()) return kBusy;
-    } catch (const std::exception& e) {
-        std::cerr << "mixsph: " << e.what() << "\n";
-        return kBadInput;
-    }
-    const bool resume = holds_run(dir.root) && !opt.fresh;
-    std::optional<ResumePoint> point;
-    if (resume) {
-        io::Config stored = io::read_config(dir.path("config.yaml"), {});
-        if (!stored.errors.empty()) {
-            const bool there = std::filesystem::exists(dir.path("config.yaml"));
-            if (const std::string from = restore_run_config(dir); !from.empty()) {
-                const std::string why =
-                    there ? stored.errors.front().format() : std::string("it is missing");
-                std::cerr << "mixsph: " << dir.path("config.yaml") << " could not be read (" << why
-                          << "); restored from " << from
-                          << (there ? ", the damaged copy kept as config.yaml.damaged" : "")
-                          << "\n";
-                notes.push_back("config.yaml could not be read (" + why + "); restored from " +
-                                from);
-                stored = io::read_config(dir.path("config.yaml"), {});
-            }
-        }
-        if (!stored.errors.empty()) {
-            std::cerr << "mixsph: " << dir.path("config.yaml") << " cannot be read back:\n";
-            for (const auto& e : stored.errors)
-                std::cerr << "  " << e.format() << "\n";
-            return kBadInput;
-        }
-        const io::ConfigDrift drift = io::config_drift(stored, cc.config);
-        if (!drift.refused.empty()) {
-            std::cerr << "mixsph: the config differs from the one " << dir.root
-                      << " was run with, in keys that cannot change on restart:\n";
-            for (const auto& d : drift.refused)
-                std::cerr << "  " << d << "\n";
-            std::cerr << "Run with the original config (" << dir.path("config.yaml")
-                      << "), or start a new run with --fresh or another --out.\n";
-            return kBadInput;
-        }
-        for (const auto& d : drift.allowed)
-            notes.push_back("changed on restart: " + d);
-        const CheckpointStore store(dir.path("checkpoints"), cc.run.checkpoint_keep);
-        ResumeSearch found = find_resume_point(store);
-        for (const auto& s : found.skipped) {
-            std::cerr << "mixsph: skipping damaged checkpoint " << s << "\n";
-            notes.push_back("skipped damaged checkpoint " + s);
-        }
-        if (!found.point) {
-            if (found.candidates > 0) {
-                // every one without its checksum file: copied without them, most likely
-                const bool sums_missing =
-                    !found.skipped.empty() &&
-                    std::all_of(found.skipped.begin(), found.skipped.end(), [](const auto& s) {
-                        return s.find(".sha256 is missing") != std::string::npos;
-                    });
-                std::cerr << "mixsph: " << dir.root << " holds " << found.candidates
-                          << " checkpoint(s) and none is usable; refusing to start over silently. "
-                          << (sums_missing ? "If they were copied here without their .sha256 "
-                                             "files, copy those too. "
-                                           : "")
-                          << "Use --fresh to start again (the old run is kept).\n";
-                return kBadInput;
-            }
-            // checkpoints/ emptied or deleted since (to free the disk?): starting again
-            // would delete every frame the run has written before it wrote them again
-            if (const std::string named = checkpoint_named_by_status(dir); !named.empty()) {
-                std::cerr << "mixsph: " << dir.root << ": its checkpoints are gone (status.json "
-                          << "names " << named << ", and checkpoints/ holds none), so the run "
-                          << "cannot be continued; its frames and series are left as they are. "
-                             "Use --fresh to run it again from t = 0 (the old run is kept).\n";
-                return kBadInput;
-            }
-            notes.push_back(
-                "no checkpoint was written before the run stopped: starting again from t = 0");
-            io::CheckpointMeta zero; // no frames, no series rows; the log is kept whole
-            zero.log_bytes = std::numeric_limits<std::int64_t>::max();
-            for (const auto& r : cut_back_outputs(dir, zero))
-                notes.push_back("removed " + r);
-            std::filesystem::remove(dir.path("series.csv"));
-        } else {
-            for (const auto& r : cut_back_outputs(dir, found.point->meta))
-                notes.push_back("cut back " + r);
-            point = std::move(found.point);
-        }
-    } else {
+    case StartAction::kStartNew:
         try {
             const std::string moved = create_run_directory(dir.root, opt.fresh);
             if (!moved.empty()) std::cerr << "mixsph: previous run moved to " << moved << "\n";
             // a new directory, or the old one moved aside with its lock: lock the new one
-            if ((!lock || !moved.empty()) && !lock_directory()) return kBusy;
+            if (!start.lock || !moved.empty()) {
+                start.lock = lock_for_run(dir, notes, std::cerr);
+                if (!start.lock) return kBusy;
+            }
         } catch (const std::exception& e) {
             std::cerr << "mixsph: " << e.what() << "\n";
             return kBadInput;
         }
+        break;
     }
     try {
         std::filesystem::create_directories(dir.path("frames"));
@@ -587,14 +499,14 @@ int run_command(const RunOptions& opt) {
         log->warn("{}", n);
     if (const std::string busy = os::start_warning(omp_get_max_threads()); !busy.empty())
         log->warn("{}", busy);
-    if (point) {
+    if (const auto& point = start.point) {
         const char* slurm = std::getenv("SLURM_RESTART_COUNT");
         log->info("resumed from {} at step {}, t = {} s (restart #{}{})", point->path,
                   point->meta.step, point->meta.time, point->meta.restarts + 1,
                   slurm ? std::string(", SLURM_RESTART_COUNT=") + slurm : std::string());
     }
     try {
-        Runner runner(cc, opt, dir, log, std::move(point));
+        Runner runner(cc, opt, dir, log, std::move(start.point));
         return runner.run();
     } catch (const std::bad_alloc&) { // building the case
         log->critical("{}", out_of_memory_message(0));
