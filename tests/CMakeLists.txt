@@ -49,3 +49,11 @@ add_system_test(jobs 900)
 # starts its own one-node SLURM (needs root and tools/bootstrap.sh --tests; skips and
 # says why otherwise)
 add_system_test(slurm 900 RUN_SERIAL TRUE)
+
+# Every #include points down a layer (the table is in tools/check_layers.py); the
+# self-test shows the check finds an upward and a sideways include.
+add_test(NAME layers COMMAND /usr/bin/python3 ${CMAKE_SOURCE_DIR}/tools/check_layers.py
+         ${CMAKE_SOURCE_DIR})
+add_test(NAME layers.self_test
+         COMMAND /usr/bin/python3 ${CMAKE_SOURCE_DIR}/tools/check_layers.py --self-test)
+set_tests_properties(layers layers.self_test PROPERTIES LABELS lint)
