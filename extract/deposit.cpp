@@ -33,7 +33,8 @@ std::vector<SurfacePoint> surface_profile(const DepositGrid& g, const std::vecto
             near.push_back(order[k]);
         // Near the floor and the side walls the sum misses the part of the support
         // outside the tank: divide by the part inside, 1 - sum over the lattice sites
-        // outside (the walls' lattice) of dx^2 W, as the solver does for phi (P-19).
+        // outside (the walls' lattice) of dx^2 W, as the solver does for phi (Wang et
+        // al. 2017, Eq. (19)).
         const auto inside = [&](double y) {
             double out = 0;
             const long reach_cells = static_cast<long>(std::ceil(reach / g.dx)) + 1;

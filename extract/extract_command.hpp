@@ -1,5 +1,5 @@
 #pragma once
-// `mixsph extract profile|runout|series|field|consolidation|pressure RUN_DIR` (CLI.md,
+// `mixsph extract profile|runout|series|field|consolidation|pressure RUN_DIR` (docs/cli.md,
 // docs/tools.md).
 #include <limits>
 #include <string>

@@ -1,5 +1,5 @@
 #pragma once
-// A finished or running run directory as extraction sees it (CLI.md): its resolved
+// A finished or running run directory as extraction sees it (docs/cli.md): its resolved
 // config, its frames and their times, its series.csv.
 #include "io/case_config.hpp"
 #include "io/frame_reader.hpp"

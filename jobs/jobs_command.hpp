@@ -1,5 +1,5 @@
 #pragma once
-// `mixsph jobs run|status|slurm|worker MANIFEST` (CLI.md, docs/jobs.md).
+// `mixsph jobs run|status|slurm|worker MANIFEST` (docs/cli.md, docs/jobs.md).
 #include <string>
 
 namespace mixsph::jobs {

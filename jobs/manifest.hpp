@@ -1,5 +1,5 @@
 #pragma once
-// A campaign manifest (CLI.md, docs/jobs.md): a base config, named cases and sweeps of
+// A campaign manifest (docs/cli.md, docs/jobs.md): a base config, named cases and sweeps of
 // `set` overrides, resolved into the list of cases the queue runs. Reading validates as
 // strictly as a config does: every error at once, FILE:LINE:COL, nothing written.
 #include "io/config.hpp"

@@ -43,8 +43,8 @@ namespace {
 
 constexpr double kHeartbeatSeconds = 5;
 constexpr double kRescanSeconds = 2;
-constexpr double kProgressSeconds = 60;     ///< a one-line campaign summary in the log
-constexpr int kMaxSelfStopsPerSession = 20; ///< a case that keeps stopping itself (--max-wall)
+constexpr double kProgressSeconds = 60;      ///< a one-line campaign summary in the log
+constexpr int kMaxSelfStopsPerQueueRun = 20; ///< a case that keeps stopping itself (--max-wall)
 
 /// The last few non-empty lines of a case's output: why it failed, in its own words.
 std::string tail_lines(const std::string& path, std::size_t count) {
@@ -232,7 +232,7 @@ class Queue {
         const bool extended = runs_further(c); // done, but the manifest's end moved on since
         if (!rec.final_state.empty() && !extended) return StartResult::Finished;
         if (rec.not_before > now) return StartResult::Backoff;
-        if (self_stops_[i] >= kMaxSelfStopsPerSession) return StartResult::Finished;
+        if (self_stops_[i] >= kMaxSelfStopsPerQueueRun) return StartResult::Finished;
         LockInfo me{os::host_name(), static_cast<long>(::getpid()), 0, now, now, o_.holder};
         const Claim claim = claim_lock(c.dir, me, kStaleLockSeconds);
         if (!claim.won) {

@@ -98,7 +98,7 @@ BenchResult time_case(const io::CaseConfig& cc, int threads, long warmup, long s
 /// What this machine gives `copies` independent one-thread runs of the case, each on
 /// its own thread: the ceiling of a `copies`-thread speed-up here. Two vCPUs that are
 /// one core's hardware threads, or a host that shares its cores, give far less than
-/// `copies` (docs/performance.md, "Session 20"); a speed-up is the code's only as a
+/// `copies` (docs/performance.md, "What limits scaling"); a speed-up is the code's only as a
 /// fraction of this.
 SideBySide time_side_by_side(const io::CaseConfig& cc, int copies, long warmup, long steps,
                              const BenchResult& alone) {

@@ -1,5 +1,5 @@
 #pragma once
-// Where checkpoints live and how they are committed (RUNTIME_NOTES.md): write NAME.tmp,
+// Where checkpoints live and how they are committed (docs/restart.md): write NAME.tmp,
 // fsync, re-open and verify every array against memory, record the whole-file SHA-256
 // beside it (sha256sum format), rename, fsync the directory; only then delete the
 // oldest beyond `keep`. Loading takes the newest checkpoint that passes every check and

@@ -1,5 +1,5 @@
 #pragma once
-// The run directory of CLI.md: what exists in it, and making a fresh one without
+// The run directory (docs/cli.md): what exists in it, and making a fresh one without
 // destroying anything that was there.
 #include <string>
 #include <vector>

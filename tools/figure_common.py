@@ -10,7 +10,7 @@ BIN = os.environ.get("MIXSPH_BIN", os.path.join(HERE, "..", "build", "mixsph"))
 
 
 def fail(message, code=2):
-    """Ends the script with one line on stderr and, as mixsph does (CLI.md), exit 2 for
+    """Ends the script with one line on stderr and, as mixsph does (docs/cli.md), exit 2 for
     bad input: a script's caller tells a wrong argument from a crash (exit 1)."""
     print(message, file=sys.stderr)
     sys.exit(code)
