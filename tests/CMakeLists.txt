@@ -10,7 +10,8 @@ add_executable(unit_tests
   unit/test_coupling.cpp unit/test_deposit.cpp unit/test_manifest.cpp
   unit/test_stress_smoothing.cpp unit/test_terzaghi_series.cpp unit/test_thread_split.cpp
   unit/test_conservation.cpp unit/test_child_process.cpp
-  unit/test_machine_load.cpp unit/test_step_timings.cpp unit/test_initial_state.cpp)
+  unit/test_machine_load.cpp unit/test_step_timings.cpp unit/test_initial_state.cpp
+  unit/test_start_or_resume.cpp)
 target_link_libraries(unit_tests PRIVATE mixsph_runtime mixsph_extract mixsph_jobs GTest::gtest_main)
 target_compile_definitions(unit_tests PRIVATE ${MIXSPH_TEST_DEFS})
 # ctest -j2 runs two tests at once: one OpenMP thread each, so two tests do not put
