@@ -3,8 +3,8 @@
 #include "core/case_builder.hpp"
 #include "core/simulation.hpp"
 #include "io/case_config.hpp"
-#include "runtime/machine_load.hpp"
-#include "runtime/runner.hpp"
+#include "os/machine_load.hpp"
+#include "runtime/exit_code.hpp"
 
 #include <nlohmann/json.hpp>
 #include <omp.h>
@@ -98,7 +98,7 @@ BenchResult time_case(const io::CaseConfig& cc, int threads, long warmup, long s
 /// What this machine gives `copies` independent one-thread runs of the case, each on
 /// its own thread: the ceiling of a `copies`-thread speed-up here. Two vCPUs that are
 /// one core's hardware threads, or a host that shares its cores, give far less than
-/// `copies` (docs/performance.md, "Session 20"); a speed-up is the code's only as a
+/// `copies` (docs/performance.md, "What limits scaling"); a speed-up is the code's only as a
 /// fraction of this.
 SideBySide time_side_by_side(const io::CaseConfig& cc, int copies, long warmup, long steps,
                              const BenchResult& alone) {
@@ -196,7 +196,7 @@ int bench_command(const BenchOptions& opt) {
     // a timing on a busy machine measures the other work: said on stderr, the figures kept
     if (!opt.threads.empty()) {
         const int most = *std::max_element(opt.threads.begin(), opt.threads.end());
-        if (const std::string busy = start_warning(most); !busy.empty())
+        if (const std::string busy = os::start_warning(most); !busy.empty())
             std::cerr << "mixsph bench: " << busy << "\n";
     }
     for (const int t : opt.threads)
