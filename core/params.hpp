@@ -7,7 +7,16 @@
 namespace mixsph {
 
 enum class CaseKind { DamBreak, HydrostaticTank, ColumnCollapse, SoilLayer };
+/// tank.x_boundary: side walls, or x periodic with the tank's length as period.
+enum class XBoundary { Walls, Periodic };
 enum class WallSlip { NoSlip, FreeSlip };
+/// soil.floor: a rough (no-slip) or smooth (free-slip) bed under the soil.
+enum class SoilFloor { Rough, Smooth };
+/// soil.initial_stress: geostatic from the (submerged) weight with K0, or zero.
+enum class InitialStress { Geostatic, Zero };
+/// soil.dilatancy_model: the constant dilatancy angle, or critical-state dilatancy
+/// tan psi = K3 (phi_s - phi_eq) per particle from its own phi_s.
+enum class DilatancyModel { Constant, CriticalState };
 /// The soil stress regularisation's interpolation (core/stress_smoothing.hpp): Shepard
 /// (zeroth order) or Linear (moving least squares, exact for a linear field).
 enum class SmoothingForm { Shepard, Linear };
