@@ -42,7 +42,7 @@ double reference_water_surface(const SimulationParams& p) {
 CellGrid domain_grid(const SimulationParams& p) {
     const double wall = p.wall_layers() * p.resolution.dx;
     const double margin = 2.0 * p.h();
-    if (p.tank.periodic_x)
+    if (p.tank.x_boundary == XBoundary::Periodic)
         return CellGrid::periodic_in_x(p.tank.length, -wall - margin, p.tank.height + margin,
                                        2.0 * p.h() / kReach);
     return CellGrid(-wall - margin, -wall - margin, p.tank.length + wall + margin,
@@ -70,7 +70,7 @@ void build_walls(const SimulationParams& p, WallParticles& w) {
     const double L = p.tank.length, H = p.tank.height;
     const double t = layers * dx;
     std::vector<Point> pts;
-    if (p.tank.periodic_x) {
+    if (p.tank.x_boundary == XBoundary::Periodic) {
         lattice(0.0, L, -t, 0.0, dx, pts); // the floor only, itself periodic
     } else {
         lattice(-t, L + t, -t, 0.0, dx, pts); // floor, corners included
@@ -141,7 +141,9 @@ void build_soil(const SimulationParams& p, double x0, double x1, double y0, doub
         s.vx[i] = s.vy[i] = 0.0;
         s.rho[i] = sp.volume_fraction * sp.density;
         s.mass[i] = s.rho[i] * dx * dx;
-        s.syy[i] = sp.geostatic_start ? p.geostatic_vertical_stress(pts[i].y, y0 + height) : 0.0;
+        s.syy[i] = sp.initial_stress == InitialStress::Geostatic
+                       ? p.geostatic_vertical_stress(pts[i].y, y0 + height)
+                       : 0.0;
         s.sxx[i] = s.szz[i] = K0 * s.syy[i];
         s.sxy[i] = 0.0;
         s.eps_p[i] = 0.0;
@@ -209,7 +211,6 @@ SimulationState build_case(const SimulationParams& p) {
         break;
     }
     build_water(p, bodies, s.water);
-    s.integrator.dt = p.numerics.dt;
     return s;
 }
 

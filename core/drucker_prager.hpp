@@ -2,6 +2,8 @@
 // Elastic-perfectly plastic Drucker-Prager soil, FORMULATION.md §4 (P-6 to P-16) and the
 // return mapping of Bui et al. (2008). Plane strain; stress tension positive; the four
 // components xx, yy, xy, zz. Pure functions of a stress and a velocity gradient.
+#include "core/params.hpp"
+
 #include <cmath>
 
 namespace mixsph {
@@ -16,8 +18,6 @@ struct Stress {
         return 0.5 * (sx * sx + sy * sy + sz * sz) + xy * xy;
     }
 };
-
-enum class FlowRule { Associated, NonAssociated };
 
 /// Shear and bulk moduli of an isotropic elastic solid from E and nu, Pa.
 inline double shear_modulus(double youngs_modulus, double poisson) {

@@ -10,14 +10,15 @@ namespace mixsph {
 template <class Real> struct PairConstantsT {
     KernelFor<Real> kernel;
     Real h = 0, eta2 = 0; ///< eta2 = 0.01 h^2
-    Real av_alpha = 0, av_beta = 0, sound_speed = 0;
+    Real artificial_viscosity_alpha = 0, artificial_viscosity_beta = 0, sound_speed = 0;
     Real repulsion_D = 0, repulsion_r0 = 0;
 
     /// These constants in another arithmetic type, into o's shared part.
     template <class To> void convert_into(PairConstantsT<To>& o) const {
         o.kernel = decltype(o.kernel)(kernel);
         const auto f = [](Real v) { return static_cast<To>(v); };
-        o.h = f(h), o.eta2 = f(eta2), o.av_alpha = f(av_alpha), o.av_beta = f(av_beta);
+        o.h = f(h), o.eta2 = f(eta2), o.artificial_viscosity_alpha = f(artificial_viscosity_alpha),
+        o.artificial_viscosity_beta = f(artificial_viscosity_beta);
         o.sound_speed = f(sound_speed);
         o.repulsion_D = f(repulsion_D), o.repulsion_r0 = f(repulsion_r0);
     }
@@ -36,7 +37,8 @@ inline Real artificial_viscosity(Real vr, Real h, Real alpha, Real beta, Real c,
 
 /// What both phases' rate evaluators need of a pair's relative motion, from one
 /// division: v_ab . r_ab, 1 / (r^2 + eta^2) and the artificial viscosity Pi_ab.
-/// `Constants` provides h, eta2, av_alpha, av_beta and sound_speed, of type Real.
+/// `Constants` provides h, eta2, artificial_viscosity_alpha, artificial_viscosity_beta and
+/// sound_speed, of type Real.
 template <class Real> struct PairFlowT { Real vr, inv_r2e, pi; };
 using PairFlow = PairFlowT<double>;
 
@@ -48,8 +50,9 @@ inline PairFlowT<Real> pair_flow(const PairGeometryT<Real>& g, Real vx, Real vy,
     // one division per pair: inv = 1 / ((r^2 + eta^2)(rho_a + rho_b))
     const Real inv = Real(1) / ((g.r2 + c.eta2) * (rho_a + rho_b));
     f.inv_r2e = inv * (rho_a + rho_b);
-    f.pi = artificial_viscosity(f.vr, c.h, c.av_alpha, c.av_beta, c.sound_speed, f.inv_r2e,
-                                Real(2) * inv * (g.r2 + c.eta2));
+    f.pi =
+        artificial_viscosity(f.vr, c.h, c.artificial_viscosity_alpha, c.artificial_viscosity_beta,
+                             c.sound_speed, f.inv_r2e, Real(2) * inv * (g.r2 + c.eta2));
     return f;
 }
 

@@ -10,6 +10,7 @@ enum class CaseKind { DamBreak, HydrostaticTank, ColumnCollapse, SoilLayer };
 /// tank.x_boundary: side walls, or x periodic with the tank's length as period.
 enum class XBoundary { Walls, Periodic };
 enum class WallSlip { NoSlip, FreeSlip };
+enum class FlowRule { Associated, NonAssociated };
 /// soil.floor: a rough (no-slip) or smooth (free-slip) bed under the soil.
 enum class SoilFloor { Rough, Smooth };
 /// soil.initial_stress: geostatic from the (submerged) weight with K0, or zero.
@@ -62,7 +63,7 @@ struct TankParams {
     double height = 0.12;      ///< inner height (walls reach this high), m
     double water_depth = 0.08; ///< ambient water depth, m (0 = dry)
     /// No side walls: x is periodic with period `length` (soil_layer, hydrostatic_tank).
-    bool periodic_x = false;
+    XBoundary x_boundary = XBoundary::Walls;
     /// A head drop i per unit length along +x, applied as a body force i g on the water:
     /// what drives a flow through a periodic tank, where no pressure gradient can.
     double hydraulic_gradient = 0;
@@ -81,13 +82,13 @@ struct ResolutionParams {
 };
 
 struct WaterParams {
-    double density = 1000;    ///< reference intrinsic density, kg/m^3
-    double viscosity = 0.012; ///< dynamic viscosity mu, Pa s
-    double sound_speed = 10;  ///< numerical sound speed c_f, m/s
-    double gamma = 7;         ///< Tait exponent
-    double av_alpha = 0.1;    ///< Monaghan artificial viscosity alpha
-    double av_beta = 0.0;     ///< Monaghan artificial viscosity beta
-    double delta = 0.1;       ///< delta-SPH diffusion coefficient
+    double density = 1000;                   ///< reference intrinsic density, kg/m^3
+    double viscosity = 0.012;                ///< dynamic viscosity mu, Pa s
+    double sound_speed = 10;                 ///< numerical sound speed c_f, m/s
+    double gamma = 7;                        ///< Tait exponent
+    double artificial_viscosity_alpha = 0.1; ///< Monaghan artificial viscosity alpha
+    double artificial_viscosity_beta = 0.0;  ///< Monaghan artificial viscosity beta
+    double delta = 0.1;                      ///< delta-SPH diffusion coefficient
     ViscousForm viscous_form = ViscousForm::VelocityGradient;
     ViscousStressTime viscous_stress_time = ViscousStressTime::Lagged;
     PairPrecision pair_precision = PairPrecision::Single;
@@ -101,26 +102,26 @@ struct SoilParams {
     double friction_angle_deg = 25; ///< theta
     double dilatancy_angle_deg = 0; ///< psi (non-associated flow)
     double cohesion = 0;            ///< c, Pa
-    bool associated = false;        ///< flow rule: associated (H = F) or not
-    double volume_fraction = 0.55;  ///< initial phi_s0
-    double sound_speed = 215;       ///< c_s for AV, delta term and the time-step limit, m/s
-    double av_alpha = 0.1, av_beta = 0.0, delta = 0.1;
+    FlowRule flow_rule = FlowRule::NonAssociated;
+    double volume_fraction = 0.55; ///< initial phi_s0
+    double sound_speed = 215;      ///< c_s for AV, delta term and the time-step limit, m/s
+    double artificial_viscosity_alpha = 0.1, artificial_viscosity_beta = 0.0, delta = 0.1;
     double k0 = 0;             ///< lateral earth pressure coefficient; 0 = 1 - sin(theta)
     double surcharge = 0;      ///< load on the top of the soil, Pa (a consolidation test's q)
     double surcharge_ramp = 0; ///< time over which the surcharge rises smoothly to q, s
     int surcharge_rows = 1;    ///< top rows of particles that share the surcharge
     SurchargeMode surcharge_mode = SurchargeMode::Rows;
-    bool geostatic_start = true; ///< initial stress geostatic (FORMULATION §6) or zero
+    InitialStress initial_stress = InitialStress::Geostatic;
     /// Critical-state dilatancy (P-21..P-23): tan psi = K3 (phi_s - phi_eq), per particle
     /// from its own phi_s, in place of the constant psi.
-    bool critical_state = false;
+    DilatancyModel dilatancy_model = DilatancyModel::Constant;
     double critical_state_k3 = 4.09;
     double critical_state_phi_eq = 0.60;
     int stress_smoothing_every = 20; ///< stress regularisation every N steps; 0 = off
-    SmoothingForm stress_smoothing_form = SmoothingForm::Linear;
+    SmoothingForm stress_smoothing = SmoothingForm::Linear;
     /// zeta of the hourglass control (mu_hg = zeta rho~_s phi_s0 c_s h); 0 = off
     double hourglass_viscosity = 0;
-    WallSlip floor = WallSlip::NoSlip; ///< rough bed
+    SoilFloor floor = SoilFloor::Rough;
     WallSlip side_walls = WallSlip::FreeSlip;
     /// the soil-soil rates and velocity-gradient passes (not with the hourglass control)
     PairPrecision pair_precision = PairPrecision::Single;
@@ -140,9 +141,9 @@ enum class VolumeFractionForm { Summation, Normalised };
 /// Two-fluid coupling (FORMULATION.md §5): volume fraction, pore-pressure buoyancy and
 /// Darcy drag between the phases.
 struct CouplingParams {
-    int phi_reinit_every = 20; ///< steps between P-19 re-initialisations of phi_f
-    VolumeFractionForm phi_form = VolumeFractionForm::Summation;
-    double phi_min = 0.2; ///< lower clamp of the water volume fraction
+    int volume_fraction_reinit_every = 20; ///< steps between P-19 re-initialisations of phi_f
+    VolumeFractionForm volume_fraction_form = VolumeFractionForm::Summation;
+    double volume_fraction_min = 0.2; ///< lower clamp of the water volume fraction
     ConductivityModel conductivity_model = ConductivityModel::Constant;
     double conductivity = 0.005;    ///< hydraulic conductivity k, m/s (constant model)
     double grain_diameter = 225e-6; ///< d of Kozeny-Carman (P-24), m

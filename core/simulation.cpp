@@ -52,20 +52,20 @@ Simulation::Simulation(const SimulationParams& params, SimulationState state, co
     rc.kernel = kernel_;
     rc.h = kernel_.h;
     rc.eta2 = 0.01 * kernel_.h * kernel_.h;
-    rc.av_alpha = params.water.av_alpha;
-    rc.av_beta = params.water.av_beta;
+    rc.artificial_viscosity_alpha = params.water.artificial_viscosity_alpha;
+    rc.artificial_viscosity_beta = params.water.artificial_viscosity_beta;
     rc.sound_speed = params.water.sound_speed;
     rc.delta_coeff = 2.0 * params.water.delta * kernel_.h * params.water.sound_speed;
     rc.repulsion_D = params.walls.repulsion_strength;
     rc.repulsion_r0 = params.repulsion_radius();
     rc.viscosity = params.water.viscosity;
-    state_.integrator.dt = params.numerics.dt;
     const SoilParams& sp = params.soil;
-    soil_model_ = DruckerPrager::from_material(
-        sp.youngs_modulus, sp.poisson_ratio, sp.friction_angle_deg, sp.cohesion,
-        sp.associated ? FlowRule::Associated : FlowRule::NonAssociated, sp.dilatancy_angle_deg);
-    soil_constants_ = {{kernel_, kernel_.h, 0.01 * kernel_.h * kernel_.h, sp.av_alpha, sp.av_beta,
-                        sp.sound_speed, rc.repulsion_D, rc.repulsion_r0}};
+    soil_model_ =
+        DruckerPrager::from_material(sp.youngs_modulus, sp.poisson_ratio, sp.friction_angle_deg,
+                                     sp.cohesion, sp.flow_rule, sp.dilatancy_angle_deg);
+    soil_constants_ = {{kernel_, kernel_.h, 0.01 * kernel_.h * kernel_.h,
+                        sp.artificial_viscosity_alpha, sp.artificial_viscosity_beta, sp.sound_speed,
+                        rc.repulsion_D, rc.repulsion_r0}};
     soil_delta_coeff_ = 2.0 * sp.delta * kernel_.h * sp.sound_speed;
     // mu_hg = zeta rho~_s phi_s0 c_s h: a viscosity of the artificial viscosity's scale
     soil_constants_.hourglass_mu =
@@ -326,7 +326,7 @@ StepHealth Simulation::step() {
     for (ThreadSplit* split : {&water_split_, &soil_split_, &pair_split_, &contact_split_})
         split->reserve(omp_get_max_threads());
     auto& it = state_.integrator;
-    const double dt = it.dt;
+    const double dt = params_.numerics.dt;
     const bool coupled = state_.water.n > 0 && state_.soil.n > 0;
     // The drag is split off (Strang): half a step of implicit drag on either side of
     // the kick-drift-kick, so that it is stable for any conductivity (docs/coupling.md).
@@ -391,7 +391,7 @@ StepHealth Simulation::step() {
         PartTimer t(timings_, StepPart::Soil);
         soil_smooth_stress();
     }
-    const int reinit = params_.coupling.phi_reinit_every;
+    const int reinit = params_.coupling.volume_fraction_reinit_every;
     {
         PartTimer t(timings_, StepPart::Coupling);
         if (coupled && reinit > 0 && (it.step + 1) % reinit == 0) reinitialise_volume_fraction();

@@ -96,8 +96,8 @@ void Simulation::reinitialise_volume_fraction() {
     auto& wp = state_.water;
     const auto& s = state_.soil;
     const double inv_rho_s = 1.0 / params_.soil.density;
-    const double phi_min = params_.coupling.phi_min;
-    const bool normalised = params_.coupling.phi_form == VolumeFractionForm::Normalised;
+    const double volume_fraction_min = params_.coupling.volume_fraction_min;
+    const bool normalised = params_.coupling.volume_fraction_form == VolumeFractionForm::Normalised;
     if (normalised) {
         soil_volume_.resize(s.mass.size());
         const long ns = static_cast<long>(s.n);
@@ -120,7 +120,7 @@ void Simulation::reinitialise_volume_fraction() {
             divisor = std::max(filled.total(0) + (1.0 - inside), kInterior);
         }
         const double phi_s = inv_rho_s * soil.total(0) / divisor;
-        wp.phi[a] = std::clamp(1.0 - phi_s, phi_min, 1.0);
+        wp.phi[a] = std::clamp(1.0 - phi_s, volume_fraction_min, 1.0);
     }
 }
 

@@ -25,7 +25,7 @@ namespace mixsph {
 double Simulation::surcharge_factor_at_rates() const {
     // rates are evaluated at t_{n+1}
     const auto& it = state_.integrator;
-    return params_.soil.surcharge_factor(static_cast<double>(it.step + 1) * it.dt);
+    return params_.soil.surcharge_factor(static_cast<double>(it.step + 1) * params_.numerics.dt);
 }
 
 double Simulation::surcharge_at_rates() const {

@@ -136,7 +136,7 @@ void Simulation::soil_wall_extrapolation() {
     const PassTimer pass(timings_, "soil_wall_extrapolation");
     const auto& w = state_.walls;
     const double inv_rho_s = 1.0 / params_.soil.density;
-    const bool floor_rough = params_.soil.floor == WallSlip::NoSlip;
+    const bool floor_rough = params_.soil.floor == SoilFloor::Rough;
     const bool side_rough = params_.soil.side_walls == WallSlip::NoSlip;
     const double rho_default = params_.soil.volume_fraction * params_.soil.density;
     const long n = static_cast<long>(w.n);
@@ -249,7 +249,7 @@ void Simulation::soil_stress_rates() {
     for (const long i : soil_split_.range(n)) {
         const Stress t{ssc_.sxx[i], ssc_.syy[i], ssc_.sxy[i], ssc_.szz[i]};
         DruckerPrager model = soil_model_;
-        if (sp.critical_state)
+        if (sp.dilatancy_model == DilatancyModel::CriticalState)
             model.b = critical_state_flow_coefficient(ssc_.rho[i] * inv_rho_s, sp.critical_state_k3,
                                                       sp.critical_state_phi_eq);
         const StressRate r =
@@ -351,7 +351,7 @@ template <bool Hourglass, class Real> void Simulation::soil_rates_with() {
 void Simulation::soil_smooth_stress() {
     const PassTimer pass(timings_, "soil_smooth_stress");
     auto& s = state_.soil;
-    const SmoothingForm form = params_.soil.stress_smoothing_form;
+    const SmoothingForm form = params_.soil.stress_smoothing;
     // the linear form's correction is at most the dry bulk weight over a support radius
     const double max_correction =
         params_.soil.volume_fraction * params_.soil.density * gravity_ * kernel_.support;

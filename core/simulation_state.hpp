@@ -12,7 +12,6 @@ namespace mixsph {
 struct IntegratorState {
     double time = 0;
     std::int64_t step = 0;
-    double dt = 0;
     bool rates_valid = false; ///< the between-step rates hold the rates at `time`
 };
 

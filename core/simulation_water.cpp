@@ -424,7 +424,7 @@ void Simulation::water_rates_with() {
 
 void Simulation::water_kick(double half_dt) {
     auto& wp = state_.water;
-    const double phi_min = params_.coupling.phi_min;
+    const double volume_fraction_min = params_.coupling.volume_fraction_min;
     const ThreadSplit::Range part = water_split_.range(static_cast<long>(wp.n));
     double *vx = wp.vx.data(), *vy = wp.vy.data(), *rho = wp.rho.data(), *phi = wp.phi.data();
     const double *ax = wp.ax.data(), *ay = wp.ay.data(), *drho = wp.drho.data(),
@@ -434,7 +434,7 @@ void Simulation::water_kick(double half_dt) {
         vx[a] += half_dt * ax[a];
         vy[a] += half_dt * ay[a];
         rho[a] += half_dt * drho[a];
-        phi[a] = std::clamp(phi[a] + half_dt * dphi[a], phi_min, 1.0);
+        phi[a] = std::clamp(phi[a] + half_dt * dphi[a], volume_fraction_min, 1.0);
     }
 }
 

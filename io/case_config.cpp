@@ -62,32 +62,37 @@ CaseConfig to_case_config(const Config& c) {
     sp.friction_angle_deg = c.real("soil.friction_angle_deg");
     sp.dilatancy_angle_deg = c.real("soil.dilatancy_angle_deg");
     sp.cohesion = c.real("soil.cohesion");
-    sp.associated = c.text("soil.flow_rule") == "associated";
+    sp.flow_rule =
+        (c.text("soil.flow_rule") == "associated") ? FlowRule::Associated : FlowRule::NonAssociated;
     sp.volume_fraction = c.real("soil.volume_fraction");
     sp.sound_speed = c.real("soil.sound_speed");
-    sp.av_alpha = c.real("soil.artificial_viscosity_alpha");
-    sp.av_beta = c.real("soil.artificial_viscosity_beta");
+    sp.artificial_viscosity_alpha = c.real("soil.artificial_viscosity_alpha");
+    sp.artificial_viscosity_beta = c.real("soil.artificial_viscosity_beta");
     sp.delta = c.real("soil.delta");
     sp.k0 = c.real("soil.k0");
     sp.stress_smoothing_every = static_cast<int>(c.integer("soil.stress_smoothing_every"));
-    sp.stress_smoothing_form = c.text("soil.stress_smoothing") == "shepard" ? SmoothingForm::Shepard
-                                                                            : SmoothingForm::Linear;
+    sp.stress_smoothing = c.text("soil.stress_smoothing") == "shepard" ? SmoothingForm::Shepard
+                                                                       : SmoothingForm::Linear;
     sp.surcharge = c.real("soil.surcharge");
     sp.surcharge_ramp = c.real("soil.surcharge_ramp");
     sp.surcharge_rows = static_cast<int>(c.integer("soil.surcharge_rows"));
     sp.surcharge_mode =
         c.text("soil.surcharge_mode") == "platen" ? SurchargeMode::Platen : SurchargeMode::Rows;
-    sp.geostatic_start = c.text("soil.initial_stress") == "geostatic";
-    sp.critical_state = c.text("soil.dilatancy_model") == "critical_state";
+    sp.initial_stress = (c.text("soil.initial_stress") == "geostatic") ? InitialStress::Geostatic
+                                                                       : InitialStress::Zero;
+    sp.dilatancy_model = (c.text("soil.dilatancy_model") == "critical_state")
+                             ? DilatancyModel::CriticalState
+                             : DilatancyModel::Constant;
     sp.critical_state_k3 = c.real("soil.critical_state_k3");
     sp.critical_state_phi_eq = c.real("soil.critical_state_phi_eq");
     sp.hourglass_viscosity = c.real("soil.hourglass_viscosity");
     CouplingParams& cp = p.coupling;
-    cp.phi_reinit_every = static_cast<int>(c.integer("coupling.volume_fraction_reinit_every"));
-    cp.phi_form = c.text("coupling.volume_fraction_form") == "normalised"
-                      ? VolumeFractionForm::Normalised
-                      : VolumeFractionForm::Summation;
-    cp.phi_min = c.real("coupling.volume_fraction_min");
+    cp.volume_fraction_reinit_every =
+        static_cast<int>(c.integer("coupling.volume_fraction_reinit_every"));
+    cp.volume_fraction_form = c.text("coupling.volume_fraction_form") == "normalised"
+                                  ? VolumeFractionForm::Normalised
+                                  : VolumeFractionForm::Summation;
+    cp.volume_fraction_min = c.real("coupling.volume_fraction_min");
     cp.conductivity_model = c.text("coupling.conductivity_model") == "kozeny_carman"
                                 ? ConductivityModel::KozenyCarman
                                 : ConductivityModel::Constant;
@@ -95,12 +100,13 @@ CaseConfig to_case_config(const Config& c) {
     cp.grain_diameter = c.real("coupling.grain_diameter");
     cp.pair_precision = c.text("coupling.pair_precision") == "double" ? PairPrecision::Double
                                                                       : PairPrecision::Single;
-    sp.floor = c.text("soil.floor") == "rough" ? WallSlip::NoSlip : WallSlip::FreeSlip;
+    sp.floor = c.text("soil.floor") == "rough" ? SoilFloor::Rough : SoilFloor::Smooth;
     sp.side_walls = c.text("soil.side_walls") == "no_slip" ? WallSlip::NoSlip : WallSlip::FreeSlip;
     sp.pair_precision =
         c.text("soil.pair_precision") == "double" ? PairPrecision::Double : PairPrecision::Single;
     p.tank = {c.real("tank.length"), c.real("tank.height"), c.real("tank.water_depth"),
-              c.text("tank.x_boundary") == "periodic", c.real("tank.hydraulic_gradient")};
+              c.text("tank.x_boundary") == "periodic" ? XBoundary::Periodic : XBoundary::Walls,
+              c.real("tank.hydraulic_gradient")};
     p.column = {c.real("column.length"), c.real("column.height"), c.real("column.base")};
     p.resolution = {c.real("resolution.dx"), c.real("resolution.h_over_dx"),
                     static_cast<int>(c.integer("resolution.wall_layers"))};
@@ -185,12 +191,15 @@ CaseConfig to_case_config(const Config& c) {
             fail("numerics.gravity",
                  "the Darcy drag C = phi_f^2 rho~_f g / k is defined through gravity; a submerged "
                  "case needs numerics.gravity > 0");
-        if (sp.critical_state && sp.associated)
+        if (sp.dilatancy_model == DilatancyModel::CriticalState &&
+            sp.flow_rule == FlowRule::Associated)
             fail("soil.dilatancy_model",
                  "critical_state dilatancy sets psi of the non-associated flow rule; use "
                  "soil.flow_rule: non_associated",
                  "soil.flow_rule");
-        if (!sp.associated && !sp.critical_state && sp.dilatancy_angle_deg > sp.friction_angle_deg)
+        if (sp.flow_rule != FlowRule::Associated &&
+            sp.dilatancy_model != DilatancyModel::CriticalState &&
+            sp.dilatancy_angle_deg > sp.friction_angle_deg)
             // the Mohr-Coulomb bound (Vermeer & de Borst 1984); in P-11's b = 3 sin psi the
             // associated rule's own b = alpha_theta is lower still (2.61 deg at 25), and the
             // paper's Fig. 2 goes past that to 5 deg, so only this bound is enforced
@@ -199,7 +208,7 @@ CaseConfig to_case_config(const Config& c) {
                      " deg exceeds the friction angle theta = " + num(sp.friction_angle_deg) +
                      " deg; a soil's dilatancy angle is at most its friction angle",
                  "soil.friction_angle_deg");
-        if (sp.associated && sp.dilatancy_angle_deg != 0 &&
+        if (sp.flow_rule == FlowRule::Associated && sp.dilatancy_angle_deg != 0 &&
             !c.values.at("soil.dilatancy_angle_deg").is_default)
             fail("soil.dilatancy_angle_deg",
                  "the associated flow rule takes its dilatancy from the friction "
@@ -238,7 +247,7 @@ CaseConfig to_case_config(const Config& c) {
              "resolution.dx");
     if (p.tank.length < 4 * dx)
         fail("resolution.dx", "dx = " + num(dx) + " m is too coarse for the tank");
-    if (p.tank.periodic_x) {
+    if (p.tank.x_boundary == XBoundary::Periodic) {
         if (p.kind != CaseKind::SoilLayer && p.kind != CaseKind::HydrostaticTank)
             fail("tank.x_boundary",
                  "a periodic tank has no side walls; only soil_layer and hydrostatic_tank, "
@@ -258,7 +267,7 @@ CaseConfig to_case_config(const Config& c) {
                      std::to_string(kRows) + " cells of half the kernel support)",
                  "resolution.dx");
     }
-    if (p.tank.hydraulic_gradient != 0 && !p.tank.periodic_x)
+    if (p.tank.hydraulic_gradient != 0 && p.tank.x_boundary != XBoundary::Periodic)
         fail("tank.hydraulic_gradient",
              "a hydraulic gradient drives flow only through a periodic tank; between walls it "
              "would only tilt the water; set tank.x_boundary: periodic",

@@ -33,7 +33,7 @@ ResumeSearch find_resume_point(const CheckpointStore& store) {
                 io::read_checkpoint_file(path, phases, [&](const std::string& name, std::size_t n) {
                     rp.state.resize_phase(name, n);
                 });
-            rp.state.integrator = {rp.meta.time, rp.meta.step, rp.meta.dt, rp.meta.rates_valid};
+            rp.state.integrator = {rp.meta.time, rp.meta.step, rp.meta.rates_valid};
             if (!rp.meta.rates_valid) throw io::CheckpointError(path + ": rates not valid");
             out.point = std::move(rp);
             return out;

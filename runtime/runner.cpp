@@ -135,7 +135,7 @@ class Runner {
         log_->info("case {} ({}): {} water, {} soil, {} wall particles, dt = {:.3g} s, end = {} s, "
                    "{} thread(s)",
                    cc_.run.name, cc_.config.text("case"), w.n, sim_.state().soil.n,
-                   sim_.state().walls.n, sim_.state().integrator.dt, cc_.run.end_time,
+                   sim_.state().walls.n, sim_.params().numerics.dt, cc_.run.end_time,
                    omp_get_max_threads());
         if (resumed_) {
             const StepHealth h = sim_.resume();
@@ -156,7 +156,7 @@ class Runner {
         ProgressMeter meter(sim_.state().integrator.time, cc_.run.end_time,
                             sim_.state().integrator.step, t_start_);
         update_status("running", "", -1);
-        const double dt = sim_.state().integrator.dt;
+        const double dt = sim_.params().numerics.dt;
         // the last step may overshoot end_time by less than dt/2 (fixed dt)
         const std::int64_t last_step = steps_to(cc_.run.end_time, dt);
         const std::int64_t first_step = sim_.state().integrator.step;
@@ -284,7 +284,7 @@ class Runner {
         io::write_xdmf(dir_.path("frames.xdmf"), frames_);
         ++meta_.frames_written;
         last_frame_time_ = it.time;
-        while (meta_.next_output_time <= it.time + 0.5 * it.dt)
+        while (meta_.next_output_time <= it.time + 0.5 * sim_.params().numerics.dt)
             meta_.next_output_time += cc_.run.output_every;
         if (!frame_size_said_) say_frame_size(rel);
     }
@@ -347,9 +347,9 @@ class Runner {
         const auto& it = sim_.state().integrator;
         meta_.step = it.step;
         meta_.time = it.time;
-        meta_.dt = it.dt;
+        meta_.dt = sim_.params().numerics.dt;
         meta_.rates_valid = it.rates_valid;
-        while (meta_.next_checkpoint_time <= it.time + 0.5 * it.dt)
+        while (meta_.next_checkpoint_time <= it.time + 0.5 * sim_.params().numerics.dt)
             meta_.next_checkpoint_time += cc_.run.checkpoint_every;
         meta_.config_yaml = cc_.config.canonical_yaml();
         meta_.config_sha256 = config_sha_;

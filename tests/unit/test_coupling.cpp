@@ -32,7 +32,7 @@ std::unique_ptr<Simulation> two_body(double k, double dt, double w0, double soil
     p.kind = CaseKind::ColumnCollapse;
     p.coupling.conductivity = k;
     p.coupling.pair_precision = precision;
-    p.coupling.phi_reinit_every = 0; // keep phi as built
+    p.coupling.volume_fraction_reinit_every = 0; // keep phi as built
     p.numerics.dt = dt;
     const double dx = p.resolution.dx;
     SimulationState s;
@@ -54,7 +54,6 @@ std::unique_ptr<Simulation> two_body(double k, double dt, double w0, double soil
     g.vx[0] = g.vy[0] = 0;
     g.load_ay[0] = soil_load; // an external force on the soil alone, per unit mass
     g.id[0] = 0;
-    s.integrator.dt = dt;
     auto sim = std::make_unique<Simulation>(p, s, CellGrid(0, 0, 0.1, 0.1, p.h()));
     sim->prepare();
     return sim;
@@ -310,7 +309,7 @@ namespace {
 double interior_phi(VolumeFractionForm form, double offset) {
     SimulationParams p;
     p.kind = CaseKind::ColumnCollapse;
-    p.coupling.phi_form = form;
+    p.coupling.volume_fraction_form = form;
     const double dx = p.resolution.dx;
     const int n = 24;
     SimulationState s;

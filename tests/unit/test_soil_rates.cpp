@@ -28,12 +28,12 @@ TEST(HourglassControl, DampsTheRowAlternatingModeNotACurvedShear) {
         for (int on = 0; on < 2; ++on) {
             SimulationParams p;
             p.kind = CaseKind::SoilLayer;
-            p.tank = {0.05, 0.06, 0.0, true, 0.0}; // periodic, dry
+            p.tank = {0.05, 0.06, 0.0, XBoundary::Periodic, 0.0}; // periodic, dry
             p.column.height = 0.04;
             p.resolution.dx = dx;
             p.numerics.gravity = 0;
             p.numerics.dt = 1e-6;
-            p.soil.geostatic_start = false;
+            p.soil.initial_stress = InitialStress::Zero;
             p.soil.hourglass_viscosity = on ? 0.1 : 0.0;
             SimulationState s = build_case(p);
             for (std::size_t i = 0; i < s.soil.n; ++i) {

@@ -17,7 +17,7 @@ SimulationParams still_tank(double gravity) {
     p.tank = {0.05, 0.06, 0.04};
     p.resolution.dx = 0.0025;
     p.water.viscosity = 0;
-    p.water.av_alpha = 0;
+    p.water.artificial_viscosity_alpha = 0;
     p.numerics.gravity = gravity;
     p.numerics.dt = 1e-5;
     return p;
@@ -259,7 +259,7 @@ TEST(ViscousForm, OnlyMorrisSeesARowAlternatingVelocity) {
         SimulationParams p = still_tank(0.0);
         p.water.viscosity = 1.0;
         p.water.viscous_form = form;
-        p.tank.periodic_x = true;
+        p.tank.x_boundary = XBoundary::Periodic;
         SimulationState s = build_case(p);
         for (std::size_t i = 0; i < s.water.n; ++i) {
             const long row = std::lround(s.water.y[i] / p.resolution.dx - 0.5);
@@ -304,7 +304,7 @@ TEST(WaterRates, SinglePrecisionAgreesWithDouble) {
     SimulationParams p = still_tank(9.81);
     p.tank = {0.30, 0.06, 0.04};
     p.water.viscosity = 0.012;
-    p.water.av_alpha = 0.1;
+    p.water.artificial_viscosity_alpha = 0.1;
     const auto rates = [&](PairPrecision precision) {
         p.water.pair_precision = precision;
         SimulationState s = build_case(p);

@@ -101,7 +101,7 @@ TEST(Seepage, SteadyFluxThroughALayerIsKTimesI) {
         const auto cc = test::shipped_config("seepage_channel.yaml",
                                              {"coupling.conductivity=" + std::to_string(k)});
         const auto& p = cc.sim;
-        ASSERT_TRUE(p.tank.periodic_x);
+        ASSERT_TRUE(p.tank.x_boundary == XBoundary::Periodic);
         const double darcy = k * p.tank.hydraulic_gradient;
         auto sim = test::make_simulation(p);
         InteriorFlux at[2];
