@@ -8,15 +8,16 @@
 
 namespace mixsph::io {
 
-/// What the run loop needs beyond the physics.
+/// What the run loop needs beyond the physics: the config's time, output, checkpoint
+/// and limits sections (their defaults are these members' own, io/config_table.cpp).
 struct RunSettings {
     std::string name;
-    double end_time = 0;                      ///< s
-    double output_every = 0;                  ///< simulated s between series rows
-    double progress_every = 0;                ///< wall-clock s between progress lines
-    double checkpoint_every = 0;              ///< simulated s
-    long checkpoint_every_steps = 0;          ///< 0 = off
-    double checkpoint_every_wall_minutes = 0; ///< 0 = off
+    double end_time = 0;                       ///< s (time.end, required)
+    double output_every = 0.02;                ///< simulated s between frames and series rows
+    double progress_every = 10;                ///< wall-clock s between progress lines
+    double checkpoint_every = 0.1;             ///< simulated s
+    long checkpoint_every_steps = 0;           ///< 0 = off
+    double checkpoint_every_wall_minutes = 30; ///< 0 = off
     int checkpoint_keep = 3;
     double max_wall_seconds = 0; ///< 0 = no limit
 };

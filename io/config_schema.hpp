@@ -1,6 +1,7 @@
 #pragma once
-// Every config key mixsph accepts, with type, default, range, units and meaning. The
-// one source for validation, the resolved config, `mixsph check` and docs/config.md.
+// Every config key mixsph accepts, with type, default, range, units and meaning, as
+// validation, the resolved config, `mixsph check` and docs/config.md read them. Built
+// from the config table (io/config_table.hpp), where each key is written once.
 #include <string>
 #include <vector>
 
