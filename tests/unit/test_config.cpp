@@ -1,7 +1,9 @@
-// Strict config validation (issue 2, CLI.md): every error at once, FILE:LINE:COL.
+// Strict config validation (docs/config.md): every error at once, FILE:LINE:COL; and the
+// config table each key is written once in.
 #include "../test_support.hpp"
 #include "core/stability.hpp"
 #include "io/config_schema.hpp"
+#include "io/config_table.hpp"
 
 #include <gtest/gtest.h>
 
@@ -78,9 +80,9 @@ TEST(Config, DuplicateKeysAreErrorsNotSilentlyFirstWins) {
     EXPECT_TRUE(has(es2, "time.end", "duplicate key", 4));
 }
 
-TEST(Config, TheNamesCliMdGivesKeysAreReadAsThoseKeys) {
-    // CLI.md's skeleton says soil.hydraulic_conductivity and its --set example
-    // soil.friction_angle; a config or a script written from it must run
+TEST(Config, OlderNamesOfKeysAreReadAsThoseKeys) {
+    // soil.hydraulic_conductivity and soil.friction_angle are older names of two keys; a
+    // config or a script written with them must run
     const std::vector<std::string> contract = {"soil.hydraulic_conductivity=5e-4",
                                                "soil.friction_angle=8"};
     const auto cfg = io::read_config_text(kValid, "case.yaml", contract);
@@ -456,4 +458,51 @@ TEST(Config, AResumeComparesAKeyTheStoredConfigPredatesWithItsLegacyValue) {
                     "coupling: {pair_precision: single}\n",
         "config.yaml", {});
     EXPECT_TRUE(io::config_drift(named, now).refused.empty());
+}
+
+// Each key's default is its member's initial value in core/params.hpp (RunSettings in
+// io/case_config.hpp), written there once: a config of the required keys alone gives a
+// default-constructed SimulationParams and RunSettings back, key for key.
+TEST(Config, ADefaultConstructedCaseIsTheConfigDefaults) {
+    const auto cc = io::to_case_config(
+        io::read_config_text("case: dam_break\ntime: {end: 1}\n", "case.yaml", {}));
+    const io::CaseConfig defaults{};
+    std::size_t compared = 0;
+    for (const auto& row : io::config_table()) {
+        if (row.spec.required) continue;
+        const std::string expected = row.spec.key == "name" ? "dam_break" : row.text(defaults);
+        EXPECT_EQ(row.text(cc), expected) << row.spec.key;
+        EXPECT_EQ(cc.config.text(row.spec.key), expected) << row.spec.key;
+        ++compared;
+    }
+    EXPECT_EQ(compared + 2, io::config_table().size()); // all but case and time.end
+    // the schema's defaults are the members' (a sample of each kind)
+    EXPECT_EQ(io::find_key("water.artificial_viscosity_alpha")->default_value, "0.1");
+    EXPECT_EQ(io::find_key("soil.youngs_modulus")->default_value, "1.5e+08");
+    EXPECT_EQ(io::find_key("soil.floor")->default_value, "rough");
+    EXPECT_EQ(io::find_key("coupling.volume_fraction_reinit_every")->default_value, "20");
+    EXPECT_EQ(io::find_key("checkpoint.every_wall_minutes")->default_value, "30.0");
+    EXPECT_EQ(cc.sim.soil.floor, SoilFloor::Rough);
+    EXPECT_EQ(cc.sim.soil.flow_rule, FlowRule::NonAssociated);
+    EXPECT_EQ(cc.sim.tank.x_boundary, XBoundary::Walls);
+}
+
+// A choice key's words and its enum's values are one list: each word reads as a value
+// that writes back as that word (consolidation is a soil_layer by another name).
+TEST(Config, EveryChoiceReadsAsItsOwnEnumValue) {
+    for (const auto& row : io::config_table()) {
+        if (row.spec.type != io::ValueType::Choice) continue;
+        for (const auto& word : row.spec.choices) {
+            const io::Config c =
+                io::read_config_text(kValid, "case.yaml", {row.spec.key + "=" + word});
+            ASSERT_TRUE(c.is_valid(row.spec.key)) << row.spec.key << "=" << word;
+            io::CaseConfig out;
+            row.read(c, out);
+            EXPECT_EQ(row.text(out), word == "consolidation" ? "soil_layer" : word) << row.spec.key;
+        }
+    }
+    const auto cc = io::to_case_config(io::read_config_text(
+        kValid, "case.yaml", {"soil.floor=smooth", "soil.flow_rule=associated"}));
+    EXPECT_EQ(cc.sim.soil.floor, SoilFloor::Smooth);
+    EXPECT_EQ(cc.sim.soil.flow_rule, FlowRule::Associated);
 }
