@@ -1,6 +1,9 @@
 #pragma once
 // Plain parameter structs: what core needs to build and advance a case. io/ fills
-// them from YAML; core never sees a file.
+// them from YAML; core never sees a file. Each member is named as its config key and
+// each enum value as its config word; a member's initial value here is its key's
+// default (the config table, io/config_table.cpp, reads it from a default-constructed
+// struct), so a SimulationParams{} is a dam break with every key at its default.
 #include <algorithm>
 #include <string>
 
@@ -10,6 +13,8 @@ enum class CaseKind { DamBreak, HydrostaticTank, ColumnCollapse, SoilLayer };
 /// tank.x_boundary: side walls, or x periodic with the tank's length as period.
 enum class XBoundary { Walls, Periodic };
 enum class WallSlip { NoSlip, FreeSlip };
+/// soil.flow_rule: the plastic potential is the yield function (associated) or
+/// sqrt(J2) + 3 I1 sin(psi) (non-associated; the paper's Eq. (13)).
 enum class FlowRule { Associated, NonAssociated };
 /// soil.floor: a rough (no-slip) or smooth (free-slip) bed under the soil.
 enum class SoilFloor { Rough, Smooth };
@@ -22,9 +27,9 @@ enum class DilatancyModel { Constant, CriticalState };
 /// (zeroth order) or Linear (moving least squares, exact for a linear field).
 enum class SmoothingForm { Shepard, Linear };
 
-/// How the laminar viscous term of P-18 is discretised (docs/water.md):
+/// How the laminar viscous term of the paper's Eq. (18) is discretised (docs/water.md):
 /// VelocityGradient: tau = mu (grad v + grad v^T - 2/3 div v I) from the SPH velocity
-///   gradient (a pass of its own), then its divergence, as FORMULATION.md writes it;
+///   gradient (a pass of its own), then its divergence, as the paper writes it;
 /// Morris: Morris et al. (1997), sum m_b mu (phi_a + phi_b) / (rho_a rho_b)
 ///   (r . grad W) / (r^2 + eta^2) v_ab in the rates pass. Gradient-then-divergence
 ///   cannot see a velocity alternating from one particle row to the next (its SPH
@@ -39,9 +44,10 @@ enum class ViscousForm { VelocityGradient, Morris };
 enum class ViscousStressTime { Lagged, Current };
 /// What the delta term's density difference is taken relative to (docs/water.md,
 /// "The delta term's correction"):
-/// Hydrostatic: Fourtakas et al. (2019), the hydrostatic density difference (FORMULATION.md
-///   §3's default). A curved departure from hydrostatic, such as a pore pressure
-///   draining, is diffused at delta h c_f: in a mixture a numerical conductivity.
+/// Hydrostatic: Fourtakas et al. (2019), the hydrostatic density difference (the
+///   default; docs/formulation.md, "Continuity and density diffusion"). A curved
+///   departure from hydrostatic, such as a pore pressure draining, is diffused at
+///   delta h c_f: in a mixture a numerical conductivity.
 /// Gradient: Antuono et al. (2012), also the linear part given by the two particles'
 ///   renormalised gradients of that departure (a pass of its own): a field that is
 ///   quadratic across the pair is not diffused, a particle-scale ripple is.
@@ -112,8 +118,8 @@ struct SoilParams {
     int surcharge_rows = 1;    ///< top rows of particles that share the surcharge
     SurchargeMode surcharge_mode = SurchargeMode::Rows;
     InitialStress initial_stress = InitialStress::Geostatic;
-    /// Critical-state dilatancy (P-21..P-23): tan psi = K3 (phi_s - phi_eq), per particle
-    /// from its own phi_s, in place of the constant psi.
+    /// Critical-state dilatancy (the paper's Eqs. (21) to (23)): tan psi = K3 (phi_s -
+    /// phi_eq), per particle from its own phi_s, in place of the constant psi.
     DilatancyModel dilatancy_model = DilatancyModel::Constant;
     double critical_state_k3 = 4.09;
     double critical_state_phi_eq = 0.60;
@@ -121,7 +127,7 @@ struct SoilParams {
     SmoothingForm stress_smoothing = SmoothingForm::Linear;
     /// zeta of the hourglass control (mu_hg = zeta rho~_s phi_s0 c_s h); 0 = off
     double hourglass_viscosity = 0;
-    SoilFloor floor = SoilFloor::Rough;
+    SoilFloor floor = SoilFloor::Rough; ///< a rough bed
     WallSlip side_walls = WallSlip::FreeSlip;
     /// the soil-soil rates and velocity-gradient passes (not with the hourglass control)
     PairPrecision pair_precision = PairPrecision::Single;
@@ -133,20 +139,22 @@ struct SoilParams {
 };
 
 enum class ConductivityModel { Constant, KozenyCarman };
-/// How P-19 turns the soil's kernel sum into phi_s at a water particle: the plain
-/// summation, or divided by the soil's own kernel completeness inside the soil, so that
-/// the sum's lattice error as the phases slide past each other cancels (docs/coupling.md).
+/// How the paper's Eq. (19) turns the soil's kernel sum into phi_s at a water particle:
+/// the plain summation, or divided by the soil's own kernel completeness inside the
+/// soil, so that the sum's lattice error as the phases slide past each other cancels
+/// (docs/coupling.md).
 enum class VolumeFractionForm { Summation, Normalised };
 
-/// Two-fluid coupling (FORMULATION.md §5): volume fraction, pore-pressure buoyancy and
-/// Darcy drag between the phases.
+/// Two-fluid coupling (docs/formulation.md, "Coupling"): volume fraction, pore-pressure
+/// buoyancy and Darcy drag between the phases.
 struct CouplingParams {
-    int volume_fraction_reinit_every = 20; ///< steps between P-19 re-initialisations of phi_f
+    int volume_fraction_reinit_every =
+        20; ///< steps between re-initialisations of phi_f by Eq. (19)
     VolumeFractionForm volume_fraction_form = VolumeFractionForm::Summation;
     double volume_fraction_min = 0.2; ///< lower clamp of the water volume fraction
     ConductivityModel conductivity_model = ConductivityModel::Constant;
     double conductivity = 0.005;    ///< hydraulic conductivity k, m/s (constant model)
-    double grain_diameter = 225e-6; ///< d of Kozeny-Carman (P-24), m
+    double grain_diameter = 225e-6; ///< d of Kozeny-Carman (the paper's Eq. (24)), m
     /// storage of the soil-water pair arrays; their sums and the impulses stay double
     PairPrecision pair_precision = PairPrecision::Single;
 };
