@@ -1,8 +1,9 @@
 #pragma once
 // Checkpoint files: the complete state needed to continue a run bit for bit
-// (RUNTIME_NOTES.md). HDF5, versioned schema; every per-particle array of every phase
-// through its field registry; checksummed datasets. The reader checks every name,
-// type, rank, dimension and attribute before use and throws CheckpointError.
+// (docs/restart.md, "What a checkpoint holds"). HDF5, versioned schema; every
+// per-particle array of every phase through its field registry; checksummed datasets.
+// The reader checks every name, type, rank, dimension and attribute before use and
+// throws CheckpointError.
 #include "core/simulation_state.hpp"
 
 #include <cstdint>

@@ -1,5 +1,5 @@
 #pragma once
-// Reads an output frame back (the schema of CLI.md), for extraction. Every dataset is
+// Reads an output frame back (the schema of docs/outputs.md), for extraction. Every dataset is
 // checked against its group's count; a damaged or foreign file is an error naming it.
 #include <cstdint>
 #include <map>

@@ -1,5 +1,6 @@
 #pragma once
-// Output frames in the HDF5 schema of CLI.md, and the XDMF index ParaView opens.
+// Output frames in the HDF5 schema of docs/outputs.md ("Frame schema"), and the XDMF
+// index ParaView opens.
 #include "core/output_fields.hpp"
 
 #include <cstdint>

@@ -1,5 +1,5 @@
 #pragma once
-// DIR/status.json (CLI.md): the small file a person, a script or the job queue reads
+// DIR/status.json (docs/outputs.md): the small file a person, a script or the job queue reads
 // to know how a run is doing. Replaced atomically at every update.
 #include <cstdint>
 #include <string>
