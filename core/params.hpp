@@ -1,20 +1,35 @@
 #pragma once
 // Plain parameter structs: what core needs to build and advance a case. io/ fills
-// them from YAML; core never sees a file.
+// them from YAML; core never sees a file. Each member is named as its config key and
+// each enum value as its config word; a member's initial value here is its key's
+// default (the config table, io/config_table.cpp, reads it from a default-constructed
+// struct), so a SimulationParams{} is a dam break with every key at its default.
 #include <algorithm>
 #include <string>
 
 namespace mixsph {
 
 enum class CaseKind { DamBreak, HydrostaticTank, ColumnCollapse, SoilLayer };
+/// tank.x_boundary: side walls, or x periodic with the tank's length as period.
+enum class XBoundary { Walls, Periodic };
 enum class WallSlip { NoSlip, FreeSlip };
+/// soil.flow_rule: the plastic potential is the yield function (associated) or
+/// sqrt(J2) + 3 I1 sin(psi) (non-associated; the paper's Eq. (13)).
+enum class FlowRule { Associated, NonAssociated };
+/// soil.floor: a rough (no-slip) or smooth (free-slip) bed under the soil.
+enum class SoilFloor { Rough, Smooth };
+/// soil.initial_stress: geostatic from the (submerged) weight with K0, or zero.
+enum class InitialStress { Geostatic, Zero };
+/// soil.dilatancy_model: the constant dilatancy angle, or critical-state dilatancy
+/// tan psi = K3 (phi_s - phi_eq) per particle from its own phi_s.
+enum class DilatancyModel { Constant, CriticalState };
 /// The soil stress regularisation's interpolation (core/stress_smoothing.hpp): Shepard
 /// (zeroth order) or Linear (moving least squares, exact for a linear field).
 enum class SmoothingForm { Shepard, Linear };
 
-/// How the laminar viscous term of P-18 is discretised (docs/water.md):
+/// How the laminar viscous term of the paper's Eq. (18) is discretised (docs/water.md):
 /// VelocityGradient: tau = mu (grad v + grad v^T - 2/3 div v I) from the SPH velocity
-///   gradient (a pass of its own), then its divergence, as FORMULATION.md writes it;
+///   gradient (a pass of its own), then its divergence, as the paper writes it;
 /// Morris: Morris et al. (1997), sum m_b mu (phi_a + phi_b) / (rho_a rho_b)
 ///   (r . grad W) / (r^2 + eta^2) v_ab in the rates pass. Gradient-then-divergence
 ///   cannot see a velocity alternating from one particle row to the next (its SPH
@@ -29,9 +44,10 @@ enum class ViscousForm { VelocityGradient, Morris };
 enum class ViscousStressTime { Lagged, Current };
 /// What the delta term's density difference is taken relative to (docs/water.md,
 /// "The delta term's correction"):
-/// Hydrostatic: Fourtakas et al. (2019), the hydrostatic density difference (FORMULATION.md
-///   §3's default). A curved departure from hydrostatic, such as a pore pressure
-///   draining, is diffused at delta h c_f: in a mixture a numerical conductivity.
+/// Hydrostatic: Fourtakas et al. (2019), the hydrostatic density difference (the
+///   default; docs/formulation.md, "Continuity and density diffusion"). A curved
+///   departure from hydrostatic, such as a pore pressure draining, is diffused at
+///   delta h c_f: in a mixture a numerical conductivity.
 /// Gradient: Antuono et al. (2012), also the linear part given by the two particles'
 ///   renormalised gradients of that departure (a pass of its own): a field that is
 ///   quadratic across the pair is not diffused, a particle-scale ripple is.
@@ -53,7 +69,7 @@ struct TankParams {
     double height = 0.12;      ///< inner height (walls reach this high), m
     double water_depth = 0.08; ///< ambient water depth, m (0 = dry)
     /// No side walls: x is periodic with period `length` (soil_layer, hydrostatic_tank).
-    bool periodic_x = false;
+    XBoundary x_boundary = XBoundary::Walls;
     /// A head drop i per unit length along +x, applied as a body force i g on the water:
     /// what drives a flow through a periodic tank, where no pressure gradient can.
     double hydraulic_gradient = 0;
@@ -72,13 +88,13 @@ struct ResolutionParams {
 };
 
 struct WaterParams {
-    double density = 1000;    ///< reference intrinsic density, kg/m^3
-    double viscosity = 0.012; ///< dynamic viscosity mu, Pa s
-    double sound_speed = 10;  ///< numerical sound speed c_f, m/s
-    double gamma = 7;         ///< Tait exponent
-    double av_alpha = 0.1;    ///< Monaghan artificial viscosity alpha
-    double av_beta = 0.0;     ///< Monaghan artificial viscosity beta
-    double delta = 0.1;       ///< delta-SPH diffusion coefficient
+    double density = 1000;                   ///< reference intrinsic density, kg/m^3
+    double viscosity = 0.012;                ///< dynamic viscosity mu, Pa s
+    double sound_speed = 10;                 ///< numerical sound speed c_f, m/s
+    double gamma = 7;                        ///< Tait exponent
+    double artificial_viscosity_alpha = 0.1; ///< Monaghan artificial viscosity alpha
+    double artificial_viscosity_beta = 0.0;  ///< Monaghan artificial viscosity beta
+    double delta = 0.1;                      ///< delta-SPH diffusion coefficient
     ViscousForm viscous_form = ViscousForm::VelocityGradient;
     ViscousStressTime viscous_stress_time = ViscousStressTime::Lagged;
     PairPrecision pair_precision = PairPrecision::Single;
@@ -92,26 +108,26 @@ struct SoilParams {
     double friction_angle_deg = 25; ///< theta
     double dilatancy_angle_deg = 0; ///< psi (non-associated flow)
     double cohesion = 0;            ///< c, Pa
-    bool associated = false;        ///< flow rule: associated (H = F) or not
-    double volume_fraction = 0.55;  ///< initial phi_s0
-    double sound_speed = 215;       ///< c_s for AV, delta term and the time-step limit, m/s
-    double av_alpha = 0.1, av_beta = 0.0, delta = 0.1;
+    FlowRule flow_rule = FlowRule::NonAssociated;
+    double volume_fraction = 0.55; ///< initial phi_s0
+    double sound_speed = 215;      ///< c_s for AV, delta term and the time-step limit, m/s
+    double artificial_viscosity_alpha = 0.1, artificial_viscosity_beta = 0.0, delta = 0.1;
     double k0 = 0;             ///< lateral earth pressure coefficient; 0 = 1 - sin(theta)
     double surcharge = 0;      ///< load on the top of the soil, Pa (a consolidation test's q)
     double surcharge_ramp = 0; ///< time over which the surcharge rises smoothly to q, s
     int surcharge_rows = 1;    ///< top rows of particles that share the surcharge
     SurchargeMode surcharge_mode = SurchargeMode::Rows;
-    bool geostatic_start = true; ///< initial stress geostatic (FORMULATION §6) or zero
-    /// Critical-state dilatancy (P-21..P-23): tan psi = K3 (phi_s - phi_eq), per particle
-    /// from its own phi_s, in place of the constant psi.
-    bool critical_state = false;
+    InitialStress initial_stress = InitialStress::Geostatic;
+    /// Critical-state dilatancy (the paper's Eqs. (21) to (23)): tan psi = K3 (phi_s -
+    /// phi_eq), per particle from its own phi_s, in place of the constant psi.
+    DilatancyModel dilatancy_model = DilatancyModel::Constant;
     double critical_state_k3 = 4.09;
     double critical_state_phi_eq = 0.60;
     int stress_smoothing_every = 20; ///< stress regularisation every N steps; 0 = off
-    SmoothingForm stress_smoothing_form = SmoothingForm::Linear;
+    SmoothingForm stress_smoothing = SmoothingForm::Linear;
     /// zeta of the hourglass control (mu_hg = zeta rho~_s phi_s0 c_s h); 0 = off
     double hourglass_viscosity = 0;
-    WallSlip floor = WallSlip::NoSlip; ///< rough bed
+    SoilFloor floor = SoilFloor::Rough; ///< a rough bed
     WallSlip side_walls = WallSlip::FreeSlip;
     /// the soil-soil rates and velocity-gradient passes (not with the hourglass control)
     PairPrecision pair_precision = PairPrecision::Single;
@@ -123,20 +139,22 @@ struct SoilParams {
 };
 
 enum class ConductivityModel { Constant, KozenyCarman };
-/// How P-19 turns the soil's kernel sum into phi_s at a water particle: the plain
-/// summation, or divided by the soil's own kernel completeness inside the soil, so that
-/// the sum's lattice error as the phases slide past each other cancels (docs/coupling.md).
+/// How the paper's Eq. (19) turns the soil's kernel sum into phi_s at a water particle:
+/// the plain summation, or divided by the soil's own kernel completeness inside the
+/// soil, so that the sum's lattice error as the phases slide past each other cancels
+/// (docs/coupling.md).
 enum class VolumeFractionForm { Summation, Normalised };
 
-/// Two-fluid coupling (FORMULATION.md §5): volume fraction, pore-pressure buoyancy and
-/// Darcy drag between the phases.
+/// Two-fluid coupling (docs/formulation.md, "Coupling"): volume fraction, pore-pressure
+/// buoyancy and Darcy drag between the phases.
 struct CouplingParams {
-    int phi_reinit_every = 20; ///< steps between P-19 re-initialisations of phi_f
-    VolumeFractionForm phi_form = VolumeFractionForm::Summation;
-    double phi_min = 0.2; ///< lower clamp of the water volume fraction
+    int volume_fraction_reinit_every =
+        20; ///< steps between re-initialisations of phi_f by Eq. (19)
+    VolumeFractionForm volume_fraction_form = VolumeFractionForm::Summation;
+    double volume_fraction_min = 0.2; ///< lower clamp of the water volume fraction
     ConductivityModel conductivity_model = ConductivityModel::Constant;
     double conductivity = 0.005;    ///< hydraulic conductivity k, m/s (constant model)
-    double grain_diameter = 225e-6; ///< d of Kozeny-Carman (P-24), m
+    double grain_diameter = 225e-6; ///< d of Kozeny-Carman (the paper's Eq. (24)), m
     /// storage of the soil-water pair arrays; their sums and the impulses stay double
     PairPrecision pair_precision = PairPrecision::Single;
 };

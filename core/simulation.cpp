@@ -51,9 +51,7 @@ Simulation::Simulation(const SimulationParams& params, SimulationState state, co
       soil_(params_, grid_, kernel_, state_.soil, soil_cells_, state_.platen, platen_cells_,
             state_.walls, wall_cells_, timings_),
       coupling_(params_, grid_, kernel_, state_.water.n, state_.soil.n, state_.walls, wall_cells_,
-                timings_) {
-    state_.integrator.dt = params.numerics.dt;
-}
+                timings_) {}
 
 CellTable Simulation::sorted_walls() {
     CellTable table;
@@ -147,7 +145,8 @@ void Simulation::evaluate_rates() {
         PartTimer t(timings_, StepPart::Soil);
         const auto& it = state_.integrator;
         // the rates are evaluated at t_{n+1}
-        soil_.rates({coupling_.pore_pressure_gradient(), static_cast<double>(it.step + 1) * it.dt});
+        soil_.rates({coupling_.pore_pressure_gradient(),
+                     static_cast<double>(it.step + 1) * params_.numerics.dt});
     }
 }
 
@@ -216,7 +215,7 @@ StepHealth Simulation::step() {
     soil_.reserve_threads(omp_get_max_threads());
     coupling_.reserve_threads(omp_get_max_threads());
     auto& it = state_.integrator;
-    const double dt = it.dt;
+    const double dt = params_.numerics.dt;
     const bool coupled = this->coupled();
     // The drag is split off (Strang): half a step of implicit drag on either side of
     // the kick-drift-kick, so that it is stable for any conductivity (docs/coupling.md).
@@ -275,7 +274,7 @@ StepHealth Simulation::step() {
         PartTimer t(timings_, StepPart::Soil);
         soil_.smooth_stress();
     }
-    const int reinit = params_.coupling.phi_reinit_every;
+    const int reinit = params_.coupling.volume_fraction_reinit_every;
     {
         PartTimer t(timings_, StepPart::Coupling);
         if (coupled && reinit > 0 && (it.step + 1) % reinit == 0)

@@ -131,8 +131,8 @@ void Coupling::reinitialise_volume_fraction(const WaterForCoupling& water,
     auto& wp = water.particles;
     const auto& s = soil.particles;
     const double inv_rho_s = 1.0 / params_.soil.density;
-    const double phi_min = params_.coupling.phi_min;
-    const bool normalised = params_.coupling.phi_form == VolumeFractionForm::Normalised;
+    const double volume_fraction_min = params_.coupling.volume_fraction_min;
+    const bool normalised = params_.coupling.volume_fraction_form == VolumeFractionForm::Normalised;
     if (normalised) {
         soil_volume_.resize(s.mass.size());
         const long ns = static_cast<long>(s.n);
@@ -155,7 +155,7 @@ void Coupling::reinitialise_volume_fraction(const WaterForCoupling& water,
             divisor = std::max(filled.total(KernelSumEval::Total) + (1.0 - inside), kInterior);
         }
         const double phi_s = inv_rho_s * soil.total(KernelSumEval::Total) / divisor;
-        wp.phi[a] = std::clamp(1.0 - phi_s, phi_min, 1.0);
+        wp.phi[a] = std::clamp(1.0 - phi_s, volume_fraction_min, 1.0);
     }
 }
 

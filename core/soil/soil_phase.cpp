@@ -19,11 +19,12 @@ SoilPhase::SoilPhase(const SimulationParams& params, const CellGrid& grid,
       platen_(platen), platen_cells_(platen_cells), walls_(walls), wall_cells_(wall_cells),
       timings_(timings), gravity_(params.numerics.gravity) {
     const SoilParams& sp = params.soil;
-    model_ = DruckerPrager::from_material(
-        sp.youngs_modulus, sp.poisson_ratio, sp.friction_angle_deg, sp.cohesion,
-        sp.associated ? FlowRule::Associated : FlowRule::NonAssociated, sp.dilatancy_angle_deg);
-    constants_ = {{kernel_, kernel_.h, 0.01 * kernel_.h * kernel_.h, sp.av_alpha, sp.av_beta,
-                   sp.sound_speed, params.walls.repulsion_strength, params.repulsion_radius()}};
+    model_ =
+        DruckerPrager::from_material(sp.youngs_modulus, sp.poisson_ratio, sp.friction_angle_deg,
+                                     sp.cohesion, sp.flow_rule, sp.dilatancy_angle_deg);
+    constants_ = {{kernel_, kernel_.h, 0.01 * kernel_.h * kernel_.h, sp.artificial_viscosity_alpha,
+                   sp.artificial_viscosity_beta, sp.sound_speed, params.walls.repulsion_strength,
+                   params.repulsion_radius()}};
     delta_coeff_ = 2.0 * sp.delta * kernel_.h * sp.sound_speed;
     // mu_hg = zeta rho~_s phi_s0 c_s h: a viscosity of the artificial viscosity's scale
     constants_.hourglass_mu =
@@ -186,7 +187,7 @@ void SoilPhase::wall_extrapolation() {
     const PassTimer pass(timings_, "soil_wall_extrapolation");
     const auto& w = walls_;
     const double inv_rho_s = 1.0 / params_.soil.density;
-    const bool floor_rough = params_.soil.floor == WallSlip::NoSlip;
+    const bool floor_rough = params_.soil.floor == SoilFloor::Rough;
     const bool side_rough = params_.soil.side_walls == WallSlip::NoSlip;
     const double rho_default = params_.soil.volume_fraction * params_.soil.density;
     const long n = static_cast<long>(w.n);
@@ -302,7 +303,7 @@ void SoilPhase::stress_rates() {
     for (const long i : split_.range(n)) {
         const Stress t{scratch_.sxx[i], scratch_.syy[i], scratch_.sxy[i], scratch_.szz[i]};
         DruckerPrager model = model_;
-        if (sp.critical_state)
+        if (sp.dilatancy_model == DilatancyModel::CriticalState)
             model.b = critical_state_flow_coefficient(
                 scratch_.rho[i] * inv_rho_s, sp.critical_state_k3, sp.critical_state_phi_eq);
         const StressRate r = stress_rate(
@@ -421,7 +422,7 @@ void SoilPhase::rates_pass_with(const PorePressureGradient& gp, double time) {
 void SoilPhase::smooth_stress() {
     const PassTimer pass(timings_, "soil_smooth_stress");
     auto& s = particles_;
-    const SmoothingForm form = params_.soil.stress_smoothing_form;
+    const SmoothingForm form = params_.soil.stress_smoothing;
     // the linear form's correction is at most the dry bulk weight over a support radius
     const double max_correction =
         params_.soil.volume_fraction * params_.soil.density * gravity_ * kernel_.support;

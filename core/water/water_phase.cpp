@@ -35,8 +35,8 @@ WaterPhase::WaterPhase(const SimulationParams& params, const CellGrid& grid,
     rc.kernel = kernel_;
     rc.h = kernel_.h;
     rc.eta2 = 0.01 * kernel_.h * kernel_.h;
-    rc.av_alpha = params.water.av_alpha;
-    rc.av_beta = params.water.av_beta;
+    rc.artificial_viscosity_alpha = params.water.artificial_viscosity_alpha;
+    rc.artificial_viscosity_beta = params.water.artificial_viscosity_beta;
     rc.sound_speed = params.water.sound_speed;
     rc.delta_coeff = 2.0 * params.water.delta * kernel_.h * params.water.sound_speed;
     rc.repulsion_D = params.walls.repulsion_strength;
@@ -568,7 +568,7 @@ void WaterPhase::rates_pass_with() {
 
 void WaterPhase::kick(double half_dt) {
     auto& wp = particles_;
-    const double phi_min = params_.coupling.phi_min;
+    const double volume_fraction_min = params_.coupling.volume_fraction_min;
     const ThreadSplit::Range part = split_.range(static_cast<long>(wp.n));
     double *vx = wp.vx.data(), *vy = wp.vy.data(), *rho = wp.rho.data(), *phi = wp.phi.data();
     const double *ax = wp.ax.data(), *ay = wp.ay.data(), *drho = wp.drho.data(),
@@ -578,7 +578,7 @@ void WaterPhase::kick(double half_dt) {
         vx[a] += half_dt * ax[a];
         vy[a] += half_dt * ay[a];
         rho[a] += half_dt * drho[a];
-        phi[a] = std::clamp(phi[a] + half_dt * dphi[a], phi_min, 1.0);
+        phi[a] = std::clamp(phi[a] + half_dt * dphi[a], volume_fraction_min, 1.0);
     }
 }
 

@@ -174,7 +174,7 @@ class Restart(unittest.TestCase):
 
     def test_submerged_collapse_stop_and_resume_is_bit_identical(self):
         # the coupled step: volume fraction, pore pressure, the split implicit drag (whose
-        # cached stiffness a restart recomputes) and the P-19 re-initialisation schedule
+        # cached stiffness a restart recomputes) and the volume-fraction re-initialisation schedule
         wet = [os.path.join(SRC, "configs", "submerged_loose.yaml"), "--set", "resolution.dx=0.005", "--set",
                "numerics.dt=1e-5", "--set", "time.end=0.05", "--set", "output.every=0.01", "--set",
                "checkpoint.every=0.02"]
@@ -207,29 +207,37 @@ class Restart(unittest.TestCase):
     def test_kill_9_at_random_moments_always_resumes_to_the_same_end(self):
         random.seed(12345)
         out = self.out
-        # frequent checkpoints so that many kills land inside a checkpoint write; a run
-        # 2.5 times the others' (10,000 steps), so that however fast the binary is, ten
-        # kills land before it is done (4,000 steps ran out after 9 kills once the water
-        # pass went single precision)
-        extra = ["--set", "checkpoint.every_steps=100", "--set", "time.end=0.4"]
+        # Frequent checkpoints, so that many kills land inside a checkpoint write, and a
+        # frame every 50 steps, so that the run's progress can be read. Each kill waits for
+        # a random number of frames past the step the previous process reached, so the
+        # moments are chosen by progress, not by a timer: the 12 kills take at most
+        # 12 x (300 + 100 redone) steps of the 10,000, on a fast machine as on a slow one.
+        extra = ["--set", "checkpoint.every_steps=100", "--set", "time.end=0.4",
+                 "--set", "output.every=0.002"]
         reference = os.path.join(self.tmp, "straight_long")
         if not os.path.isdir(reference):
             r = run(reference, *extra)
             self.assertEqual(r.returncode, 0, r.stderr)
         kills = 0
         for trial in range(12):
+            try:
+                reached = json.loads(slurp(os.path.join(out, "status.json")))["step"]
+            except (OSError, ValueError):
+                reached = 0
             p = start(out, *extra)
-            time.sleep(random.uniform(0.05, 0.6))
-            if p.poll() is None:
-                p.kill()
-                kills += 1
+            wait_for_step(out, reached + 50 * random.randint(1, 6))
+            time.sleep(random.uniform(0, 0.02))
+            self.assertIsNone(p.poll(), "the run ended before its kill, at trial %d" % trial)
+            p.kill()
+            kills += 1
             p.wait()
+            p.stderr.close()
             # whatever state it died in, every remaining checkpoint is valid or detected
             if os.path.isdir(os.path.join(out, "checkpoints")):
                 for f in os.listdir(os.path.join(out, "checkpoints")):
                     self.assertFalse(f.endswith(".h5") and not os.path.exists(os.path.join(out, "checkpoints", f + ".sha256")),
                                      "committed checkpoint without checksum: " + f)
-        self.assertGreaterEqual(kills, 10)
+        self.assertEqual(kills, 12)
         r = run(out, *extra)
         self.assertEqual(r.returncode, 0, r.stderr)
         self.assertSameRun(out, reference)
@@ -316,7 +324,7 @@ class Restart(unittest.TestCase):
         self.assertIn("changed on restart: output.progress_every", r.stderr)
         self.assertSameRun(out, self.ref[1])
         # a resume with nothing to do still names the checkpoint it stands on
-        # (status.json said null until session 22)
+        # (status.json once said null)
         r = run(out)
         self.assertEqual(r.returncode, 0, r.stderr)
         status = json.loads(slurp(os.path.join(out, "status.json")))
@@ -445,8 +453,8 @@ class Restart(unittest.TestCase):
         self.assertSameRun(out, self.ref[1])
 
     def test_a_frame_that_cannot_be_written_fails_the_run_resumably(self):
-        # a full disk at a frame, not a checkpoint. Until session 24 HDF5's failure at
-        # close went unchecked: the frame was renamed into place truncated, as if whole,
+        # a full disk at a frame, not a checkpoint. HDF5's failure at close once went
+        # unchecked: the frame was renamed into place truncated, as if whole,
         # and the run went on (or, at the XDMF index, ended as "internal error")
         out = self.out
         stop_midway(out, 1000)

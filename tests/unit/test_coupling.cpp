@@ -1,4 +1,4 @@
-// The coupling's building blocks (FORMULATION.md §5, docs/coupling.md): the implicit
+// The coupling's building blocks (docs/formulation.md, "Coupling"; docs/coupling.md): the implicit
 // drag against the analytic two-body solution, its stability for a tiny conductivity,
 // the drag's pair list against a brute-force search, Kozeny-Carman, the critical-state
 // dilatancy, the wall correction of the volume fraction, and the pair arrays in float.
@@ -33,7 +33,7 @@ std::unique_ptr<Simulation> two_body(double k, double dt, double w0, double soil
     p.kind = CaseKind::ColumnCollapse;
     p.coupling.conductivity = k;
     p.coupling.pair_precision = precision;
-    p.coupling.phi_reinit_every = 0; // keep phi as built
+    p.coupling.volume_fraction_reinit_every = 0; // keep phi as built
     p.numerics.dt = dt;
     const double dx = p.resolution.dx;
     SimulationState s;
@@ -55,7 +55,6 @@ std::unique_ptr<Simulation> two_body(double k, double dt, double w0, double soil
     g.vx[0] = g.vy[0] = 0;
     g.load_ay[0] = soil_load; // an external force on the soil alone, per unit mass
     g.id[0] = 0;
-    s.integrator.dt = dt;
     auto sim = std::make_unique<Simulation>(p, s, CellGrid(0, 0, 0.1, 0.1, p.h()));
     sim->prepare();
     return sim;
@@ -267,7 +266,8 @@ TEST(Drag, PairListHoldsExactlyThePairsInsideTheSupport) {
 }
 
 TEST(Coupling, KozenyCarmanMatchesTheFormulationsCheck) {
-    // d = 225e-6 m, phi_s = 0.6, mu = 0.012 Pa s gives k = 4.9e-5 m/s (FORMULATION.md §5)
+    // d = 225e-6 m, phi_s = 0.6, mu = 0.012 Pa s gives k = 4.9e-5 m/s (docs/formulation.md,
+    // "Hydraulic conductivity")
     const double d = 225e-6, mu = 0.012, rho = 1000, g = 9.81;
     Conductivity k{true, 0.0, d * d * rho * g / (150.0 * mu)};
     EXPECT_NEAR(k(0.4), 4.9e-5, 0.05e-5);
@@ -306,12 +306,13 @@ TEST(Coupling, WallCorrectedVolumeFractionHasNoRiseAtTheFloor) {
 }
 
 namespace {
-/// phi_f after P-19 at a water particle in the middle of a uniform soil lattice (24 x 24,
-/// no walls) when the water's lattice sits `offset` spacings above the soil's.
+/// phi_f after the summation (the paper's Eq. (19)) at a water particle in the middle of a uniform
+/// soil lattice (24 x 24, no walls) when the water's lattice sits `offset` spacings above the
+/// soil's.
 double interior_phi(VolumeFractionForm form, double offset) {
     SimulationParams p;
     p.kind = CaseKind::ColumnCollapse;
-    p.coupling.phi_form = form;
+    p.coupling.volume_fraction_form = form;
     const double dx = p.resolution.dx;
     const int n = 24;
     SimulationState s;
@@ -341,7 +342,7 @@ double interior_phi(VolumeFractionForm form, double offset) {
 }
 } // namespace
 
-// The normalised P-19 (coupling.volume_fraction_form: normalised) reads a uniform soil's
+// The normalised summation (coupling.volume_fraction_form: normalised) reads a uniform soil's
 // own phi_s wherever the water sits against the soil's lattice; the plain summation reads
 // the kernel's lattice sum, which at h = 1.5 dx moves by 0.5% of phi_s between an offset
 // of 0 and half a spacing (docs/coupling.md: the water sliding past the soil in a
@@ -379,7 +380,7 @@ TEST(Surcharge, RampRisesSmoothlyFromZeroToTheFullLoad) {
 // The soil-water pair arrays in float (coupling.pair_precision: single, the default;
 // docs/performance.md, "Precision") against double, with every other pass in double, on
 // the shipped loose column at dx = 2.5 mm with a random velocity field of 0.05 m/s in
-// both phases, so that the drag, P-20 and the pore-pressure gradient all act; for the
+// both phases, so that the drag, Eq. (20) and the pore-pressure gradient all act; for the
 // paper's k and for a drag 10^4 times stiffer than the step. What float changes is each
 // pair's stored factors, by 2^-24 of themselves; the sums and the impulses stay double.
 // Asserted for every particle: the soil's acceleration (the pore-pressure gradient)

@@ -1,4 +1,5 @@
-// Wendland quintic kernel: normalisation, gradient, support (FORMULATION.md §2).
+// Wendland quintic kernel: normalisation, gradient, support (docs/formulation.md, "Kernel and
+// neighbour search").
 #include "core/sph/kernel.hpp"
 #include "core/sph/pair_loop.hpp"
 
