@@ -27,6 +27,18 @@ int SimulationParams::platen_rows() const {
     return static_cast<int>(std::ceil(2.0 * h() / resolution.dx - 1e-9));
 }
 
+double reference_water_surface(const SimulationParams& p) {
+    switch (p.kind) {
+    case CaseKind::DamBreak:
+        return std::max(p.column.height, p.tank.water_depth);
+    case CaseKind::HydrostaticTank:
+    case CaseKind::ColumnCollapse:
+    case CaseKind::SoilLayer:
+        return p.tank.water_depth;
+    }
+    return p.tank.water_depth;
+}
+
 CellGrid domain_grid(const SimulationParams& p) {
     const double wall = p.wall_layers() * p.resolution.dx;
     const double margin = 2.0 * p.h();

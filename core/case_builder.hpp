@@ -7,6 +7,9 @@
 
 namespace mixsph {
 
+/// Height of the still water surface the hydrostatic reference is measured from.
+double reference_water_surface(const SimulationParams& p);
+
 /// The domain grid: the tank with its walls plus room above for splashes.
 CellGrid domain_grid(const SimulationParams& p);
 

@@ -194,12 +194,6 @@ struct SimulationParams {
     double wall_particle_volume() const { return resolution.dx * resolution.dx; }
     /// True when both phases are present and interact.
     bool coupled() const { return has_soil(kind) && tank.water_depth > 0; }
-    /// Height of the still water surface the hydrostatic reference is measured from: a dam
-    /// break's column or its wet bed, whichever is higher; else the tank's water depth.
-    double reference_water_surface() const {
-        return kind == CaseKind::DamBreak ? std::max(column.height, tank.water_depth)
-                                          : tank.water_depth;
-    }
     /// Density behind the soil's geostatic stress gradient at height y: rho~_s above the
     /// still water level (and in a dry tank), rho~_s - rho~_w below it (the water carries
     /// the rest through buoyancy).

@@ -18,7 +18,7 @@ std::string fmt(const char* f, double a, double b, double c, double d = 0) {
 
 double expected_max_speed(const SimulationParams& p) {
     // A collapsing body reaches about sqrt(2 g H) with H its initial height.
-    return std::sqrt(2.0 * p.numerics.gravity * p.reference_water_surface());
+    return std::sqrt(2.0 * p.numerics.gravity * reference_water_surface(p));
 }
 
 std::vector<TimeStepLimit> time_step_limits(const SimulationParams& p) {

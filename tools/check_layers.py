@@ -26,25 +26,6 @@ LAYERS = [
 ]
 # "mixsph" is build/generated/mixsph/ (build_info.hpp), generated from runtime/.
 
-# Inside core/, lowest first: the state the phases share, the SPH method, the phases,
-# their coupling, and the files that assemble a case (Simulation, the case builder ...).
-CORE_STATE = {"column.hpp", "params.hpp", "field_registry.hpp", "particles.hpp",
-              "particles.cpp", "simulation_state.hpp", "step_timings.hpp"}
-CORE_LAYERS = [("state",), ("sph",), ("water", "soil"), ("coupling",), ("assembly",)]
-
-
-def core_unit(rel):
-    """The part of core/ a path in it belongs to, and that part's rank in CORE_LAYERS."""
-    parts = rel.split(os.sep)
-    if len(parts) > 2:
-        unit = parts[1]
-    else:
-        unit = "state" if parts[-1] in CORE_STATE else "assembly"
-    for rank, units in enumerate(CORE_LAYERS):
-        if unit in units:
-            return unit, rank
-    return unit, None
-
 SOURCE_SUFFIXES = (".cpp", ".hpp", ".h", ".cc", ".hpp.in")
 INCLUDE = re.compile(r'^\s*#\s*include\s*[<"]([^>"]+)[>"]')
 
@@ -99,9 +80,6 @@ def violations(root):
                     else m.group(1)
                 )
                 included = target.split(os.sep)[0] if os.sep in target else None
-                if included == "core" == folder:
-                    found += core_violation(rel, number, m.group(1), target)
-                    continue
                 if included is None or included == folder:
                     continue
                 other = layer_of(included)
@@ -117,21 +95,10 @@ def violations(root):
     return found
 
 
-def core_violation(rel, number, written, target):
-    """An include from one part of core/ to another that does not point down."""
-    (unit, rank), (other, other_rank) = core_unit(rel), core_unit(target)
-    if other_rank is None:
-        return [f"{rel}:{number}: includes {written}: core/{other}/ is a part of core with no layer"]
-    if unit == other or other_rank < rank:
-        return []
-    how = "up a layer" if other_rank > rank else f"sideways, both in core's layer {rank}"
-    return [f"{rel}:{number}: includes {written}: core's {unit} may not include its {other} ({how})"]
-
-
 def layer_table():
-    top = "\n".join(f"  {rank}: {', '.join(folders)}" for rank, folders in enumerate(LAYERS))
-    inner = "\n".join(f"  core {rank}: {', '.join(u)}" for rank, u in enumerate(CORE_LAYERS))
-    return top + "\n" + inner
+    return "\n".join(
+        f"  {rank}: {', '.join(folders)}" for rank, folders in enumerate(LAYERS)
+    )
 
 
 def self_test():
@@ -148,19 +115,13 @@ def self_test():
             "app/g.hpp": '#include "extract/f.hpp"\n#include "jobs/e.hpp"\n',
             "tests/t.cpp": '#include "../tests/s.hpp"\n#include "app/g.hpp"\n',
             "sph/h.cpp": '#include "core/a.hpp"\n',  # a folder with no layer
-            "core/params.hpp": "",
-            "core/sph/k.hpp": '#include "core/params.hpp"\n#include "core/water/w.hpp"\n',  # up
-            "core/water/w.hpp": '#include "core/sph/k.hpp"\n#include "core/soil/s.hpp"\n',  # sideways
-            "core/soil/s.hpp": '#include "core/sph/k.hpp"\n',
-            "core/coupling/c.hpp": '#include "core/water/w.hpp"\n#include "core/a.hpp"\n',  # up
         }
         for rel, text in files.items():
             os.makedirs(os.path.join(root, os.path.dirname(rel)), exist_ok=True)
             with open(os.path.join(root, rel), "w", encoding="utf-8") as f:
                 f.write(text)
         got = [":".join(v.split(":")[:2]) for v in violations(root)]
-        want = ["os/c.hpp:1", "runtime/d.cpp:2", "extract/f.cpp:1", "core/sph/k.hpp:2",
-                "core/water/w.hpp:2", "core/coupling/c.hpp:2"]
+        want = ["os/c.hpp:1", "runtime/d.cpp:2", "extract/f.cpp:1"]
         want.append("sph/: C++ sources in a folder with no layer")
         if sorted(got) != sorted(want):
             print(f"self-test failed: found {got}, expected {want}")

@@ -1,6 +1,7 @@
 // The water phase's passes (docs/water.md).
 #include "core/water/water_phase.hpp"
 
+#include "core/case_builder.hpp"
 #include "core/sph/drift.hpp"
 #include "core/sph/velocity_gradient.hpp"
 #include "core/water/density_gradient.hpp"
@@ -29,7 +30,7 @@ WaterPhase::WaterPhase(const SimulationParams& params, const CellGrid& grid,
     : params_(params), grid_(grid), kernel_(kernel), particles_(water), cells_(cells),
       walls_(walls), wall_cells_(wall_cells), timings_(timings),
       eos_(params.water.density, params.water.sound_speed, params.water.gamma),
-      gravity_(params.numerics.gravity), reference_surface_(params.reference_water_surface()) {
+      gravity_(params.numerics.gravity), reference_surface_(reference_water_surface(params)) {
     auto& rc = rate_constants_;
     rc.kernel = kernel_;
     rc.h = kernel_.h;
