@@ -46,6 +46,7 @@ endfunction()
 add_system_test(cli 600)
 add_system_test(restart 1200)
 add_system_test(extract 900)
+add_system_test(surface 300)
 add_system_test(jobs 900)
 # starts its own one-node SLURM (needs root and tools/bootstrap.sh --tests; skips and
 # says why otherwise)
