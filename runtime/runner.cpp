@@ -485,8 +485,11 @@ int run_command(const RunOptions& opt) {
         break;
     }
     try {
-        std::filesystem::create_directories(dir.path("frames"));
+        // config.yaml first: it marks the directory as a run, so a kill at any later point
+        // leaves one that resumes or starts again (before it, only .lock and
+        // config.yaml.tmp, which a run started there ignores)
         io::write_file_atomically(dir.path("config.yaml"), cc.config.canonical_yaml());
+        std::filesystem::create_directories(dir.path("frames"));
     } catch (const std::exception& e) {
         std::cerr << "mixsph: " << e.what() << "\n";
         return kBadInput;

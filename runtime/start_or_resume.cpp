@@ -6,6 +6,7 @@
 
 #include <algorithm>
 #include <filesystem>
+#include <stdexcept>
 
 namespace mixsph::runtime {
 
@@ -16,6 +17,15 @@ RunStart refused(RunStart start, ExitCode code) {
     start.refusal = code;
     start.lock.reset();
     return start;
+}
+
+/// No checkpoint to continue from, none ever named by status.json: the run stopped
+/// before its first one, and starting it again loses nothing.
+bool nothing_to_resume(const RunDirectory& dir) {
+    std::error_code ec;
+    const bool none = !std::filesystem::exists(dir.path("checkpoints"), ec) ||
+                      CheckpointStore(dir.path("checkpoints"), 1).list().empty();
+    return none && checkpoint_named_by_status(dir).empty();
 }
 
 /// `dir` holds a run and no --fresh: resume it, start it over at t = 0, or refuse. The
@@ -43,6 +53,17 @@ RunStart resume_or_refuse(const io::CaseConfig& cc, const RunDirectory& dir, Run
         return refused(std::move(start), kBadInput);
     }
     const io::ConfigDrift drift = io::config_drift(stored, cc.config);
+    if (!drift.refused.empty() && nothing_to_resume(dir)) {
+        // stopped before its first checkpoint (out of memory while building the case, a
+        // kill at the start): the corrected config starts it again from t = 0
+        for (const auto& d : drift.refused)
+            notes.push_back("changed before the first checkpoint: " + d);
+        notes.push_back("the config differs from the one " + dir.root +
+                        " was started with, and no checkpoint was written: starting again "
+                        "from t = 0 with the new config");
+        start.action = StartAction::kStartOverAtZero;
+        return start;
+    }
     if (!drift.refused.empty()) {
         say << "mixsph: the config differs from the one " << dir.root
             << " was run with, in keys that cannot change on restart:\n";
@@ -110,26 +131,37 @@ std::optional<RunLock> lock_for_run(const RunDirectory& dir, std::vector<std::st
 RunStart start_or_resume(const io::CaseConfig& cc, const RunDirectory& dir, bool fresh,
                          std::ostream& say) {
     RunStart start;
-    // refused before anything is written, the lock file included
-    const auto clash = files_a_run_would_replace(dir.root);
-    if (!clash.empty() && !fresh) {
+    const auto refuse_clash = [&](const std::vector<std::string>& clash) {
         say << "mixsph: " << dir.root << " is not a run directory but holds " << io::joined(clash)
             << ", which a run would overwrite; nothing was written. Use another --out, "
                "or --fresh to move "
             << dir.root << " aside first.\n";
         return refused(std::move(start), kBadInput);
-    }
+    };
+    // refused before anything is written, the lock file included
+    if (const auto clash = files_a_run_would_replace(dir.root); !clash.empty() && !fresh)
+        return refuse_clash(clash);
     for (const auto& w : cc.warnings)
         start.notes.push_back(w.format());
     try {
-        if (std::filesystem::is_directory(dir.root)) {
-            start.lock = lock_for_run(dir, start.notes, say);
-            if (!start.lock) return refused(std::move(start), kBusy);
+        // the directory, then at once its lock, and only then anything else: a second run
+        // started beside this one finds it locked (busy), never half made
+        std::error_code ec;
+        if (!std::filesystem::is_directory(dir.root)) {
+            std::filesystem::create_directories(dir.root, ec);
+            if (ec && !std::filesystem::is_directory(dir.root))
+                throw std::runtime_error("cannot create run directory " + dir.root + ": " +
+                                         ec.message());
         }
+        start.lock = lock_for_run(dir, start.notes, say);
+        if (!start.lock) return refused(std::move(start), kBusy);
     } catch (const std::exception& e) {
         say << "mixsph: " << e.what() << "\n";
         return refused(std::move(start), kBadInput);
     }
+    // looked at again under the lock: what another run did before it let go counts
+    if (const auto clash = files_a_run_would_replace(dir.root); !clash.empty() && !fresh)
+        return refuse_clash(clash);
     if (holds_run(dir.root) && !fresh) return resume_or_refuse(cc, dir, std::move(start), say);
     start.action = StartAction::kStartNew;
     return start;

@@ -24,14 +24,15 @@ enum class StartAction {
 struct RunStart {
     StartAction action = StartAction::kRefuse;
     ExitCode refusal = kBadInput;     ///< kRefuse: kBadInput, or kBusy (another run holds it)
-    std::optional<RunLock> lock;      ///< held when the directory existed
+    std::optional<RunLock> lock;      ///< held unless refused
     std::optional<ResumePoint> point; ///< kResume: the newest usable checkpoint
     std::vector<std::string> notes;   ///< for the run's log, once it is open
 };
 
 /// Decides what `mixsph run` does with `dir`. Says on `say` (stderr) why it refuses and
 /// what it found on the way (a config.yaml restored from a checkpoint, a skipped damaged
-/// checkpoint). Writes nothing but the lock and such a restored config.yaml.
+/// checkpoint). Writes nothing but the directory when it is missing, its lock, and such a
+/// restored config.yaml; a refusal for a directory that is not a run writes nothing.
 RunStart start_or_resume(const io::CaseConfig& cc, const RunDirectory& dir, bool fresh,
                          std::ostream& say);
 
