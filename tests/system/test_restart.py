@@ -1,6 +1,9 @@
 """Checkpoint/restart as users meet it (issue 5): exact continuation across a stop,
 kill -9 at random moments, damaged checkpoints, config drift, STOP file, wall-clock
-limit, a full disk, and a reader fed mutated checkpoints."""
+limit, a full disk, and a reader fed mutated checkpoints; and the run directory's
+creation (issue 38): a kill at any point of it, two runs started at once, a start that
+failed for want of memory."""
+import fcntl
 import glob
 import hashlib
 import json
@@ -510,6 +513,261 @@ class Restart(unittest.TestCase):
             if os.path.exists(path + ".sha256"):
                 os.remove(path + ".sha256")
         self.assertGreater(outcomes.get(2, 0), 700)
+
+
+
+# 500 steps, one frame at t = 0.01 and one at the end: ~0.1 s a run
+SHORT = ["--set", "resolution.dx=0.0028575", "--set", "numerics.dt=4e-5", "--set", "time.end=0.02",
+         "--set", "output.every=0.01"]
+# the syscalls that change a run directory, as strace names them on any architecture
+MUTATING = {"mkdir", "mkdirat", "open", "openat", "creat", "rename", "renameat", "renameat2", "unlink",
+            "unlinkat", "flock", "ftruncate", "write", "pwrite64", "fsync", "fdatasync"}
+
+
+def run_short(out, *extra, **kw):
+    return subprocess.run([BIN, "run", DAM, "--out", out, "--threads", "1", *SHORT, *extra],
+                          capture_output=True, text=True, timeout=600, **kw)
+
+
+def tree(root):
+    """Every file and directory under root, with a file's bytes: what a refusal must not change."""
+    found = {}
+    for d, dirs, files in os.walk(root):
+        for n in dirs:
+            found[os.path.relpath(os.path.join(d, n), root) + "/"] = None
+        for n in files:
+            found[os.path.relpath(os.path.join(d, n), root)] = slurp(os.path.join(d, n), "rb")
+    return found
+
+
+def strace_works():
+    try:
+        return subprocess.run(["strace", "-o", os.devnull, "true"], capture_output=True,
+                              timeout=60).returncode == 0
+    except OSError:
+        return False
+
+
+def stopped(pid):
+    """True once pid is stopped (by a signal or under a tracer)."""
+    try:
+        return slurp("/proc/%d/stat" % pid).rsplit(")", 1)[1].split()[0] in ("T", "t")
+    except OSError:
+        return False
+
+
+class RunDirectoryCreation(unittest.TestCase):
+    """Issue 38: a run directory is made so that each state a kill can leave is either
+    recognisably an unstarted run (started again) or a run (resumed or started over);
+    a second run beside one making its directory is busy (exit 5), never "not a run
+    directory" (exit 2); a start that failed before its first checkpoint takes a
+    corrected config."""
+
+    @classmethod
+    def setUpClass(cls):
+        cls.tmp = tempfile.mkdtemp()
+        cls.ref = os.path.join(cls.tmp, "straight")
+        r = run_short(cls.ref)
+        assert r.returncode == 0, r.stderr
+
+    @classmethod
+    def tearDownClass(cls):
+        shutil.rmtree(cls.tmp)
+
+    def setUp(self):
+        self.out = tempfile.mkdtemp(dir=self.tmp)
+        shutil.rmtree(self.out)
+
+    assertSameRun = Restart.assertSameRun
+
+    def ref_file(self, rel, cut=None):
+        data = slurp(os.path.join(self.ref, rel), "rb")
+        return data if cut is None else data[: int(len(data) * cut)]
+
+    def creation_states(self):
+        """(name, {path: bytes, or None for a directory}) for each point at which a kill
+        can stop the creation, in the order this version writes them and in the order an
+        older one did (frames/ first, then .lock, then config.yaml)."""
+        config = self.ref_file("config.yaml")
+        series = self.ref_file("series.csv").splitlines(keepends=True)
+        ckpt = "checkpoints/" + checkpoint_name(0)
+        states = [
+            ("nothing yet", {}),
+            ("the lock", {".lock": b""}),
+            ("an empty config.yaml.tmp", {".lock": b"", "config.yaml.tmp": b""}),
+            ("config.yaml.tmp cut in its first line", {".lock": b"", "config.yaml.tmp": b"# mixsph reso"}),
+            ("config.yaml.tmp whole", {".lock": b"", "config.yaml.tmp": config}),
+            ("an empty frames/ (older order)", {"frames/": None}),
+            ("frames/ and the lock (older order)", {"frames/": None, ".lock": b"pid 1 on host x since 2026"}),
+            ("frames/, the lock, config.yaml.tmp cut (older order)",
+             {"frames/": None, ".lock": b"", "config.yaml.tmp": config[:200]}),
+            ("frames/, the lock, config.yaml.tmp whole (older order)",
+             {"frames/": None, ".lock": b"", "config.yaml.tmp": config}),
+        ]
+        made = {".lock": b"", "config.yaml": config}
+        for name, more in [
+            ("config.yaml", {}),
+            ("frames/", {"frames/": None}),
+            ("log.txt begun", {"log.txt": self.ref_file("log.txt")[:300]}),
+            ("series.csv's header", {"series.csv": series[0]}),
+            ("checkpoints/ and half the first frame", {"checkpoints/": None,
+                                                     "frames/frame_000000.h5.tmp": self.ref_file("frames/frame_000000.h5", 0.5)}),
+            ("the first frame, frames.xdmf.tmp cut", {"frames/frame_000000.h5": self.ref_file("frames/frame_000000.h5"),
+                                                      "series.csv": series[0] + series[1],
+                                                      "frames.xdmf.tmp": self.ref_file("frames.xdmf", 0.3)}),
+            ("half the first checkpoint", {"frames.xdmf": self.ref_file("frames.xdmf"),
+                                           ckpt + ".tmp": self.ref_file(ckpt, 0.5)}),
+            ("the first checkpoint whole, its checksum file cut", {ckpt + ".tmp": self.ref_file(ckpt),
+                                                                  ckpt + ".sha256.tmp": self.ref_file(ckpt + ".sha256", 0.5)}),
+            ("the first checkpoint's checksum file", {ckpt + ".sha256": self.ref_file(ckpt + ".sha256")}),
+            ("the first checkpoint committed", {ckpt: self.ref_file(ckpt)}),
+        ]:
+            made = dict(made, **more)
+            if ckpt in made:
+                made.pop(ckpt + ".tmp", None)
+                made.pop(ckpt + ".sha256.tmp", None)
+            states.append((name, dict(made)))
+        return states
+
+    def build(self, files):
+        os.makedirs(self.out)
+        for rel, data in sorted(files.items(), key=lambda kv: kv[0].count("/")):
+            path = os.path.join(self.out, rel)
+            os.makedirs(os.path.dirname(path) if data is not None else path, exist_ok=True)
+            if data is not None:
+                spit(path, data, "wb")
+
+    def test_a_kill_at_each_point_of_creating_the_run_directory_leaves_one_that_runs_on(self):
+        # a kill in the first milliseconds left .lock, config.yaml.tmp and an empty
+        # frames/, and every later run refused it: "not a run directory but holds frames"
+        for name, files in self.creation_states():
+            with self.subTest(state=name):
+                shutil.rmtree(self.out, ignore_errors=True)
+                self.build(files)
+                r = run_short(self.out)
+                self.assertEqual(r.returncode, 0, "%s: %s" % (name, r.stderr[-800:]))
+                self.assertSameRun(self.out, self.ref)
+
+    def test_a_kill_at_each_file_system_call_of_the_start_leaves_a_run_that_runs_on(self):
+        # the same by the real binary, killed (by strace, at a chosen system call: no
+        # timing) at each call that changes the directory from its mkdir to the first
+        # status.json; SIGTERM and SIGHUP too, until config.yaml is in place
+        if not strace_works():
+            self.skipTest("strace cannot trace here")
+        trace = os.path.join(self.tmp, "start.strace")
+        probe = os.path.join(self.tmp, "probe")
+        shutil.rmtree(probe, ignore_errors=True)
+        r = subprocess.run(["strace", "-o", trace, "-e", "trace=" + ",".join(sorted(MUTATING)),
+                            BIN, "run", DAM, "--out", probe, "--threads", "1", *SHORT],
+                           capture_output=True, text=True, timeout=600)
+        self.assertEqual(r.returncode, 0, r.stderr[-800:])
+        seen, points, inside, config_done = {}, [], False, False
+        for line in slurp(trace).splitlines():
+            call = line.split("(", 1)[0]
+            if call not in MUTATING:
+                continue
+            seen[call] = seen.get(call, 0) + 1
+            inside = inside or (call.startswith("mkdir") and '"%s"' % probe in line)
+            if inside:
+                points.append((call, seen[call], config_done))
+                config_done = config_done or (call.startswith("rename") and probe + "/config.yaml\"" in line)
+                if call.startswith("rename") and probe + "/status.json\"" in line:
+                    break
+        self.assertGreater(len(points), 10, "no creation sequence found in the trace")
+        for call, k, config_done in points:
+            for sig in ("KILL",) if config_done else ("KILL", "TERM", "HUP"):
+                with self.subTest(call=call, k=k, sig=sig):
+                    shutil.rmtree(self.out, ignore_errors=True)
+                    subprocess.run(["strace", "-o", os.devnull, "-e", "trace=" + call, "-e",
+                                    "inject=%s:signal=%s:when=%d" % (call, sig, k),
+                                    BIN, "run", DAM, "--out", self.out, "--threads", "1", *SHORT],
+                                   capture_output=True, timeout=600)
+                    r = run_short(self.out)
+                    self.assertEqual(r.returncode, 0, "after SIG%s at %s #%d: %s" % (sig, call, k, r.stderr[-800:]))
+                    self.assertSameRun(self.out, self.ref)
+
+    def test_a_second_run_beside_one_creating_its_directory_is_busy_and_changes_nothing(self):
+        # two runs started at once on a new directory: the second saw the first's
+        # half-made directory and refused it as "not a run directory" (exit 2, bad input)
+        # instead of busy (exit 5, come back later). Each state the first can be in while
+        # it holds the lock, the lock held here:
+        for name, files in self.creation_states()[1:12]:
+            with self.subTest(state=name):
+                shutil.rmtree(self.out, ignore_errors=True)
+                self.build(dict(files, **{".lock": files.get(".lock", b"")}))
+                before = tree(self.out)
+                with open(os.path.join(self.out, ".lock"), "rb") as held:
+                    fcntl.flock(held, fcntl.LOCK_EX)
+                    r = run_short(self.out)
+                self.assertEqual(r.returncode, 5, "%s: %s" % (name, r.stderr[-800:]))
+                self.assertIn("is in use by another mixsph run", r.stderr)
+                self.assertEqual(tree(self.out), before, name)
+
+    def test_two_runs_started_at_once_one_is_busy_or_both_finish_the_same_run(self):
+        # the first stopped (SIGSTOP by strace, at a chosen system call) inside its
+        # creation: just after taking the lock, and just after making the directory,
+        # before the lock
+        if not strace_works():
+            self.skipTest("strace cannot trace here")
+        for call, second_code in (("flock", 5), ("mkdir", 0)):
+            with self.subTest(stopped_after=call):
+                shutil.rmtree(self.out, ignore_errors=True)
+                first = None
+                tracer = subprocess.Popen(["strace", "-o", os.devnull, "-e", "trace=" + call, "-e",
+                                           "inject=%s:signal=STOP:when=1" % call,
+                                           BIN, "run", DAM, "--out", self.out, "--threads", "1", *SHORT],
+                                          stdout=subprocess.DEVNULL, stderr=subprocess.PIPE, text=True)
+                try:
+                    deadline = time.time() + 120
+                    while time.time() < deadline and not (first and stopped(first)):
+                        kids = glob.glob("/proc/%d/task/*/children" % tracer.pid)
+                        ids = [int(x) for k in kids for x in slurp(k).split()] if kids else []
+                        first = ids[0] if ids else None
+                        time.sleep(0.01)
+                    self.assertTrue(first and stopped(first), "the first run never reached its %s" % call)
+                    r = run_short(self.out)
+                    self.assertEqual(r.returncode, second_code, r.stderr[-800:])
+                    if second_code == 5:
+                        self.assertIn("is in use by another mixsph run", r.stderr)
+                    os.kill(first, signal.SIGCONT)
+                    _, err = tracer.communicate(timeout=600)
+                finally:
+                    if tracer.poll() is None:  # failed on the way: no run left stopped behind
+                        if first:
+                            try:
+                                os.kill(first, signal.SIGKILL)
+                            except ProcessLookupError:
+                                pass
+                        tracer.kill()
+                        tracer.communicate()
+                self.assertEqual(tracer.returncode, 0, err[-800:])
+                # one run's frames and rows, not two interleaved or one started over the other
+                self.assertSameRun(self.out, self.ref)
+
+    def test_a_start_that_ran_out_of_memory_takes_the_corrected_config(self):
+        # the failed start left config.yaml and no checkpoint, and the corrected config
+        # was then refused as drift from the one that did not fit
+        def small_memory():
+            resource.setrlimit(resource.RLIMIT_AS, (1 << 30, 1 << 30))
+        r = run_short(self.out, "--set", "resolution.dx=0.00002", "--set", "numerics.dt=2e-7",
+                      "--set", "water.pair_precision=double", preexec_fn=small_memory)
+        self.assertNotEqual(r.returncode, 0, r.stderr[-800:])
+        left_a_run = os.path.exists(os.path.join(self.out, "config.yaml"))
+        r = run_short(self.out)
+        self.assertEqual(r.returncode, 0, r.stderr[-800:])
+        if left_a_run:  # (one refused before it wrote anything has nothing to say)
+            self.assertIn("changed before the first checkpoint: resolution.dx: was 2e-05, now 0.0028575", r.stderr)
+            self.assertIn("no checkpoint was written: starting again from t = 0 with the new config",
+                          slurp(os.path.join(self.out, "log.txt")))
+        self.assertSameRun(self.out, self.ref)
+        # once a checkpoint exists, a change is drift again
+        r = run_short(self.out, "--set", "water.viscosity=0.002")
+        self.assertEqual(r.returncode, 2, r.stderr[-800:])
+        self.assertIn("cannot change on restart", r.stderr)
+
+
+def checkpoint_name(step):
+    return "checkpoint_%012d.h5" % step
 
 
 if __name__ == "__main__":

@@ -48,10 +48,29 @@ class StartOrResume : public ::testing::Test {
 TEST_F(StartOrResume, ANewDirectoryStartsANewRun) {
     const auto start = decide();
     EXPECT_EQ(start.action, StartAction::kStartNew);
-    EXPECT_FALSE(start.lock); // nothing to lock yet: run_command locks what it creates
+    // the directory and its lock at once: a second run started beside it is busy
+    EXPECT_TRUE(start.lock);
     EXPECT_FALSE(start.point);
     EXPECT_EQ(said_.str(), "");
-    EXPECT_FALSE(fs::exists(dir_.root));
+    EXPECT_TRUE(runtime::holds_only_an_unstarted_run(dir_.root));
+    EXPECT_TRUE(fs::exists(dir_.path(".lock")));
+}
+
+TEST_F(StartOrResume, ADirectoryAKillLeftWhileItWasBeingMadeStartsANewRun) {
+    // what a kill in the first milliseconds left (this version's order, and an older one's)
+    for (const bool frames_first : {false, true}) {
+        fs::remove_all(dir_.root);
+        if (frames_first) fs::create_directories(dir_.path("frames"));
+        write(".lock", "");
+        write("config.yaml.tmp", "# mixsph reso");
+        EXPECT_TRUE(runtime::files_a_run_would_replace(dir_.root).empty());
+        const auto start = decide();
+        EXPECT_EQ(start.action, StartAction::kStartNew) << said_.str();
+        EXPECT_TRUE(start.lock);
+    }
+    write("frames/frame_000000.h5", "x"); // a frames/ that holds something is the user's
+    EXPECT_EQ(runtime::files_a_run_would_replace(dir_.root), std::vector<std::string>{"frames"});
+    EXPECT_EQ(decide().refusal, runtime::kBadInput);
 }
 
 TEST_F(StartOrResume, ADirectoryThatIsNotARunIsRefusedUntouched) {
@@ -89,12 +108,30 @@ TEST_F(StartOrResume, ARunWhoseCheckpointsAreGoneIsRefused) {
 
 TEST_F(StartOrResume, AConfigThatChangedWhereARestartCannotIsRefused) {
     write("config.yaml", cc_.config.canonical_yaml());
+    write("checkpoints/checkpoint_000000000000.h5", "a checkpoint to resume from");
     cc_ = test::shipped_config("dam_break.yaml", {"tank.length=0.5"});
     const auto start = decide();
     EXPECT_EQ(start.action, StartAction::kRefuse);
     EXPECT_EQ(start.refusal, runtime::kBadInput);
     EXPECT_TRUE(said("in keys that cannot change on restart")) << said_.str();
     EXPECT_TRUE(said("tank.length")) << said_.str();
+}
+
+TEST_F(StartOrResume, AChangedConfigBeforeTheFirstCheckpointStartsOverWithIt) {
+    // a start that ran out of memory building the case left config.yaml and nothing to
+    // resume: the corrected config is taken, and the log says what changed
+    write("config.yaml", cc_.config.canonical_yaml());
+    cc_ = test::shipped_config("dam_break.yaml", {"tank.length=0.5"});
+    const auto start = decide();
+    EXPECT_EQ(start.action, StartAction::kStartOverAtZero) << said_.str();
+    EXPECT_TRUE(start.lock);
+    const auto noted = [&](const std::string& what) {
+        for (const auto& n : start.notes)
+            if (n.find(what) != std::string::npos) return true;
+        return false;
+    };
+    EXPECT_TRUE(noted("changed before the first checkpoint: tank.length"));
+    EXPECT_TRUE(noted("starting again from t = 0 with the new config"));
 }
 
 TEST_F(StartOrResume, ADirectoryAnotherRunHoldsIsBusy) {
