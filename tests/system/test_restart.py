@@ -713,18 +713,22 @@ class RunDirectoryCreation(unittest.TestCase):
             with self.subTest(stopped_after=call):
                 shutil.rmtree(self.out, ignore_errors=True)
                 first = None
-                tracer = subprocess.Popen(["strace", "-o", os.devnull, "-e", "trace=" + call, "-e",
+                trace = os.path.join(self.tmp, "first-%s.strace" % call)
+                tracer = subprocess.Popen(["strace", "-o", trace, "-e", "trace=" + call, "-e",
                                            "inject=%s:signal=STOP:when=1" % call,
                                            BIN, "run", DAM, "--out", self.out, "--threads", "1", *SHORT],
                                           stdout=subprocess.DEVNULL, stderr=subprocess.PIPE, text=True)
                 try:
                     deadline = time.time() + 120
-                    while time.time() < deadline and not (first and stopped(first)):
+                    # strace says so once the SIGSTOP has stopped it (a tracer's own
+                    # stops at each traced call are brief and look the same in /proc)
+                    in_stop = lambda: os.path.exists(trace) and "stopped by SIGSTOP" in slurp(trace)
+                    while time.time() < deadline and not (first and stopped(first) and in_stop()):
                         kids = glob.glob("/proc/%d/task/*/children" % tracer.pid)
                         ids = [int(x) for k in kids for x in slurp(k).split()] if kids else []
                         first = ids[0] if ids else None
                         time.sleep(0.01)
-                    self.assertTrue(first and stopped(first), "the first run never reached its %s" % call)
+                    self.assertTrue(first and in_stop(), "the first run never reached its %s" % call)
                     r = run_short(self.out)
                     self.assertEqual(r.returncode, second_code, r.stderr[-800:])
                     if second_code == 5:
