@@ -10,7 +10,7 @@ packages=(build-essential cmake git pkg-config
           libgtest-dev libgmock-dev libbenchmark-dev
           python3 python3-numpy python3-h5py python3-matplotlib python3-yaml)
 if [ "${1:-}" = "--tests" ]; then
-    packages+=(munge slurmctld slurmd slurm-client)
+    packages+=(munge slurmctld slurmd slurm-client strace)
     # keep the packages from starting daemons (no systemd here); only if none exists
     if [ ! -e /usr/sbin/policy-rc.d ] && [ "$(id -u)" -eq 0 ]; then
         printf '#!/bin/sh\nexit 101\n' > /usr/sbin/policy-rc.d
