@@ -1,8 +1,8 @@
 #!/usr/bin/env bash
 # Installs what mixsph needs on Debian 12 (run as root). Idempotent: installs only
 # what is missing, so it is cheap to run before every build. With --tests it also
-# installs a SLURM (munge, slurmctld, slurmd, slurm-client) for the queue's SLURM test;
-# the daemons are not started here: the test starts and stops its own.
+# installs a SLURM (munge, slurmctld, slurmd, slurm-client) for the queue's SLURM test, and strace
+# for the restart tests; the SLURM daemons are not started here: the test starts and stops its own.
 set -euo pipefail
 packages=(build-essential cmake git pkg-config
           libeigen3-dev libhdf5-dev hdf5-tools libspdlog-dev libyaml-cpp-dev
