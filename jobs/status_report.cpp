@@ -25,6 +25,25 @@ std::string duration(double s) {
     return s < 0 ? "-" : runtime::format_duration(s);
 }
 
+/// Characters of a message the table shows (the whole message is in `--json`).
+constexpr std::size_t kMessageColumn = 120;
+
+/// A message as one cell of the table: control characters (a newline in a run's error)
+/// become spaces and a long one is cut at kMessageColumn characters with "..." (whole
+/// UTF-8 characters), so each case stays one row; `--json` has the whole message.
+std::string message_cell(const std::string& message) {
+    std::string cell;
+    std::size_t chars = 0;
+    for (std::size_t i = 0; i < message.size(); ++i) {
+        const auto c = static_cast<unsigned char>(message[i]);
+        const bool continuation = (c & 0xC0) == 0x80;
+        if (!continuation && chars == kMessageColumn) return cell + "...";
+        if (!continuation) ++chars;
+        cell += c < 0x20 || c == 0x7F ? ' ' : static_cast<char>(c);
+    }
+    return cell;
+}
+
 /// Case directories under the root that no case of this manifest names: runs of settings
 /// since edited, or of cases since removed. They are left as they are; status says so.
 std::vector<std::string> other_case_directories(const Manifest& m) {
@@ -61,11 +80,13 @@ std::string status_table(const Manifest& m) {
         core_seconds += v.wall_seconds * c.spec.policy.threads;
         char progress[64];
         std::snprintf(progress, sizeof progress, "%.3g/%.3g", v.time, v.end_time);
-        std::snprintf(line, sizeof line, "%-*s %-11s %15s %8ld %9s %8s %9s  %s\n", width,
+        // the name is at most 64 + 9 characters and the rest bounded: the line fits
+        std::snprintf(line, sizeof line, "%-*s %-11s %15s %8ld %9s %8s %9s  ", width,
                       fs::path(c.dir).filename().c_str(), v.state.c_str(), progress, v.restarts,
                       duration(v.checkpoint_age).c_str(), duration(v.eta).c_str(),
-                      duration(v.wall_seconds).c_str(), v.message.c_str());
+                      duration(v.wall_seconds).c_str());
         out += line;
+        out += message_cell(v.message) + "\n";
     }
     std::string summary;
     for (const auto& [state, n] : counts)

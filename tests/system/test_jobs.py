@@ -376,6 +376,34 @@ class Jobs(unittest.TestCase):
         self.assertEqual(table.returncode, 0)
         self.assertRegex(table.stdout, r"blows_up-\w+\s+failed .*physics failure")
 
+    def test_status_keeps_each_case_on_one_row_whatever_its_message(self):
+        # a failure message longer than a terminal line, with a newline in it: the table
+        # shows one row per case and the summary on its own; --json keeps the message whole
+        self.write(manifest_text(sweep=THREE))
+        cases = status(self.manifest)["cases"]
+        message = "bad input: line one\nline two \u00e9" + "x" * 900
+        for c in cases[:2]:
+            os.makedirs(c["dir"])
+            spit(os.path.join(c["dir"], "job.json"),
+                 json.dumps({"campaign": "test", "name": c["name"], "id": c["id"], "final_state": "failed",
+                             "message": message, "attempts": []}))
+        r = jobs("status", self.manifest)
+        self.assertEqual(r.returncode, 0, r.stderr)
+        lines = r.stdout.splitlines()
+        for c in cases:
+            rows = [ln for ln in lines if os.path.basename(c["dir"]) in ln]
+            self.assertEqual(len(rows), 1, r.stdout)
+            self.assertTrue(rows[0].startswith(os.path.basename(c["dir"]) + " "), rows[0])
+        self.assertIn("2 failed, 1 pending", lines)
+        failed = [ln for ln in lines if " failed " in ln]
+        self.assertEqual(len(failed), 2)
+        for ln in failed:
+            self.assertIn("bad input: line one line two \u00e9xxx", ln)
+            self.assertTrue(ln.endswith("..."), ln)
+            self.assertLess(len(ln), 400)
+        self.assertEqual(len(lines), 1 + 1 + 3 + 2)  # title, header, cases, summary, cost
+        self.assertEqual([c["message"] for c in status(self.manifest)["cases"]], [message, message, ""])
+
 
 if __name__ == "__main__":
     unittest.main()
