@@ -206,6 +206,88 @@ void keep_renamed_cases_runs(Manifest& m) {
     }
 }
 
+/// The options the batch script sets itself, which an `extra` line may not set again
+/// (sbatch takes a unique prefix of a long option too: `--arr` is `--array`).
+const std::vector<std::string> kScriptOptions = {
+    "array",     "job-name", "ntasks",     "cpus-per-task", "time",
+    "signal",    "requeue",  "no-requeue", "open-mode",     "output",
+    "partition", "account",  "qos",        "mem",           "constraint"};
+
+/// `slurm: {account, qos, memory, constraint, extra}`: a site's directives, each checked
+/// so that a line of the script can say nothing but the one option it is for.
+void read_site_directives(Reader& r, const YAML::Node& s, SlurmSettings& out) {
+    const auto chars_in = [](const std::string& v, const std::string& allowed) {
+        return !v.empty() && v.size() <= 256 && std::all_of(v.begin(), v.end(), [&](char c) {
+            return std::isalnum(static_cast<unsigned char>(c)) ||
+                   allowed.find(c) != std::string::npos;
+        });
+    };
+    if (s["account"] && r.scalar(s["account"], "slurm.account", out.account) &&
+        !is_safe_name(out.account))
+        r.error(s["account"], "slurm.account",
+                "not a valid account name (letters, digits, '.', '_', '-')");
+    if (s["qos"] && r.scalar(s["qos"], "slurm.qos", out.qos) && !is_safe_name(out.qos))
+        r.error(s["qos"], "slurm.qos", "not a valid QoS name (letters, digits, '.', '_', '-')");
+    if (s["memory"] && r.scalar(s["memory"], "slurm.memory", out.memory)) {
+        const std::string& v = out.memory;
+        const std::size_t digits = v.find_first_not_of("0123456789");
+        const bool ok =
+            !v.empty() && v[0] != '0' && digits != 0 && v.size() <= 12 &&
+            (digits == std::string::npos ||
+             (digits + 1 == v.size() && std::string("KMGT").find(v[digits]) != std::string::npos));
+        if (!ok)
+            r.error(s["memory"], "slurm.memory",
+                    "expected a size such as 4G or 4000M (a whole number, then K, M, G or T; "
+                    "megabytes without), got '" +
+                        v + "'");
+    }
+    if (s["constraint"] && r.scalar(s["constraint"], "slurm.constraint", out.constraint) &&
+        !chars_in(out.constraint, "_.-&|,()[]*:"))
+        r.error(s["constraint"], "slurm.constraint",
+                "not a node-feature expression (letters, digits and _ . - & | , ( ) [ ] * :)");
+    if (const YAML::Node e = s["extra"]) {
+        if (!e.IsSequence()) {
+            r.error(e, "slurm.extra", "expected a list of sbatch options, e.g. [--mail-type=END]");
+            return;
+        }
+        // the value as a message may show it: one line, not too long
+        const auto shown = [](std::string v) {
+            if (v.size() > 80) v = v.substr(0, 80) + "...";
+            for (char& c : v)
+                if (static_cast<unsigned char>(c) < ' ' || c == 0x7F) c = '?';
+            return v;
+        };
+        for (const auto& line : e) {
+            std::string v;
+            if (!r.scalar(line, "slurm.extra", v)) continue;
+            const bool dashes = v.size() > 2 && v.compare(0, 2, "--") == 0;
+            const std::string name = dashes ? v.substr(2, v.find('=') - 2) : std::string();
+            const bool long_option =
+                dashes && chars_in(name, "-") && std::isalpha(static_cast<unsigned char>(name[0]));
+            const bool printable =
+                std::all_of(v.begin(), v.end(), [](char c) { return c > ' ' && c < 0x7F; }) &&
+                v.find_first_of("\"'\\`$") == std::string::npos;
+            if (!long_option || !printable) {
+                r.error(line, "slurm.extra",
+                        "'" + shown(v) +
+                            "' is not one sbatch long option (--name or --name=value, no spaces, "
+                            "quotes, backslashes, '$' or '`')");
+                continue;
+            }
+            const auto set_by_script = std::find_if(
+                kScriptOptions.begin(), kScriptOptions.end(),
+                [&](const std::string& o) { return o.compare(0, name.size(), name) == 0; });
+            if (set_by_script != kScriptOptions.end()) {
+                r.error(line, "slurm.extra",
+                        "--" + name + ": the script sets --" + *set_by_script +
+                            " itself (from the manifest's slurm keys and cases)");
+                continue;
+            }
+            out.extra.push_back(v);
+        }
+    }
+}
+
 } // namespace
 
 Manifest load_manifest(const std::string& path, const std::string& root_override) {
@@ -362,7 +444,9 @@ Manifest load_manifest(const std::string& path, const std::string& root_override
         if (!s.IsMap()) {
             r.error(s, "slurm", "expected a mapping");
         } else {
-            r.only_keys(s, "slurm", {"time_minutes", "signal_seconds", "throttle", "partition"});
+            r.only_keys(s, "slurm",
+                        {"time_minutes", "signal_seconds", "throttle", "partition", "account",
+                         "qos", "memory", "constraint", "extra"});
             if (s["time_minutes"])
                 r.integer(s["time_minutes"], "slurm.time_minutes", 1, 525600, m.slurm.time_minutes);
             if (s["signal_seconds"])
@@ -373,6 +457,7 @@ Manifest load_manifest(const std::string& path, const std::string& root_override
             if (s["partition"] && r.scalar(s["partition"], "slurm.partition", m.slurm.partition) &&
                 !is_safe_name(m.slurm.partition))
                 r.error(s["partition"], "slurm.partition", "not a valid partition name");
+            read_site_directives(r, s, m.slurm);
         }
     }
     if (specs.empty() && r.errors.empty())

@@ -23,6 +23,12 @@ struct SlurmSettings {
     long signal_seconds = 120; ///< --signal=B:USR1@SECONDS before the limit
     long throttle = 4;         ///< %N: array tasks running at once
     std::string partition;     ///< empty: the cluster's default
+    // A site's directives, each validated (docs/jobs.md); empty: not written.
+    std::string account;            ///< --account
+    std::string qos;                ///< --qos
+    std::string memory;             ///< --mem, e.g. 4G
+    std::string constraint;         ///< --constraint, node features
+    std::vector<std::string> extra; ///< further `--option[=value]` #SBATCH lines
 };
 
 /// One case as the manifest lists it, before resolution.

@@ -79,6 +79,15 @@ SlurmScript make_slurm_script(const Manifest& m, const std::string& binary,
     t += "#SBATCH --output=" + directive_quoted((dir / "%A_%a.out").string()) + "\n";
     if (!m.slurm.partition.empty())
         t += "#SBATCH --partition=" + directive_quoted(m.slurm.partition) + "\n";
+    // the site's directives, validated by the manifest's reader (one option a line)
+    if (!m.slurm.account.empty())
+        t += "#SBATCH --account=" + directive_quoted(m.slurm.account) + "\n";
+    if (!m.slurm.qos.empty()) t += "#SBATCH --qos=" + directive_quoted(m.slurm.qos) + "\n";
+    if (!m.slurm.memory.empty()) t += "#SBATCH --mem=" + m.slurm.memory + "\n";
+    if (!m.slurm.constraint.empty())
+        t += "#SBATCH --constraint=" + directive_quoted(m.slurm.constraint) + "\n";
+    for (const auto& line : m.slurm.extra)
+        t += "#SBATCH " + line + "\n";
     t += R"SH(
 echo "task ${SLURM_ARRAY_TASK_ID} of job ${SLURM_ARRAY_JOB_ID} (job ${SLURM_JOB_ID}), restart ${SLURM_RESTART_COUNT:-0}, on $(hostname) at $(date -Is)"
 # The worker runs in the background so this shell can take SLURM's signal and pass it on.
@@ -93,9 +102,11 @@ wait "$child"
 rc=$?
 echo "worker exit ${rc} at $(date -Is)"
 if [ "$rc" -eq 3 ]; then
-    # stopped after a checkpoint (time limit): run again and resume from it
-    echo "requeueing ${SLURM_JOB_ID}"
-    scontrol requeue "${SLURM_JOB_ID}"
+    # stopped after a checkpoint (time limit): run again and resume from it. The task by
+    # its array name: one task's SLURM_JOB_ID is the array's own id, which scontrol reads
+    # as the whole array (its running siblings would be killed and started again).
+    echo "requeueing ${SLURM_ARRAY_JOB_ID}_${SLURM_ARRAY_TASK_ID}"
+    scontrol requeue "${SLURM_ARRAY_JOB_ID}_${SLURM_ARRAY_TASK_ID}"
 fi
 exit "$rc"
 )SH";

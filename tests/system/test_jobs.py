@@ -404,6 +404,38 @@ class Jobs(unittest.TestCase):
         self.assertEqual(len(lines), 1 + 1 + 3 + 2)  # title, header, cases, summary, cost
         self.assertEqual([c["message"] for c in status(self.manifest)["cases"]], [message, message, ""])
 
+    def test_slurm_script_requeues_its_own_task_and_writes_validated_site_directives(self):
+        site = ("slurm: {time_minutes: 5, account: proj-42, qos: normal, memory: 4G, constraint: 'intel&(a|b)',\n"
+                "        extra: [--mail-type=END, --comment=mixsph]}\n")
+        self.write(manifest_text(sweep=THREE) + site)
+        r = jobs("slurm", self.manifest)
+        self.assertEqual(r.returncode, 0, r.stderr)
+        script = slurp(os.path.join(self.tmp, "camp", "slurm", "test.sbatch"))
+        # one task's SLURM_JOB_ID is the array's id, which scontrol reads as the whole array
+        self.assertIn('scontrol requeue "${SLURM_ARRAY_JOB_ID}_${SLURM_ARRAY_TASK_ID}"', script)
+        self.assertNotIn('requeue "${SLURM_JOB_ID}"', script)
+        directives = [ln for ln in script.splitlines() if ln.startswith("#SBATCH")]
+        for d in ('#SBATCH --account="proj-42"', '#SBATCH --qos="normal"', "#SBATCH --mem=4G",
+                  '#SBATCH --constraint="intel&(a|b)"', "#SBATCH --mail-type=END", "#SBATCH --comment=mixsph"):
+            self.assertIn(d, directives)
+        # each refused, naming its key and line; nothing written
+        shutil.rmtree(os.path.join(self.tmp, "camp"))
+        bad = ("slurm: {account: 'a b', qos: ../q, memory: 4 GB, constraint: 'x;rm',\n"
+               "        extra: [--arr=0-9, \"--comment=a\\nb\", -A, '--mail-user=x y', --time=5, 3]}\n")
+        self.write(manifest_text(sweep=THREE) + bad)
+        r = jobs("slurm", self.manifest)
+        self.assertEqual(r.returncode, 2, r.stderr)
+        m = self.manifest
+        self.assertIn(m + ":10:18: slurm.account: not a valid account name", r.stderr)
+        self.assertIn(m + ":10:30: slurm.qos: not a valid QoS name", r.stderr)
+        self.assertIn(m + ":10:44: slurm.memory: expected a size such as 4G", r.stderr)
+        self.assertIn(m + ":10:62: slurm.constraint: not a node-feature expression", r.stderr)
+        self.assertIn("slurm.extra: --arr: the script sets --array itself", r.stderr)
+        self.assertIn("slurm.extra: --time: the script sets --time itself", r.stderr)
+        self.assertEqual(r.stderr.count("is not one sbatch long option"), 4, r.stderr)
+        self.assertIn("'--comment=a?b' is not one", r.stderr)  # shown on one line
+        self.assertFalse(os.path.exists(os.path.join(self.tmp, "camp")))
+
 
 if __name__ == "__main__":
     unittest.main()

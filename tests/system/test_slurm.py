@@ -96,6 +96,59 @@ class Slurm(unittest.TestCase):
         self.assertEqual(status(manifest)["cases"][0]["restarts"], 1)
         assert_matches_straight_run(self, case, d)
 
+    def test_requeue_of_the_task_whose_job_id_is_the_array_id_leaves_its_sibling_running(self):
+        # two tasks running at once; the one whose SLURM_JOB_ID equals the array's id is
+        # sent USR1: it requeues itself alone (`scontrol requeue <that id>` requeued the
+        # whole array, killing and restarting its running sibling)
+        d = os.path.join(self.tmp, "array_requeue")
+        os.makedirs(d)
+        manifest = os.path.join(d, "campaign.yaml")
+        two = "cases:\n  - name: a\n    set: {water.viscosity: 0.0011}\n  - name: b\n    set: {water.viscosity: 0.0012}\n"
+        spit(manifest, manifest_text(cases=two, end=0.8) +
+             "slurm: {time_minutes: 10, signal_seconds: 60, throttle: 2, memory: 500M, extra: [--comment=mixsph-site]}\n")
+        job = self.submit(manifest)
+        cases = status(manifest)["cases"]
+
+        def sim_time(c):
+            try:
+                return json.loads(slurp(os.path.join(c["dir"], "run", "status.json")))["time"]
+            except (OSError, ValueError, KeyError):
+                return 0
+
+        def tasks():  # array task index -> its own job id, of the running tasks
+            r = self.cluster.run("/usr/bin/squeue", "-h", "-r", "-j", job, "-t", "RUNNING", "-o", "%K %A", check=False)
+            return {int(k): a for k, a in (ln.split() for ln in r.stdout.splitlines() if ln.strip())}
+        try:
+            wait_until(lambda: len(tasks()) == 2 and all(sim_time(c) > 0.05 for c in cases), 180,
+                       "both tasks running", 0.5)
+        except AssertionError:
+            raise AssertionError(self.diagnostics(os.path.join(d, "camp")))
+        running = tasks()
+        self.assertIn(job, running.values(), running)  # one task has the array's own id
+        target = [k for k, a in running.items() if a == job][0]
+        sibling = 1 - target
+        # the site's directives reached SLURM
+        shown = self.cluster.run("/usr/bin/scontrol", "show", "job", job + "_%d" % sibling).stdout
+        self.assertIn("Comment=mixsph-site", shown)
+        self.assertRegex(shown, r"MinMemoryNode=500M")
+        self.assertLess(sim_time(cases[sibling]), 0.8)  # still running when the signal goes
+        self.cluster.run("/usr/bin/scancel", "--signal=USR1", "--batch", "%s_%d" % (job, target))
+        try:
+            wait_until(lambda: [c["state"] for c in status(manifest)["cases"]] == ["done"] * 2, 300,
+                       "both cases", 0.5)
+        except AssertionError:
+            raise AssertionError(self.diagnostics(os.path.join(d, "camp")))
+        recs = [json.loads(slurp(os.path.join(c["dir"], "job.json"))) for c in cases]
+        self.assertEqual([a["outcome"] for a in recs[target]["attempts"]], ["interrupted", "done"])
+        # the sibling started once, ran through and was never requeued
+        self.assertEqual([a["outcome"] for a in recs[sibling]["attempts"]], ["done"], recs[sibling]["attempts"])
+        self.assertEqual([a["slurm_restart_count"] for a in recs[sibling]["attempts"]], [""])
+        out = slurp(os.path.join(d, "camp", "slurm", "%s_%d.out" % (job, sibling)))
+        self.assertEqual(out.count("task %d of job %s" % (sibling, job)), 1, out)
+        self.assertEqual(status(manifest)["cases"][sibling]["restarts"], 0)
+        for c in cases:
+            assert_matches_straight_run(self, c, d)
+
 
 if __name__ == "__main__":
     unittest.main()
