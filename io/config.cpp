@@ -2,6 +2,7 @@
 
 #include "io/config_schema.hpp"
 #include "io/file_bytes.hpp"
+#include "io/message_text.hpp"
 
 #include <yaml-cpp/yaml.h>
 
@@ -17,7 +18,8 @@ std::string ConfigError::format() const {
     std::ostringstream o;
     o << where.file;
     if (where.line > 0) o << ':' << where.line << ':' << where.col; // 0: the file as a whole
-    o << ": " << (key.empty() ? "" : key + ": ") << message;
+    // the key as read from the file: the file may be anything (a symlinked config.yaml)
+    o << ": " << (key.empty() ? "" : key_as_shown(key) + ": ") << message;
     return o.str();
 }
 
@@ -84,11 +86,12 @@ bool check_value(const KeySpec& k, const std::string& raw, std::string& canonica
         double v;
         if (!parse_real(raw, v)) {
             why = "expected a number" + (k.keyword.empty() ? "" : " or " + k.keyword) + ", got '" +
-                  raw + "'";
+                  value_as_shown(raw) + "'";
             return false;
         }
         if ((k.min_open ? v <= k.min : v < k.min) || (k.max_open ? v >= k.max : v > k.max)) {
-            why = "value " + raw + " out of range (must be " + describe_range(k) + ")";
+            why = "value " + value_as_shown(raw) + " out of range (must be " + describe_range(k) +
+                  ")";
             return false;
         }
         canonical = canonical_real(v);
@@ -97,12 +100,13 @@ bool check_value(const KeySpec& k, const std::string& raw, std::string& canonica
     case ValueType::Integer: {
         long v;
         if (!parse_integer(raw, v)) {
-            why = "expected a whole number (decimal), got '" + raw + "'";
+            why = "expected a whole number (decimal), got '" + value_as_shown(raw) + "'";
             return false;
         }
         const double x = static_cast<double>(v);
         if ((k.min_open ? x <= k.min : x < k.min) || (k.max_open ? x >= k.max : x > k.max)) {
-            why = "value " + raw + " out of range (must be " + describe_range(k) + ")";
+            why = "value " + value_as_shown(raw) + " out of range (must be " + describe_range(k) +
+                  ")";
             return false;
         }
         canonical = std::to_string(v);
@@ -114,7 +118,7 @@ bool check_value(const KeySpec& k, const std::string& raw, std::string& canonica
                 canonical = raw;
                 return true;
             }
-        why = "'" + raw + "' is not one of:";
+        why = "'" + value_as_shown(raw) + "' is not one of:";
         for (const auto& c : k.choices)
             why += " " + c;
         return false;

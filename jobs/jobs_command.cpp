@@ -36,7 +36,10 @@ int slurm_command(const Manifest& m, const JobsOptions& opt) {
     }
     fs::create_directories(fs::path(s.path).parent_path());
     io::write_file_atomically(s.path, s.text);
-    ::chmod(s.path.c_str(), 0755);
+    // executable by whoever the umask lets read it (0755 made it wider than a umask of 077)
+    struct stat st {};
+    if (::stat(s.path.c_str(), &st) == 0)
+        ::chmod(s.path.c_str(), (st.st_mode & 07777) | ((st.st_mode & 0444) >> 2));
     std::cout << s.path << ": " << s.indices.size() << " array task(s)\n";
     if (!opt.submit) return 0;
     // no shell: the campaign root may hold any character

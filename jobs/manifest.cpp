@@ -3,6 +3,7 @@
 #include "io/case_config.hpp"
 #include "io/config_schema.hpp"
 #include "io/file_bytes.hpp"
+#include "io/message_text.hpp"
 #include "io/sha256.hpp"
 #include "io/text_list.hpp"
 #include "jobs/case_record.hpp"
@@ -64,7 +65,7 @@ struct Reader {
         if (used == 0 || used != t.size() || out < lo || out > hi) {
             error(n, key,
                   "expected an integer in [" + std::to_string(lo) + ", " + std::to_string(hi) +
-                      "], got '" + t + "'");
+                      "], got '" + io::value_as_shown(t) + "'");
             return false;
         }
         return true;
@@ -76,7 +77,7 @@ struct Reader {
             out = t == "true";
             return true;
         }
-        error(n, key, "expected true or false, got '" + t + "'");
+        error(n, key, "expected true or false, got '" + io::value_as_shown(t) + "'");
         return false;
     }
 
@@ -239,7 +240,7 @@ void read_site_directives(Reader& r, const YAML::Node& s, SlurmSettings& out) {
             r.error(s["memory"], "slurm.memory",
                     "expected a size such as 4G or 4000M (a whole number, then K, M, G or T; "
                     "megabytes without), got '" +
-                        v + "'");
+                        io::value_as_shown(v) + "'");
     }
     if (s["constraint"] && r.scalar(s["constraint"], "slurm.constraint", out.constraint) &&
         !chars_in(out.constraint, "_.-&|,()[]*:"))
@@ -250,13 +251,6 @@ void read_site_directives(Reader& r, const YAML::Node& s, SlurmSettings& out) {
             r.error(e, "slurm.extra", "expected a list of sbatch options, e.g. [--mail-type=END]");
             return;
         }
-        // the value as a message may show it: one line, not too long
-        const auto shown = [](std::string v) {
-            if (v.size() > 80) v = v.substr(0, 80) + "...";
-            for (char& c : v)
-                if (static_cast<unsigned char>(c) < ' ' || c == 0x7F) c = '?';
-            return v;
-        };
         for (const auto& line : e) {
             std::string v;
             if (!r.scalar(line, "slurm.extra", v)) continue;
@@ -269,7 +263,7 @@ void read_site_directives(Reader& r, const YAML::Node& s, SlurmSettings& out) {
                 v.find_first_of("\"'\\`$") == std::string::npos;
             if (!long_option || !printable) {
                 r.error(line, "slurm.extra",
-                        "'" + shown(v) +
+                        "'" + io::value_as_shown(v) +
                             "' is not one sbatch long option (--name or --name=value, no spaces, "
                             "quotes, backslashes, '$' or '`')");
                 continue;
@@ -327,12 +321,13 @@ Manifest load_manifest(const std::string& path, const std::string& root_override
     if (root["campaign"] && r.scalar(root["campaign"], "campaign", m.campaign) &&
         !is_safe_name(m.campaign))
         r.error(root["campaign"], "campaign",
-                "'" + m.campaign + "' is not a safe name (letters, digits, '.', '_', '-')");
+                "'" + io::value_as_shown(m.campaign) +
+                    "' is not a safe name (letters, digits, '.', '_', '-')");
     std::string root_text = m.campaign;
     if (root["root"] && r.scalar(root["root"], "root", root_text) &&
         !is_safe_relative_path(root_text))
         r.error(root["root"], "root",
-                "'" + root_text +
+                "'" + io::value_as_shown(root_text) +
                     "' must be a relative path below the manifest's directory, without '..' (use "
                     "--root for another place)");
     m.root = root_override.empty() ? (manifest_dir / root_text).lexically_normal().string()
@@ -376,7 +371,7 @@ Manifest load_manifest(const std::string& path, const std::string& root_override
             s.name_where = r.at(c["name"]);
             if (!is_safe_name(s.name)) {
                 r.error(c["name"], where + ".name",
-                        "'" + s.name +
+                        "'" + io::value_as_shown(s.name) +
                             "' is not a safe name: letters, digits, '.', '_', '-', at most 64, "
                             "not starting with '.' or '-' (no paths)");
                 continue;
