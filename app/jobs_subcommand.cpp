@@ -30,6 +30,10 @@ class JobsSubcommand final : public Subcommand {
                 ->check(seconds(true)),
             {"run", "worker"});
         cli_->add_option("--root", opt_.root, "campaign root instead of the manifest's");
+        scope_.only_for(cli_->add_flag("--follow-symlinks", opt_.follow_symlinks,
+                                       "run, worker, slurm: allow symbolic links leading out "
+                                       "of the campaign root (and its cases' run directories)"),
+                        {"run", "worker", "slurm"});
         scope_.only_for(cli_->add_flag("--json", opt_.json, "status: as JSON"), {"status"});
         scope_.only_for(
             cli_->add_flag("--submit", opt_.submit, "slurm: submit the script with sbatch"),

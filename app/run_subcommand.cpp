@@ -22,6 +22,8 @@ class RunSubcommand final : public Subcommand {
             ->check(seconds(false));
         cli_->add_flag("--fresh", opt_.fresh,
                        "start over; an existing run is kept as DIR.old-<timestamp>");
+        cli_->add_flag("--follow-symlinks", opt_.follow_symlinks,
+                       "allow symbolic links leading out of the run directory");
     }
 
     int run() const override { return runtime::run_command(opt_); }

@@ -38,7 +38,11 @@ void commit_file(const std::string& tmp, const std::string& path) {
 
 void write_file_atomically(const std::string& path, const std::string& content) {
     const std::string tmp = path + ".tmp";
-    const int fd = ::open(tmp.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
+    // never through a link: a FILE.tmp linked elsewhere would have its target truncated
+    // and written; the link itself is removed instead (rename replaces FILE itself)
+    int fd = ::open(tmp.c_str(), O_WRONLY | O_CREAT | O_TRUNC | O_NOFOLLOW | O_CLOEXEC, 0644);
+    if (fd < 0 && errno == ELOOP && ::unlink(tmp.c_str()) == 0)
+        fd = ::open(tmp.c_str(), O_WRONLY | O_CREAT | O_TRUNC | O_NOFOLLOW | O_CLOEXEC, 0644);
     if (fd < 0) throw sys_error("cannot create", tmp);
     std::size_t done = 0;
     while (done < content.size()) {

@@ -1,6 +1,7 @@
 #include "jobs/jobs_command.hpp"
 
 #include "io/atomic_file.hpp"
+#include "io/links_out.hpp"
 #include "jobs/manifest.hpp"
 #include "jobs/queue_runner.hpp"
 #include "jobs/slurm_script.hpp"
@@ -29,7 +30,7 @@ std::string slurm_holder() {
 }
 
 int slurm_command(const Manifest& m, const JobsOptions& opt) {
-    const SlurmScript s = make_slurm_script(m, mixsph_binary(), opt.root);
+    const SlurmScript s = make_slurm_script(m, mixsph_binary(), opt.root, opt.follow_symlinks);
     if (s.indices.empty()) {
         std::cout << "nothing to submit: every case of " << m.campaign << " is done or failed\n";
         return 0;
@@ -79,9 +80,17 @@ int jobs_command(const JobsOptions& opt) {
             return 2;
         }
     }
+    // a case directory, run/, queue.log (or anything below) linked out of the root would
+    // put runs and logs outside it
+    if (const auto links = io::links_out_of(m.root, 4); !links.empty() && !opt.follow_symlinks) {
+        std::cerr << "mixsph jobs: " << io::links_out_refusal(links, "campaign root", m.root)
+                  << "\n";
+        return 2;
+    }
     if (opt.action == "slurm") return slurm_command(m, opt);
     QueueOptions q;
     q.backoff_seconds = opt.backoff_seconds;
+    q.follow_symlinks = opt.follow_symlinks;
     if (opt.action == "worker") {
         if (opt.index < 0) {
             std::cerr << "mixsph jobs worker: --index N (0 or more) is required: the case to run; "

@@ -289,8 +289,10 @@ class Queue {
         }
         const std::string threads = std::to_string(c.spec.policy.threads);
         const std::string config = case_config_path(c), run_dir = case_run_dir(c);
-        std::vector<const char*> argv = {"mixsph",        "run",       config.c_str(),  "--out",
-                                         run_dir.c_str(), "--threads", threads.c_str(), nullptr};
+        std::vector<const char*> argv = {"mixsph",        "run",       config.c_str(), "--out",
+                                         run_dir.c_str(), "--threads", threads.c_str()};
+        if (o_.follow_symlinks) argv.push_back("--follow-symlinks");
+        argv.push_back(nullptr);
         const pid_t parent = ::getpid();
         const pid_t pid = ::fork();
         if (pid < 0) throw std::runtime_error(std::string("fork: ") + std::strerror(errno));

@@ -21,6 +21,7 @@ struct QueueOptions {
     /// Wait for cases another live runner holds (and take them over if it dies); a SLURM
     /// worker does not: the other runner will finish them.
     bool wait_for_others = true;
+    bool follow_symlinks = false; ///< passed on to each `mixsph run`
 };
 
 /// This executable (the queue starts copies of itself as `mixsph run`).

@@ -41,7 +41,7 @@ std::string index_list(const std::vector<std::size_t>& idx) {
 } // namespace
 
 SlurmScript make_slurm_script(const Manifest& m, const std::string& binary,
-                              const std::string& root_override) {
+                              const std::string& root_override, bool follow_symlinks) {
     SlurmScript out;
     const double now = epoch_seconds();
     int threads = 1;
@@ -63,6 +63,7 @@ SlurmScript make_slurm_script(const Manifest& m, const std::string& binary,
     std::string worker = quoted(binary) + " jobs worker " + quoted(manifest) +
                          " --index \"$SLURM_ARRAY_TASK_ID\" --id \"${ids[$SLURM_ARRAY_TASK_ID]}\"";
     if (!root_override.empty()) worker += " --root " + quoted(fs::absolute(root_override).string());
+    if (follow_symlinks) worker += " --follow-symlinks";
     std::string t;
     t += "#!/bin/bash\n";
     t += "# Written by `mixsph jobs slurm` for campaign " + m.campaign + " (manifest sha256 " +

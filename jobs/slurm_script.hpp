@@ -16,8 +16,9 @@ struct SlurmScript {
     std::vector<std::size_t> indices; ///< the cases it runs (unfinished ones)
 };
 
-/// `binary` is the mixsph executable the tasks call; `root_override` is passed on.
+/// `binary` is the mixsph executable the tasks call; `root_override` and
+/// `follow_symlinks` are passed on to them.
 SlurmScript make_slurm_script(const Manifest& m, const std::string& binary,
-                              const std::string& root_override);
+                              const std::string& root_override, bool follow_symlinks);
 
 } // namespace mixsph::jobs

@@ -1,5 +1,7 @@
 #include "runtime/run_directory.hpp"
 
+#include "io/links_out.hpp"
+
 #include <ctime>
 #include <filesystem>
 #include <fstream>
@@ -36,6 +38,11 @@ std::vector<std::string> files_a_run_would_replace(const std::string& dir) {
                              "frames", "checkpoints"})
         if (fs::exists(fs::path(dir) / name)) found.emplace_back(name);
     return found;
+}
+
+std::string links_out_of_run_directory(const std::string& dir) {
+    const auto links = io::links_out_of(dir, 2); // DIR's entries, frames/*, checkpoints/*
+    return links.empty() ? std::string() : io::links_out_refusal(links, "run directory", dir);
 }
 
 std::string create_run_directory(const std::string& dir, bool fresh) {

@@ -20,6 +20,10 @@ bool holds_run(const std::string& dir);
 /// missing or empty directory, or one holding only other files.
 std::vector<std::string> files_a_run_would_replace(const std::string& dir);
 
+/// Why DIR may not be run in as it is: a symbolic link in it, or in frames/ or
+/// checkpoints/, leads out of it (io/links_out.hpp); "" when none does.
+std::string links_out_of_run_directory(const std::string& dir);
+
 /// Creates DIR (and DIR/frames). With `fresh`, an existing run is first renamed to
 /// DIR.old-YYYYmmddTHHMMSS, never deleted. Returns the name it was moved to, or "".
 /// Throws std::runtime_error on failure.

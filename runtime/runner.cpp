@@ -452,6 +452,11 @@ int run_command(const RunOptions& opt) {
         return kBadInput;
     }
     const RunDirectory dir{opt.out_dir.empty() ? "runs/" + cc.run.name : opt.out_dir};
+    if (const std::string links = links_out_of_run_directory(dir.root);
+        !links.empty() && !opt.follow_symlinks) {
+        std::cerr << "mixsph: " << links << "\n";
+        return kBadInput;
+    }
     RunStart start = start_or_resume(cc, dir, opt.fresh, std::cerr);
     std::vector<std::string>& notes = start.notes; // logged once the log is open
     switch (start.action) {

@@ -16,6 +16,7 @@ struct RunOptions {
     int threads = 0;                    ///< 0 = all cores
     double max_wall_seconds = 0;        ///< 0 = no limit
     bool fresh = false;
+    bool follow_symlinks = false; ///< allow links out of the run directory
 };
 
 int run_command(const RunOptions& opt);

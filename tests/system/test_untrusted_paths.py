@@ -92,6 +92,111 @@ class Untrusted(unittest.TestCase):
                         wide.append("%o %s" % (os.lstat(p).st_mode & 0o777, p))
         self.assertEqual(wide, [])
 
+    def listing(self, d):
+        return sorted((os.path.relpath(os.path.join(p, f), d), os.path.getsize(os.path.join(p, f)))
+                      for p, _, fs in os.walk(d) for f in fs)
+
+    def test_a_run_directory_with_a_link_leading_out_of_it_is_refused_unless_allowed(self):
+        out = self.run_dir()
+        elsewhere = os.path.join(self.tmp, "elsewhere")
+        os.makedirs(elsewhere)
+        cont = ["run", DAM, *SHORT, "--set", "time.end=0.02", "--out", out]
+        # frames/ linked out: the run would write its frames there
+        shutil.move(os.path.join(out, "frames"), os.path.join(elsewhere, "frames"))
+        os.symlink(os.path.join(elsewhere, "frames"), os.path.join(out, "frames"))
+        before = self.listing(elsewhere)
+        r = mixsph(*cont)
+        self.assertEqual(r.returncode, 2, r.stderr)
+        self.assertIn(os.path.join(out, "frames") + " is a symbolic link to " + os.path.join(elsewhere, "frames"),
+                      r.stderr)
+        self.assertIn("--follow-symlinks", r.stderr)
+        self.assertEqual(self.listing(elsewhere), before)  # nothing written through it
+        self.assertEqual(json.loads(slurp(os.path.join(out, "status.json")))["time"], 0.01)
+        # asked for: followed
+        r = mixsph(*cont, "--follow-symlinks")
+        self.assertEqual(r.returncode, 0, r.stderr)
+        self.assertGreater(len(os.listdir(os.path.join(elsewhere, "frames"))), len(before))
+        os.unlink(os.path.join(out, "frames"))
+        shutil.move(os.path.join(elsewhere, "frames"), os.path.join(out, "frames"))
+        # even allowed, a file written by replacement is never written through a link
+        # where its temporary goes (O_NOFOLLOW): the link is replaced, its target kept
+        keep = os.path.join(elsewhere, "keep")
+        spit(keep, "KEEP")
+        os.symlink(keep, os.path.join(out, "config.yaml.tmp"))
+        r = mixsph("run", DAM, *SHORT, "--set", "time.end=0.025", "--out", out, "--follow-symlinks")
+        self.assertEqual(r.returncode, 0, r.stderr)
+        self.assertEqual(slurp(keep), "KEEP")
+        self.assertFalse(os.path.islink(os.path.join(out, "config.yaml")))
+        # a link inside the directory is no escape: allowed
+        shutil.move(os.path.join(out, "frames"), os.path.join(out, "frames_real"))
+        os.symlink("frames_real", os.path.join(out, "frames"))
+        r = mixsph("run", DAM, *SHORT, "--set", "time.end=0.03", "--out", out)
+        self.assertEqual(r.returncode, 0, r.stderr)
+        # a checkpoint file linked out: refused, naming it
+        ckpts = sorted(f for f in os.listdir(os.path.join(out, "checkpoints")) if f.endswith(".h5"))
+        last = os.path.join(out, "checkpoints", ckpts[-1])
+        shutil.move(last, os.path.join(elsewhere, "ckpt.h5"))
+        os.symlink(os.path.join(elsewhere, "ckpt.h5"), last)
+        r = mixsph("run", DAM, *SHORT, "--set", "time.end=0.04", "--out", out)
+        self.assertEqual(r.returncode, 2, r.stderr)
+        self.assertIn(last + " is a symbolic link to ", r.stderr)
+        os.unlink(last)
+        shutil.move(os.path.join(elsewhere, "ckpt.h5"), last)
+        # config.yaml linked to a file that is not YAML: refused, its contents not shown
+        os.unlink(os.path.join(out, "config.yaml"))
+        os.symlink(self.secret, os.path.join(out, "config.yaml"))
+        r = mixsph("run", DAM, *SHORT, "--set", "time.end=0.04", "--out", out)
+        self.assertEqual(r.returncode, 2, r.stderr)
+        self.assertIn(os.path.join(out, "config.yaml") + " is a symbolic link to " + self.secret, r.stderr)
+        self.assertNotIn(MARKER, r.stderr + slurp(os.path.join(out, "log.txt")))
+        self.assertTrue(os.path.islink(os.path.join(out, "config.yaml")))  # left as it is
+
+    def test_a_campaign_root_with_a_link_leading_out_of_it_is_refused_unless_allowed(self):
+        manifest = os.path.join(self.tmp, "m.yaml")
+        spit(manifest, manifest_text(cases="cases:\n  - name: one\n", end=0.02))
+        r = subprocess.run([BIN, "jobs", "run", manifest], capture_output=True, text=True, timeout=300)
+        self.assertEqual(r.returncode, 0, r.stderr)
+        root = os.path.join(self.tmp, "camp")
+        case = [os.path.join(root, d) for d in os.listdir(root) if d.startswith("one-")][0]
+        elsewhere = os.path.join(self.tmp, "elsewhere")
+        os.makedirs(elsewhere)
+        spit(manifest, manifest_text(cases="cases:\n  - name: one\n", end=0.04))  # more to run
+
+        def refused(link, *extra):
+            before = self.listing(elsewhere)
+            for action in ("run", "worker", "slurm"):
+                args = ["--index", "0"] if action == "worker" else []
+                r = subprocess.run([BIN, "jobs", action, manifest, *args, *extra], capture_output=True, text=True,
+                                   timeout=300)
+                self.assertEqual(r.returncode, 2, action + ": " + r.stderr)
+                self.assertIn(link + " is a symbolic link to ", r.stderr)
+                self.assertIn("out of the campaign root " + root, r.stderr)
+                self.assertIn("--follow-symlinks", r.stderr)
+            self.assertEqual(self.listing(elsewhere), before)
+        # a case directory, a case's run/, queue.log: each linked out
+        for rel in (os.path.basename(case), os.path.join(os.path.basename(case), "run"), "queue.log"):
+            p = os.path.join(root, rel)
+            shutil.move(p, os.path.join(elsewhere, "moved"))
+            os.symlink(os.path.join(elsewhere, "moved"), p)
+            refused(p)
+            os.unlink(p)
+            shutil.move(os.path.join(elsewhere, "moved"), p)
+        # a frame of a case's run, three levels down
+        frame = os.path.join(case, "run", "frames", "frame_000001.h5")
+        shutil.move(frame, os.path.join(elsewhere, "frame.h5"))
+        os.symlink(os.path.join(elsewhere, "frame.h5"), frame)
+        refused(frame)
+        os.unlink(frame)
+        shutil.move(os.path.join(elsewhere, "frame.h5"), frame)
+        # asked for: the queue and its runs go through the link
+        run = os.path.join(case, "run")
+        shutil.move(run, os.path.join(elsewhere, "run"))
+        os.symlink(os.path.join(elsewhere, "run"), run)
+        r = subprocess.run([BIN, "jobs", "run", manifest, "--follow-symlinks"], capture_output=True, text=True,
+                           timeout=300)
+        self.assertEqual(r.returncode, 0, r.stderr)
+        self.assertEqual(json.loads(slurp(os.path.join(elsewhere, "run", "status.json")))["time"], 0.04)
+
 
 if __name__ == "__main__":
     unittest.main()
