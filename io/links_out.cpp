@@ -16,6 +16,18 @@ bool is_within(const fs::path& p, const fs::path& base) {
     return true;
 }
 
+/// Where a link leads: its chain followed by hand, so that a dangling link (which a
+/// run would create its file through) is judged by where it points, not where it is.
+fs::path link_target(const fs::path& link, std::error_code& ec) {
+    fs::path p = link;
+    for (int hops = 0; hops < 40 && fs::is_symlink(fs::symlink_status(p, ec)); ++hops) {
+        const fs::path t = fs::read_symlink(p, ec);
+        if (ec) return {};
+        p = t.is_absolute() ? t : p.parent_path() / t;
+    }
+    return fs::weakly_canonical(p, ec);
+}
+
 void walk(const fs::path& dir, const fs::path& base, int depth, std::vector<std::string>& out) {
     std::error_code ec;
     std::vector<fs::directory_entry> entries;
@@ -26,7 +38,7 @@ void walk(const fs::path& dir, const fs::path& base, int depth, std::vector<std:
         const fs::file_status s = e.symlink_status(ec);
         if (ec) continue;
         if (fs::is_symlink(s)) {
-            const fs::path target = fs::weakly_canonical(e.path(), ec);
+            const fs::path target = link_target(e.path(), ec);
             if (ec || !is_within(target, base))
                 out.push_back(e.path().string() + " -> " +
                               (ec ? fs::read_symlink(e.path(), ec).string() : target.string()));

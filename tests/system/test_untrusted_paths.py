@@ -142,6 +142,15 @@ class Untrusted(unittest.TestCase):
         self.assertIn(last + " is a symbolic link to ", r.stderr)
         os.unlink(last)
         shutil.move(os.path.join(elsewhere, "ckpt.h5"), last)
+        # a dangling link (the run would create its file where it points): refused
+        shutil.move(os.path.join(out, "log.txt"), os.path.join(self.tmp, "log.txt"))
+        os.symlink(os.path.join(elsewhere, "new_log.txt"), os.path.join(out, "log.txt"))
+        r = mixsph("run", DAM, *SHORT, "--set", "time.end=0.04", "--out", out)
+        self.assertEqual(r.returncode, 2, r.stderr)
+        self.assertIn(os.path.join(out, "log.txt") + " is a symbolic link to ", r.stderr)
+        self.assertFalse(os.path.exists(os.path.join(elsewhere, "new_log.txt")))
+        os.unlink(os.path.join(out, "log.txt"))
+        shutil.move(os.path.join(self.tmp, "log.txt"), os.path.join(out, "log.txt"))
         # config.yaml linked to a file that is not YAML: refused, its contents not shown
         os.unlink(os.path.join(out, "config.yaml"))
         os.symlink(self.secret, os.path.join(out, "config.yaml"))
