@@ -418,6 +418,11 @@ class Jobs(unittest.TestCase):
         for d in ('#SBATCH --account="proj-42"', '#SBATCH --qos="normal"', "#SBATCH --mem=4G",
                   '#SBATCH --constraint="intel&(a|b)"', "#SBATCH --mail-type=END", "#SBATCH --comment=mixsph"):
             self.assertIn(d, directives)
+        self.assertNotIn("--follow-symlinks", script)
+        r = jobs("slurm", self.manifest, "--follow-symlinks")  # passed on to every task's worker
+        self.assertEqual(r.returncode, 0, r.stderr)
+        self.assertRegex(slurp(os.path.join(self.tmp, "camp", "slurm", "test.sbatch")),
+                         r"jobs worker .* --follow-symlinks")
         # each refused, naming its key and line; nothing written
         shutil.rmtree(os.path.join(self.tmp, "camp"))
         bad = ("slurm: {account: 'a b', qos: ../q, memory: 4 GB, constraint: 'x;rm',\n"
