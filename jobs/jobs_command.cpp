@@ -1,6 +1,7 @@
 #include "jobs/jobs_command.hpp"
 
 #include "io/atomic_file.hpp"
+#include "io/links_out.hpp"
 #include "jobs/manifest.hpp"
 #include "jobs/queue_runner.hpp"
 #include "jobs/slurm_script.hpp"
@@ -29,14 +30,17 @@ std::string slurm_holder() {
 }
 
 int slurm_command(const Manifest& m, const JobsOptions& opt) {
-    const SlurmScript s = make_slurm_script(m, mixsph_binary(), opt.root);
+    const SlurmScript s = make_slurm_script(m, mixsph_binary(), opt.root, opt.follow_symlinks);
     if (s.indices.empty()) {
         std::cout << "nothing to submit: every case of " << m.campaign << " is done or failed\n";
         return 0;
     }
     fs::create_directories(fs::path(s.path).parent_path());
     io::write_file_atomically(s.path, s.text);
-    ::chmod(s.path.c_str(), 0755);
+    // executable by whoever the umask lets read it (0755 made it wider than a umask of 077)
+    struct stat st {};
+    if (::stat(s.path.c_str(), &st) == 0)
+        ::chmod(s.path.c_str(), (st.st_mode & 07777) | ((st.st_mode & 0444) >> 2));
     std::cout << s.path << ": " << s.indices.size() << " array task(s)\n";
     if (!opt.submit) return 0;
     // no shell: the campaign root may hold any character
@@ -76,9 +80,17 @@ int jobs_command(const JobsOptions& opt) {
             return 2;
         }
     }
+    // a case directory, run/, queue.log (or anything below) linked out of the root would
+    // put runs and logs outside it
+    if (const auto links = io::links_out_of(m.root, 4); !links.empty() && !opt.follow_symlinks) {
+        std::cerr << "mixsph jobs: " << io::links_out_refusal(links, "campaign root", m.root)
+                  << "\n";
+        return 2;
+    }
     if (opt.action == "slurm") return slurm_command(m, opt);
     QueueOptions q;
     q.backoff_seconds = opt.backoff_seconds;
+    q.follow_symlinks = opt.follow_symlinks;
     if (opt.action == "worker") {
         if (opt.index < 0) {
             std::cerr << "mixsph jobs worker: --index N (0 or more) is required: the case to run; "

@@ -1,5 +1,7 @@
 #include "runtime/run_directory.hpp"
 
+#include "io/links_out.hpp"
+
 #include <ctime>
 #include <filesystem>
 #include <fstream>
@@ -61,6 +63,11 @@ bool holds_only_an_unstarted_run(const std::string& dir) {
         return false;
     }
     return !ec || ec == std::errc::no_such_file_or_directory;
+}
+
+std::string links_out_of_run_directory(const std::string& dir) {
+    const auto links = io::links_out_of(dir, 2); // DIR's entries, frames/*, checkpoints/*
+    return links.empty() ? std::string() : io::links_out_refusal(links, "run directory", dir);
 }
 
 std::string create_run_directory(const std::string& dir, bool fresh) {

@@ -26,6 +26,10 @@ std::vector<std::string> files_a_run_would_replace(const std::string& dir);
 /// `config.yaml.tmp`, an empty `frames/` or `checkpoints/` (or nothing at all).
 bool holds_only_an_unstarted_run(const std::string& dir);
 
+/// Why DIR may not be run in as it is: a symbolic link in it, or in frames/ or
+/// checkpoints/, leads out of it (io/links_out.hpp); "" when none does.
+std::string links_out_of_run_directory(const std::string& dir);
+
 /// Creates DIR alone: the run writes its config.yaml, the mark that DIR is a run, before
 /// anything else (docs/restart.md). With `fresh`, a DIR that holds more than
 /// `holds_only_an_unstarted_run` allows is first renamed to DIR.old-YYYYmmddTHHMMSS,
