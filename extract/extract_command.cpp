@@ -44,7 +44,7 @@ void emit(const ExtractOptions& o, const std::string& text) {
 
 std::string profile_csv(const RunFrames& r, std::size_t k) {
     const auto f = r.read(k);
-    const auto s = soil_positions(f, r.files[k]);
+    const auto s = soil_positions(f, r.files[k], r.config.sim);
     std::ostringstream o;
     o << "time,x,height\n";
     for (const auto& p : surface_profile(grid_of(r), s.x, s.y))
@@ -93,7 +93,7 @@ std::string series_csv(const RunFrames& r) {
         const auto f = r.read(k);
         DepositShape d{std::nan(""), std::nan("")}; // empty cells for a run without soil
         if (f.phases.count("soil")) {
-            const auto s = soil_positions(f, r.files[k]);
+            const auto s = soil_positions(f, r.files[k], r.config.sim);
             d = deposit_shape(g, surface_profile(g, s.x, s.y), g.dx);
         }
         double pmax = std::nan("");

@@ -1,5 +1,8 @@
 #include "extract/runout.hpp"
 
+#include "core/case_builder.hpp"
+#include "extract/csv_format.hpp"
+
 #include <algorithm>
 #include <cmath>
 
@@ -11,20 +14,36 @@ DepositGrid grid_of(const RunFrames& r) {
     return {dx, p.h(), p.tank.length, p.soil.volume_fraction * dx * dx, p.soil.volume_fraction};
 }
 
-SoilXY soil_positions(const io::FrameData& f, const std::string& file) {
+SoilXY soil_positions(const io::FrameData& f, const std::string& file, const SimulationParams& p) {
     const auto it = f.phases.find("soil");
     if (it == f.phases.end()) throw ExtractError(file + ": the run has no soil phase");
+    if (it->second.components.at("position") != 2)
+        throw ExtractError(file + ": /soil/position: not N x 2");
+    // A frame is data from outside: the solver writes only finite positions inside its
+    // domain grid (a particle leaving it stops the run), so anything else is refused here,
+    // before the surface search, whose loops then stay bounded by the tank.
+    const CellGrid domain = domain_grid(p);
     SoilXY s;
     for (std::size_t i = 0; i < it->second.count; ++i) {
-        s.x.push_back(it->second.at("position", i, 0));
-        s.y.push_back(it->second.at("position", i, 1));
+        const double x = it->second.at("position", i, 0), y = it->second.at("position", i, 1);
+        const auto bad = [&](const std::string& why) {
+            throw ExtractError(file + ": /soil/position row " + std::to_string(i) + ": (x, y) = (" +
+                               csv_number(x) + ", " + csv_number(y) + ") " + why);
+        };
+        if (!std::isfinite(x) || !std::isfinite(y)) bad("is not finite");
+        if (!domain.contains(x, y))
+            bad("lies outside the run's domain, x in [" + csv_number(domain.x0) + ", " +
+                csv_number(domain.xmax()) + "), y in [" + csv_number(domain.y0) + ", " +
+                csv_number(domain.ymax()) + ")");
+        s.x.push_back(x);
+        s.y.push_back(y);
     }
     return s;
 }
 
 Runout compute_runout(const RunFrames& r, std::size_t k, double front_fraction) {
     const auto f = r.read(k);
-    const auto s = soil_positions(f, r.files[k]);
+    const auto s = soil_positions(f, r.files[k], r.config.sim);
     const DepositGrid g = grid_of(r);
     Runout o;
     o.front_min_height =

@@ -17,8 +17,10 @@ DepositGrid grid_of(const RunFrames& r);
 struct SoilXY {
     std::vector<double> x, y;
 };
-/// ExtractError if the frame has no soil.
-SoilXY soil_positions(const io::FrameData& f, const std::string& file);
+/// ExtractError if the frame has no soil, or a soil position that is not finite or lies
+/// outside the run's domain grid (the tank, its walls and a margin of 2 h): the solver never
+/// writes such a frame.
+SoilXY soil_positions(const io::FrameData& f, const std::string& file, const SimulationParams& p);
 
 struct Runout {
     double time = 0;

@@ -299,6 +299,34 @@ class Extract(unittest.TestCase):
         self.assertIn("damaged frame", r.stderr)
         self.assertFalse(os.path.exists(out))
 
+    def test_a_frame_with_a_position_not_finite_or_outside_the_tank_exits_2(self):
+        # frames are data from outside: a soil particle at y = 1e10 or inf made the surface
+        # search run for ever, a NaN x gave a negative runout with exit 0. Each is refused,
+        # naming the frame, the dataset and the row, and nothing is written. The timeout
+        # only keeps a hang from blocking the suite; the test asserts the exit and message.
+        out = os.path.join(self.tmp.name, "never.csv")
+        for k, (col, value) in enumerate([(1, np.inf), (1, 1e10), (1, 1e3), (0, np.nan),
+                                          (0, -np.inf), (0, -5.0)]):
+            bad = os.path.join(self.tmp.name, "bad_position_%d" % k)
+            shutil.copytree(self.rundir, bad)
+            last = sorted(n for n in os.listdir(os.path.join(bad, "frames"))
+                          if n.startswith("frame_"))[-1]
+            with h5py.File(os.path.join(bad, "frames", last), "r+") as f:
+                pos = f["soil/position"][...]
+                pos[7, col] = value
+                f["soil/position"][...] = pos
+            for what in ("runout", "profile", "series"):
+                try:
+                    r = subprocess.run([BIN, "extract", what, bad, "--out", out],
+                                       capture_output=True, text=True, timeout=120)
+                except subprocess.TimeoutExpired:
+                    self.fail("extract %s hangs on a position of %r" % (what, value))
+                self.assertEqual(r.returncode, 2, (what, value, r.stdout, r.stderr))
+                self.assertIn(last, r.stderr, (what, value))
+                self.assertIn("/soil/position row 7", r.stderr, (what, value))
+                self.assertFalse(os.path.exists(out), (what, value))
+            shutil.rmtree(bad)
+
 
 TERZAGHI = os.path.join(SRC, "configs", "consolidation.yaml")
 
