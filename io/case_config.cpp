@@ -273,6 +273,26 @@ void check_output_interval(CaseConfig& out, const CrossKeyErrors& e) {
                "numerics.dt");
 }
 
+/// The step count is an int64 and the time t = step dt a double: a run longer than 2^53
+/// steps (9.0e15) cannot count its steps exactly, and one past 2^63 overflowed to a
+/// negative count (a run that "finished" at step 0). Refused, naming time.end.
+void check_step_count(const CaseConfig& out, const CrossKeyErrors& e) {
+    const double dt = out.sim.numerics.dt;
+    if (!(dt > 0)) return;
+    const double steps = out.run.end_time / dt;
+    if (steps <= kMaxSteps) return;
+    char count[64], b[256];
+    if (std::isinf(steps))
+        std::snprintf(count, sizeof count, "more than 1e308");
+    else
+        std::snprintf(count, sizeof count, "%.3g", steps);
+    std::snprintf(b, sizeof b,
+                  "%.4g s is %s steps of dt = %.4g s; a run holds at most 2^53 = %.3g steps "
+                  "(at this dt, time.end <= %.4g s)",
+                  out.run.end_time, count, dt, kMaxSteps, kMaxSteps * dt);
+    e.fail("time.end", b, "numerics.dt");
+}
+
 } // namespace
 
 CaseConfig to_case_config(const Config& c) {
@@ -296,6 +316,7 @@ CaseConfig to_case_config(const Config& c) {
     check_hydraulic_gradient(p, e);
     check_single_precision_resolves_the_tank(p, e);
     resolve_and_check_time_step(out, e);
+    check_step_count(out, e);
     check_output_interval(out, e);
     if (!errors.empty()) {
         sort_errors(errors);

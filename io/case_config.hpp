@@ -22,6 +22,10 @@ struct RunSettings {
     double max_wall_seconds = 0; ///< 0 = no limit
 };
 
+/// The most steps a run may take (2^53: every step count and t = step dt exact in a
+/// double); to_case_config refuses a time.end beyond it.
+inline constexpr double kMaxSteps = 9007199254740992.0;
+
 struct CaseConfig {
     Config config;
     SimulationParams sim;

@@ -464,7 +464,9 @@ void run_rows(std::vector<ConfigRow>& rows) {
     };
     using R = RunSettings;
     auto time = section(rows, "time", of);
-    time.real("end", &R::end_time, kPositive, "s", "Simulated time at which the run ends.")
+    time.real("end", &R::end_time, kPositive, "s",
+              "Simulated time at which the run ends; at most 2^53 (9.0e15) steps of "
+              "numerics.dt.")
         .required()
         .changeable_on_restart();
     auto output = section(rows, "output", of);

@@ -5,11 +5,16 @@
 
 #include <cmath>
 #include <cstdio>
+#include <limits>
 
 namespace mixsph::runtime {
 
 std::int64_t steps_to(double end_time, double dt) {
-    return std::llround(std::ceil(end_time / dt - 1e-9));
+    // to_case_config bounds end_time / dt by io::kMaxSteps; saturate rather than overflow
+    // for any caller that did not go through it
+    const double steps = std::ceil(end_time / dt - 1e-9);
+    if (!(steps < 9.2e18)) return std::numeric_limits<std::int64_t>::max();
+    return std::llround(steps);
 }
 
 std::string case_plan(const io::CaseConfig& cc) {

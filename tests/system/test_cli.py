@@ -103,6 +103,21 @@ class Cli(unittest.TestCase):
             self.assertLess(len(r.stderr), 200, r.stderr)
         self.assertFalse(os.path.exists(self.out))
 
+    def test_a_time_end_whose_step_count_does_not_fit_is_refused_naming_it(self):
+        # time.end = 1e308 "finished" at step 0 with exit 0, and check printed a negative
+        # step count above about 3e14 s: the count overflowed its int64
+        for end in ("1e308", "1e15", "3e14"):
+            for cmd in (["check", DAM], ["run", DAM, "--out", self.out]):
+                r = mixsph(*cmd, *COARSE, "--set", "time.end=" + end)
+                self.assertEqual(r.returncode, 2, (cmd, end, r.stdout, r.stderr))
+                self.assertRegex(r.stderr, r"time\.end: .* steps of dt = 4e-05 s; a run holds at most 2\^53")
+                self.assertFalse(os.path.exists(self.out))
+        # the largest that fits is counted, never negative
+        r = mixsph("check", DAM, *COARSE, "--set", "time.end=3.6e11")
+        self.assertEqual(r.returncode, 0, r.stderr)
+        steps = int(re.search(r"; (-?\d+) steps of", r.stderr).group(1))
+        self.assertAlmostEqual(steps / 9e15, 1.0, places=9)
+
     def test_a_subcommand_given_alone_names_its_choices(self):
         # "what is required" named a variable of ours, not what the user should type
         for args, choices in ((["extract"], "profile, runout, series, field, consolidation or pressure"),
