@@ -152,11 +152,76 @@ std::string yaml_syntax_error(const std::string& text, const std::string& parser
 }
 
 namespace {
+bool is_document_marker(const std::string& line) {
+    for (const char* m : {"---", "..."})
+        if (line.rfind(m, 0) == 0 &&
+            (line.size() == 3 || line[3] == ' ' || line[3] == '\t' || line[3] == '\r'))
+            return true;
+    return false;
+}
+
+/// The key a line sets ("base" of "  base: x"), or "" when it sets none.
+std::string key_of_line(const std::string& line) {
+    const std::size_t b = line.find_first_not_of(" -\t");
+    const std::size_t colon = line.find(':');
+    if (b == std::string::npos || colon == std::string::npos || colon < b) return "";
+    std::string k = line.substr(b, colon - b);
+    while (!k.empty() && (k.back() == ' ' || k.back() == '\t'))
+        k.pop_back();
+    return k;
+}
+} // namespace
+
+std::optional<ConfigError> not_one_yaml_document(const std::string& text, const std::string& file) {
+    std::vector<std::string> lines;
+    for (std::size_t b = 0; b <= text.size();) {
+        const std::size_t e = std::min(text.find('\n', b), text.size());
+        lines.push_back(text.substr(b, e - b));
+        b = e + 1;
+    }
+    for (std::size_t i = 0; i < lines.size(); ++i) {
+        const std::size_t nul = lines[i].find('\0');
+        if (nul == std::string::npos) continue;
+        return ConfigError({file, static_cast<int>(i + 1), static_cast<int>(nul + 1)},
+                           key_of_line(lines[i].substr(0, nul)),
+                           "a NUL byte: the file is not text (a value would be cut short "
+                           "there)");
+    }
+    const std::vector<YAML::Node> docs = YAML::LoadAll(text);
+    // an empty document after the first (a trailing `---`) ignores nothing
+    if (std::none_of(docs.begin() + (docs.empty() ? 0 : 1), docs.end(),
+                     [](const YAML::Node& d) { return !d.IsNull(); }))
+        return std::nullopt;
+    // the marker line that ends the first document's content
+    bool content = false;
+    int line = 0;
+    for (std::size_t i = 0; i < lines.size() && line == 0; ++i) {
+        const std::string& l = lines[i];
+        if (is_document_marker(l)) {
+            if (content || l.rfind("...", 0) == 0) line = static_cast<int>(i + 1);
+            continue;
+        }
+        const std::size_t b = l.find_first_not_of(" \t\r");
+        if (b != std::string::npos && l[b] != '#') content = true;
+    }
+    std::string key;
+    for (std::size_t d = 1; d < docs.size() && key.empty(); ++d)
+        if (docs[d].IsMap() && docs[d].size() > 0) key = docs[d].begin()->first.Scalar();
+    return ConfigError({file, line > 0 ? line : 1, 1}, key,
+                       "a second YAML document (after '---' or '...') would be ignored: the "
+                       "file must hold one document");
+}
+
+namespace {
 
 bool read_yaml(const std::string& text, const std::string& file,
                std::map<std::string, RawEntry>& raw, std::vector<ConfigError>& errors) {
     YAML::Node root;
     try {
+        if (auto e = not_one_yaml_document(text, file)) {
+            errors.push_back(*e);
+            return false;
+        }
         root = YAML::Load(text);
     } catch (const YAML::ParserException& e) {
         errors.push_back({at(file, e.mark), "", yaml_syntax_error(text, e.msg, e.mark.line + 1)});
@@ -194,6 +259,10 @@ bool read_yaml(const std::string& text, const std::string& file,
         if (!v.IsScalar()) {
             errors.push_back(
                 {at(file, v.Mark()), key, "expected a single value, not a list or mapping"});
+            return;
+        }
+        if (v.Scalar().find('\0') != std::string::npos) { // a "\0" escape
+            errors.push_back({at(file, v.Mark()), key, "the value holds a NUL byte"});
             return;
         }
         raw[spec->key] = {v.Scalar(), at(file, v.Mark()), key};

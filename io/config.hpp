@@ -3,6 +3,7 @@
 // Loading collects all errors at once (FILE:LINE:COL: key: what is wrong) and never
 // touches the file system beyond reading the config.
 #include <map>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -87,6 +88,13 @@ std::string canonical_real(double v);
 /// parser reports as something else), that line.
 std::string yaml_syntax_error(const std::string& text, const std::string& parser_message,
                               int error_line);
+
+/// YAML::Load reads a file's first document and ignores the rest: a second document
+/// (after a `---` or `...` line) would be dropped without a word. The error for it, at the
+/// line that starts it and naming its first key, or nullopt when `text` holds one
+/// document. A NUL byte, which cuts a path or a name short where the system reads it,
+/// is refused the same way (text files hold none). Throws YAML::ParserException as Load.
+std::optional<ConfigError> not_one_yaml_document(const std::string& text, const std::string& file);
 
 /// Errors sorted by file, line, column (command-line overrides last).
 void sort_errors(std::vector<ConfigError>& errors);

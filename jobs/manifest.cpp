@@ -11,6 +11,7 @@
 
 #include <algorithm>
 #include <filesystem>
+#include <map>
 #include <set>
 
 namespace fs = std::filesystem;
@@ -49,8 +50,33 @@ struct Reader {
             error(n, key, "expected a single value");
             return false;
         }
+        if (n.Scalar().find('\0') != std::string::npos) {
+            // a "\0" escape: the path or name would end there where the system reads it
+            error(n, key, "the value holds a NUL byte");
+            return false;
+        }
         out = n.Scalar();
         return true;
+    }
+
+    /// yaml-cpp keeps every entry of a mapping and `node[key]` finds the first: a key
+    /// given twice (two `sweep:`) would silently drop the second. Refused at every level.
+    void no_duplicate_keys(const YAML::Node& n, const std::string& where) {
+        if (n.IsMap()) {
+            std::map<std::string, int> first_line;
+            for (const auto& kv : n) {
+                const std::string k = kv.first.IsScalar() ? kv.first.Scalar() : "?";
+                const std::string path = where.empty() ? k : where + "." + k;
+                const auto [it, fresh] = first_line.emplace(k, at(kv.first).line);
+                if (!fresh)
+                    error(kv.first, path,
+                          "duplicate key (first set at line " + std::to_string(it->second) + ")");
+                no_duplicate_keys(kv.second, path);
+            }
+        } else if (n.IsSequence()) {
+            for (std::size_t i = 0; i < n.size(); ++i)
+                no_duplicate_keys(n[i], where + "[" + std::to_string(i) + "]");
+        }
     }
     bool integer(const YAML::Node& n, const std::string& key, long lo, long hi, long& out) {
         std::string t;
@@ -220,6 +246,7 @@ Manifest load_manifest(const std::string& path, const std::string& root_override
     m.sha256 = io::sha256_hex(text);
     YAML::Node root;
     try {
+        if (auto e = io::not_one_yaml_document(text, path)) throw io::ConfigErrors({*e});
         root = YAML::Load(text);
     } catch (const YAML::ParserException& e) {
         throw io::ConfigErrors({{{path, e.mark.line + 1, e.mark.column + 1},
@@ -235,6 +262,7 @@ Manifest load_manifest(const std::string& path, const std::string& root_override
               "case",
               "this is a case config, not a campaign manifest: run it with `mixsph run " + path +
                   "`, or name it as a manifest's `base:`"}});
+    r.no_duplicate_keys(root, "");
     r.only_keys(root, "",
                 {"campaign", "root", "base", "defaults", "cases", "sweep", "zip", "slurm"});
     const fs::path manifest_dir = fs::absolute(path).parent_path();

@@ -118,6 +118,46 @@ class Cli(unittest.TestCase):
         steps = int(re.search(r"; (-?\d+) steps of", r.stderr).group(1))
         self.assertAlmostEqual(steps / 9e15, 1.0, places=9)
 
+    def test_yaml_a_reader_would_ignore_is_refused_at_its_line(self):
+        # a second document after `---` or `...` passed check silently, a manifest's second
+        # `sweep:` lost to its first, and a "\0" in `base:` cut the path short
+        body = "case: dam_break\ntime: {end: 0.1}\n"
+        for marker in ("---", "..."):
+            cfg = os.path.join(self.tmp.name, "two_docs.yaml")
+            spit(cfg, body + marker + "\nwater: {viscosity: -1}\n")
+            r = mixsph("check", cfg)
+            self.assertEqual(r.returncode, 2, (marker, r.stderr))
+            self.assertIn(cfg + ":3:1: water: a second YAML document", r.stderr)
+        spit(cfg, body + "---\n")  # an empty document after it ignores nothing
+        self.assertEqual(mixsph("check", cfg).returncode, 0)
+        spit(cfg, "case: dam_break\nname: \"dam\\0break\"\ntime: {end: 0.1}\n")
+        r = mixsph("check", cfg)
+        self.assertEqual(r.returncode, 2, r.stderr)
+        self.assertIn(cfg + ":2:7: name: the value holds a NUL byte", r.stderr)
+        with open(cfg, "wb") as f:
+            f.write(b"case: dam_break\nname: dam\0break\ntime: {end: 0.1}\n")
+        r = mixsph("check", cfg)
+        self.assertEqual(r.returncode, 2, r.stderr)
+        self.assertIn(cfg + ":2:10: name: a NUL byte", r.stderr)
+
+        head = "campaign: c\nbase: %s\n" % DAM
+        sweep = "sweep:\n  water.viscosity: [0.001, 0.002]\n"
+        for text, where in ((head + sweep + "sweep:\n  water.viscosity: [0.003]\n",
+                             ":5:1: sweep: duplicate key (first set at line 3)"),
+                            (head + "cases:\n  - name: a\n    set: {water.viscosity: 0.001}\n"
+                             "    set: {water.viscosity: 0.002}\n",
+                             ":6:5: cases[0].set: duplicate key (first set at line 5)"),
+                            (head + sweep + "...\nsweep:\n  water.viscosity: [0.003]\n",
+                             ":5:1: sweep: a second YAML document"),
+                            ("campaign: c\nbase: \"%s\\0.old\"\n" % DAM + sweep,
+                             ":2:7: base: the value holds a NUL byte")):
+            manifest = os.path.join(self.tmp.name, "m.yaml")
+            spit(manifest, text)
+            r = mixsph("jobs", "status", manifest)
+            self.assertEqual(r.returncode, 2, (text, r.stdout, r.stderr))
+            self.assertIn(manifest + where, r.stderr, text)
+            self.assertFalse(os.path.exists(os.path.join(self.tmp.name, "c")))
+
     def test_a_subcommand_given_alone_names_its_choices(self):
         # "what is required" named a variable of ours, not what the user should type
         for args, choices in ((["extract"], "profile, runout, series, field, consolidation or pressure"),
