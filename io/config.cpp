@@ -470,7 +470,7 @@ Config read_config_text(const std::string& yaml_text, const std::string& path,
 
 Config read_config(const std::string& path, const std::vector<std::string>& overrides) {
     std::string why;
-    const auto text = read_file_bytes(path, &why);
+    const auto text = read_file_bytes(path, &why, kTextInputLimit);
     if (!text) {
         Config c = resolve("{}", path, {});
         c.errors = {ConfigError({path, 0, 0}, "", "cannot read the config file (" + why + ")")};

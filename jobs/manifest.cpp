@@ -239,7 +239,7 @@ Manifest load_manifest(const std::string& path, const std::string& root_override
     Manifest m;
     m.path = path;
     std::string why;
-    const auto read = io::read_file_bytes(path, &why);
+    const auto read = io::read_file_bytes(path, &why, io::kTextInputLimit);
     if (!read)
         throw io::ConfigErrors({{{path, 0, 0}, "", "cannot read the manifest (" + why + ")"}});
     const std::string& text = *read;
@@ -417,7 +417,8 @@ Manifest load_manifest(const std::string& path, const std::string& root_override
     }
 
     // Resolve every case against the base; override errors point into the manifest.
-    const std::string base_text_bytes = io::read_file_bytes(m.base_path).value_or("");
+    const std::string base_text_bytes =
+        io::read_file_bytes(m.base_path, nullptr, io::kTextInputLimit).value_or("");
     std::set<std::string> reported;
     std::map<std::string, std::string> name_of_id;
     std::map<std::string, io::Config> config_of_id; // to tell a duplicate from a variant

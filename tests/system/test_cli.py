@@ -158,6 +158,30 @@ class Cli(unittest.TestCase):
             self.assertIn(manifest + where, r.stderr, text)
             self.assertFalse(os.path.exists(os.path.join(self.tmp.name, "c")))
 
+    def test_a_config_or_manifest_that_is_no_regular_file_or_too_large_is_refused(self):
+        # `check /dev/zero` read until 20 GB and a FIFO blocked for ever: regular files of
+        # at most 1 MiB only. The address-space limit and the timeout keep the old
+        # behaviour from taking the machine; the test asserts the exit and the message.
+        def limit():
+            resource.setrlimit(resource.RLIMIT_AS, (1 << 30, 1 << 30))
+        fifo = os.path.join(self.tmp.name, "fifo.yaml")
+        os.mkfifo(fifo)
+        big = os.path.join(self.tmp.name, "big.yaml")
+        spit(big, "case: dam_break\ntime: {end: 0.1}\n" + "#" * (2 << 20) + "\n")
+        for path, said in ((fifo, "it is a FIFO, not a regular file"),
+                           ("/dev/zero", "it is a device, not a regular file"),
+                           (big, "it is larger than the 1 MiB")):
+            for cmd in (["check", path], ["run", path, "--out", self.out], ["jobs", "status", path]):
+                try:
+                    r = subprocess.run([BIN, *cmd], capture_output=True, text=True, timeout=60,
+                                       preexec_fn=limit)
+                except subprocess.TimeoutExpired:
+                    self.fail("%s blocks" % cmd)
+                self.assertEqual(r.returncode, 2, (cmd, r.stderr[-500:]))
+                self.assertIn(path + ": cannot read the ", r.stderr, cmd)
+                self.assertIn(said, r.stderr, cmd)
+                self.assertFalse(os.path.exists(self.out))
+
     def test_a_subcommand_given_alone_names_its_choices(self):
         # "what is required" named a variable of ours, not what the user should type
         for args, choices in ((["extract"], "profile, runout, series, field, consolidation or pressure"),
