@@ -293,7 +293,45 @@ void check_step_count(const CaseConfig& out, const CrossKeyErrors& e) {
     e.fail("time.end", b, "numerics.dt");
 }
 
+/// Particle indices, cell tables and sort orders are 32-bit: a case of more particles
+/// than that cannot run, whatever the machine (resolution.dx = 1e-6 built 6.5e9 and
+/// ended as std::bad_alloc).
+void check_particle_count(const CaseConfig& out, const CrossKeyErrors& e) {
+    const double n = estimated_particles(out.sim);
+    const double most = 2147483647.0;
+    if (!(n > most)) return;
+    char b[320];
+    std::snprintf(b, sizeof b,
+                  "%.4g m makes about %.3g particles, more than the %.3g that mixsph indexes "
+                  "(32-bit); they would need at least %.3g GB at %.0f bytes a particle "
+                  "(docs/performance.md)",
+                  out.sim.resolution.dx, n, most, n * kBytesPerParticle / 1e9, kBytesPerParticle);
+    e.fail("resolution.dx", b);
+}
+
 } // namespace
+
+double estimated_particles(const SimulationParams& p) {
+    const double dx = p.resolution.dx;
+    if (!(dx > 0)) return 0;
+    const double L = p.tank.length, H = p.tank.height;
+    double area = L * p.tank.water_depth; // the ambient water (the dam break's wet bed)
+    switch (p.kind) {
+    case CaseKind::DamBreak:
+    case CaseKind::ColumnCollapse:
+        area += p.column.length * p.column.height;
+        break;
+    case CaseKind::SoilLayer:
+        area += L * p.column.height;
+        break;
+    case CaseKind::HydrostaticTank:
+        break;
+    }
+    const double wall = p.wall_layers() * dx;
+    area += (L + 2 * wall) * wall + 2 * H * wall + L * p.platen_rows() * dx;
+    // each region rounds to whole rows and columns of the lattice: a margin for that
+    return 1.05 * area / (dx * dx) + 2 * (L + 2 * H) / dx;
+}
 
 CaseConfig to_case_config(const Config& c) {
     CaseConfig out{c, {}, {}, {}};
@@ -317,6 +355,7 @@ CaseConfig to_case_config(const Config& c) {
     check_single_precision_resolves_the_tank(p, e);
     resolve_and_check_time_step(out, e);
     check_step_count(out, e);
+    check_particle_count(out, e);
     check_output_interval(out, e);
     if (!errors.empty()) {
         sort_errors(errors);

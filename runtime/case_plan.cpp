@@ -6,6 +6,7 @@
 #include <cmath>
 #include <cstdio>
 #include <limits>
+#include <unistd.h>
 
 namespace mixsph::runtime {
 
@@ -15,6 +16,25 @@ std::int64_t steps_to(double end_time, double dt) {
     const double steps = std::ceil(end_time / dt - 1e-9);
     if (!(steps < 9.2e18)) return std::numeric_limits<std::int64_t>::max();
     return std::llround(steps);
+}
+
+double physical_memory_bytes() {
+    const long pages = ::sysconf(_SC_PHYS_PAGES), size = ::sysconf(_SC_PAGESIZE);
+    return pages > 0 && size > 0 ? static_cast<double>(pages) * static_cast<double>(size) : 0;
+}
+
+std::optional<io::ConfigError> memory_refusal(const io::CaseConfig& cc) {
+    const double have = physical_memory_bytes();
+    const double n = io::estimated_particles(cc.sim);
+    const double need = n * io::kBytesPerParticle;
+    if (!(have > 0) || !(need > have)) return std::nullopt;
+    char b[320];
+    std::snprintf(b, sizeof b,
+                  "%.4g m makes about %.3g particles, which need at least %.3g GB at %.0f "
+                  "bytes a particle (docs/performance.md); this machine has %.3g GB of "
+                  "physical memory: use a coarser resolution.dx",
+                  cc.sim.resolution.dx, n, need / 1e9, io::kBytesPerParticle, have / 1e9);
+    return io::ConfigError(cc.config.where("resolution.dx"), "resolution.dx", b);
 }
 
 std::string case_plan(const io::CaseConfig& cc) {

@@ -5,6 +5,7 @@
 #include "io/case_config.hpp"
 
 #include <cstdint>
+#include <optional>
 #include <string>
 
 namespace mixsph::runtime {
@@ -12,6 +13,15 @@ namespace mixsph::runtime {
 /// The step count of a run from t = 0 to end_time at a fixed dt: the last step may
 /// overshoot end_time by less than dt / 2.
 std::int64_t steps_to(double end_time, double dt);
+
+/// This machine's physical memory in bytes (sysconf: pages x page size), 0 if unknown.
+double physical_memory_bytes();
+
+/// The error for a case whose particles (io::estimated_particles) need more memory, at
+/// io::kBytesPerParticle each, than this machine has in physical memory: at
+/// resolution.dx, naming the memory needed and the memory there is. nullopt when it fits
+/// or the memory is unknown. `mixsph check` refuses such a case before building it.
+std::optional<io::ConfigError> memory_refusal(const io::CaseConfig& cc);
 
 /// One line: particles of each phase, steps, particle-steps and what each 100 ns per
 /// particle-step of them costs in hours, frames and checkpoints.

@@ -182,6 +182,35 @@ class Cli(unittest.TestCase):
                 self.assertIn(said, r.stderr, cmd)
                 self.assertFalse(os.path.exists(self.out))
 
+    def test_check_refuses_a_case_larger_than_the_machine_naming_resolution_dx(self):
+        # resolution.dx = 1e-6 ended as "internal error: std::bad_alloc", exit 1. A dx whose
+        # particles need four times this machine's physical memory (whatever it has) is
+        # refused before anything is allocated; the address-space limit keeps the old
+        # behaviour (building the case) from taking the machine.
+        def limit():
+            resource.setrlimit(resource.RLIMIT_AS, (2 << 30, 2 << 30))
+        double = ["--set", "water.pair_precision=double", "--set", "numerics.dt=auto"]
+        r = mixsph("check", DAM, "--set", "resolution.dx=0.002", *double)
+        self.assertEqual(r.returncode, 0, r.stderr)
+        m = re.search(r"(\d+) water \+ (\d+) soil particles \(\+ (\d+) wall\)", r.stderr)
+        n0 = sum(int(g) for g in m.groups())
+        memory = os.sysconf("SC_PHYS_PAGES") * os.sysconf("SC_PAGESIZE")
+        n = 4 * memory / 840
+        if n > 1.5e9:
+            self.skipTest("this machine's memory is beyond what 32-bit particle indices reach")
+        dx = 0.002 * (n0 / n) ** 0.5
+        for dx_text, said in (("%.4g" % dx, "GB of physical memory: use a coarser resolution.dx"),
+                              ("1e-6", "more than the 2.15e+09 that mixsph indexes")):
+            for cmd in (["check", DAM], ["run", DAM, "--out", self.out]):
+                if cmd[0] == "run" and dx_text != "1e-6":
+                    continue  # the machine's memory is check's; run fails with exit 1 then
+                r = subprocess.run([BIN, *cmd, "--set", "resolution.dx=" + dx_text, *double],
+                                   capture_output=True, text=True, timeout=120, preexec_fn=limit)
+                self.assertEqual(r.returncode, 2, (cmd, dx_text, r.stderr[-1000:]))
+                self.assertIn("--set:1:1: resolution.dx: %.4g m makes about" % float(dx_text), r.stderr)
+                self.assertIn(said, r.stderr)
+                self.assertFalse(os.path.exists(self.out))
+
     def test_a_subcommand_given_alone_names_its_choices(self):
         # "what is required" named a variable of ours, not what the user should type
         for args, choices in ((["extract"], "profile, runout, series, field, consolidation or pressure"),

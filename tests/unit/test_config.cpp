@@ -1,7 +1,9 @@
 // Strict config validation (docs/config.md): every error at once, FILE:LINE:COL; and the
 // config table each key is written once in.
 #include "../test_support.hpp"
+#include "core/case_builder.hpp"
 #include "core/stability.hpp"
+#include "io/case_config.hpp"
 #include "io/config_schema.hpp"
 #include "io/config_table.hpp"
 
@@ -10,6 +12,7 @@
 #include <algorithm>
 #include <cstdio>
 #include <cstdlib>
+#include <filesystem>
 #include <fstream>
 #include <sstream>
 
@@ -505,4 +508,33 @@ TEST(Config, EveryChoiceReadsAsItsOwnEnumValue) {
         kValid, "case.yaml", {"soil.floor=smooth", "soil.flow_rule=associated"}));
     EXPECT_EQ(cc.sim.soil.floor, SoilFloor::Smooth);
     EXPECT_EQ(cc.sim.soil.flow_rule, FlowRule::Associated);
+}
+
+// The estimate a case too large is refused by (resolution.dx: 32-bit particle indices in
+// to_case_config, this machine's memory in `check`) must not refuse one that fits: it is
+// at least the count build_case makes, and not far above it, for every shipped config.
+TEST(Config, TheParticleEstimateBoundsEveryShippedCaseFromAbove) {
+    namespace fs = std::filesystem;
+    int seen = 0;
+    for (const auto& e : fs::directory_iterator(test::source_path("configs"))) {
+        if (e.path().extension() != ".yaml") continue;
+        const io::CaseConfig cc = io::load_case_config(e.path().string(), {});
+        const SimulationState s = build_case(cc.sim);
+        const double n = static_cast<double>(s.water.n + s.soil.n + s.walls.n + s.platen.n);
+        const double estimate = io::estimated_particles(cc.sim);
+        EXPECT_GE(estimate, n) << e.path();
+        EXPECT_LE(estimate, 2.5 * n + 500) << e.path(); // the row margin, in a tiny case
+        ++seen;
+    }
+    EXPECT_GT(seen, 5);
+}
+
+TEST(Config, ACaseOfMoreParticlesThanThe32BitIndicesIsRefusedNamingResolutionDx) {
+    const auto errs = errors_of(kValid, {"resolution.dx=1e-6", "numerics.dt=1e-9"});
+    ASSERT_FALSE(errs.empty());
+    const auto it = std::find_if(errs.begin(), errs.end(),
+                                 [](const auto& e) { return e.key == "resolution.dx"; });
+    ASSERT_NE(it, errs.end());
+    EXPECT_NE(it->message.find("particles, more than the"), std::string::npos) << it->message;
+    EXPECT_NE(it->message.find("GB"), std::string::npos) << it->message;
 }
