@@ -180,7 +180,53 @@ std::size_t CheckpointReader::phase_count(const std::string& phase) const {
     const std::int64_t n = read_int(grp, path_, "count");
     if (n < 0 || n > (std::int64_t{1} << 33))
         bad(path_, "group '" + phase + "' has an implausible count");
+    check_storage(grp, phase, static_cast<std::size_t>(n));
     return static_cast<std::size_t>(n);
+}
+
+namespace {
+herr_t collect_name(hid_t, const char* name, const H5L_info_t*, void* out) {
+    static_cast<std::vector<std::string>*>(out)->push_back(name);
+    return 0;
+}
+} // namespace
+
+void CheckpointReader::check_storage(long long grp, const std::string& phase, std::size_t n) const {
+    // Before the phase is sized for n particles: a file that claims more than it holds
+    // (an 80 KB file with a count of 2e7 and unallocated datasets read 3.4 GB of fill
+    // values) is refused here, so that the resume falls back to an older checkpoint
+    // instead of running out of memory. Deflate stores at least 1 byte in 1032; every
+    // dataset has n rows and stores at least its raw size over that.
+    constexpr double kMostDeflate = 1100;
+    std::vector<std::string> names;
+    if (H5Literate(grp, H5_INDEX_NAME, H5_ITER_INC, nullptr, collect_name, &names) < 0)
+        bad(path_, "group '" + phase + "' cannot be listed");
+    const std::string where = path_ + " /" + phase;
+    double stored_total = 0;
+    for (const auto& name : names) {
+        H5Id obj(H5Oopen(grp, name.c_str(), H5P_DEFAULT), H5Oclose, where + "/" + name);
+        if (H5Iget_type(obj) != H5I_DATASET) continue;
+        const hid_t ds = obj;
+        H5Id space(H5Dget_space(ds), H5Sclose, where + "/" + name);
+        hsize_t dims[2] = {0, 1};
+        const int rank = H5Sget_simple_extent_ndims(space);
+        if (rank < 1 || rank > 2) bad(where, "dataset '" + name + "' is not a column");
+        H5Sget_simple_extent_dims(space, dims, nullptr);
+        if (dims[0] != n)
+            bad(where, "dataset '" + name + "' has " + std::to_string(dims[0]) +
+                           " rows, the group's count is " + std::to_string(n));
+        const double raw = static_cast<double>(dims[0]) * static_cast<double>(dims[1]) * 8;
+        const double stored = static_cast<double>(H5Dget_storage_size(ds));
+        if (raw > stored * kMostDeflate + 4096)
+            bad(where, "dataset '" + name + "' claims " + std::to_string(n) +
+                           " particles but stores only " +
+                           std::to_string(static_cast<long long>(stored)) +
+                           " bytes (less than any compression of them)");
+        stored_total += stored;
+    }
+    hsize_t file_size = 0;
+    if (H5Fget_filesize(file_, &file_size) >= 0 && stored_total > static_cast<double>(file_size))
+        bad(where, "its datasets claim more bytes than the file has");
 }
 
 void CheckpointReader::read_phase(const std::string& phase, const FieldRegistry& reg,

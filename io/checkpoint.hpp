@@ -63,6 +63,10 @@ struct CheckpointReader {
     void read_phase(const std::string& phase, const FieldRegistry& reg, std::size_t n) const;
 
   private:
+    /// Throws CheckpointError when a dataset of the group (an hid_t) does not have n rows,
+    /// or stores fewer bytes than its claimed size could compress to: checked before any
+    /// allocation.
+    void check_storage(long long group, const std::string& phase, std::size_t n) const;
     long long file_ = -1;
     std::string path_;
 };

@@ -211,6 +211,51 @@ class Cli(unittest.TestCase):
                 self.assertIn(said, r.stderr)
                 self.assertFalse(os.path.exists(self.out))
 
+    def test_a_checkpoint_claiming_more_particles_than_it_stores_is_refused_before_allocating(self):
+        # an 80 KB checkpoint with a count of 2e7 (its datasets unallocated, read as fill
+        # values) passed inspect and made every resume fail "out of memory". It is refused
+        # by inspect, and a resume falls back to the checkpoint before it. The address-space
+        # limit keeps the old behaviour (allocating 3.4 GB) from taking the machine.
+        import hashlib
+        def limit():
+            resource.setrlimit(resource.RLIMIT_AS, (2 << 30, 2 << 30))
+        run = [DAM, "--out", self.out, *COARSE, "--set", "checkpoint.every=0.02", "--threads", "1"]
+        self.assertEqual(mixsph("run", *run).returncode, 0)
+        ckdir = os.path.join(self.out, "checkpoints")
+        newest = sorted(n for n in os.listdir(ckdir) if n.endswith(".h5"))[-1]
+        path = os.path.join(ckdir, newest)
+        forged = path + ".forged"
+        claimed = 20000000
+        with h5py.File(path, "r") as src, h5py.File(forged, "w") as dst:
+            for k, v in src.attrs.items():
+                dst.attrs[k] = v
+            for g in src:
+                grp = dst.create_group(g)
+                for k, v in src[g].attrs.items():
+                    grp.attrs[k] = v
+                for name, ds in src[g].items():
+                    if g != "water":
+                        src.copy(ds, grp, name=name)
+                        continue
+                    shape = (claimed,) + ds.shape[1:]
+                    grp.create_dataset(name, shape=shape, dtype=ds.dtype, chunks=True,
+                                       compression="gzip", shuffle=True, fletcher32=True)
+                grp.attrs["count"] = np.int64(claimed if g == "water" else grp.attrs["count"])
+        os.replace(forged, path)
+        with open(path, "rb") as f:
+            spit(path + ".sha256", "%s  %s\n" % (hashlib.sha256(f.read()).hexdigest(), newest))
+        self.assertLess(os.path.getsize(path), 1 << 20)
+        r = subprocess.run([BIN, "inspect", path], capture_output=True, text=True, timeout=120,
+                           preexec_fn=limit)
+        self.assertEqual(r.returncode, 2, r.stdout + r.stderr)
+        self.assertIn("dataset 'acceleration' claims 20000000 particles but stores only", r.stderr)
+        # the resume (extending the run) skips it, naming why, and goes on from the one before
+        r = subprocess.run([BIN, "run", *run, "--set", "time.end=0.06"], capture_output=True,
+                           text=True, timeout=300, preexec_fn=limit)
+        self.assertEqual(r.returncode, 0, r.stderr[-2000:])
+        self.assertIn("claims 20000000 particles", slurp(os.path.join(self.out, "log.txt")))
+        self.assertEqual(json.loads(slurp(os.path.join(self.out, "status.json")))["state"], "finished")
+
     def test_a_subcommand_given_alone_names_its_choices(self):
         # "what is required" named a variable of ours, not what the user should type
         for args, choices in ((["extract"], "profile, runout, series, field, consolidation or pressure"),
