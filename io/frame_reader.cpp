@@ -1,7 +1,10 @@
 #include "io/frame_reader.hpp"
 
+#include "io/frame_writer.hpp"
 #include "io/hdf5_handle.hpp"
 
+#include <algorithm>
+#include <cmath>
 #include <stdexcept>
 
 namespace mixsph::io {
@@ -27,6 +30,22 @@ std::vector<std::string> children(hid_t g) {
         throw std::runtime_error("cannot list group");
     return names;
 }
+
+/// The components of each dataset of the frame schema (docs/outputs.md); a dataset it
+/// does not name is read as it is (a later schema's, ignored by readers of this one).
+int schema_components(const std::string& name) {
+    if (name == "position" || name == "velocity") return 2;
+    if (name == "stress") return 4;
+    for (const char* scalar :
+         {"pressure", "pressure_excess", "density", "volume_fraction", "plastic_strain"})
+        if (name == scalar) return 1;
+    return 0;
+}
+
+H5T_class_t type_class(hid_t ds) {
+    H5Id type(H5Dget_type(ds), H5Tclose, "dataset type");
+    return H5Tget_class(type);
+}
 } // namespace
 
 FrameData read_frame(const std::string& path) {
@@ -37,9 +56,19 @@ FrameData read_frame(const std::string& path) {
         FrameData f;
         f.time = read_attr<double>(file, "time", H5T_NATIVE_DOUBLE, where);
         f.step = read_attr<std::int64_t>(file, "step", H5T_NATIVE_INT64, where);
-        if (H5Aexists(file, "schema_version") > 0)
+        if (H5Aexists(file, "schema_version") > 0) {
             f.schema_version =
                 read_attr<std::int64_t>(file, "schema_version", H5T_NATIVE_INT64, where);
+            if (f.schema_version < 1 || f.schema_version > kFrameSchemaVersion)
+                throw std::runtime_error(
+                    where + ": schema_version " + std::to_string(f.schema_version) +
+                    " (this mixsph reads 1 to " + std::to_string(kFrameSchemaVersion) + ")");
+        }
+        if (!std::isfinite(f.time) || f.time < 0)
+            throw std::runtime_error(where + ": time " + std::to_string(f.time) +
+                                     " is not a finite time >= 0");
+        if (f.step < 0)
+            throw std::runtime_error(where + ": step " + std::to_string(f.step) + " is negative");
         for (const std::string phase : {"water", "soil", "platen"}) {
             if (H5Lexists(file, phase.c_str(), H5P_DEFAULT) <= 0) continue;
             H5Id g(H5Gopen2(file, phase.c_str(), H5P_DEFAULT), H5Gclose, where + " /" + phase);
@@ -51,6 +80,18 @@ FrameData read_frame(const std::string& path) {
                 if (H5Sget_simple_extent_dims(space, &n, nullptr) != 1)
                     throw std::runtime_error(where + " /" + phase + "/id: not one-dimensional");
                 ph.count = static_cast<std::size_t>(n);
+                const std::string id_where = where + " /" + phase + "/id";
+                if (type_class(ids) != H5T_INTEGER)
+                    throw std::runtime_error(id_where + ": not integers");
+                std::vector<std::int64_t> id(ph.count);
+                if (!id.empty() &&
+                    H5Dread(ids, H5T_NATIVE_INT64, H5S_ALL, H5S_ALL, H5P_DEFAULT, id.data()) < 0)
+                    throw std::runtime_error(id_where + ": cannot read (damaged?)");
+                std::sort(id.begin(), id.end());
+                const auto twice = std::adjacent_find(id.begin(), id.end());
+                if (twice != id.end())
+                    throw std::runtime_error(id_where + ": id " + std::to_string(*twice) +
+                                             " appears more than once");
             }
             for (const auto& name : children(g)) {
                 if (name == "id") continue;
@@ -63,6 +104,12 @@ FrameData read_frame(const std::string& path) {
                     throw std::runtime_error(ds_where + ": shape does not match count " +
                                              std::to_string(ph.count));
                 const int comps = rank == 2 ? static_cast<int>(dims[1]) : 1;
+                if (type_class(ds) != H5T_FLOAT)
+                    throw std::runtime_error(ds_where + ": not floating-point");
+                if (const int want = schema_components(name); want > 0 && comps != want)
+                    throw std::runtime_error(ds_where + ": " + std::to_string(comps) +
+                                             " component(s), the schema's is " +
+                                             std::to_string(want));
                 std::vector<double> data(ph.count * static_cast<std::size_t>(comps));
                 if (!data.empty() &&
                     H5Dread(ds, H5T_NATIVE_DOUBLE, H5S_ALL, H5S_ALL, H5P_DEFAULT, data.data()) < 0)

@@ -1,5 +1,7 @@
 #include "io/frame_writer.hpp"
 
+#include <cmath>
+
 #include "io/atomic_file.hpp"
 #include "io/hdf5_handle.hpp"
 
@@ -54,6 +56,9 @@ double read_frame_time(const std::string& path) {
     double t = 0;
     if (H5Aread(a, H5T_NATIVE_DOUBLE, &t) < 0)
         throw std::runtime_error("cannot read the time of " + path);
+    if (!std::isfinite(t) || t < 0) // frames are data from outside (read_frame says the same)
+        throw std::runtime_error("frame " + path + ": time " + std::to_string(t) +
+                                 " is not a finite time >= 0");
     return t;
 }
 

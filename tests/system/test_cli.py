@@ -4,6 +4,7 @@ import json
 import os
 import re
 import resource
+import shutil
 import signal
 import subprocess
 import tempfile
@@ -423,6 +424,60 @@ class Cli(unittest.TestCase):
         r = mixsph("inspect", cut)
         self.assertEqual(r.returncode, 2)
         self.assertIn("truncated or damaged", r.stderr)
+
+    def test_inspect_and_extract_refuse_a_frame_outside_its_schema(self):
+        # inspect accepted schema_version 999, a NaN time, a stress of 2 columns and
+        # duplicate ids: frames are validated as strictly as checkpoints, exit 2 naming what
+        soil = os.path.join(SRC, "configs", "submerged_loose_quick.yaml")
+        r = mixsph("run", soil, "--out", self.out, "--set", "time.end=0.002",
+                   "--set", "output.every=0.001", "--threads", "1")
+        self.assertEqual(r.returncode, 0, r.stderr)
+        frames = os.path.join(self.out, "frames")
+        last = sorted(n for n in os.listdir(frames) if n.startswith("frame_"))[-1]
+        path = os.path.join(frames, last)
+        pristine = path + ".pristine"
+        shutil.copyfile(path, pristine)
+        self.assertEqual(mixsph("inspect", path).returncode, 0)
+
+        def attr(name, value):
+            def change(f):
+                f.attrs[name] = value
+            return change
+
+        def stress_of_two_columns(f):
+            two = f["soil/stress"][:, :2]
+            del f["soil/stress"]
+            f["soil/stress"] = two
+
+        def duplicate_id(f):
+            ids = f["water/id"][...]
+            ids[5] = ids[4]
+            f["water/id"][...] = ids
+
+        def float_ids(f):
+            ids = f["soil/id"][...].astype(np.float64)
+            del f["soil/id"]
+            f["soil/id"] = ids
+
+        for change, said in ((attr("schema_version", np.int64(999)), "schema_version 999"),
+                             (attr("time", np.float64(np.nan)), "time nan is not a finite time"),
+                             (attr("time", np.float64(-1.0)), "is not a finite time >= 0"),
+                             (attr("step", np.int64(-3)), "step -3 is negative"),
+                             (stress_of_two_columns, "/soil/stress: 2 component(s), the schema's is 4"),
+                             (duplicate_id, "/water/id: id"),
+                             (float_ids, "/soil/id: not integers")):
+            shutil.copyfile(pristine, path)
+            with h5py.File(path, "r+") as f:
+                change(f)
+            r = mixsph("inspect", path)
+            self.assertEqual(r.returncode, 2, (said, r.stdout))
+            self.assertIn(path, r.stderr, said)
+            self.assertIn(said, r.stderr)
+            r = mixsph("extract", "series", self.out)
+            self.assertEqual(r.returncode, 2, (said, r.stdout))
+            self.assertIn(last, r.stderr, said)
+        shutil.copyfile(pristine, path)
+        self.assertEqual(mixsph("extract", "series", self.out).returncode, 0)
 
     def test_inspect_of_a_frame_lists_each_dataset_with_its_units_and_range(self):
         self.assertEqual(mixsph("run", DAM, "--out", self.out, *COARSE).returncode, 0)
