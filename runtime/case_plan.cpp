@@ -3,9 +3,11 @@
 #include "core/case_builder.hpp"
 #include "runtime/progress.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <limits>
+#include <sys/resource.h>
 #include <unistd.h>
 
 namespace mixsph::runtime {
@@ -23,16 +25,27 @@ double physical_memory_bytes() {
     return pages > 0 && size > 0 ? static_cast<double>(pages) * static_cast<double>(size) : 0;
 }
 
+double usable_memory_bytes() {
+    double have = physical_memory_bytes();
+    struct rlimit lim {};
+    if (::getrlimit(RLIMIT_AS, &lim) == 0 && lim.rlim_cur != RLIM_INFINITY) {
+        const double as = static_cast<double>(lim.rlim_cur);
+        have = have > 0 ? std::min(have, as) : as;
+    }
+    return have;
+}
+
 std::optional<io::ConfigError> memory_refusal(const io::CaseConfig& cc) {
-    const double have = physical_memory_bytes();
+    const double have = usable_memory_bytes();
     const double n = io::estimated_particles(cc.sim);
     const double need = n * io::kBytesPerParticle;
     if (!(have > 0) || !(need > have)) return std::nullopt;
     char b[320];
     std::snprintf(b, sizeof b,
                   "%.4g m makes about %.3g particles, which need at least %.3g GB at %.0f "
-                  "bytes a particle (docs/performance.md); this machine has %.3g GB of "
-                  "physical memory: use a coarser resolution.dx",
+                  "bytes a particle (docs/performance.md); this process may use %.3g GB (the "
+                  "machine's physical memory, or ulimit -v if less): use a coarser "
+                  "resolution.dx",
                   cc.sim.resolution.dx, n, need / 1e9, io::kBytesPerParticle, have / 1e9);
     return io::ConfigError(cc.config.where("resolution.dx"), "resolution.dx", b);
 }

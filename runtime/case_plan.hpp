@@ -17,8 +17,12 @@ std::int64_t steps_to(double end_time, double dt);
 /// This machine's physical memory in bytes (sysconf: pages x page size), 0 if unknown.
 double physical_memory_bytes();
 
+/// The memory this process may use: the physical memory, or the address-space limit
+/// (ulimit -v, RLIMIT_AS) when that is less; 0 if neither is known.
+double usable_memory_bytes();
+
 /// The error for a case whose particles (io::estimated_particles) need more memory, at
-/// io::kBytesPerParticle each, than this machine has in physical memory: at
+/// io::kBytesPerParticle each, than usable_memory_bytes(): at
 /// resolution.dx, naming the memory needed and the memory there is. nullopt when it fits
 /// or the memory is unknown. `mixsph check` refuses such a case before building it.
 std::optional<io::ConfigError> memory_refusal(const io::CaseConfig& cc);

@@ -200,7 +200,7 @@ class Cli(unittest.TestCase):
         if n > 1.5e9:
             self.skipTest("this machine's memory is beyond what 32-bit particle indices reach")
         dx = 0.002 * (n0 / n) ** 0.5
-        for dx_text, said in (("%.4g" % dx, "GB of physical memory: use a coarser resolution.dx"),
+        for dx_text, said in (("%.4g" % dx, "ulimit -v if less): use a coarser resolution.dx"),
                               ("1e-6", "more than the 2.15e+09 that mixsph indexes")):
             for cmd in (["check", DAM], ["run", DAM, "--out", self.out]):
                 if cmd[0] == "run" and dx_text != "1e-6":
