@@ -47,6 +47,8 @@ add_system_test(cli 600)
 add_system_test(restart 1200)
 add_system_test(extract 900)
 add_system_test(jobs 900)
+# mutated configs, manifests and frames from a fixed seed: exit 0 or 2, nothing else
+add_system_test(fuzz_input 600)
 # starts its own one-node SLURM (needs root and tools/bootstrap.sh --tests; skips and
 # says why otherwise)
 add_system_test(slurm 900 RUN_SERIAL TRUE)
