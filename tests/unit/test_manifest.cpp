@@ -162,3 +162,30 @@ TEST(Manifest, CasesThatDifferOnlyInWhatAResumeMayChangeAreRefused) {
             << e.errors[0].format();
     }
 }
+
+TEST(Manifest, WhatYamlWouldDropSilentlyIsAnErrorAtItsLine) {
+    // node[key] finds the first of two equal keys, Load the first of two documents, and
+    // a "\0" escape cut base: short: each is refused where it is written
+    const auto errors = [](const std::string& body) {
+        try {
+            jobs::load_manifest(write_manifest(body));
+        } catch (const io::ConfigErrors& e) {
+            std::string s;
+            for (const auto& x : e.errors)
+                s += x.format().substr(x.format().find("m.yaml")) + "\n";
+            return s;
+        }
+        return std::string("no error");
+    };
+    const std::string sweep = "sweep:\n  water.viscosity: [0.001, 0.002]\n";
+    EXPECT_NE(errors(sweep + "sweep:\n  water.viscosity: [0.003]\n")
+                  .find("m.yaml:6:1: sweep: duplicate key (first set at line 4)"),
+              std::string::npos);
+    EXPECT_NE(errors(sweep + "...\nsweep:\n  water.viscosity: [0.003]\n")
+                  .find("m.yaml:6:1: sweep: a second YAML document"),
+              std::string::npos);
+    EXPECT_EQ(errors(sweep + "---\n"), "no error"); // an empty document drops nothing
+    EXPECT_NE(errors("cases:\n  - name: \"a\\0b\"\n")
+                  .find("m.yaml:5:11: cases[0].name: the value holds a NUL byte"),
+              std::string::npos);
+}
