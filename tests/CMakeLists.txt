@@ -50,6 +50,8 @@ add_system_test(surface 300)
 add_system_test(jobs 900)
 # symlinks out of a run directory or campaign root, files that are not YAML, the umask
 add_system_test(untrusted_paths 600)
+# mutated configs, manifests and frames from a fixed seed: exit 0 or 2, nothing else
+add_system_test(fuzz_input 600)
 # starts its own one-node SLURM (needs root and tools/bootstrap.sh --tests; skips and
 # says why otherwise)
 add_system_test(slurm 900 RUN_SERIAL TRUE)

@@ -4,6 +4,7 @@ import json
 import os
 import re
 import resource
+import shutil
 import signal
 import subprocess
 import tempfile
@@ -102,6 +103,159 @@ class Cli(unittest.TestCase):
             self.assertIn(said, r.stderr, args)
             self.assertLess(len(r.stderr), 200, r.stderr)
         self.assertFalse(os.path.exists(self.out))
+
+    def test_a_time_end_whose_step_count_does_not_fit_is_refused_naming_it(self):
+        # time.end = 1e308 "finished" at step 0 with exit 0, and check printed a negative
+        # step count above about 3e14 s: the count overflowed its int64
+        for end in ("1e308", "1e15", "3e14"):
+            for cmd in (["check", DAM], ["run", DAM, "--out", self.out]):
+                r = mixsph(*cmd, *COARSE, "--set", "time.end=" + end)
+                self.assertEqual(r.returncode, 2, (cmd, end, r.stdout, r.stderr))
+                self.assertRegex(r.stderr, r"time\.end: .* steps of dt = 4e-05 s; a run holds at most 2\^53")
+                self.assertFalse(os.path.exists(self.out))
+        # the largest that fits is counted, never negative
+        r = mixsph("check", DAM, *COARSE, "--set", "time.end=3.6e11")
+        self.assertEqual(r.returncode, 0, r.stderr)
+        steps = int(re.search(r"; (-?\d+) steps of", r.stderr).group(1))
+        self.assertAlmostEqual(steps / 9e15, 1.0, places=9)
+
+    def test_yaml_a_reader_would_ignore_is_refused_at_its_line(self):
+        # a second document after `---` or `...` passed check silently, a manifest's second
+        # `sweep:` lost to its first, and a "\0" in `base:` cut the path short
+        body = "case: dam_break\ntime: {end: 0.1}\n"
+        for marker in ("---", "..."):
+            cfg = os.path.join(self.tmp.name, "two_docs.yaml")
+            spit(cfg, body + marker + "\nwater: {viscosity: -1}\n")
+            r = mixsph("check", cfg)
+            self.assertEqual(r.returncode, 2, (marker, r.stderr))
+            self.assertIn(cfg + ":3:1: water: a second YAML document", r.stderr)
+        spit(cfg, body + "---\n")  # an empty document after it ignores nothing
+        self.assertEqual(mixsph("check", cfg).returncode, 0)
+        spit(cfg, "case: dam_break\nname: \"dam\\0break\"\ntime: {end: 0.1}\n")
+        r = mixsph("check", cfg)
+        self.assertEqual(r.returncode, 2, r.stderr)
+        self.assertIn(cfg + ":2:7: name: the value holds a NUL byte", r.stderr)
+        with open(cfg, "wb") as f:
+            f.write(b"case: dam_break\nname: dam\0break\ntime: {end: 0.1}\n")
+        r = mixsph("check", cfg)
+        self.assertEqual(r.returncode, 2, r.stderr)
+        self.assertIn(cfg + ":2:10: name: a NUL byte", r.stderr)
+
+        head = "campaign: c\nbase: %s\n" % DAM
+        sweep = "sweep:\n  water.viscosity: [0.001, 0.002]\n"
+        for text, where in ((head + sweep + "sweep:\n  water.viscosity: [0.003]\n",
+                             ":5:1: sweep: duplicate key (first set at line 3)"),
+                            (head + "cases:\n  - name: a\n    set: {water.viscosity: 0.001}\n"
+                             "    set: {water.viscosity: 0.002}\n",
+                             ":6:5: cases[0].set: duplicate key (first set at line 5)"),
+                            (head + sweep + "...\nsweep:\n  water.viscosity: [0.003]\n",
+                             ":5:1: sweep: a second YAML document"),
+                            ("campaign: c\nbase: \"%s\\0.old\"\n" % DAM + sweep,
+                             ":2:7: base: the value holds a NUL byte")):
+            manifest = os.path.join(self.tmp.name, "m.yaml")
+            spit(manifest, text)
+            r = mixsph("jobs", "status", manifest)
+            self.assertEqual(r.returncode, 2, (text, r.stdout, r.stderr))
+            self.assertIn(manifest + where, r.stderr, text)
+            self.assertFalse(os.path.exists(os.path.join(self.tmp.name, "c")))
+
+    def test_a_config_or_manifest_that_is_no_regular_file_or_too_large_is_refused(self):
+        # `check /dev/zero` read until 20 GB and a FIFO blocked for ever: regular files of
+        # at most 1 MiB only. The address-space limit and the timeout keep the old
+        # behaviour from taking the machine; the test asserts the exit and the message.
+        def limit():
+            resource.setrlimit(resource.RLIMIT_AS, (1 << 30, 1 << 30))
+        fifo = os.path.join(self.tmp.name, "fifo.yaml")
+        os.mkfifo(fifo)
+        big = os.path.join(self.tmp.name, "big.yaml")
+        spit(big, "case: dam_break\ntime: {end: 0.1}\n" + "#" * (2 << 20) + "\n")
+        for path, said in ((fifo, "it is a FIFO, not a regular file"),
+                           ("/dev/zero", "it is a device, not a regular file"),
+                           (big, "it is larger than the 1 MiB")):
+            for cmd in (["check", path], ["run", path, "--out", self.out], ["jobs", "status", path]):
+                try:
+                    r = subprocess.run([BIN, *cmd], capture_output=True, text=True, timeout=60,
+                                       preexec_fn=limit)
+                except subprocess.TimeoutExpired:
+                    self.fail("%s blocks" % cmd)
+                self.assertEqual(r.returncode, 2, (cmd, r.stderr[-500:]))
+                self.assertIn(path + ": cannot read the ", r.stderr, cmd)
+                self.assertIn(said, r.stderr, cmd)
+                self.assertFalse(os.path.exists(self.out))
+
+    def test_check_refuses_a_case_larger_than_the_machine_naming_resolution_dx(self):
+        # resolution.dx = 1e-6 ended as "internal error: std::bad_alloc", exit 1. A dx whose
+        # particles need four times this machine's physical memory (whatever it has) is
+        # refused before anything is allocated; the address-space limit keeps the old
+        # behaviour (building the case) from taking the machine.
+        def limit():
+            resource.setrlimit(resource.RLIMIT_AS, (2 << 30, 2 << 30))
+        double = ["--set", "water.pair_precision=double", "--set", "numerics.dt=auto"]
+        r = mixsph("check", DAM, "--set", "resolution.dx=0.002", *double)
+        self.assertEqual(r.returncode, 0, r.stderr)
+        m = re.search(r"(\d+) water \+ (\d+) soil particles \(\+ (\d+) wall\)", r.stderr)
+        n0 = sum(int(g) for g in m.groups())
+        memory = os.sysconf("SC_PHYS_PAGES") * os.sysconf("SC_PAGESIZE")
+        n = 4 * memory / 840
+        if n > 1.5e9:
+            self.skipTest("this machine's memory is beyond what 32-bit particle indices reach")
+        dx = 0.002 * (n0 / n) ** 0.5
+        for dx_text, said in (("%.4g" % dx, "ulimit -v if less): use a coarser resolution.dx"),
+                              ("1e-6", "more than the 2.15e+09 that mixsph indexes")):
+            for cmd in (["check", DAM], ["run", DAM, "--out", self.out]):
+                if cmd[0] == "run" and dx_text != "1e-6":
+                    continue  # the machine's memory is check's; run fails with exit 1 then
+                r = subprocess.run([BIN, *cmd, "--set", "resolution.dx=" + dx_text, *double],
+                                   capture_output=True, text=True, timeout=120, preexec_fn=limit)
+                self.assertEqual(r.returncode, 2, (cmd, dx_text, r.stderr[-1000:]))
+                self.assertIn("--set:1:1: resolution.dx: %.4g m makes about" % float(dx_text), r.stderr)
+                self.assertIn(said, r.stderr)
+                self.assertFalse(os.path.exists(self.out))
+
+    def test_a_checkpoint_claiming_more_particles_than_it_stores_is_refused_before_allocating(self):
+        # an 80 KB checkpoint with a count of 2e7 (its datasets unallocated, read as fill
+        # values) passed inspect and made every resume fail "out of memory". It is refused
+        # by inspect, and a resume falls back to the checkpoint before it. The address-space
+        # limit keeps the old behaviour (allocating 3.4 GB) from taking the machine.
+        import hashlib
+        def limit():
+            resource.setrlimit(resource.RLIMIT_AS, (2 << 30, 2 << 30))
+        run = [DAM, "--out", self.out, *COARSE, "--set", "checkpoint.every=0.02", "--threads", "1"]
+        self.assertEqual(mixsph("run", *run).returncode, 0)
+        ckdir = os.path.join(self.out, "checkpoints")
+        newest = sorted(n for n in os.listdir(ckdir) if n.endswith(".h5"))[-1]
+        path = os.path.join(ckdir, newest)
+        forged = path + ".forged"
+        claimed = 20000000
+        with h5py.File(path, "r") as src, h5py.File(forged, "w") as dst:
+            for k, v in src.attrs.items():
+                dst.attrs[k] = v
+            for g in src:
+                grp = dst.create_group(g)
+                for k, v in src[g].attrs.items():
+                    grp.attrs[k] = v
+                for name, ds in src[g].items():
+                    if g != "water":
+                        src.copy(ds, grp, name=name)
+                        continue
+                    shape = (claimed,) + ds.shape[1:]
+                    grp.create_dataset(name, shape=shape, dtype=ds.dtype, chunks=True,
+                                       compression="gzip", shuffle=True, fletcher32=True)
+                grp.attrs["count"] = np.int64(claimed if g == "water" else grp.attrs["count"])
+        os.replace(forged, path)
+        with open(path, "rb") as f:
+            spit(path + ".sha256", "%s  %s\n" % (hashlib.sha256(f.read()).hexdigest(), newest))
+        self.assertLess(os.path.getsize(path), 1 << 20)
+        r = subprocess.run([BIN, "inspect", path], capture_output=True, text=True, timeout=120,
+                           preexec_fn=limit)
+        self.assertEqual(r.returncode, 2, r.stdout + r.stderr)
+        self.assertIn("dataset 'acceleration' claims 20000000 particles but stores only", r.stderr)
+        # the resume (extending the run) skips it, naming why, and goes on from the one before
+        r = subprocess.run([BIN, "run", *run, "--set", "time.end=0.06"], capture_output=True,
+                           text=True, timeout=300, preexec_fn=limit)
+        self.assertEqual(r.returncode, 0, r.stderr[-2000:])
+        self.assertIn("claims 20000000 particles", slurp(os.path.join(self.out, "log.txt")))
+        self.assertEqual(json.loads(slurp(os.path.join(self.out, "status.json")))["state"], "finished")
 
     def test_a_subcommand_given_alone_names_its_choices(self):
         # "what is required" named a variable of ours, not what the user should type
@@ -270,6 +424,60 @@ class Cli(unittest.TestCase):
         r = mixsph("inspect", cut)
         self.assertEqual(r.returncode, 2)
         self.assertIn("truncated or damaged", r.stderr)
+
+    def test_inspect_and_extract_refuse_a_frame_outside_its_schema(self):
+        # inspect accepted schema_version 999, a NaN time, a stress of 2 columns and
+        # duplicate ids: frames are validated as strictly as checkpoints, exit 2 naming what
+        soil = os.path.join(SRC, "configs", "submerged_loose_quick.yaml")
+        r = mixsph("run", soil, "--out", self.out, "--set", "time.end=0.002",
+                   "--set", "output.every=0.001", "--threads", "1")
+        self.assertEqual(r.returncode, 0, r.stderr)
+        frames = os.path.join(self.out, "frames")
+        last = sorted(n for n in os.listdir(frames) if n.startswith("frame_"))[-1]
+        path = os.path.join(frames, last)
+        pristine = path + ".pristine"
+        shutil.copyfile(path, pristine)
+        self.assertEqual(mixsph("inspect", path).returncode, 0)
+
+        def attr(name, value):
+            def change(f):
+                f.attrs[name] = value
+            return change
+
+        def stress_of_two_columns(f):
+            two = f["soil/stress"][:, :2]
+            del f["soil/stress"]
+            f["soil/stress"] = two
+
+        def duplicate_id(f):
+            ids = f["water/id"][...]
+            ids[5] = ids[4]
+            f["water/id"][...] = ids
+
+        def float_ids(f):
+            ids = f["soil/id"][...].astype(np.float64)
+            del f["soil/id"]
+            f["soil/id"] = ids
+
+        for change, said in ((attr("schema_version", np.int64(999)), "schema_version 999"),
+                             (attr("time", np.float64(np.nan)), "time nan is not a finite time"),
+                             (attr("time", np.float64(-1.0)), "is not a finite time >= 0"),
+                             (attr("step", np.int64(-3)), "step -3 is negative"),
+                             (stress_of_two_columns, "/soil/stress: 2 component(s), the schema's is 4"),
+                             (duplicate_id, "/water/id: id"),
+                             (float_ids, "/soil/id: not integers")):
+            shutil.copyfile(pristine, path)
+            with h5py.File(path, "r+") as f:
+                change(f)
+            r = mixsph("inspect", path)
+            self.assertEqual(r.returncode, 2, (said, r.stdout))
+            self.assertIn(path, r.stderr, said)
+            self.assertIn(said, r.stderr)
+            r = mixsph("extract", "series", self.out)
+            self.assertEqual(r.returncode, 2, (said, r.stdout))
+            self.assertIn(last, r.stderr, said)
+        shutil.copyfile(pristine, path)
+        self.assertEqual(mixsph("extract", "series", self.out).returncode, 0)
 
     def test_inspect_of_a_frame_lists_each_dataset_with_its_units_and_range(self):
         self.assertEqual(mixsph("run", DAM, "--out", self.out, *COARSE).returncode, 0)
