@@ -19,10 +19,12 @@ option(MIXSPH_BUILD_BENCH "Build the benchmark program" ON)
 # bit-identical results across thread counts and restarts rely on a fixed order.
 set(CMAKE_CXX_FLAGS_RELEASE "-O3 -DNDEBUG")
 add_compile_options(-Wall -Wextra -fno-math-errno)
-# Loop heads and functions on 64-byte lines: without it the water rates loop ran 40%
-# slower in one build and not the next, as code elsewhere in the binary grew or shrank
-# (the same object file, moved; docs/performance.md).
-add_compile_options(-falign-functions=64 -falign-loops=64)
+# Functions on 64-byte lines and loop heads on 128: without the first the water rates loop
+# ran 40% slower in one build and not the next, as code elsewhere in the binary grew or
+# shrank (the same object file, moved); with loops on 64 only, the drag step's loop was 8%
+# slower in two of four layouts, and on 128 in none (docs/performance.md, "Findings that
+# shape the code").
+add_compile_options(-falign-functions=64 -falign-loops=128)
 if(MIXSPH_NATIVE)
   add_compile_options(-march=native)
 endif()
