@@ -214,4 +214,26 @@ SimulationState build_case(const SimulationParams& p) {
     return s;
 }
 
+double estimated_particle_count(const SimulationParams& p) {
+    const double dx = p.resolution.dx;
+    if (!(dx > 0)) return 0;
+    const double L = p.tank.length, H = p.tank.height;
+    double area = L * p.tank.water_depth; // the ambient water (the dam break's wet bed)
+    switch (p.kind) {
+    case CaseKind::DamBreak:
+    case CaseKind::ColumnCollapse:
+        area += p.column.length * p.column.height;
+        break;
+    case CaseKind::SoilLayer:
+        area += L * p.column.height;
+        break;
+    case CaseKind::HydrostaticTank:
+        break;
+    }
+    const double wall = p.wall_layers() * dx;
+    area += (L + 2 * wall) * wall + 2 * H * wall + L * p.platen_rows() * dx;
+    // each region rounds to whole rows and columns of the lattice: a margin for that
+    return 1.05 * area / (dx * dx) + 2 * (L + 2 * H) / dx;
+}
+
 } // namespace mixsph

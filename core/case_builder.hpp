@@ -16,4 +16,13 @@ CellGrid domain_grid(const SimulationParams& p);
 /// Particles of the case at t = 0.
 SimulationState build_case(const SimulationParams& p);
 
+/// The particles build_case makes (water, soil and walls), estimated from the areas the
+/// case fills, without building it: at least the count, up to about twice it (a soil
+/// column under water counts twice). For refusing a case too large before allocating it.
+double estimated_particle_count(const SimulationParams& p);
+
+/// Bytes a particle takes at least, measured at 1M particles (docs/performance.md, 839
+/// bytes; 1,826 at 17k, where the binary dominates).
+inline constexpr double kBytesPerParticle = 840;
+
 } // namespace mixsph

@@ -1,5 +1,6 @@
 #include "io/case_config.hpp"
 
+#include "core/case_builder.hpp"
 #include "core/sph/cell_grid.hpp"
 #include "core/stability.hpp"
 #include "io/config_schema.hpp"
@@ -297,7 +298,7 @@ void check_step_count(const CaseConfig& out, const CrossKeyErrors& e) {
 /// than that cannot run, whatever the machine (resolution.dx = 1e-6 built 6.5e9 and
 /// ended as std::bad_alloc).
 void check_particle_count(const CaseConfig& out, const CrossKeyErrors& e) {
-    const double n = estimated_particles(out.sim);
+    const double n = estimated_particle_count(out.sim);
     const double most = 2147483647.0;
     if (!(n > most)) return;
     char b[320];
@@ -310,28 +311,6 @@ void check_particle_count(const CaseConfig& out, const CrossKeyErrors& e) {
 }
 
 } // namespace
-
-double estimated_particles(const SimulationParams& p) {
-    const double dx = p.resolution.dx;
-    if (!(dx > 0)) return 0;
-    const double L = p.tank.length, H = p.tank.height;
-    double area = L * p.tank.water_depth; // the ambient water (the dam break's wet bed)
-    switch (p.kind) {
-    case CaseKind::DamBreak:
-    case CaseKind::ColumnCollapse:
-        area += p.column.length * p.column.height;
-        break;
-    case CaseKind::SoilLayer:
-        area += L * p.column.height;
-        break;
-    case CaseKind::HydrostaticTank:
-        break;
-    }
-    const double wall = p.wall_layers() * dx;
-    area += (L + 2 * wall) * wall + 2 * H * wall + L * p.platen_rows() * dx;
-    // each region rounds to whole rows and columns of the lattice: a margin for that
-    return 1.05 * area / (dx * dx) + 2 * (L + 2 * H) / dx;
-}
 
 CaseConfig to_case_config(const Config& c) {
     CaseConfig out{c, {}, {}, {}};

@@ -26,15 +26,6 @@ struct RunSettings {
 /// double); to_case_config refuses a time.end beyond it.
 inline constexpr double kMaxSteps = 9007199254740992.0;
 
-/// The particles a case builds (water, soil and walls), estimated from the areas its
-/// config fills, without building it: at least the count, up to about twice it (a soil
-/// column under water counts twice). For refusing a case too large before allocating it.
-double estimated_particles(const SimulationParams& p);
-
-/// Bytes a particle takes at least, measured at 1M particles (docs/performance.md, 839
-/// bytes; 1,826 at 17k, where the binary dominates).
-inline constexpr double kBytesPerParticle = 840;
-
 struct CaseConfig {
     Config config;
     SimulationParams sim;

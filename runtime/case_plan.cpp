@@ -37,8 +37,8 @@ double usable_memory_bytes() {
 
 std::optional<io::ConfigError> memory_refusal(const io::CaseConfig& cc) {
     const double have = usable_memory_bytes();
-    const double n = io::estimated_particles(cc.sim);
-    const double need = n * io::kBytesPerParticle;
+    const double n = estimated_particle_count(cc.sim);
+    const double need = n * kBytesPerParticle;
     if (!(have > 0) || !(need > have)) return std::nullopt;
     char b[320];
     std::snprintf(b, sizeof b,
@@ -46,7 +46,7 @@ std::optional<io::ConfigError> memory_refusal(const io::CaseConfig& cc) {
                   "bytes a particle (docs/performance.md); this process may use %.3g GB (the "
                   "machine's physical memory, or ulimit -v if less): use a coarser "
                   "resolution.dx",
-                  cc.sim.resolution.dx, n, need / 1e9, io::kBytesPerParticle, have / 1e9);
+                  cc.sim.resolution.dx, n, need / 1e9, kBytesPerParticle, have / 1e9);
     return io::ConfigError(cc.config.where("resolution.dx"), "resolution.dx", b);
 }
 

@@ -21,8 +21,8 @@ double physical_memory_bytes();
 /// (ulimit -v, RLIMIT_AS) when that is less; 0 if neither is known.
 double usable_memory_bytes();
 
-/// The error for a case whose particles (io::estimated_particles) need more memory, at
-/// io::kBytesPerParticle each, than usable_memory_bytes(): at
+/// The error for a case whose particles (estimated_particle_count) need more memory, at
+/// kBytesPerParticle each, than usable_memory_bytes(): at
 /// resolution.dx, naming the memory needed and the memory there is. nullopt when it fits
 /// or the memory is unknown. `mixsph check` refuses such a case before building it.
 std::optional<io::ConfigError> memory_refusal(const io::CaseConfig& cc);

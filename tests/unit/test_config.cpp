@@ -521,7 +521,7 @@ TEST(Config, TheParticleEstimateBoundsEveryShippedCaseFromAbove) {
         const io::CaseConfig cc = io::load_case_config(e.path().string(), {});
         const SimulationState s = build_case(cc.sim);
         const double n = static_cast<double>(s.water.n + s.soil.n + s.walls.n + s.platen.n);
-        const double estimate = io::estimated_particles(cc.sim);
+        const double estimate = estimated_particle_count(cc.sim);
         EXPECT_GE(estimate, n) << e.path();
         EXPECT_LE(estimate, 2.5 * n + 500) << e.path(); // the row margin, in a tiny case
         ++seen;
