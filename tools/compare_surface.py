@@ -7,8 +7,9 @@ measured span.
 
 SURFACE.csv: x, h in metres, one point a row, '#' comments and one header row allowed
 (e.g. tests/data/bui2008_experimental_surface.csv, the Bui et al. 2008 experiment).
-The run's surface is `mixsph extract profile` at the frame nearest T (default: the last),
-linearly interpolated onto the measured x, and 0 beyond the deposit.
+The run's surface is its profile (the mixsph package, as `mixsph extract profile`
+defines it) at the frame nearest T (default: the last), linearly interpolated onto the
+measured x, and 0 beyond the deposit.
 """
 import argparse
 import io
@@ -16,7 +17,7 @@ import json
 
 import numpy as np
 
-from figure_common import fail, mixsph_extract
+from figure_common import fail, open_run, script_main
 
 
 def read_surface(path):
@@ -61,9 +62,8 @@ def main():
     except ValueError:
         fail("--depths: comma-separated depths in metres, e.g. 0.002,0.004")
     xm, hm = read_surface(a.surface)
-    args = ["profile", a.run_dir] + (["--time", repr(a.time)] if a.time is not None else [])
-    prof = np.loadtxt(io.StringIO(mixsph_extract(*args)), delimiter=",", skiprows=1, ndmin=2)
-    t, x, h = prof[0, 0], prof[:, 1], prof[:, 2]
+    prof = open_run(a.run_dir).profile(a.time)
+    t, x, h = prof["time"], prof["x"], prof["height"]
     h_on_measured = np.interp(xm, x, h, right=0.0)
     out = {
         "time": float(t),
@@ -87,4 +87,4 @@ def main():
 
 
 if __name__ == "__main__":
-    main()
+    script_main(main)

@@ -1,12 +1,13 @@
-"""What the figure scripts share: the mixsph binary they ask for numbers, and saving a
-figure so that a crash never leaves a half-written PNG."""
-import json
+"""What the figure scripts share: the mixsph package (python/ of this source tree) they
+read runs with, their exit codes, and saving a figure in the format its name asks for,
+whole or not at all."""
 import os
-import subprocess
 import sys
 
 HERE = os.path.dirname(os.path.abspath(__file__))
-BIN = os.environ.get("MIXSPH_BIN", os.path.join(HERE, "..", "build", "mixsph"))
+sys.path.insert(0, os.path.join(HERE, "..", "python"))
+
+import mixsph  # noqa: E402
 
 
 def fail(message, code=2):
@@ -16,63 +17,53 @@ def fail(message, code=2):
     sys.exit(code)
 
 
-def positional_arguments(doc, count):
-    """sys.argv's `count` positional arguments. -h or --help prints `doc` and exits 0;
-    any other number of arguments prints it and exits 2."""
-    args = sys.argv[1:]
-    if any(a in ("-h", "--help") for a in args):
-        print(doc.strip())
-        sys.exit(0)
-    if len(args) != count:
-        fail(doc.strip())
-    return args
-
-
-def mixsph_extract(*args):
-    """stdout of `mixsph extract ARGS`; ends with its message and exit code when it fails."""
-    r = subprocess.run([BIN, "extract", *args], capture_output=True, text=True)
-    if r.returncode != 0:
-        fail(r.stderr.strip() or "mixsph extract %s failed" % " ".join(args), r.returncode)
-    return r.stdout
-
-
-def run_config(run_dir, cases=None, needs=None):
-    """RUN_DIR's resolved config (config.yaml) as a dict. Exits with one line when RUN_DIR
-    is not a run, or when its case is not one of `cases` or it fails `needs` (a function
-    of the config returning what is missing, or None): a dam-break figure drawn from a
-    column collapse is a picture of nothing."""
-    import yaml
-    path = os.path.join(run_dir, "config.yaml")
-    if not os.path.isfile(path):
-        # a campaign case's directory, known by the queue's job.json (io/campaign_layout.hpp)
-        if os.path.isfile(os.path.join(run_dir, "job.json")) and os.path.isdir(os.path.join(run_dir, "run")):
-            fail("%s: a campaign case's directory; its run is %s"
-                 % (run_dir, os.path.join(run_dir, "run")))
-        fail("%s: not a run directory (no config.yaml)" % run_dir)
-    with open(path) as f:
-        cfg = yaml.safe_load(f)
-    if cases and cfg.get("case") not in cases:
-        fail("%s: a %s run; this figure is for %s" % (run_dir, cfg.get("case"), " or ".join(cases)))
-    missing = needs(cfg) if needs else None
-    if missing:
-        fail("%s: %s" % (run_dir, missing))
-    return cfg
-
-
-def open_frame(path):
-    """A frame or checkpoint opened read-only without HDF5's file locking, as mixsph opens
-    them: on a file system without locks (NFS without lockd, Lustre without flock) a
-    locking open fails."""
-    import h5py
-    return h5py.File(path, "r", locking=False)
-
-
-def save_atomically(fig, out):
-    """Writes `out` whole or not at all; a path that cannot be written (no such
-    directory, no permission, a full disk) is one line and exit 2, not a traceback."""
-    tmp = out + ".tmp.png"
+def script_main(main):
+    """Runs `main()`, turning the package's refusals (not a run, a damaged frame, a time
+    outside the run, a manifest the queue refuses) into one line and exit 2."""
     try:
-        fig.savefig(tmp)
+        main()
+    except mixsph.Error as e:
+        fail(str(e))
+
+
+def add_output_options(ap, positional=False):
+    """The figure's file (`--out FILE`, or a positional OUT) and `--dpi`."""
+    if positional:
+        ap.add_argument("out", help="the figure: .png, .pdf, .svg (or another format matplotlib writes)")
+    else:
+        ap.add_argument("--out", required=True,
+                        help="the figure: .png, .pdf, .svg (or another format matplotlib writes)")
+    ap.add_argument("--dpi", type=float,
+                    help="dots per inch of a raster format (default: the figure's own)")
+
+
+def output_format(out):
+    """The format `out` asks for by its extension (png without one); exit 2 for one
+    matplotlib cannot write, before anything is computed."""
+    from matplotlib.backend_bases import FigureCanvasBase
+    ext = os.path.splitext(out)[1][1:].lower()
+    if not ext:
+        return "png"
+    known = FigureCanvasBase.get_supported_filetypes()
+    if ext not in known:
+        fail("%s: no figure format .%s (%s)" % (out, ext, ", ".join(sorted(known))))
+    return ext
+
+
+def check_output(a):
+    """Checks the output options of parsed arguments `a` (add_output_options)."""
+    output_format(a.out)
+    if a.dpi is not None and not a.dpi > 0:
+        fail("--dpi %g: must be positive" % a.dpi)
+
+
+def save_figure(fig, out, dpi=None):
+    """Writes `out` in the format its name asks for, whole or not at all; a path that
+    cannot be written (no such directory, no permission, a full disk) is one line and
+    exit 2, not a traceback."""
+    tmp = out + ".tmp"
+    try:
+        fig.savefig(tmp, format=output_format(out), dpi=dpi or "figure")
         os.replace(tmp, out)
     except OSError as e:
         if os.path.exists(tmp):
@@ -80,12 +71,27 @@ def save_atomically(fig, out):
         fail("%s: cannot write the figure (%s)" % (out, e.strerror or e))
 
 
-def campaign_cases(manifest, root=None):
-    """The cases of a campaign manifest (`mixsph jobs status --json`): dicts with name,
-    dir, state and parameters; a case's run directory is dir/run. `root` as given to
-    `jobs run --root`."""
-    r = subprocess.run([BIN, "jobs", "status", manifest, "--json"] + (["--root", root] if root else []),
-                       capture_output=True, text=True)
-    if r.returncode != 0:
-        fail(r.stderr.strip() or "mixsph jobs status %s failed" % manifest, r.returncode)
-    return json.loads(r.stdout)["cases"]
+def open_run(run_dir, cases=None, needs=None):
+    """RUN_DIR as a mixsph.Run. Exits with one line when it is not a run, or when its case
+    is not one of `cases` or it fails `needs` (a function of the config returning what is
+    missing, or None): a dam-break figure drawn from a column collapse is a picture of
+    nothing."""
+    try:
+        run = mixsph.Run(run_dir)
+    except mixsph.Error as e:
+        fail(str(e))
+    case = run.config.get("case")
+    if cases and case not in cases:
+        fail("%s: a %s run; this figure is for %s" % (run_dir, case, " or ".join(cases)))
+    missing = needs(run.config) if needs else None
+    if missing:
+        fail("%s: %s" % (run_dir, missing))
+    return run
+
+
+def open_campaign(manifest, root=None):
+    """The campaign of `manifest` (placed under `root` as by `jobs run --root`)."""
+    try:
+        return mixsph.Campaign(manifest, root=root)
+    except mixsph.Error as e:
+        fail(str(e))

@@ -2,15 +2,15 @@
 """Laminar open-channel flow: each particle row's velocity against the series solution.
 
 usage: tools/plot_channel_flow.py RUN_DIR [RUN_DIR ...] --out OUT.png [--labels A B ...]
-                                  [--times 0.1 0.25 0.5]
+                                  [--times 0.1 0.25 0.5] [--dpi N]
 
 For runs of configs/open_channel.yaml (docs/validation.md): the mean x velocity of
 every particle row at the frames nearest the given times, with
 u(y, t) = (g i / nu) [H y - y^2/2 - sum_n 2 / (H l_n^3) sin(l_n y) exp(-nu l_n^2 t)],
-l_n = (2n + 1) pi / (2H), taken from the run's own resolved config.
+l_n = (2n + 1) pi / (2H), taken from the run's own resolved config. The frames are read
+with the mixsph package; the figure's format is its name's (.png, .pdf, .svg).
 """
 import argparse
-import glob
 import math
 import os
 
@@ -18,9 +18,9 @@ import matplotlib
 import numpy as np
 
 matplotlib.use("Agg")
-import matplotlib.pyplot as plt
+import matplotlib.pyplot as plt  # noqa: E402
 
-from figure_common import fail, open_frame, run_config, save_atomically
+from figure_common import add_output_options, check_output, fail, open_run, save_figure, script_main  # noqa: E402
 
 
 def series(y, t, H, nu, drive):
@@ -31,20 +31,10 @@ def series(y, t, H, nu, drive):
     return drive / nu * s
 
 
-def frames_of(run):
-    out = []
-    for path in sorted(glob.glob(os.path.join(run, "frames", "frame_*.h5"))):
-        with open_frame(path) as f:
-            out.append((float(f.attrs["time"]), path))
-    if not out:
-        fail("%s: no frames (is it a run directory?)" % run)
-    return out
-
-
-def rows_at(path, dx):
-    with open_frame(path) as f:
-        y = f["water/position"][:, 1]
-        u = f["water/velocity"][:, 0]
+def rows_at(frame, dx):
+    """(y, u): each particle row's mean height and mean x velocity."""
+    y = frame["water"]["position"][:, 1]
+    u = frame["water"]["velocity"][:, 0]
     row = np.rint(y / dx - 0.5).astype(int)
     ys, us = [], []
     for r in np.unique(row):
@@ -57,10 +47,11 @@ def rows_at(path, dx):
 def main():
     ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     ap.add_argument("runs", nargs="+")
-    ap.add_argument("--out", required=True)
+    add_output_options(ap)
     ap.add_argument("--labels", nargs="*")
     ap.add_argument("--times", nargs="*", type=float, default=[0.1, 0.25, 0.5])
     a = ap.parse_args()
+    check_output(a)
     labels = a.labels or [os.path.basename(os.path.normpath(r)) for r in a.runs]
     if len(labels) != len(a.runs):
         fail("--labels: one label per run")
@@ -70,9 +61,8 @@ def main():
             return "not a channel flow: it needs tank.x_boundary: periodic and a tank.hydraulic_gradient"
         return None
 
-    cfg = run_config(a.runs[0], ["hydrostatic_tank"], driven_channel)
-    for run in a.runs[1:]:
-        run_config(run, ["hydrostatic_tank"], driven_channel)
+    runs = [open_run(run, ["hydrostatic_tank"], driven_channel) for run in a.runs]
+    cfg = runs[0].config
     H = cfg["tank"]["water_depth"]
     dx = cfg["resolution"]["dx"]
     nu = cfg["water"]["viscosity"] / cfg["water"]["density"]
@@ -84,11 +74,12 @@ def main():
         colour = "C%d" % k
         ax.plot(series(yy, t, H, nu, drive), yy * 1e3, "-", color=colour,
                 label="series, t = %g s" % t)
-        for j, run in enumerate(a.runs):
-            tf, path = min(frames_of(run), key=lambda fr: abs(fr[0] - t))
-            ys, us = rows_at(path, dx)
+        for j, run in enumerate(runs):
+            times = run.times  # the frame nearest t, however far (none: the run's refusal)
+            frame = run.frame(times[np.argmin(np.abs(times - t))] if len(times) else t)
+            ys, us = rows_at(frame, dx)
             ax.plot(us, ys * 1e3, markers[j % len(markers)], ms=4, color=colour, mfc="none",
-                    label="%s, t = %g s" % (labels[j], tf))
+                    label="%s, t = %g s" % (labels[j], frame.time))
     ax.set_xlabel("velocity along the channel u (m/s)")
     ax.set_ylabel("height above the floor y (mm)")
     ax.set_ylim(0, H * 1e3)
@@ -96,9 +87,9 @@ def main():
                  % (cfg["water"]["viscosity"], cfg["tank"]["hydraulic_gradient"]), fontsize=9)
     ax.legend(fontsize=7, loc="upper left")
     fig.tight_layout()
-    save_atomically(fig, a.out)
+    save_figure(fig, a.out, a.dpi)
     print(a.out)
 
 
 if __name__ == "__main__":
-    main()
+    script_main(main)

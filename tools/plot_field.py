@@ -1,19 +1,22 @@
 #!/usr/bin/python3
-"""One field of one frame over the particles, as a PNG (called by `mixsph extract field`).
+"""One field of one frame over the particles, as a picture (called by `mixsph extract field`).
 
-usage: plot_field.py FRAME.h5 FIELD OUT.png
+usage: plot_field.py FRAME.h5 FIELD OUT.png [--dpi N]
 FIELD: pressure, pressure_excess, density, volume_fraction, speed_water (water), speed_soil,
-mean_stress, deviatoric_stress, plastic_strain (soil). Axes in m, colour bar with units, time in title.
+mean_stress, deviatoric_stress, plastic_strain (soil). Axes in m, colour bar with units, time in
+title. The frame is read with the mixsph package; the picture's format is its name's (.png,
+.pdf, .svg).
 """
+import argparse
 import os
 
 import matplotlib
 
 matplotlib.use("Agg")
 import matplotlib.pyplot as plt  # noqa: E402
-
-from figure_common import fail, open_frame, positional_arguments, save_atomically  # noqa: E402
 import numpy as np  # noqa: E402
+
+from figure_common import add_output_options, check_output, fail, mixsph, save_figure, script_main  # noqa: E402
 
 
 # each field and the phase it is of
@@ -28,40 +31,44 @@ def field_values(frame, name):
     g = frame[FIELDS[name]]
     if FIELDS[name] == "water":
         if name == "speed_water":
-            v = np.linalg.norm(g["velocity"][:], axis=1)
-            return g["position"][:], v, "water speed (m/s)"
-        units = g[name].attrs.get("units", b"")
-        units = units.decode() if isinstance(units, bytes) else units
+            return g["position"], np.linalg.norm(g["velocity"], axis=1), "water speed (m/s)"
         label = {"pressure": "water pressure", "pressure_excess": "excess pore pressure",
                  "density": "water intrinsic density", "volume_fraction": "water volume fraction"}[name]
-        return g["position"][:], g[name][:], "%s (%s)" % (label, units)
+        return g["position"], g[name].reshape(-1), "%s (%s)" % (label, g.units[name])
     if name == "speed_soil":
-        return g["position"][:], np.linalg.norm(g["velocity"][:], axis=1), "soil speed (m/s)"
+        return g["position"], np.linalg.norm(g["velocity"], axis=1), "soil speed (m/s)"
     if name == "plastic_strain":
-        return g["position"][:], g["plastic_strain"][:], "equivalent plastic strain (1)"
-    s = g["stress"][:]  # xx, yy, xy, zz; tension positive
+        return g["position"], g["plastic_strain"].reshape(-1), "equivalent plastic strain (1)"
+    s = g["stress"]  # xx, yy, xy, zz; tension positive
     mean = (s[:, 0] + s[:, 1] + s[:, 3]) / 3.0
     if name == "mean_stress":
-        return g["position"][:], -mean, "mean effective stress -I1/3 (Pa)"
+        return g["position"], -mean, "mean effective stress -I1/3 (Pa)"
     dev = s.copy()
     for c in (0, 1, 3):
         dev[:, c] -= mean
     j2 = 0.5 * (dev[:, 0] ** 2 + dev[:, 1] ** 2 + dev[:, 3] ** 2) + dev[:, 2] ** 2
-    return g["position"][:], np.sqrt(j2), "deviatoric stress sqrt(J2) (Pa)"
+    return g["position"], np.sqrt(j2), "deviatoric stress sqrt(J2) (Pa)"
 
 
-def main(frame_path, name, out):
+def main():
+    ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    ap.add_argument("frame", help="a frame, RUN/frames/frame_NNNNNN.h5")
+    ap.add_argument("field", help=", ".join(FIELDS))
+    add_output_options(ap, positional=True)
+    a = ap.parse_args()
+    frame_path, name, out = a.frame, a.field, a.out
     if name not in FIELDS:
         fail("unknown field '%s' (known: %s)" % (name, ", ".join(FIELDS)))
+    check_output(a)
     if not os.path.isfile(frame_path):
         fail("%s: no such frame" % frame_path)
-    with open_frame(frame_path) as f:
-        if FIELDS[name] not in f:
-            fail("%s: %s is a field of the %s phase, which this frame does not have"
-                 % (frame_path, name, FIELDS[name]))
-        pos, val, label = field_values(f, name)
-        t = float(f.attrs["time"])
-        others = [f[p]["position"][:] for p in ("water", "soil") if p in f]
+    f = mixsph.read_frame(frame_path)
+    if FIELDS[name] not in f:
+        fail("%s: %s is a field of the %s phase, which this frame does not have"
+             % (frame_path, name, FIELDS[name]))
+    pos, val, label = field_values(f, name)
+    t = f.time
+    others = [f[p]["position"] for p in ("water", "soil") if p in f]
     allpos = np.vstack(others)
     (x0, y0), (x1, y1) = allpos.min(axis=0), allpos.max(axis=0)
     # about one particle spacing across each marker, so the field reads as a surface
@@ -95,8 +102,8 @@ def main(frame_path, name, out):
         run = os.path.dirname(run)
     ax.set_title("%s, t = %.3f s" % (os.path.basename(run), t))
     fig.tight_layout()
-    save_atomically(fig, out)
+    save_figure(fig, out, a.dpi)
 
 
 if __name__ == "__main__":
-    main(*positional_arguments(__doc__, 3))
+    script_main(main)

@@ -5,34 +5,21 @@ H_i/L_i, one series per packing (dry, loose, dense).
   plot_fig10.py --series dry runs/dry_a0.25 runs/dry_a0.5 ... --series loose runs/... --out fig10.png
   plot_fig10.py --campaign dry fig10_dry.yaml --campaign loose fig10_loose.yaml --out fig10.png
 
-Each run's numbers come from `mixsph extract runout --json` (its last frame, docs/tools.md)
-and its H_i, L_i from its resolved config. A run that has not stopped is drawn hollow.
+Each run's numbers are its runout at its last frame (the mixsph package, with the
+definitions of `mixsph extract runout`, docs/tools.md), H_i and L_i those of its resolved
+config. A run that has not stopped is drawn hollow. The figure's format is its name's
+(.png, .pdf, .svg).
 """
 import argparse
-import json
 import sys
-import os
 
 import matplotlib
 
 matplotlib.use("Agg")
 import matplotlib.pyplot as plt  # noqa: E402
 
-from figure_common import fail, mixsph_extract, save_atomically  # noqa: E402
-
-
-
-def column(run):
-    """(L_i, H_i) from the run's resolved config."""
-    values, section = {}, None
-    with open(os.path.join(run, "config.yaml")) as f:
-        for line in f:
-            if not line.startswith(" ") and line.rstrip().endswith(":"):
-                section = line.strip()[:-1]
-            elif section == "column" and ":" in line:
-                k, v = line.strip().split(":", 1)
-                values[k] = float(v)
-    return values["length"], values["height"]
+from figure_common import (add_output_options, check_output, fail, open_campaign, open_run,  # noqa: E402
+                           save_figure, script_main)
 
 
 def main():
@@ -42,26 +29,27 @@ def main():
     ap.add_argument("--campaign", nargs=2, action="append", default=[], metavar=("NAME", "MANIFEST"),
                     help="a series name and a campaign manifest (`extract runout --campaign`)")
     ap.add_argument("--root", help="the campaign root given to jobs run --root (every --campaign)")
-    ap.add_argument("--out", required=True)
+    add_output_options(ap)
     a = ap.parse_args()
+    check_output(a)
     if not a.series and not a.campaign:
         ap.error("give at least one --series or --campaign")
     series = []
     for name, *runs in a.series:
         points = []
         for run in runs:
-            d = json.loads(mixsph_extract("runout", run, "--json"))
-            L, H = column(run)
-            points.append((H / L, d["slope"], d["stopped"]))
+            d = open_run(run).runout()
+            points.append((d.aspect_ratio, d.slope, d.stopped))
         series.append((name, points))
     for name, manifest in a.campaign:
-        root = ["--root", a.root] if a.root else []
-        rows = json.loads(mixsph_extract("runout", "--campaign", manifest, "--json", *root))["cases"]
-        points = [(r["aspect_ratio"], r["slope"], r["stopped"]) for r in rows if "slope" in r]
-        for r in rows:
-            if "slope" not in r:  # a case without a deposit yet: said, not silently left out
-                print(f"{name}: case {r['case']} ({r['state']}) left out: {r.get('note', 'no deposit')}",
+        table = open_campaign(manifest, a.root).table("runout")
+        points = []
+        for k, case in enumerate(table["case"]):
+            if table["note"][k]:  # a case without a deposit yet: said, not silently left out
+                print(f"{name}: case {case} ({table['state'][k]}) left out: {table['note'][k]}",
                       file=sys.stderr)
+            else:
+                points.append((table["aspect_ratio"][k], table["slope"][k], table["stopped"][k]))
         if not points:
             fail(f"plot_fig10.py: no case of {manifest} has a deposit to plot yet "
                      f"(mixsph jobs status {manifest})")
@@ -80,9 +68,9 @@ def main():
     ax.grid(alpha=0.3)
     ax.legend(title="filled: stopped", fontsize=8)
     fig.tight_layout()
-    save_atomically(fig, a.out)
+    save_figure(fig, a.out, a.dpi)
     print(a.out)
 
 
 if __name__ == "__main__":
-    main()
+    script_main(main)

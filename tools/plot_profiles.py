@@ -10,13 +10,14 @@ of several runs at one time (Fig. 7), optionally over a reference CSV of the use
 Several runs at several times: one panel per time, each run in the same colour in
 every panel. --xmax zooms on the deposit (default: the whole tank).
 
-The numbers come from `mixsph extract profile` (one definition of the surface, see
-docs/tools.md); the binary is $MIXSPH_BIN or build/mixsph next to this script. A
-reference CSV has columns x,height (m), optionally a third column naming the curve.
+The numbers come from the mixsph package (python/mixsph: the surface as `mixsph extract
+profile` defines it, docs/tools.md), read from the frames; no binary is needed but for
+--campaign, whose cases the queue lists. A reference CSV has columns x,height (m),
+optionally a third column naming the curve. The figure's format is its name's (.png,
+.pdf, .svg); --dpi sets a raster's resolution.
 """
 import argparse
 import csv
-import io
 import os
 
 import matplotlib
@@ -24,28 +25,22 @@ import matplotlib
 matplotlib.use("Agg")
 import matplotlib.pyplot as plt  # noqa: E402
 
-from figure_common import campaign_cases, fail, mixsph_extract, save_atomically  # noqa: E402
-
+from figure_common import (add_output_options, check_output, fail, mixsph, open_campaign,  # noqa: E402
+                           open_run, save_figure, script_main)
 
 
 def profile(run, t=None):
-    """(time, x, h) of the frame nearest t; t None: the last frame."""
-    args = ["profile", run] + (["--time", repr(t)] if t is not None else [])
-    rows = list(csv.DictReader(io.StringIO(mixsph_extract(*args))))
-    return float(rows[0]["time"]), [float(x["x"]) for x in rows], [float(x["height"]) for x in rows]
+    """(time, x, h) of the frame nearest t of a run (a directory or a mixsph.Run); t None:
+    the last frame."""
+    p = (run if isinstance(run, mixsph.Run) else mixsph.Run(run)).profile(t)
+    return p["time"], p["x"], p["height"]
 
 
 def config_value(run, key):
-    """A key of the run's resolved config (two-level YAML, as mixsph writes it)."""
-    section, name = key.split(".", 1)
-    current = None
-    with open(os.path.join(run, "config.yaml")) as f:
-        for line in f:
-            if not line.startswith(" ") and line.rstrip().endswith(":"):
-                current = line.strip()[:-1]
-            elif current == section and line.strip().startswith(name + ":"):
-                return line.split(":", 1)[1].strip()
-    return "?"
+    """A key of the run's resolved config, as text ("?" if the config has no such key)."""
+    section, _, name = key.partition(".")
+    v = run.config.get(section, {}).get(name, "?") if name else run.config.get(section, "?")
+    return "%g" % v if isinstance(v, float) else str(v)
 
 
 def read_reference(path):
@@ -78,13 +73,14 @@ def main():
     ap.add_argument("--campaign", help="a campaign manifest: every case that has frames, labelled by its parameters")
     ap.add_argument("--root", help="with --campaign: the campaign root given to jobs run --root")
     ap.add_argument("--times", default="", help="comma-separated times, s (default: last frame)")
-    ap.add_argument("--out", required=True)
+    add_output_options(ap)
     ap.add_argument("--reference", help="CSV x,height[,label] to overlay")
     ap.add_argument("--label-key", help="label each run by this config key (e.g. coupling.conductivity)")
     ap.add_argument("--xmax", type=float, help="right end of the x axis, m (default: the tank)")
     ap.add_argument("--mark", action="append", default=[], metavar="X[:LABEL]",
                     help="a dashed vertical line at x = X m, e.g. a published runout (repeatable)")
     a = ap.parse_args()
+    check_output(a)
     marks = []
     for mark in a.mark:
         x, _, label = mark.partition(":")
@@ -98,28 +94,29 @@ def main():
         ap.error("--times %r: comma-separated numbers (s)" % a.times)
     reference = read_reference(a.reference) if a.reference else {}
     labels = {}
+    runs = [open_run(r) for r in a.runs]
     if a.campaign:
-        for c in campaign_cases(a.campaign, a.root):
-            run = os.path.join(c["dir"], "run")
-            if os.path.isdir(os.path.join(run, "frames")):
-                a.runs.append(run)
-                labels[run] = ", ".join("%s = %s" % kv for kv in sorted(c["parameters"].items())) or c["name"]
-    if not a.runs:
+        for c in open_campaign(a.campaign, a.root):
+            run = c.run
+            if run is not None:
+                runs.append(run)
+                labels[run.path] = ", ".join("%s = %s" % kv for kv in sorted(c.parameters.items())) or c.name
+    if not runs:
         ap.error("no run to draw (give run directories or a campaign with frames)")
-    panels = len(a.runs) > 1 and len(times) > 1  # Fig. 7 style: a panel per time
+    panels = len(runs) > 1 and len(times) > 1  # Fig. 7 style: a panel per time
     fig, axes = plt.subplots(len(times) if panels else 1, 1, sharex=True, squeeze=False,
                              figsize=(8, 2.5 * len(times) + 0.5 if panels else 3.5), dpi=120)
     axes = [row[0] for row in axes]
     colours = plt.rcParams["axes.prop_cycle"].by_key()["color"]
-    for r, run in enumerate(a.runs):
+    for r, run in enumerate(runs):
         for k, t in enumerate(times):
             tt, x, h = profile(run, t)
             parts = []
-            if run in labels:
-                parts.append(labels[run])
-            elif len(a.runs) > 1:
+            if run.path in labels:
+                parts.append(labels[run.path])
+            elif len(runs) > 1:
                 parts.append(("%s = %s" % (a.label_key, config_value(run, a.label_key))) if a.label_key
-                             else os.path.basename(os.path.normpath(run)))
+                             else os.path.basename(os.path.normpath(run.path)))
             if panels:
                 ax = axes[k]
                 ax.set_title("t = %.2f s" % tt, fontsize=9)
@@ -129,8 +126,8 @@ def main():
                 parts.append("t = %.2f s" % tt)
                 ax.plot(x, h, label=", ".join(parts))
     for name, pts in reference.items():
-            for ax in axes:
-                ax.plot([p[0] for p in pts], [p[1] for p in pts], "k.", ms=3, label=name)
+        for ax in axes:
+            ax.plot([p[0] for p in pts], [p[1] for p in pts], "k.", ms=3, label=name)
     for x, label in marks:
         for k, ax in enumerate(axes):
             ax.axvline(x, color="k", ls="--", lw=0.8, label=(label or None) if k == 0 else None)
@@ -143,9 +140,9 @@ def main():
     axes[0].legend(fontsize=7)
     axes[-1].set_xlabel("x (m)")
     fig.tight_layout()
-    save_atomically(fig, a.out)
+    save_figure(fig, a.out, a.dpi)
     print(a.out)
 
 
 if __name__ == "__main__":
-    main()
+    script_main(main)
