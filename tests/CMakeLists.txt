@@ -47,6 +47,8 @@ add_system_test(cli 600)
 add_system_test(restart 1200)
 add_system_test(extract 900)
 add_system_test(surface 300)
+# the Python package (python/mixsph) against `mixsph extract` on the same frames
+add_system_test(python 300)
 add_system_test(jobs 900)
 # symlinks out of a run directory or campaign root, files that are not YAML, the umask
 add_system_test(untrusted_paths 600)
