@@ -89,6 +89,18 @@ def open_run(run_dir, cases=None, needs=None):
     return run
 
 
+def run_and_output(doc, cases):
+    """The arguments RUN_DIR OUT [--dpi N] of a one-run figure script whose first line of
+    `doc` describes it: (the run, checked to be of one of `cases`, and the arguments)."""
+    import argparse
+    ap = argparse.ArgumentParser(description=doc.splitlines()[0])
+    ap.add_argument("run_dir")
+    add_output_options(ap, positional=True)
+    a = ap.parse_args()
+    check_output(a)
+    return open_run(a.run_dir, cases), a
+
+
 def open_campaign(manifest, root=None):
     """The campaign of `manifest` (placed under `root` as by `jobs run --root`)."""
     try:

@@ -5,7 +5,6 @@ usage: tools/plot_dam_break.py RUN_DIR OUT.png [--dpi N]
 Reads the run's series and resolved config (the mixsph package); Z = (front + dx/2)/a,
 T = t sqrt(2g/a). The figure's format is its name's (.png, .pdf, .svg).
 """
-import argparse
 import os
 
 import matplotlib
@@ -14,16 +13,11 @@ matplotlib.use("Agg")
 import matplotlib.pyplot as plt  # noqa: E402
 import numpy as np  # noqa: E402
 
-from figure_common import HERE, add_output_options, check_output, open_run, save_figure, script_main  # noqa: E402
+from figure_common import HERE, run_and_output, save_figure, script_main  # noqa: E402
 
 
 def main():
-    ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
-    ap.add_argument("run_dir")
-    add_output_options(ap, positional=True)
-    a = ap.parse_args()
-    check_output(a)
-    run = open_run(a.run_dir, ["dam_break"])
+    run, a = run_and_output(__doc__, ["dam_break"])
     cfg = run.config
     L, dx, g = cfg["column"]["length"], cfg["resolution"]["dx"], cfg["numerics"]["gravity"]
     s = run.series

@@ -4,7 +4,6 @@
 usage: tools/plot_hydrostatic.py RUN_DIR OUT.png [--dpi N]
 The figure's format is its name's (.png, .pdf, .svg).
 """
-import argparse
 
 import matplotlib
 
@@ -12,16 +11,11 @@ matplotlib.use("Agg")
 import matplotlib.pyplot as plt  # noqa: E402
 import numpy as np  # noqa: E402
 
-from figure_common import add_output_options, check_output, open_run, save_figure, script_main  # noqa: E402
+from figure_common import run_and_output, save_figure, script_main  # noqa: E402
 
 
 def main():
-    ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
-    ap.add_argument("run_dir")
-    add_output_options(ap, positional=True)
-    a = ap.parse_args()
-    check_output(a)
-    run = open_run(a.run_dir, ["hydrostatic_tank"])
+    run, a = run_and_output(__doc__, ["hydrostatic_tank"])
     cfg = run.config
     H, rho, g = cfg["tank"]["water_depth"], cfg["water"]["density"], cfg["numerics"]["gravity"]
     f = run.frame()

@@ -8,6 +8,7 @@ ids with no id twice, and every other dataset floating-point with its group's pa
 count and the schema's components. A dataset the schema does not name is read as it is.
 """
 import math
+from collections.abc import Mapping
 
 import numpy as np
 
@@ -34,10 +35,11 @@ def _text(value):
     return value.decode() if isinstance(value, bytes) else str(value)
 
 
-class Phase:
-    """One group of a frame (water, soil or platen): `phase["pressure"]` is the dataset
-    as a numpy array (N, or N x components), `phase.units["pressure"]` its units ("" if
-    the dataset has none), `phase.count` the number of particles."""
+class Phase(Mapping):
+    """One group of a frame (water, soil or platen), a mapping of its datasets:
+    `phase["pressure"]` is the dataset as a numpy array (N, or N x components),
+    `phase.units["pressure"]` its units ("" if the dataset has none), `phase.count` the
+    number of particles."""
 
     def __init__(self, name, count, fields, units):
         self.name = name
@@ -48,23 +50,21 @@ class Phase:
     def __getitem__(self, field):
         return self.fields[field]
 
-    def __contains__(self, field):
-        return field in self.fields
-
     def __iter__(self):
         return iter(self.fields)
 
-    def keys(self):
-        return self.fields.keys()
+    def __len__(self):
+        return len(self.fields)
 
     def __repr__(self):
         return "Phase(%r, %d particles: %s)" % (self.name, self.count, ", ".join(
             "%s [%s]" % (k, self.units.get(k, "")) for k in self.fields))
 
 
-class Frame:
-    """A whole frame: `time` (s), `step`, `schema_version` (0: written before the
-    attribute existed), `path`, and its phases by name (`frame["soil"]`, `"soil" in frame`)."""
+class Frame(Mapping):
+    """A whole frame, a mapping of its phases by name (`frame["soil"]`, `"soil" in
+    frame`), with `time` (s), `step`, `schema_version` (0: written before the attribute
+    existed) and `path`."""
 
     def __init__(self, path, time, step, schema_version, phases):
         self.path = path
@@ -76,8 +76,11 @@ class Frame:
     def __getitem__(self, phase):
         return self.phases[phase]
 
-    def __contains__(self, phase):
-        return phase in self.phases
+    def __iter__(self):
+        return iter(self.phases)
+
+    def __len__(self):
+        return len(self.phases)
 
     def __repr__(self):
         return "Frame(t = %g s, step %d, %s)" % (self.time, self.step, ", ".join(
