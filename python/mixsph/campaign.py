@@ -162,7 +162,7 @@ class Campaign:
 
         sub = Campaign(self.manifest, self.root_override, self.binary,
                        cases=[c for c in self.cases if fits(c)])
-        sub.name, sub.root = self.name, self.root
+        sub.queue, sub.name, sub.root = self.queue, self.name, self.root
         return sub
 
     def table(self, result="runout", **options):
