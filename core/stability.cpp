@@ -50,6 +50,14 @@ std::vector<TimeStepLimit> time_step_limits(const SimulationParams& p) {
                                "%.3g m/s), K = E / (3 (1 - 2 nu)); soil.sound_speed is below "
                                "this soil's bulk wave speed",
                                p.numerics.cfl, h, c_bulk, vs)});
+        // the hourglass control is a viscosity nu = zeta c_s h (its mu over rho~_s phi_s0)
+        if (p.soil.hourglass_viscosity > 0) {
+            const double nu = p.soil.hourglass_viscosity * p.soil.sound_speed * h;
+            out.push_back({"soil hourglass", 0.125 * h * h / nu,
+                           fmt("0.125 h^2 / nu = 0.125 * (%.3g m)^2 / %.3g m^2/s, nu = "
+                               "soil.hourglass_viscosity c_s h%.0s",
+                               h, nu, 0)});
+        }
     }
     // the body force per unit mass: gravity, and along x a hydraulic gradient's i g
     const double i = p.tank.hydraulic_gradient;

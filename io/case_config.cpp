@@ -238,7 +238,7 @@ void resolve_and_check_time_step(CaseConfig& out, const CrossKeyErrors& e) {
         "resolution.dx",       "resolution.h_over_dx", "numerics.cfl",  "numerics.gravity",
         "water.sound_speed",   "water.viscosity",      "water.density", "soil.sound_speed",
         "column.height",       "tank.water_depth",     "tank.height",   "tank.hydraulic_gradient",
-        "soil.youngs_modulus", "soil.poisson_ratio",   "soil.density"};
+        "soil.youngs_modulus", "soil.poisson_ratio",   "soil.density",  "soil.hourglass_viscosity"};
     const bool limits_known = std::all_of(std::begin(limit_inputs), std::end(limit_inputs),
                                           [&](const char* key) { return c.is_valid(key); });
     const auto limits = limits_known ? time_step_limits(p) : std::vector<TimeStepLimit>{};
