@@ -126,6 +126,7 @@ void build_water(const SimulationParams& p, const std::vector<WaterBody>& bodies
 /// Soil on the lattice in [x0, x1) x [y0, y0 + height), at rest under its own weight:
 /// sigma~_yy = -(rho~_s - rho~_w) g (top - y) under water (docs/formulation.md "Walls and initial
 /// state"), the dry rho~_s g above the still water level, sigma~_xx = sigma~_zz = K0 sigma~_yy;
+/// on an incline g cos beta in place of g, and sigma~_xy = -tan(beta) sigma~_yy;
 /// partial density phi_s0 rho~_s, m = rho dx^2.
 void build_soil(const SimulationParams& p, double x0, double x1, double y0, double height,
                 SoilParticles& s) {
@@ -141,11 +142,10 @@ void build_soil(const SimulationParams& p, double x0, double x1, double y0, doub
         s.vx[i] = s.vy[i] = 0.0;
         s.rho[i] = sp.volume_fraction * sp.density;
         s.mass[i] = s.rho[i] * dx * dx;
-        s.syy[i] = sp.initial_stress == InitialStress::Geostatic
-                       ? p.geostatic_vertical_stress(pts[i].y, y0 + height)
-                       : 0.0;
+        const bool geostatic = sp.initial_stress == InitialStress::Geostatic;
+        s.syy[i] = geostatic ? p.geostatic_vertical_stress(pts[i].y, y0 + height) : 0.0;
         s.sxx[i] = s.szz[i] = K0 * s.syy[i];
-        s.sxy[i] = 0.0;
+        s.sxy[i] = geostatic ? p.geostatic_shear_stress(pts[i].y, y0 + height) : 0.0;
         s.eps_p[i] = 0.0;
         // a surcharge q shared by the top N rows: force q dx / N per particle (per unit
         // depth). Carried by one row, the load is a stress jump of q over one spacing,

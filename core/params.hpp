@@ -5,6 +5,7 @@
 // default (the config table, io/config_table.cpp, reads it from a default-constructed
 // struct), so a SimulationParams{} is a dam break with every key at its default.
 #include <algorithm>
+#include <cmath>
 #include <string>
 
 namespace mixsph {
@@ -73,6 +74,10 @@ struct TankParams {
     /// A head drop i per unit length along +x, applied as a body force i g on the water:
     /// what drives a flow through a periodic tank, where no pressure gradient can.
     double hydraulic_gradient = 0;
+    /// beta: the floor's incline, as a tilted flume. The tank stays level in its own frame
+    /// and gravity tilts instead, to g (sin beta, -cos beta): down the slope along +x for
+    /// beta > 0 (a dry soil case only).
+    double incline_deg = 0;
 };
 
 struct ColumnParams {
@@ -166,9 +171,9 @@ struct WallParams {
 };
 
 struct NumericsParams {
-    double dt = 2.5e-6; ///< fixed time step, s
-    double cfl = 0.3;   ///< acoustic Courant number on h: dt <= cfl h / (c + v_max)
-    double gravity = 9.81;
+    double dt = 2.5e-6;    ///< fixed time step, s
+    double cfl = 0.3;      ///< acoustic Courant number on h: dt <= cfl h / (c + v_max)
+    double gravity = 9.81; ///< its magnitude g; tank.incline_deg sets its direction
 };
 
 struct SimulationParams {
@@ -194,6 +199,11 @@ struct SimulationParams {
     double wall_particle_volume() const { return resolution.dx * resolution.dx; }
     /// True when both phases are present and interact.
     bool coupled() const { return has_soil(kind) && tank.water_depth > 0; }
+    /// Gravity in the tank's frame, g (sin beta, -cos beta) with beta = tank.incline_deg:
+    /// (0, -g) on a level floor, exactly.
+    double gravity_x() const { return numerics.gravity * std::sin(incline_rad()); }
+    double gravity_y() const { return -numerics.gravity * std::cos(incline_rad()); }
+    double incline_rad() const { return tank.incline_deg * (M_PI / 180.0); }
     /// Density behind the soil's geostatic stress gradient at height y: rho~_s above the
     /// still water level (and in a dry tank), rho~_s - rho~_w below it (the water carries
     /// the rest through buoyancy).
@@ -203,12 +213,21 @@ struct SimulationParams {
     }
     /// The geostatic sigma~_yy at height y of soil whose top is at `top`: the weight of
     /// the soil above, submerged below the still water level and dry above it, so that
-    /// a column standing out of the water starts in equilibrium too.
+    /// a column standing out of the water starts in equilibrium too. On an incline, the
+    /// weight's part normal to the floor, g cos beta.
     double geostatic_vertical_stress(double y, double top) const {
         const double level = std::min(std::max(tank.water_depth, y), top); // dry above, wet below
-        const double dry = soil.density * numerics.gravity;
-        const double wet = (soil.density - water.density) * numerics.gravity;
+        const double g = -gravity_y();
+        const double dry = soil.density * g;
+        const double wet = (soil.density - water.density) * g;
         return -(dry * (top - level) + wet * (level - y));
+    }
+    /// The geostatic sigma~_xy of a slope (an infinite layer on the incline) at height y:
+    /// -tan(beta) sigma~_yy, which carries the weight's part along the floor,
+    /// g sin beta, down to the floor; zero on a level floor.
+    double geostatic_shear_stress(double y, double top) const {
+        if (tank.incline_deg == 0) return 0.0;
+        return -std::tan(incline_rad()) * geostatic_vertical_stress(y, top);
     }
 };
 

@@ -208,6 +208,23 @@ void check_hydraulic_gradient(const SimulationParams& p, const CrossKeyErrors& e
                "tank.x_boundary");
 }
 
+/// The incline tilts gravity for the soil; the water's hydrostatic initial state, wall
+/// pressure and volume-fraction coupling are written for a level tank, so a case with
+/// water is refused rather than run half-tilted.
+void check_incline(const SimulationParams& p, const CrossKeyErrors& e) {
+    if (p.tank.incline_deg == 0) return;
+    if (!has_soil(p.kind))
+        e.fail("tank.incline_deg",
+               "an incline tilts gravity for the soil; a " + e.config().text("case") +
+                   " case has none",
+               "case");
+    else if (p.tank.water_depth > 0)
+        e.fail("tank.incline_deg",
+               "an incline tilts gravity for the soil only, and the water's hydrostatic state "
+               "is for a level tank; an inclined case must be dry (tank.water_depth: 0)",
+               "tank.water_depth");
+}
+
 void check_single_precision_resolves_the_tank(const SimulationParams& p, const CrossKeyErrors& e) {
     // a float resolves a coordinate x to 2^-24 |x|; the single-precision pair passes are
     // argued (docs/performance.md, "Precision") for positions resolved to far below the
@@ -326,6 +343,7 @@ CaseConfig to_case_config(const Config& c) {
         check_soil_body(p, e);
         check_flow_rule_and_dilatancy(p.soil, e);
     }
+    check_incline(p, e);
     if (c.text("case") == "consolidation") check_consolidation(p, e);
     if (p.soil.surcharge_mode == SurchargeMode::Platen) check_platen(p, e);
     check_resolution_of_the_tank(p, e);

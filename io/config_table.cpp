@@ -220,6 +220,12 @@ void tank_rows(std::vector<ConfigRow>& rows) {
            "Head drop i per unit length along +x, applied to the water as a body force i g: "
            "drives seepage or channel flow through a periodic tank (needs tank.x_boundary: "
            "periodic).");
+    s.real("incline_deg", &T::incline_deg, open(-90, 90), "deg",
+           "Incline beta of the floor, as a tilted flume: gravity in the tank's frame is g (sin "
+           "beta, -cos beta), down the slope along +x for beta > 0, in the soil's body force, "
+           "its walls' geostatic term and its initial stress (sigma~_xy = -tan(beta) "
+           "sigma~_yy). A dry soil case only (tank.water_depth 0): the water's hydrostatic "
+           "state is for a level tank.");
 }
 
 void column_rows(std::vector<ConfigRow>& rows) {

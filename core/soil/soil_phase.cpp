@@ -17,7 +17,8 @@ SoilPhase::SoilPhase(const SimulationParams& params, const CellGrid& grid,
                      const WallParticles& walls, const CellTable& wall_cells, StepTimings& timings)
     : params_(params), grid_(grid), kernel_(kernel), particles_(soil), cells_(cells),
       platen_(platen), platen_cells_(platen_cells), walls_(walls), wall_cells_(wall_cells),
-      timings_(timings), gravity_(params.numerics.gravity) {
+      timings_(timings), gravity_(params.numerics.gravity), gravity_x_(params.gravity_x()),
+      gravity_y_(params.gravity_y()) {
     const SoilParams& sp = params.soil;
     model_ =
         DruckerPrager::from_material(sp.youngs_modulus, sp.poisson_ratio, sp.friction_angle_deg,
@@ -180,7 +181,7 @@ WallSoilExtrapolationEval SoilPhase::extrapolation_at(double x, double y) const 
     src.x = s.x.data(), src.y = s.y.data(), src.rho = sc.rho.data();
     src.sxx = sc.sxx.data(), src.syy = sc.syy.data(), src.sxy = sc.sxy.data();
     src.szz = sc.szz.data(), src.vx = sc.vx.data(), src.vy = sc.vy.data();
-    return {kernel_, src, x, y, 0.0, -gravity_};
+    return {kernel_, src, x, y, gravity_y_};
 }
 
 void SoilPhase::wall_extrapolation() {
@@ -190,6 +191,10 @@ void SoilPhase::wall_extrapolation() {
     const bool floor_rough = params_.soil.floor == SoilFloor::Rough;
     const bool side_rough = params_.soil.side_walls == WallSlip::NoSlip;
     const double rho_default = params_.soil.volume_fraction * params_.soil.density;
+    // on an incline the layers' shear stress grows with depth as their normal stress does,
+    // in the ratio g_x / g_y = -tan(beta)
+    const bool inclined = gravity_x_ != 0;
+    const double shear_per_normal = gravity_x_ / gravity_y_;
     const long n = static_cast<long>(w.n);
 #pragma omp parallel for schedule(static)
     for (long k = 0; k < n; ++k) {
@@ -202,9 +207,10 @@ void SoilPhase::wall_extrapolation() {
             rho = acc.total(Sum::Density) / sw;
             const double xx = acc.total(Sum::StressXX) / sw, yy = acc.total(Sum::StressYY) / sw,
                          zz = acc.total(Sum::StressZZ) / sw;
-            // geostatic term, as Adami's hydrostatic one: d sigma_yy = -(rho~_s - rho~_w) g . r
-            // below the still water level, -rho~_s g . r above it; the normal stresses in
-            // the plane and out of it follow in their local ratio
+            // geostatic term, as Adami's hydrostatic one for layers along the floor:
+            // d sigma_yy = -(rho~_s - rho~_w) g_y (y_w - y_j) below the still water level,
+            // -rho~_s g_y (y_w - y_j) above it; the normal stresses in the plane and out of
+            // it follow in their local ratio, and on an incline the shear stress in g_x / g_y
             const double dyy =
                 -params_.soil_effective_density_at(w.y[k]) * acc.total(Sum::Geostatic) / sw;
             syy = yy + dyy;
@@ -215,6 +221,7 @@ void SoilPhase::wall_extrapolation() {
             // copies it, and mirrors the shear stress, so that it carries none
             const bool side = w.nx_out[k] != 0, below = w.ny_out[k] < 0;
             sxy = acc.total(Sum::StressXY) / sw;
+            if (inclined) sxy += shear_per_normal * dyy;
             if (side && !side_rough) sxy = -sxy;
             if (below && !floor_rough) sxy = -sxy;
             vx = (side || (below && floor_rough) ? -1.0 : 1.0) * acc.total(Sum::VelocityX) / sw;
@@ -364,7 +371,7 @@ void SoilPhase::rates_pass_with(const PorePressureGradient& gp, double time) {
     platen.Sxx = ps.Sxx.data(), platen.Syy = ps.Syy.data(), platen.Sxy = ps.Sxy.data();
     const bool with_platen = has_platen();
     const long n = static_cast<long>(s.n);
-    const double g = gravity_;
+    const double g = -gravity_y_, gx = gravity_x_;
     const double inv_rho_s = 1.0 / params_.soil.density;
     const double load = surcharge_factor(time);
 #pragma omp parallel
@@ -414,6 +421,7 @@ void SoilPhase::rates_pass_with(const PorePressureGradient& gp, double time) {
                 s.drho[i] += c.total(Sum::Continuity);
                 platen_force_y_[i] = s.mass[i] * c.total(Sum::StressY);
             }
+            if (gx != 0) s.ax[i] += gx; // an incline's gravity along the floor
         }
     }
     split_.rebalance();

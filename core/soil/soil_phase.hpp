@@ -95,7 +95,8 @@ class SoilPhase {
     const WallParticles& walls_;
     const CellTable& wall_cells_;
     StepTimings& timings_;
-    const double gravity_;
+    const double gravity_;               ///< its magnitude
+    const double gravity_x_, gravity_y_; ///< in the tank's frame (tank.incline_deg)
     SoilRateConstants constants_;
     SoilRateConstantsT<float> constants_f_;
     double delta_coeff_ = 0; ///< 2 delta h c_s

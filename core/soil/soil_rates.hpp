@@ -131,7 +131,7 @@ struct WallSoilExtrapolationSum {
         StressXX,  ///< sum sigma_xx W
         StressYY,  ///< sum sigma_yy W
         StressXY,  ///< sum sigma_xy W
-        Geostatic, ///< sum (g . r_wj) W, for the geostatic term
+        Geostatic, ///< sum g_y (y_w - y_j) W, for the geostatic term
         VelocityX, ///< sum vx W
         VelocityY, ///< sum vy W
         StressZZ,  ///< sum sigma_zz W
@@ -139,12 +139,14 @@ struct WallSoilExtrapolationSum {
 };
 
 /// Shepard extrapolation of the soil onto a wall (or platen) particle w (docs/formulation.md
-/// "Wall boundary"): sum_j f_j W_wj / sum_j W_wj of each field f.
+/// "Wall boundary"): sum_j f_j W_wj / sum_j W_wj of each field f. The geostatic sum takes
+/// the soil's layers to lie along the floor: its stress varies with y alone.
 struct WallSoilExtrapolationEval {
     using Sum = WallSoilExtrapolationSum;
     WendlandQuintic2D kernel;
     SoilExtrapolationSource s;
-    double xw, yw, gx, gy;
+    double xw, yw;
+    double gy; ///< gravity normal to the floor, g_y (-g on a level floor)
     static constexpr int kSums = 9;
     double& target_x() { return xw; }
 
@@ -155,7 +157,7 @@ struct WallSoilExtrapolationEval {
         acc[Sum::StressXX][l] += s.sxx[j] * g.W;
         acc[Sum::StressYY][l] += s.syy[j] * g.W;
         acc[Sum::StressXY][l] += s.sxy[j] * g.W;
-        acc[Sum::Geostatic][l] += (gx * g.rx + gy * g.ry) * g.W;
+        acc[Sum::Geostatic][l] += gy * g.ry * g.W;
         acc[Sum::VelocityX][l] += s.vx[j] * g.W;
         acc[Sum::VelocityY][l] += s.vy[j] * g.W;
         acc[Sum::StressZZ][l] += s.szz[j] * g.W;

@@ -10,6 +10,7 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <cmath>
 #include <cstdio>
 #include <cstdlib>
 #include <filesystem>
@@ -334,6 +335,27 @@ TEST(Config, APeriodicTankIsCheckedAgainstItsCaseAndLattice) {
     auto driven = layer;
     driven.push_back("tank.hydraulic_gradient=0.1");
     EXPECT_TRUE(errors_of(kValid, driven).empty());
+}
+
+// tank.incline_deg tilts gravity, (0, -g) exactly on a level floor, for a dry soil case
+// only: the water's hydrostatic state is for a level tank.
+TEST(Config, AnInclineIsForADrySoilCase) {
+    const std::vector<std::string> column = {"case=column_collapse", "numerics.dt=5e-6"};
+    const auto with = [&](std::vector<std::string> sets) {
+        sets.insert(sets.begin(), column.begin(), column.end());
+        return sets;
+    };
+    const auto plain = io::to_case_config(io::read_config_text(kValid, "case.yaml", column));
+    EXPECT_EQ(plain.sim.gravity_x(), 0.0);
+    EXPECT_EQ(plain.sim.gravity_y(), -plain.sim.numerics.gravity);
+    const auto tilted = io::to_case_config(
+        io::read_config_text(kValid, "case.yaml", with({"tank.incline_deg=30"})));
+    EXPECT_NEAR(tilted.sim.gravity_x(), 0.5 * tilted.sim.numerics.gravity, 1e-12);
+    EXPECT_NEAR(tilted.sim.gravity_y(), -std::sqrt(0.75) * tilted.sim.numerics.gravity, 1e-12);
+    EXPECT_TRUE(has(errors_of(kValid, with({"tank.incline_deg=30", "tank.water_depth=0.05"})),
+                    "tank.incline_deg", "must be dry"));
+    EXPECT_TRUE(
+        has(errors_of(kValid, {"tank.incline_deg=30"}), "tank.incline_deg", "dam_break case"));
 }
 
 TEST(Config, ALoadingPlatenIsCheckedAgainstItsCaseAndTank) {

@@ -5,7 +5,9 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
+#include <cstdio>
 
 using namespace mixsph;
 
@@ -45,4 +47,43 @@ TEST(InitialState, ALayerOutOfTheWaterIsGeostaticAboveAndBelowTheWaterLevel) {
     // both parts are there to be tested
     EXPECT_GE(dry_interior, 20) << "dx " << dx;
     EXPECT_GE(wet_interior, 20);
+}
+
+// On an incline (tank.incline_deg) the layer starts as an infinite slope at rest: sigma~_yy
+// from the weight's part normal to the floor, g cos beta, and sigma~_xy = -tan(beta)
+// sigma~_yy carrying its part along the floor down to it. The first rates leave every
+// particle a kernel support from the top without a net acceleration, along the floor or
+// normal to it: 2% of g, as above, bounds the SPH gradient of the lattice's stress. The
+// rows next to the floor see the walls' geostatic term, which continues the shear stress
+// as well as the normal one (measured: 0.26% of g everywhere, as on a level floor; without
+// the shear's continuation the row on the floor starts at 14% of g).
+TEST(InitialState, ALayerOnAnInclineIsAnInfiniteSlopeAtRest) {
+    const double beta = 15 * M_PI / 180;
+    // a cohesion keeps the slope's stress (sigma~_xy / sigma~_yy = tan 15 deg with K0 =
+    // 0.58) inside the Drucker-Prager cone of theta = 25 deg, which it leaves past 9.4 deg
+    const auto cc =
+        test::shipped_config("soil_layer_dry.yaml", {"tank.incline_deg=15", "soil.cohesion=5000"});
+    const auto& p = cc.sim;
+    auto sim = test::make_simulation(p);
+    const auto& s = sim->state().soil;
+    const double H = p.column.height, g = p.numerics.gravity, rho_s = p.soil.density;
+    int checked = 0, near_floor = 0;
+    double worst = 0, worst_floor = 0;
+    for (std::size_t i = 0; i < s.n; ++i) {
+        const double y = s.y[i];
+        const double expected = -rho_s * g * std::cos(beta) * (H - y);
+        ASSERT_NEAR(s.syy[i], expected, 1e-12 * rho_s * g * H) << "y " << y;
+        ASSERT_NEAR(s.sxy[i], -std::tan(beta) * expected, 1e-12 * rho_s * g * H) << "y " << y;
+        if (H - y < 2 * p.h()) continue;
+        const double a = std::hypot(s.ax[i], s.ay[i]);
+        const bool floor_rows = y < 2 * p.h();
+        double& w = floor_rows ? worst_floor : worst;
+        w = std::max(w, a);
+        ++(floor_rows ? near_floor : checked);
+        EXPECT_LT(a, 0.02 * g) << "x " << s.x[i] << " y " << y;
+    }
+    std::printf("largest |a| / g: interior %.3g, next to the floor %.3g\n", worst / g,
+                worst_floor / g);
+    EXPECT_GE(checked, 100);
+    EXPECT_GE(near_floor, 40);
 }
