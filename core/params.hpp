@@ -133,10 +133,19 @@ struct SoilParams {
     /// zeta of the hourglass control (mu_hg = zeta rho~_s phi_s0 c_s h); 0 = off
     double hourglass_viscosity = 0;
     SoilFloor floor = SoilFloor::Rough; ///< a rough bed
+    /// delta of a Coulomb floor (soil.floor: rough): the floor's tangential traction on the
+    /// soil is at most tan(delta) times its normal one. kNoFloorFriction (config `none`):
+    /// no limit, the rough floor's no-slip.
+    static constexpr double kNoFloorFriction = -1;
+    double floor_friction_angle_deg = kNoFloorFriction;
     WallSlip side_walls = WallSlip::FreeSlip;
     /// the soil-soil rates and velocity-gradient passes (not with the hourglass control)
     PairPrecision pair_precision = PairPrecision::Single;
 
+    /// True for a rough floor with a friction angle: a Coulomb interface.
+    bool coulomb_floor() const {
+        return floor == SoilFloor::Rough && floor_friction_angle_deg >= 0;
+    }
     double lateral_coefficient() const;
     /// The fraction of the surcharge applied at time t: (1 - cos(pi t / t_r)) / 2 up to
     /// the ramp's end, so the load and its rate both start from zero (no acoustic shock).

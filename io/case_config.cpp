@@ -225,6 +225,15 @@ void check_incline(const SimulationParams& p, const CrossKeyErrors& e) {
                "tank.water_depth");
 }
 
+void check_floor_friction(const SoilParams& sp, const CrossKeyErrors& e) {
+    if (sp.floor_friction_angle_deg != SoilParams::kNoFloorFriction &&
+        sp.floor == SoilFloor::Smooth)
+        e.fail("soil.floor_friction_angle_deg",
+               "a smooth floor has no friction; a Coulomb floor is soil.floor: rough with a "
+               "friction angle",
+               "soil.floor");
+}
+
 void check_single_precision_resolves_the_tank(const SimulationParams& p, const CrossKeyErrors& e) {
     // a float resolves a coordinate x to 2^-24 |x|; the single-precision pair passes are
     // argued (docs/performance.md, "Precision") for positions resolved to far below the
@@ -342,6 +351,7 @@ CaseConfig to_case_config(const Config& c) {
     if (has_soil(p.kind)) {
         check_soil_body(p, e);
         check_flow_rule_and_dilatancy(p.soil, e);
+        check_floor_friction(p.soil, e);
     }
     check_incline(p, e);
     if (c.text("case") == "consolidation") check_consolidation(p, e);

@@ -99,15 +99,15 @@ template <class Of> class Section {
     template <class S>
     RowEdit real_or(const char* keyword, const char* name, double S::*member, Range range,
                     const char* units, const char* doc) {
-        KeySpec k = spec(name, ValueType::Real, range, units, doc);
-        k.keyword = keyword;
-        return add(
-            std::move(k),
-            [of = of_, member, key = key(name), word = std::string(keyword)](const Config& c,
-                                                                             CaseConfig& out) {
-                of(out).*member = c.text(key) == word ? 0.0 : c.real(key);
-            },
-            [of = of_, member](const CaseConfig& in) { return canonical_real(of(in).*member); });
+        return real_or_value(keyword, 0.0, false, name, member, range, units, doc);
+    }
+
+    /// A real number, or `keyword` for none (an option that is off): the member reads
+    /// `none`, a value outside the range, and the config text of that value is the keyword.
+    template <class S>
+    RowEdit real_or_none(const char* keyword, double none, const char* name, double S::*member,
+                         Range range, const char* units, const char* doc) {
+        return real_or_value(keyword, none, true, name, member, range, units, doc);
     }
 
     template <class S, class Int>
@@ -155,6 +155,23 @@ template <class Of> class Section {
 
   private:
     std::string key(const char* name) const { return prefix_ + name; }
+
+    template <class S>
+    RowEdit real_or_value(const char* keyword, double value, bool kept, const char* name,
+                          double S::*member, Range range, const char* units, const char* doc) {
+        KeySpec k = spec(name, ValueType::Real, range, units, doc);
+        k.keyword = keyword;
+        const std::string word = keyword;
+        return add(
+            std::move(k),
+            [of = of_, member, key = key(name), word, value](const Config& c, CaseConfig& out) {
+                of(out).*member = c.text(key) == word ? value : c.real(key);
+            },
+            [of = of_, member, word, value, kept](const CaseConfig& in) {
+                const double v = of(in).*member;
+                return kept && v == value ? word : canonical_real(v);
+            });
+    }
 
     KeySpec spec(const char* name, ValueType type, Range range, const char* units,
                  const char* doc) const {
@@ -383,7 +400,15 @@ void soil_rows(std::vector<ConfigRow>& rows) {
            "= off.");
     s.choice("floor", &S::floor,
              Choices<SoilFloor>{{"rough", SoilFloor::Rough}, {"smooth", SoilFloor::Smooth}},
-             "Floor condition for the soil: rough (no-slip) or smooth (free-slip).");
+             "Floor condition for the soil: rough (no-slip; with "
+             "soil.floor_friction_angle_deg a Coulomb floor) or smooth (free-slip).");
+    s.real_or_none("none", S::kNoFloorFriction, "floor_friction_angle_deg",
+                   &S::floor_friction_angle_deg, closed_open(0, 90), "deg",
+                   "Basal friction angle delta of a rough floor: a Coulomb interface whose "
+                   "tangential traction on the soil is at most tan(delta) times the normal one; "
+                   "below it the soil sticks, at it the soil slides against tan(delta) "
+                   "(docs/formulation.md, \"Coulomb floor\"). none: no limit, the rough floor's "
+                   "no-slip.");
     s.choice("side_walls", &S::side_walls,
              Choices<WallSlip>{{"free_slip", WallSlip::FreeSlip}, {"no_slip", WallSlip::NoSlip}},
              "Side-wall condition for the soil.");

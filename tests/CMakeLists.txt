@@ -25,7 +25,7 @@ add_executable(validation_tests validation/test_consolidation.cpp
   validation/test_submerged_collapse.cpp validation/test_hydrostatic.cpp
   validation/test_dam_break.cpp validation/test_soil_layer.cpp validation/test_dry_collapse.cpp
   validation/test_submerged_layer.cpp validation/test_seepage.cpp
-  validation/test_channel_flow.cpp)
+  validation/test_channel_flow.cpp validation/test_floor_friction.cpp)
 target_link_libraries(validation_tests PRIVATE mixsph_runtime mixsph_extract GTest::gtest_main)
 target_compile_definitions(validation_tests PRIVATE ${MIXSPH_TEST_DEFS})
 # (DISCOVERY_TIMEOUT before PROPERTIES: after it, it ends the property list and the

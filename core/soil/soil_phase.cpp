@@ -18,7 +18,10 @@ SoilPhase::SoilPhase(const SimulationParams& params, const CellGrid& grid,
     : params_(params), grid_(grid), kernel_(kernel), particles_(soil), cells_(cells),
       platen_(platen), platen_cells_(platen_cells), walls_(walls), wall_cells_(wall_cells),
       timings_(timings), gravity_(params.numerics.gravity), gravity_x_(params.gravity_x()),
-      gravity_y_(params.gravity_y()) {
+      gravity_y_(params.gravity_y()),
+      floor_mu_(params.soil.coulomb_floor()
+                    ? std::tan(params.soil.floor_friction_angle_deg * (M_PI / 180.0))
+                    : 0.0) {
     const SoilParams& sp = params.soil;
     model_ =
         DruckerPrager::from_material(sp.youngs_modulus, sp.poisson_ratio, sp.friction_angle_deg,
@@ -38,6 +41,13 @@ SoilPhase::SoilPhase(const SimulationParams& params, const CellGrid& grid,
     // a wall particle's volume is fixed (Adami et al. 2012)
     std::fill(wall_scratch_.vol.begin(), wall_scratch_.vol.begin() + static_cast<long>(walls_.n),
               params.wall_particle_volume());
+    // a corner particle's force along the floor is the side wall's normal push; its force
+    // normal to the floor is the floor's
+    for (std::size_t k = 0; k < walls_.n; ++k) {
+        const bool below = walls_.ny_out[k] < 0;
+        wall_scratch_.floor_tangential[k] = below && walls_.nx_out[k] == 0 ? 1.0 : 0.0;
+        wall_scratch_.floor_normal[k] = below ? 1.0 : 0.0;
+    }
 }
 
 void SoilPhase::drift(double dt) {
@@ -189,6 +199,10 @@ void SoilPhase::wall_extrapolation() {
     const auto& w = walls_;
     const double inv_rho_s = 1.0 / params_.soil.density;
     const bool floor_rough = params_.soil.floor == SoilFloor::Rough;
+    // a Coulomb floor is smooth to the pair sums, tangential velocity copied and shear
+    // stress mirrored: its friction is a force of its own (rates_pass_with). The stress
+    // regularisation sees the shear continued, the traction the floor carries
+    const bool coulomb = params_.soil.coulomb_floor();
     const bool side_rough = params_.soil.side_walls == WallSlip::NoSlip;
     const double rho_default = params_.soil.volume_fraction * params_.soil.density;
     // on an incline the layers' shear stress grows with depth as their normal stress does,
@@ -203,6 +217,7 @@ void SoilPhase::wall_extrapolation() {
         using Sum = WallSoilExtrapolationSum;
         const double sw = acc.total(Sum::Weight);
         double rho = rho_default, sxx = 0, syy = 0, sxy = 0, szz = 0, vx = 0, vy = 0;
+        double pair_sxy = 0; ///< the shear stress the pair sums see
         if (sw > 1e-12 * kernel_.alpha_d) {
             rho = acc.total(Sum::Density) / sw;
             const double xx = acc.total(Sum::StressXX) / sw, yy = acc.total(Sum::StressYY) / sw,
@@ -224,7 +239,9 @@ void SoilPhase::wall_extrapolation() {
             if (inclined) sxy += shear_per_normal * dyy;
             if (side && !side_rough) sxy = -sxy;
             if (below && !floor_rough) sxy = -sxy;
-            vx = (side || (below && floor_rough) ? -1.0 : 1.0) * acc.total(Sum::VelocityX) / sw;
+            pair_sxy = below && coulomb && !side ? -sxy : sxy;
+            vx = (side || (below && floor_rough && !coulomb) ? -1.0 : 1.0) *
+                 acc.total(Sum::VelocityX) / sw;
             vy = (below || (side && side_rough) ? -1.0 : 1.0) * acc.total(Sum::VelocityY) / sw;
         }
         wall_scratch_.rho[k] = rho;
@@ -236,7 +253,7 @@ void SoilPhase::wall_extrapolation() {
         const double f = rho * inv_rho_s / (rho * rho);
         wall_scratch_.Sxx[k] = f * sxx;
         wall_scratch_.Syy[k] = f * syy;
-        wall_scratch_.Sxy[k] = f * sxy;
+        wall_scratch_.Sxy[k] = f * pair_sxy;
         wall_scratch_.vx[k] = vx;
         wall_scratch_.vy[k] = vy;
     }
@@ -328,14 +345,22 @@ void SoilPhase::stress_rates() {
 void SoilPhase::rates_pass(const PorePressureGradient& gp, double time) {
     const PassTimer pass(timings_, "soil_rates");
     if (constants_.hourglass_mu > 0)
-        rates_pass_with<true, double>(gp, time);
+        rates_pass_on_floor<true, double>(gp, time);
     else if (pairs_single())
-        rates_pass_with<false, float>(gp, time);
+        rates_pass_on_floor<false, float>(gp, time);
     else
-        rates_pass_with<false, double>(gp, time);
+        rates_pass_on_floor<false, double>(gp, time);
 }
 
 template <bool Hourglass, class Real>
+void SoilPhase::rates_pass_on_floor(const PorePressureGradient& gp, double time) {
+    if (params_.soil.coulomb_floor())
+        rates_pass_with<Hourglass, Real, true>(gp, time);
+    else
+        rates_pass_with<Hourglass, Real, false>(gp, time);
+}
+
+template <bool Hourglass, class Real, bool CoulombFloor>
 void SoilPhase::rates_pass_with(const PorePressureGradient& gp, double time) {
     auto& s = particles_;
     const auto& w = walls_;
@@ -361,6 +386,8 @@ void SoilPhase::rates_pass_with(const PorePressureGradient& gp, double time) {
     walls.rho = ws.rho.data(), walls.vol = ws.vol.data();
     walls.vx = ws.zero.data(), walls.vy = ws.zero.data();
     walls.Sxx = ws.Sxx.data(), walls.Syy = ws.Syy.data(), walls.Sxy = ws.Sxy.data();
+    walls.floor_tangential = ws.floor_tangential.data(),
+    walls.floor_normal = ws.floor_normal.data();
     // the platen: its prescribed stress, its velocity (docs/coupling.md)
     const auto& pl = platen_;
     const auto& ps = platen_scratch_;
@@ -374,6 +401,7 @@ void SoilPhase::rates_pass_with(const PorePressureGradient& gp, double time) {
     const double g = -gravity_y_, gx = gravity_x_;
     const double inv_rho_s = 1.0 / params_.soil.density;
     const double load = surcharge_factor(time);
+    const double inv_dt = 1.0 / params_.numerics.dt, mu = floor_mu_;
 #pragma omp parallel
     {
         const ThreadSplit::Busy busy(split_);
@@ -403,8 +431,9 @@ void SoilPhase::rates_pass_with(const PorePressureGradient& gp, double time) {
                     return gather(rows, SoilRateEval<true, false, Hourglass>{constants_, soil, ts});
                 }
             }();
-            const auto b = gather(wall_rows.around(cell_of[i], x, y),
-                                  SoilRateEval<false, true>{constants_, walls, t});
+            const auto b = gather(
+                wall_rows.around(cell_of[i], x, y),
+                SoilRateEval<false, true, false, double, CoulombFloor>{constants_, walls, t});
             using Sum = SoilRateSum;
             // buoyancy -(1/rho~_s) grad p (zero without water), and any surcharge
             s.ax[i] = a.total(Sum::StressX) + b.total(Sum::StressX) + b.total(Sum::RepulsionX) -
@@ -422,6 +451,18 @@ void SoilPhase::rates_pass_with(const PorePressureGradient& gp, double time) {
                 platen_force_y_[i] = s.mass[i] * c.total(Sum::StressY);
             }
             if (gx != 0) s.ax[i] += gx; // an incline's gravity along the floor
+            if constexpr (CoulombFloor) {
+                // the floor's force on the particle (docs/formulation.md, "Coulomb floor"):
+                // normal to it the pair sums' push, never a pull; along it, in place of the
+                // pair sums', the traction that stops the particle's half-step velocity
+                // within the step, at most tan(delta) times the normal one
+                const double other = s.ax[i] - b.total(Sum::FloorX);
+                const double stop = -(other + s.vx[i] * inv_dt);
+                const double normal = std::max(b.total(Sum::FloorY), 0.0);
+                const double limit = mu * normal;
+                s.ax[i] = other + std::clamp(stop, -limit, limit);
+                s.ay[i] += normal - b.total(Sum::FloorY);
+            }
         }
     }
     split_.rebalance();

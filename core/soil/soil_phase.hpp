@@ -71,6 +71,8 @@ class SoilPhase {
     void stress_rates();
     void rates_pass(const PorePressureGradient& gp, double time);
     template <bool Hourglass, class Real>
+    void rates_pass_on_floor(const PorePressureGradient& gp, double time);
+    template <bool Hourglass, class Real, bool CoulombFloor>
     void rates_pass_with(const PorePressureGradient& gp, double time);
     bool pairs_single() const; ///< the soil-soil passes run in float
     /// The float mirrors of the soil sources, after the prediction (and its drag).
@@ -97,6 +99,7 @@ class SoilPhase {
     StepTimings& timings_;
     const double gravity_;               ///< its magnitude
     const double gravity_x_, gravity_y_; ///< in the tank's frame (tank.incline_deg)
+    const double floor_mu_;              ///< tan(delta) of a Coulomb floor
     SoilRateConstants constants_;
     SoilRateConstantsT<float> constants_f_;
     double delta_coeff_ = 0; ///< 2 delta h c_s

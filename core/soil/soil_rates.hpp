@@ -8,8 +8,9 @@
 //              - (1/rho~_s) grad p + g
 //
 // with S = phi_s sigma / rho^2 the partial effective stress (tension positive) and Pi_ij
-// the artificial viscosity. The buoyancy -(1/rho~_s) grad p is the coupling's
-// pore-pressure gradient, added by the soil's rates pass; the drag is a separate
+// the artificial viscosity. On a Coulomb floor the rates pass bounds the floor's part of
+// the wall sums (docs/formulation.md, "Coulomb floor"). The buoyancy -(1/rho~_s) grad p is the
+// coupling's pore-pressure gradient, added by the soil's rates pass; the drag is a separate
 // implicit step.
 #include "core/sph/pair_terms.hpp"
 
@@ -28,6 +29,10 @@ template <class Real> struct SoilSourceViewT {
     /// the density the delta term differences: rho itself in double; in float, rho less
     /// the initial phi_s0 rho~_s, a small number a float holds to 1e-7 of itself
     const Real* rho_dev = nullptr;
+    /// wall sources on a Coulomb floor: 1 where a wall particle's force along the floor
+    /// (x) or normal to it (y) counts as the floor's, 0 elsewhere (SoilRateEval's
+    /// WithFloor)
+    const Real *floor_tangential = nullptr, *floor_normal = nullptr;
 };
 using SoilSourceView = SoilSourceViewT<double>;
 
@@ -53,6 +58,8 @@ struct SoilRateSum {
         Delta, ///< before the factor 2 delta h c_s
         RepulsionX,
         RepulsionY,
+        FloorX, ///< WithFloor: the floor's part of StressX + RepulsionX
+        FloorY, ///< WithFloor: the floor's part of StressY + RepulsionY
     };
 };
 
@@ -72,16 +79,20 @@ using SoilRateTarget = SoilRateTargetT<double>;
 /// row-alternating mode the SPH gradient cannot see (docs/soil.md).
 /// Real = float runs the soil-soil terms on float mirrors (soil.pair_precision); the wall
 /// repulsion and the hourglass term stay double.
-template <bool WithDelta, bool WithRepulsion, bool WithHourglass = false, class RealT = double>
+/// WithFloor (wall sources of a Coulomb floor) also sums the floor's part of the wall
+/// force, weighted by the sources' floor_tangential and floor_normal.
+template <bool WithDelta, bool WithRepulsion, bool WithHourglass = false, class RealT = double,
+          bool WithFloor = false>
 struct SoilRateEval {
     using Real = RealT;
     static_assert(std::is_same_v<Real, double> || !(WithRepulsion || WithHourglass),
                   "the wall repulsion and the hourglass term are evaluated in double");
+    static_assert(WithRepulsion || !WithFloor, "the floor's sums are the wall sources'");
     using Sum = SoilRateSum;
     SoilRateConstantsT<Real> c;
     SoilSourceViewT<Real> s;
     SoilRateTargetT<Real> a; ///< the target
-    static constexpr int kSums = 6;
+    static constexpr int kSums = WithFloor ? 8 : 6;
     Real& target_x() { return a.x; }
 
     inline void pair(int j, bool valid, Real (&acc)[kSums][kLanes], int l) const {
@@ -111,6 +122,12 @@ struct SoilRateEval {
             const double f = wall_repulsion(g, valid, c.repulsion_D, c.repulsion_r0);
             acc[Sum::RepulsionX][l] += f * g.rx;
             acc[Sum::RepulsionY][l] += f * g.ry;
+            if constexpr (WithFloor) {
+                acc[Sum::FloorX][l] +=
+                    s.floor_tangential[j] * (mF * (Txx * g.rx + Txy * g.ry) + f * g.rx);
+                acc[Sum::FloorY][l] +=
+                    s.floor_normal[j] * (mF * (Txy * g.rx + Tyy * g.ry) + f * g.ry);
+            }
         }
     }
 };

@@ -19,7 +19,8 @@ void PorePressureGradient::resize(std::size_t n) {
 }
 
 void WallSoilScratch::resize(std::size_t n) {
-    for (auto* c : {&mass, &vol, &sxx, &syy, &sxy, &szz, &Sxx, &Syy, &Sxy, &vx, &vy, &zero})
+    for (auto* c : {&mass, &vol, &sxx, &syy, &sxy, &szz, &Sxx, &Syy, &Sxy, &vx, &vy, &zero,
+                    &floor_tangential, &floor_normal})
         assign_padded(*c, n, 0.0);
     assign_padded(rho, n, 1.0);
 }

@@ -37,6 +37,10 @@ struct WallSoilScratch {
     RealColumn Sxx, Syy, Sxy;  ///< phi sigma / rho^2
     RealColumn vx, vy;         ///< extrapolated velocity: mirrored (rough) or copied (smooth)
     RealColumn zero;
+    /// of a Coulomb floor (fixed geometry): 1 for the floor proper, whose force along the
+    /// floor is the floor's tangential one, and 1 for every particle below the floor,
+    /// corners included, whose force normal to it is the floor's normal one; else 0
+    RealColumn floor_tangential, floor_normal;
     void resize(std::size_t n);
 };
 

@@ -39,6 +39,13 @@ std::vector<io::ConfigError> errors_of(const std::string& text,
     return {};
 }
 
+/// kValid as a dry soil column (the soil's sound speed needs the shorter step), with `sets`.
+std::vector<std::string> column(const std::vector<std::string>& sets = {}) {
+    std::vector<std::string> all = {"case=column_collapse", "numerics.dt=5e-6"};
+    all.insert(all.end(), sets.begin(), sets.end());
+    return all;
+}
+
 bool has(const std::vector<io::ConfigError>& es, const std::string& key,
          const std::string& fragment, int line = -1) {
     for (const auto& e : es)
@@ -340,22 +347,42 @@ TEST(Config, APeriodicTankIsCheckedAgainstItsCaseAndLattice) {
 // tank.incline_deg tilts gravity, (0, -g) exactly on a level floor, for a dry soil case
 // only: the water's hydrostatic state is for a level tank.
 TEST(Config, AnInclineIsForADrySoilCase) {
-    const std::vector<std::string> column = {"case=column_collapse", "numerics.dt=5e-6"};
-    const auto with = [&](std::vector<std::string> sets) {
-        sets.insert(sets.begin(), column.begin(), column.end());
-        return sets;
-    };
-    const auto plain = io::to_case_config(io::read_config_text(kValid, "case.yaml", column));
+    const auto plain = io::to_case_config(io::read_config_text(kValid, "case.yaml", column()));
     EXPECT_EQ(plain.sim.gravity_x(), 0.0);
     EXPECT_EQ(plain.sim.gravity_y(), -plain.sim.numerics.gravity);
     const auto tilted = io::to_case_config(
-        io::read_config_text(kValid, "case.yaml", with({"tank.incline_deg=30"})));
+        io::read_config_text(kValid, "case.yaml", column({"tank.incline_deg=30"})));
     EXPECT_NEAR(tilted.sim.gravity_x(), 0.5 * tilted.sim.numerics.gravity, 1e-12);
     EXPECT_NEAR(tilted.sim.gravity_y(), -std::sqrt(0.75) * tilted.sim.numerics.gravity, 1e-12);
-    EXPECT_TRUE(has(errors_of(kValid, with({"tank.incline_deg=30", "tank.water_depth=0.05"})),
+    EXPECT_TRUE(has(errors_of(kValid, column({"tank.incline_deg=30", "tank.water_depth=0.05"})),
                     "tank.incline_deg", "must be dry"));
     EXPECT_TRUE(
         has(errors_of(kValid, {"tank.incline_deg=30"}), "tank.incline_deg", "dam_break case"));
+}
+
+// soil.floor_friction_angle_deg: `none`, the default, is the rough floor's no-slip and is
+// written back as `none`; an angle makes the rough floor a Coulomb one; a smooth floor has
+// no friction to bound.
+TEST(Config, AFloorFrictionAngleMakesTheRoughFloorACoulombOne) {
+    const auto plain = io::to_case_config(io::read_config_text(kValid, "case.yaml", column()));
+    EXPECT_FALSE(plain.sim.soil.coulomb_floor());
+    EXPECT_EQ(plain.config.text("soil.floor_friction_angle_deg"), "none");
+    const auto coulomb = io::to_case_config(
+        io::read_config_text(kValid, "case.yaml", column({"soil.floor_friction_angle_deg=20"})));
+    EXPECT_TRUE(coulomb.sim.soil.coulomb_floor());
+    EXPECT_EQ(coulomb.sim.soil.floor_friction_angle_deg, 20.0);
+    const auto none = io::to_case_config(
+        io::read_config_text(kValid, "case.yaml", column({"soil.floor_friction_angle_deg=none"})));
+    EXPECT_FALSE(none.sim.soil.coulomb_floor());
+    EXPECT_TRUE(errors_of(kValid, column({"soil.floor_friction_angle_deg=0"})).empty());
+    for (const char* out_of_range :
+         {"soil.floor_friction_angle_deg=90", "soil.floor_friction_angle_deg=-1"})
+        EXPECT_TRUE(has(errors_of(kValid, column({out_of_range})), "soil.floor_friction_angle_deg",
+                        "out of range"))
+            << out_of_range;
+    EXPECT_TRUE(
+        has(errors_of(kValid, column({"soil.floor_friction_angle_deg=20", "soil.floor=smooth"})),
+            "soil.floor_friction_angle_deg", "smooth floor has no friction"));
 }
 
 TEST(Config, ALoadingPlatenIsCheckedAgainstItsCaseAndTank) {

@@ -5,8 +5,12 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
+#include <cmath>
 #include <cstring>
 #include <omp.h>
+#include <string>
+#include <vector>
 
 using namespace mixsph;
 
@@ -23,9 +27,11 @@ SimulationState run_steps(int threads, int steps) {
 } // namespace
 
 namespace {
-SoilParticles dry_collapse_steps(int threads, int steps) {
-    const auto cc =
-        test::shipped_config("dry_column.yaml", {"resolution.dx=0.003", "numerics.dt=5e-6"});
+SoilParticles dry_collapse_steps(int threads, int steps,
+                                 const std::vector<std::string>& sets = {}) {
+    std::vector<std::string> all = {"resolution.dx=0.003", "numerics.dt=5e-6"};
+    all.insert(all.end(), sets.begin(), sets.end());
+    const auto cc = test::shipped_config("dry_column.yaml", all);
     omp_set_num_threads(threads);
     auto sim = test::make_simulation(cc.sim);
     for (int s = 0; s < steps; ++s)
@@ -33,10 +39,10 @@ SoilParticles dry_collapse_steps(int threads, int steps) {
     omp_set_num_threads(omp_get_num_procs());
     return sim->state().soil;
 }
-} // namespace
 
-TEST(Determinism, SoilOnOneAndTwoThreadsIsBitIdentical) {
-    SoilParticles a = dry_collapse_steps(1, 400), b = dry_collapse_steps(2, 400);
+/// Every soil field byte for byte, and the collapse moving and yielding, so that the
+/// comparison is not of two untouched states and the plastic branch is covered too.
+void expect_same_collapse(SoilParticles a, SoilParticles b) {
     ASSERT_EQ(a.n, b.n);
     auto ra = a.registry(), rb = b.registry();
     for (std::size_t f = 0; f < ra.real.size(); ++f)
@@ -49,8 +55,20 @@ TEST(Determinism, SoilOnOneAndTwoThreadsIsBitIdentical) {
         vmax = std::max(vmax, std::abs(a.vx[i]));
         epmax = std::max(epmax, a.eps_p[i]);
     }
-    EXPECT_GT(vmax, 0.01); // the column is collapsing
-    EXPECT_GT(epmax, 0.0); // and yielding: the plastic branch is covered too
+    EXPECT_GT(vmax, 0.01);
+    EXPECT_GT(epmax, 0.0);
+}
+} // namespace
+
+TEST(Determinism, SoilOnOneAndTwoThreadsIsBitIdentical) {
+    expect_same_collapse(dry_collapse_steps(1, 400), dry_collapse_steps(2, 400));
+}
+
+// the Coulomb floor's friction is each particle's own, from its own sums: no thread order
+TEST(Determinism, SoilOnAnInclinedCoulombFloorOnOneAndTwoThreadsIsBitIdentical) {
+    const std::vector<std::string> floor = {"soil.floor_friction_angle_deg=15",
+                                            "tank.incline_deg=10"};
+    expect_same_collapse(dry_collapse_steps(1, 400, floor), dry_collapse_steps(2, 400, floor));
 }
 
 TEST(Determinism, OneAndTwoThreadsGiveBitIdenticalState) {
