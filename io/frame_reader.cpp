@@ -5,6 +5,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <stdexcept>
 
 namespace mixsph::io {
@@ -16,6 +17,22 @@ template <class T> T read_attr(hid_t obj, const char* name, hid_t type, const st
     H5Id a(H5Aopen(obj, name, H5P_DEFAULT), H5Aclose, where + " attribute " + name);
     T v{};
     if (H5Aread(a, type, &v) < 0) throw std::runtime_error(where + ": cannot read " + name);
+    return v;
+}
+
+/// A scalar number attribute, or NaN when it is absent or not a number.
+double optional_number(hid_t obj, const char* name) {
+    if (H5Aexists(obj, name) <= 0) return std::numeric_limits<double>::quiet_NaN();
+    const hid_t raw = H5Aopen(obj, name, H5P_DEFAULT);
+    if (raw < 0) return std::numeric_limits<double>::quiet_NaN();
+    H5Id a(raw, H5Aclose, name);
+    H5Id type(H5Aget_type(a), H5Tclose, "attribute type");
+    H5Id space(H5Aget_space(a), H5Sclose, "attribute space");
+    const H5T_class_t c = H5Tget_class(type);
+    double v = 0;
+    if ((c != H5T_FLOAT && c != H5T_INTEGER) || H5Sget_simple_extent_npoints(space) != 1 ||
+        H5Aread(a, H5T_NATIVE_DOUBLE, &v) < 0)
+        return std::numeric_limits<double>::quiet_NaN();
     return v;
 }
 
@@ -34,10 +51,10 @@ std::vector<std::string> children(hid_t g) {
 /// The components of each dataset of the frame schema (docs/outputs.md); a dataset it
 /// does not name is read as it is (a later schema's, ignored by readers of this one).
 int schema_components(const std::string& name) {
-    if (name == "position" || name == "velocity") return 2;
+    if (name == "position" || name == "velocity" || name == "normal") return 2;
     if (name == "stress") return 4;
     for (const char* scalar :
-         {"pressure", "pressure_excess", "density", "volume_fraction", "plastic_strain"})
+         {"pressure", "pressure_excess", "density", "volume_fraction", "plastic_strain", "mass"})
         if (name == scalar) return 1;
     return 0;
 }
@@ -69,6 +86,11 @@ FrameData read_frame(const std::string& path) {
                                      " is not a finite time >= 0");
         if (f.step < 0)
             throw std::runtime_error(where + ": step " + std::to_string(f.step) + " is negative");
+        f.version = string_attribute_or_empty(file, "version");
+        f.git_revision = string_attribute_or_empty(file, "git_revision");
+        f.config_sha256 = string_attribute_or_empty(file, "config_sha256");
+        f.dx = optional_number(file, "dx");
+        f.h = optional_number(file, "h");
         for (const std::string phase : {"water", "soil", "platen"}) {
             if (H5Lexists(file, phase.c_str(), H5P_DEFAULT) <= 0) continue;
             H5Id g(H5Gopen2(file, phase.c_str(), H5P_DEFAULT), H5Gclose, where + " /" + phase);

@@ -2,6 +2,7 @@
 // Reads an output frame back (the schema of docs/outputs.md), for extraction. Every dataset is
 // checked against its group's count; a damaged or foreign file is an error naming it.
 #include <cstdint>
+#include <limits>
 #include <map>
 #include <string>
 #include <vector>
@@ -28,6 +29,12 @@ struct FrameData {
     std::int64_t step = 0;
     std::int64_t schema_version = 0;          ///< 0: a frame written before the attribute existed
     std::map<std::string, FramePhase> phases; ///< "water", "soil", "platen" (those present)
+    /// What the frame says of the run that wrote it ("" and NaN in a frame from before
+    /// these attributes, or where one is not of its type: they describe, nothing reads
+    /// the particles through them)
+    std::string version, git_revision, config_sha256;
+    double dx = std::numeric_limits<double>::quiet_NaN();
+    double h = std::numeric_limits<double>::quiet_NaN();
 };
 
 /// Reads the whole frame; throws std::runtime_error("frame PATH: ...") when it cannot.

@@ -103,6 +103,10 @@ int inspect_frame(const std::string& path) {
     const io::FrameData f = io::read_frame(path);
     std::cout << path << ": mixsph frame, schema " << f.schema_version << ", time " << f.time
               << " s, step " << f.step << "\n";
+    if (!f.version.empty() || !f.config_sha256.empty())
+        std::cout << "  written by mixsph " << printable(f.version) << " ("
+                  << printable(f.git_revision) << "), config sha256 " << printable(f.config_sha256)
+                  << ", dx " << f.dx << " m, h " << f.h << " m\n";
     if (f.phases.empty()) std::cout << "  no phase groups\n";
     for (const auto& [phase, ph] : f.phases) {
         std::cout << "  /" << phase << ": " << ph.count << " particles\n";

@@ -99,6 +99,13 @@ class Runner {
         status_.host = os::host_name();
         status_.version = std::string(build::kVersion) + "+" + build::kGitRevision;
         status_.config_sha256 = config_sha_;
+        about_ = {build::kVersion,
+                  build::kGitRevision,
+                  cc.config.canonical_yaml(),
+                  config_sha_,
+                  cc.sim.resolution.dx,
+                  cc.sim.h(),
+                  2};
         status_.end_time = cc.run.end_time;
         max_wall_ = opt.max_wall_seconds > 0 ? opt.max_wall_seconds : cc.run.max_wall_seconds;
         if (resume) {
@@ -140,7 +147,7 @@ class Runner {
             const StepHealth h = sim_.resume();
             if (!h.ok()) return physics_failure(h);
             ++meta_.restarts;
-            rebuild_frame_index();
+            if (!output_or_fail([this] { rebuild_frame_index(); })) return kInternalError;
         } else {
             const StepHealth h = sim_.prepare();
             if (!h.ok()) return physics_failure(h);
@@ -236,17 +243,22 @@ class Runner {
         machine_busy_ = !w.empty();
     }
 
-    /// write_output, or (after logging why and marking the run failed) false: a full
-    /// disk or a lost mount is not a bug, and the last checkpoint still resumes the run.
-    bool output_or_fail() {
+    /// `write` (a frame, the frame index, the walls), or (after logging why and marking
+    /// the run failed) false: a full disk or a lost mount is not a bug, and the last
+    /// checkpoint still resumes the run.
+    template <class Write> bool output_or_fail(Write&& write) {
         try {
-            write_output();
+            write();
             return true;
         } catch (const std::exception& e) {
             fail_resumably(std::string("could not write the output: ") + e.what() +
                            " (the outputs after the checkpoint are written again)");
             return false;
         }
+    }
+
+    bool output_or_fail() {
+        return output_or_fail([this] { write_output(); });
     }
 
     /// A write failed that the last checkpoint survives (a full disk, a lost mount): says
@@ -275,12 +287,12 @@ class Runner {
                      d.max_height, e.kinetic_energy, e.max_speed, e.front, e.max_height});
         auto groups = output_groups(sim_);
         const std::string rel = "frames/" + io::frame_name(meta_.frames_written);
-        io::write_frame(dir_.path(rel), it.time, it.step, groups);
+        if (walls_layout_.name.empty()) write_walls();
+        io::write_frame(dir_.path(rel), it.time, it.step, groups, about_);
         for (auto& g : groups)
-            for (auto& f : g.fields)
-                f.data.clear(); // the index needs names and counts only
+            clear_data(g); // the index needs names and counts only
         frames_.push_back({rel, it.time, std::move(groups)});
-        io::write_xdmf(dir_.path("frames.xdmf"), frames_);
+        io::write_xdmf(dir_.path("frames.xdmf"), frames_, walls_layout_);
         ++meta_.frames_written;
         last_frame_time_ = it.time;
         while (meta_.next_output_time <= it.time + 0.5 * sim_.params().numerics.dt)
@@ -312,11 +324,25 @@ class Runner {
                        size(total), size(static_cast<double>(space.available)), dir_.root);
     }
 
+    static void clear_data(OutputGroup& g) {
+        for (auto& f : g.fields)
+            f.data.clear();
+    }
+
+    /// The wall particles, once per process: they do not move, and a resume writes the
+    /// same file again (a run directory from before the file existed gets one).
+    void write_walls() {
+        walls_layout_ = wall_group(sim_);
+        if (walls_layout_.count > 0)
+            io::write_walls(dir_.path(io::kWallsFile), walls_layout_, about_);
+        clear_data(walls_layout_);
+    }
+
     void rebuild_frame_index() {
+        write_walls();
         auto layout = output_groups(sim_);
         for (auto& g : layout)
-            for (auto& f : g.fields)
-                f.data.clear();
+            clear_data(g);
         for (std::int64_t k = 0; k < meta_.frames_written; ++k) {
             const std::string rel = "frames/" + io::frame_name(k);
             try {
@@ -338,7 +364,7 @@ class Runner {
             }
             frames_.push_back({rel, last_frame_time_, layout});
         }
-        io::write_xdmf(dir_.path("frames.xdmf"), frames_);
+        io::write_xdmf(dir_.path("frames.xdmf"), frames_, walls_layout_);
     }
 
     /// Writes a checkpoint; false (after logging) when it could not be written.
@@ -401,7 +427,7 @@ class Runner {
         log_->error("{}", msg);
         try {
             io::write_frame(dir_.path("frames/diagnostic.h5"), it.time, it.step,
-                            output_groups(sim_));
+                            output_groups(sim_), about_);
             log_->error("diagnostic frame: {}", dir_.path("frames/diagnostic.h5"));
         } catch (const std::exception& e) {
             log_->error("could not write the diagnostic frame: {}", e.what());
@@ -434,6 +460,8 @@ class Runner {
     CheckpointStore store_;
     io::CheckpointMeta meta_;
     std::vector<io::FrameRecord> frames_;
+    io::FrameProvenance about_; ///< what every frame says of the run
+    OutputGroup walls_layout_;  ///< the walls' names and count, once written
     io::RunStatus status_;
     std::string config_sha_, last_checkpoint_;
     double last_frame_time_ = -1, max_wall_ = 0, t_start_ = 0, last_load_check_ = 0;

@@ -13,3 +13,8 @@ def slurp(path, mode="r"):
 def spit(path, data, mode="w"):
     with open(path, mode) as f:
         f.write(data)
+
+
+def text(value):
+    """An HDF5 string attribute as str (h5py gives fixed-length strings as bytes)."""
+    return value.decode() if isinstance(value, bytes) else str(value)

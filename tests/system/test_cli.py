@@ -1,5 +1,6 @@
 """The mixsph binary as users run it: exit codes, the run directory, the frame schema
 (read with h5py, a client we did not write) and the XDMF index (parsed as XML)."""
+import hashlib
 import json
 import os
 import re
@@ -15,7 +16,7 @@ import xml.etree.ElementTree as ET
 import h5py
 import numpy as np
 
-from support import BIN, SRC, slurp, spit
+from support import BIN, SRC, slurp, spit, text
 
 DAM = os.path.join(SRC, "configs", "dam_break.yaml")
 COARSE = ["--set", "resolution.dx=0.0028575", "--set", "numerics.dt=4e-5", "--set", "time.end=0.05",
@@ -344,6 +345,33 @@ class Cli(unittest.TestCase):
             self.assertTrue(np.all(w["volume_fraction"][...] == 1.0))
             self.assertTrue(np.all(np.abs(w["density"][...] - 1000) < 20))
             self.assertEqual(sorted(w["id"][...].tolist()), list(range(n)))
+            self.assertEqual(text(w["id"].attrs["units"]), "1")
+            self.assertEqual(text(w["mass"].attrs["units"]), "kg/m")
+            self.assertEqual(w["mass"].shape, (n,))
+            self.assertEqual(float(w.attrs["smoothing_length"]), 1.5 * 0.0028575)
+            # what a frame read alone says of the run that wrote it
+            config = slurp(os.path.join(self.out, "config.yaml"))
+            self.assertEqual(text(f.attrs["config_yaml"]), config)
+            self.assertEqual(text(f.attrs["config_sha256"]), status["config_sha256"])
+            self.assertEqual(text(f.attrs["config_sha256"]), hashlib.sha256(config.encode()).hexdigest())
+            self.assertEqual(text(f.attrs["version"]) + "+" + text(f.attrs["git_revision"]), status["version"])
+            self.assertEqual((float(f.attrs["dx"]), float(f.attrs["h"]), int(f.attrs["dimension"])),
+                             (0.0028575, 1.5 * 0.0028575, 2))
+            self.assertEqual((text(f.attrs["time_units"]), text(f.attrs["length_units"])), ("s", "m"))
+        # a particle starts as its lattice cell: its volume m / (density volume_fraction)
+        # is dx^2 at t = 0, to round-off
+        with h5py.File(os.path.join(self.out, "frames", frames[0]), "r") as f:
+            w = f["water"]
+            volume = w["mass"][...] / (w["density"][...] * w["volume_fraction"][...])
+            self.assertTrue(np.allclose(volume, 0.0028575 ** 2, rtol=1e-12, atol=0))
+        # the tank's walls, once per run: the floor and two side walls, ceil(2h/dx) = 3 layers
+        with h5py.File(os.path.join(self.out, "walls.h5"), "r") as f:
+            walls = f["walls"]
+            x, y = walls["position"][:, 0], walls["position"][:, 1]
+            self.assertTrue(np.all((x < 0) | (x > 0.4) | (y < 0)))
+            self.assertAlmostEqual(float(-y.min()), 2.5 * 0.0028575, places=12)
+            self.assertEqual(walls["normal"].shape, (walls["id"].shape[0], 2))
+            self.assertEqual(text(f.attrs["config_yaml"]), config)
         # every dataset the XDMF index references exists with the stated dimensions
         root = ET.parse(os.path.join(self.out, "frames.xdmf")).getroot()
         items = root.iter("DataItem")
@@ -355,7 +383,9 @@ class Cli(unittest.TestCase):
                 dims = tuple(int(d) for d in item.attrib["Dimensions"].split())
                 self.assertEqual(f[dataset].shape, dims, item.text)
             count += 1
-        self.assertEqual(count, 6 * 7)  # geometry, id and 5 attributes per frame
+        # per frame: the water's geometry, id and 6 attributes; the walls' geometry, id,
+        # normal and mass
+        self.assertEqual(count, 6 * (8 + 4))
         times = [float(t.attrib["Value"]) for t in root.iter("Time")]
         self.assertEqual(len(times), 6)
 

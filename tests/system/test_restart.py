@@ -76,6 +76,23 @@ def frames(out):
     return sorted(f for f in os.listdir(d) if f.startswith("frame_"))
 
 
+def hdf5_content(path):
+    """Every dataset's bytes and every attribute of an HDF5 file but the config's text
+    and hash."""
+    found = {}
+    with h5py.File(path, "r") as f:
+        def visit(name, obj):
+            for k, v in obj.attrs.items():
+                found[name + "@" + k] = np.asarray(v).tobytes()
+            if isinstance(obj, h5py.Dataset):
+                found[name] = obj[...].tobytes()
+        visit("/", f)
+        f.visititems(visit)
+    for k in ("/@config_yaml", "/@config_sha256"):
+        found.pop(k)
+    return found
+
+
 def last_checkpoint(out):
     d = os.path.join(out, "checkpoints")
     return os.path.join(d, sorted(f for f in os.listdir(d) if f.endswith(".h5"))[-1])
@@ -105,11 +122,18 @@ class Restart(unittest.TestCase):
         self.out = tempfile.mkdtemp(dir=self.tmp)
         shutil.rmtree(self.out)
 
-    def assertSameRun(self, out, ref):
+    def assertSameRun(self, out, ref, config_changed=False):
+        """The same frames, walls, series and last checkpoint, byte for byte; with
+        config_changed (a restartable key changed on the resume), the frames and walls
+        written since record the new config: every dataset and every other attribute is
+        still the same."""
         self.assertEqual(frames(out), frames(ref))
-        for f in frames(ref):
-            with open(os.path.join(out, "frames", f), "rb") as a, open(os.path.join(ref, "frames", f), "rb") as b:
-                self.assertEqual(a.read(), b.read(), "frame %s differs" % f)
+        for f in ["frames/" + f for f in frames(ref)] + ["walls.h5"]:
+            if config_changed:
+                self.assertEqual(hdf5_content(os.path.join(out, f)), hdf5_content(os.path.join(ref, f)), f)
+                continue
+            with open(os.path.join(out, f), "rb") as a, open(os.path.join(ref, f), "rb") as b:
+                self.assertEqual(a.read(), b.read(), "%s differs" % f)
         self.assertEqual(slurp(os.path.join(out, "series.csv")), slurp(os.path.join(ref, "series.csv")))
         a, b = checkpoint_arrays(last_checkpoint(out)), checkpoint_arrays(last_checkpoint(ref))
         self.assertEqual(sorted(a), sorted(b))
@@ -325,7 +349,7 @@ class Restart(unittest.TestCase):
         r = run(out, "--set", "output.progress_every=5")
         self.assertEqual(r.returncode, 0, r.stderr)
         self.assertIn("changed on restart: output.progress_every", r.stderr)
-        self.assertSameRun(out, self.ref[1])
+        self.assertSameRun(out, self.ref[1], config_changed=True)
         # a resume with nothing to do still names the checkpoint it stands on
         # (status.json once said null)
         r = run(out)
@@ -444,7 +468,10 @@ class Restart(unittest.TestCase):
         stop_midway(out, 1000)
         good = last_checkpoint(out)
         digest = hashlib.sha256(slurp(good, "rb")).hexdigest()
-        limit = os.path.getsize(good) // 2  # room for frames, not for a checkpoint
+        # room for frames and the walls' file, not for a checkpoint
+        frame = os.path.getsize(os.path.join(out, "frames", frames(out)[-1]))
+        self.assertLess(os.path.getsize(os.path.join(out, "walls.h5")), frame)
+        limit = (frame + os.path.getsize(good)) // 2
         r = run(out, preexec_fn=files_at_most(limit))
         self.assertEqual(r.returncode, 1, r.stderr)
         self.assertIn("cannot write checkpoint", r.stderr)
