@@ -3,6 +3,7 @@
 #include "app/option_scope.hpp"
 #include "app/subcommand.hpp"
 #include "extract/extract_command.hpp"
+#include "io/text_list.hpp"
 
 namespace mixsph::app {
 
@@ -17,18 +18,22 @@ class ExtractSubcommand final : public Subcommand {
             ->required()
             ->check(CLI::IsMember(extract::extraction_names()));
         cli_->add_option("run_dir", opt_.run_dir, "run directory");
-        const std::vector<std::string> csv_extractions = {"profile", "runout", "series",
-                                                          "consolidation", "pressure"};
+        const std::vector<std::string> csv_extractions = {"profile",       "runout",   "series",
+                                                          "consolidation", "pressure", "probe"};
+        const auto campaign = extract::campaign_extraction_names();
         scope_.only_for(cli_->add_option("--campaign", opt_.campaign,
-                                         "runout: one row per case of this campaign manifest"),
-                        {"runout"});
+                                         io::joined(campaign, ", ", ", ") +
+                                             ": every case of this campaign manifest, its "
+                                             "parameters as columns"),
+                        campaign);
         scope_.only_for(
             cli_->add_option("--root", opt_.root,
                              "with --campaign: the campaign root given to jobs run --root"),
-            {"runout"});
-        scope_.only_for(
-            cli_->add_option("--time", opt_.time, "frame nearest this time (default: last)"),
-            {"profile", "runout", "field", "pressure"});
+            campaign);
+        scope_.only_for(cli_->add_option("--time", opt_.time,
+                                         "frame nearest this time (default: last; pressure, "
+                                         "probe: every frame)"),
+                        {"profile", "runout", "field", "pressure", "probe"});
         scope_.only_for(cli_->add_flag("--json", opt_.json, "runout: as JSON"), {"runout"});
         scope_.only_for(
             cli_->add_option("--front-height", opt_.front_height,
@@ -38,8 +43,10 @@ class ExtractSubcommand final : public Subcommand {
             {"runout"});
         scope_.only_for(cli_->add_option("--out", opt_.out, "write to this file instead of stdout"),
                         csv_extractions);
-        scope_.only_for(cli_->add_option("--field", opt_.field, "field: which field to draw"),
-                        {"field"});
+        scope_.only_for(cli_->add_option("--field", opt_.field,
+                                         "field: which field to draw; probe: which to "
+                                         "interpolate, NAME or PHASE/NAME (soil/velocity)"),
+                        {"field", "probe"});
         scope_.only_for(cli_->add_option("--png", opt_.png, "field: the PNG to write"), {"field"});
         scope_.only_for(
             cli_->add_option("--box", opt_.box,
@@ -48,6 +55,13 @@ class ExtractSubcommand final : public Subcommand {
         scope_.only_for(cli_->add_option("--relative-to", opt_.relative_to,
                                          "pressure: a reference box x0,x1,y0,y1, e.g. free water"),
                         {"pressure"});
+        scope_.only_for(cli_->add_option("--points", opt_.points,
+                                         "probe: the points x,y;x,y;... in m (quote the ;)"),
+                        {"probe"});
+        scope_.only_for(
+            cli_->add_option("--line", opt_.line,
+                             "probe: N points from (x0, y0) to (x1, y1): x0,y0,x1,y1,N"),
+            {"probe"});
     }
 
     std::string missing_choice_hint() const override {

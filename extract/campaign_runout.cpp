@@ -1,53 +1,41 @@
 #include "extract/campaign_runout.hpp"
 
+#include "extract/campaign_table.hpp"
 #include "extract/csv_format.hpp"
 #include "extract/runout.hpp"
-#include "jobs/case_state.hpp"
-#include "jobs/manifest.hpp"
 
 #include <nlohmann/json.hpp>
 
 #include <cmath>
 #include <optional>
-#include <set>
 
 namespace mixsph::extract {
 
 std::string campaign_runout(const std::string& manifest_path, const std::string& root, double time,
                             double front_fraction, bool json) {
-    const jobs::Manifest m = jobs::load_manifest(manifest_path, root);
-    std::set<std::string> keys; // every parameter any case sets, as columns
-    for (const auto& c : m.cases)
-        for (const auto& kv : c.spec.parameters)
-            keys.insert(kv.first);
-    const double now = jobs::epoch_seconds();
+    const CampaignCases m = campaign_cases(manifest_path, root);
     nlohmann::ordered_json rows = nlohmann::ordered_json::array();
-    std::string csv = "case,id,state";
-    for (const auto& k : keys)
-        csv += "," + k;
-    csv += ",time,front,front_min_height,height,slope,initial_length,initial_height,aspect_ratio,"
-           "runout,stopped,note\n";
+    std::string csv = m.header() +
+                      ",time,front,front_min_height,height,slope,initial_length,initial_height,"
+                      "aspect_ratio,runout,stopped,note\n";
     for (const auto& c : m.cases) {
-        const std::string state = jobs::inspect_case(c, now).state;
         std::optional<Runout> r;
         std::string note;
         try {
-            const RunFrames run = open_run(jobs::case_run_dir(c));
+            const RunFrames run = open_run(c.run_dir);
             r = compute_runout(run, std::isnan(time) ? run.times.size() - 1 : run.nearest(time),
                                front_fraction);
         } catch (const std::exception& e) {
             note = e.what();
         }
         nlohmann::ordered_json row;
-        row["case"] = c.spec.name;
+        row["case"] = c.name;
         row["id"] = c.id;
-        row["state"] = state;
-        csv += csv_field(c.spec.name) + "," + c.id + "," + state;
-        for (const auto& k : keys) {
-            const auto it = c.spec.parameters.find(k);
-            const std::string v = it == c.spec.parameters.end() ? "" : it->second;
-            row["parameters"][k] = v;
-            csv += "," + csv_field(v);
+        row["state"] = c.state;
+        csv += m.cells(c);
+        for (const auto& k : m.keys) {
+            const auto it = c.parameters.find(k);
+            row["parameters"][k] = it == c.parameters.end() ? "" : it->second;
         }
         if (r) {
             const double aspect = r->initial_height / r->initial_length;

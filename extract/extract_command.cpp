@@ -1,8 +1,10 @@
 #include "extract/extract_command.hpp"
 #include "extract/campaign_runout.hpp"
+#include "extract/campaign_table.hpp"
 #include "extract/consolidation.hpp"
 #include "extract/csv_format.hpp"
 #include "extract/pore_pressure.hpp"
+#include "extract/probe.hpp"
 #include "extract/runout.hpp"
 
 #include "extract/deposit.hpp"
@@ -146,11 +148,23 @@ std::string pressure_csv(const ExtractOptions& o, const RunFrames& r) {
     return pore_pressure_csv(r, box, reference, only);
 }
 
+std::string probe_text(const ExtractOptions& o, const RunFrames& r) {
+    if (o.points.empty() == o.line.empty())
+        throw ExtractError(
+            "probe needs --points x,y;x,y;... or --line x0,y0,x1,y1,N (one of them)");
+    const auto points = o.line.empty() ? parse_points(o.points) : parse_line(o.line);
+    std::optional<std::size_t> only;
+    if (!std::isnan(o.time)) only = r.nearest(o.time);
+    return probe_csv(r, o.field, points, only);
+}
+
 /// Every extraction, once: the CLI's choices, its help and the unknown-name message all read
-/// this table, so a new extraction is one row here.
+/// this table, so a new extraction is one row here. `text` is the CSV of one run for those
+/// that --campaign gives for every case.
 struct Extraction {
     const char* name;
     int (*run)(const ExtractOptions&, const RunFrames&);
+    std::string (*text)(const ExtractOptions&, const RunFrames&) = nullptr;
 };
 
 const Extraction kExtractions[] = {
@@ -168,7 +182,8 @@ const Extraction kExtractions[] = {
      [](const ExtractOptions& o, const RunFrames& r) {
          emit(o, series_csv(r));
          return 0;
-     }},
+     },
+     [](const ExtractOptions&, const RunFrames& r) { return series_csv(r); }},
     {"field",
      [](const ExtractOptions& o, const RunFrames& r) { return field_png(o, r, pick(r, o.time)); }},
     {"consolidation",
@@ -180,8 +195,34 @@ const Extraction kExtractions[] = {
      [](const ExtractOptions& o, const RunFrames& r) {
          emit(o, pressure_csv(o, r));
          return 0;
-     }},
+     },
+     pressure_csv},
+    {"probe",
+     [](const ExtractOptions& o, const RunFrames& r) {
+         emit(o, probe_text(o, r));
+         return 0;
+     },
+     probe_text},
 };
+
+const Extraction* find_extraction(const std::string& name) {
+    const auto* e = std::find_if(std::begin(kExtractions), std::end(kExtractions),
+                                 [&](const Extraction& x) { return name == x.name; });
+    if (e == std::end(kExtractions))
+        throw ExtractError("unknown extraction '" + name + "' (" + extraction_names_text(", ") +
+                           ")");
+    return e;
+}
+
+/// One table over a campaign's cases: runout's own (and its JSON), the others' CSV
+/// after each case's columns.
+std::string campaign_text(const ExtractOptions& o) {
+    if (o.what == "runout")
+        return campaign_runout(o.campaign, o.root, o.time, o.front_height, o.json);
+    const Extraction* e = find_extraction(o.what);
+    return campaign_csv(campaign_cases(o.campaign, o.root),
+                        [&](const RunFrames& r) { return e->text(o, r); });
+}
 
 } // namespace
 
@@ -192,18 +233,27 @@ std::vector<std::string> extraction_names() {
     return names;
 }
 
+std::vector<std::string> campaign_extraction_names() {
+    std::vector<std::string> names = {"runout"};
+    for (const auto& e : kExtractions)
+        if (e.text) names.emplace_back(e.name);
+    return names;
+}
+
 std::string extraction_names_text(const std::string& last_separator) {
     return io::joined(extraction_names(), ", ", last_separator);
 }
 
 int extract_command(const ExtractOptions& o) {
     if (!o.campaign.empty()) {
-        if (o.what != "runout" || !o.run_dir.empty()) {
-            std::cerr << "mixsph extract: --campaign goes with runout and no run directory\n";
+        const auto names = campaign_extraction_names();
+        if (std::find(names.begin(), names.end(), o.what) == names.end() || !o.run_dir.empty()) {
+            std::cerr << "mixsph extract: --campaign goes with " << io::joined(names, ", ", " or ")
+                      << " and no run directory\n";
             return 2;
         }
         try {
-            emit(o, campaign_runout(o.campaign, o.root, o.time, o.front_height, o.json));
+            emit(o, campaign_text(o));
             return 0;
         } catch (const io::ConfigErrors& e) {
             std::cerr << e.format() << "mixsph extract: " << e.errors.size() << " error(s) in "
@@ -220,12 +270,7 @@ int extract_command(const ExtractOptions& o) {
         return 2;
     }
     try {
-        const auto* e = std::find_if(std::begin(kExtractions), std::end(kExtractions),
-                                     [&](const Extraction& x) { return o.what == x.name; });
-        if (e == std::end(kExtractions))
-            throw ExtractError("unknown extraction '" + o.what + "' (" +
-                               extraction_names_text(", ") + ")");
-        return e->run(o, open_run(o.run_dir));
+        return find_extraction(o.what)->run(o, open_run(o.run_dir));
     } catch (const ExtractError& e) {
         std::cerr << "mixsph extract: " << e.what() << "\n";
         return 2;

@@ -37,21 +37,7 @@ std::string num(double v) {
 } // namespace
 
 Box parse_box(const std::string& text, const std::string& option) {
-    std::vector<double> v;
-    std::stringstream in(text);
-    std::string item;
-    while (std::getline(in, item, ',')) {
-        std::size_t used = 0;
-        double d = 0;
-        try {
-            d = std::stod(item, &used);
-        } catch (const std::exception&) {
-            used = 0;
-        }
-        if (used == 0 || used != item.size() || !std::isfinite(d))
-            throw ExtractError(option + " '" + text + "': '" + item + "' is not a number");
-        v.push_back(d);
-    }
+    const std::vector<double> v = parse_numbers(text, option);
     if (v.size() != 4)
         throw ExtractError(option + " '" + text + "': expected x0,x1,y0,y1 (four numbers, m)");
     const Box b{v[0], v[1], v[2], v[3]};

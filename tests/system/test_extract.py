@@ -207,6 +207,52 @@ class Extract(unittest.TestCase):
         self.assertGreater(int(first[0]["count"]), 0)  # the default box, the column, holds pore water
         self.assertLess(abs(float(first[0]["mean"])), 1e-6)
 
+    def test_probe_reads_the_hydrostatic_pressure_in_free_water(self):
+        # at t = 0 the water is hydrostatic by construction, p = rho0 g (d - y) at every
+        # particle: a field linear in y, which a Shepard-normalised kernel sum over the
+        # symmetric lattice reproduces to within 1e-3 of itself, two kernel radii (2h =
+        # 15 mm) away from the floor and the free surface (d = 0.08 m)
+        r = mixsph("extract", "probe", self.rundir, "--line", "0.2,0.02,0.2,0.06,5", "--field", "pressure",
+                   "--time", "0")
+        self.assertEqual(r.returncode, 0, r.stderr)
+        got = rows(r.stdout)
+        self.assertEqual([g["point"] for g in got], ["0", "1", "2", "3", "4"])
+        for g, y in zip(got, (0.02, 0.03, 0.04, 0.05, 0.06)):
+            self.assertAlmostEqual(float(g["y"]), y, places=12)
+            self.assertAlmostEqual(float(g["x"]), 0.2, places=12)
+            self.assertLess(abs(float(g["pressure"]) / (1000 * 9.81 * (0.08 - y)) - 1), 1e-3, g)
+            self.assertLess(abs(float(g["kernel_sum"]) - 1), 0.01, g)  # a full support of water
+        # every frame, one row per point; above the water (beyond 2h) nothing to weigh:
+        # an empty value
+        got = rows(mixsph("extract", "probe", self.rundir, "--points", "0.25,0.01;0.25,0.11",
+                          "--field", "water/velocity").stdout)
+        self.assertEqual(len(got), 2 * len(os.listdir(os.path.join(self.rundir, "frames"))))
+        self.assertEqual(list(got[0]), ["time", "point", "x", "y", "kernel_sum", "velocity_x", "velocity_y"])
+        for g in got[1::2]:
+            self.assertEqual((g["kernel_sum"], g["velocity_x"], g["velocity_y"]), ("0", "", ""))
+        stress = rows(mixsph("extract", "probe", self.rundir, "--points", "0.01,0.01", "--field", "stress",
+                             "--time", "0").stdout)
+        self.assertEqual(list(stress[0])[5:], ["stress_xx", "stress_yy", "stress_xy", "stress_zz"])
+        self.assertLess(float(stress[0]["stress_yy"]), 0)  # the column's weight: compression
+
+    def test_probe_bad_input_exits_2_and_writes_nothing(self):
+        out = os.path.join(self.tmp.name, "never_probe.csv")
+        for args, why in (([], "--points x,y;x,y;... or --line"),
+                          (["--points", "0,0", "--line", "0,0,1,1,3"], "one of them"),
+                          (["--points", "0,0;1"], "not a point x,y"),
+                          (["--points", "0,nan"], "not a number"),
+                          (["--line", "0,0,1,1,2.5"], "whole number from 2"),
+                          (["--line", "0,0,1,1"], "x0,y0,x1,y1,N"),
+                          (["--points", "0,0", "--field", "velocity"], "say which, e.g. soil/velocity"),
+                          (["--points", "0,0", "--field", "nothing"], "no phase has a field 'nothing'"),
+                          (["--points", "0,0", "--field", "platen/velocity"], "no phase 'platen'")):
+            if "--field" not in args:
+                args = args + ["--field", "pressure"]
+            r = mixsph("extract", "probe", self.rundir, *args, "--out", out)
+            self.assertEqual(r.returncode, 2, args)
+            self.assertIn(why, r.stderr)
+        self.assertFalse(os.path.exists(out))
+
     def test_pressure_with_a_bad_box_exits_2_and_writes_nothing(self):
         out = os.path.join(self.tmp.name, "never_pressure.csv")
         for bad, why in (("0,0.1,0", "four numbers"), ("0,0.1,0.05,0.01", "y0 < y1"), ("0,x,0,1", "not a number")):
@@ -415,6 +461,50 @@ class ChannelFlowFigure(unittest.TestCase):
 DRY = os.path.join(SRC, "configs", "dry_column.yaml")
 
 
+class DenseColumnProbe(unittest.TestCase):
+    """A pore-pressure sensor in a dense column (dx = 5 mm, to 0.1 s): the dense packing
+    dilates as it starts to collapse and draws water in (Rondon et al. 2011)."""
+
+    @classmethod
+    def setUpClass(cls):
+        cls.tmp = tempfile.TemporaryDirectory()
+        cls.rundir = os.path.join(cls.tmp.name, "dense")
+        r = mixsph("run", os.path.join(SRC, "configs", "submerged_dense.yaml"), "--out", cls.rundir,
+                   "--set", "resolution.dx=0.005", "--set", "numerics.dt=1e-5", "--set", "time.end=0.1",
+                   "--set", "output.every=0.05", "--threads", "2")
+        assert r.returncode == 0, r.stderr
+
+    @classmethod
+    def tearDownClass(cls):
+        cls.tmp.cleanup()
+
+    def test_a_probe_in_the_column_reads_what_a_box_around_it_reads(self):
+        # the probe at (x, y) weighs the water particles within 2h = 15 mm; the box of
+        # half-width 2h around it holds every one of them. A Shepard-normalised sum of
+        # positive weights lies between the least and the largest of the values it
+        # weighs, and its difference from the box's plain mean, two averages of the same
+        # neighbourhood, is within the spread of the values averaged (their standard
+        # deviation).
+        x, y, reach = 0.03, 0.01, 2 * 1.5 * 0.005
+        box = "%g,%g,%g,%g" % (x - reach, x + reach, y - reach, y + reach)
+        probe = rows(mixsph("extract", "probe", self.rundir, "--points", "%g,%g" % (x, y),
+                            "--field", "pressure_excess").stdout)
+        boxed = rows(mixsph("extract", "pressure", self.rundir, "--box", box).stdout)
+        frames = sorted(os.listdir(os.path.join(self.rundir, "frames")))
+        self.assertEqual(len(probe), len(frames))
+        for p, b, name in zip(probe[1:], boxed[1:], frames[1:]):
+            with h5py.File(os.path.join(self.rundir, "frames", name), "r") as f:
+                pos, u = f["water/position"][...], f["water/pressure_excess"][...]
+            inside = (np.abs(pos[:, 0] - x) < reach) & (np.abs(pos[:, 1] - y) < reach)
+            value, mean = float(p["pressure_excess"]), float(b["mean"])
+            self.assertGreaterEqual(value, float(b["min"]))
+            self.assertLessEqual(value, float(b["max"]))
+            self.assertLess(abs(value - mean), float(np.std(u[inside])), (name, value, mean))
+            # the sensor reads suction, as the box does: a real number to agree on
+            self.assertLess(value, 0)
+            self.assertLess(mean, 0)
+
+
 class CampaignExtract(unittest.TestCase):
     """A two-case dry aspect-ratio campaign run by the queue, summarised per case."""
 
@@ -453,6 +543,35 @@ class CampaignExtract(unittest.TestCase):
             self.assertAlmostEqual(each["slope"], float(t["slope"]), places=5)
         # the taller column runs further (the trend of the paper's Fig. 10)
         self.assertGreater(float(table[1]["runout"]), float(table[0]["runout"]))
+
+    def test_series_and_probe_over_every_case(self):
+        # each case's rows after its name, id, state and parameters; the same numbers as
+        # the extraction of that case's run alone
+        runs = os.path.join(self.tmp.name, "runs")
+        for what, extra in (("series", []), ("probe", ["--points", "0.02,0.01;0.1,0.005", "--field", "velocity"])):
+            r = mixsph("extract", what, "--campaign", self.manifest, *extra)
+            self.assertEqual(r.returncode, 0, r.stderr)
+            table = rows(r.stdout)
+            self.assertEqual(list(table[0])[:4], ["case", "id", "state", "column.height"])
+            self.assertEqual(list(table[0])[-1], "note")
+            for case in ("height_0.03", "height_0.06"):
+                mine = [dict((k, v) for k, v in t.items() if k not in ("case", "id", "state", "column.height", "note"))
+                        for t in table if t["case"] == case]
+                run = os.path.join(runs, [d for d in os.listdir(runs) if d.startswith(case + "-")][0], "run")
+                self.assertEqual(mine, rows(mixsph("extract", what, run, *extra).stdout), (what, case))
+                self.assertEqual({t["note"] for t in table if t["case"] == case}, {""})
+        # pressure needs water: a dry case gives a row with the reason
+        r = mixsph("extract", "pressure", "--campaign", self.manifest)
+        self.assertEqual(r.returncode, 0, r.stderr)
+        table = rows(r.stdout)
+        self.assertEqual(len(table), 2)
+        for t in table:
+            self.assertIn("no water pressure in the frame", t["note"])
+        # one run directory and a manifest at once, or an extraction with no campaign form
+        self.assertEqual(mixsph("extract", "series", runs, "--campaign", self.manifest).returncode, 2)
+        r = mixsph("extract", "consolidation", "--campaign", self.manifest)
+        self.assertEqual(r.returncode, 2)
+        self.assertIn("only to runout, series, pressure and probe", r.stderr)
 
     def moved_root(self):
         """A copy of the campaign's runs elsewhere, as `jobs run --root` would place them."""
