@@ -12,9 +12,9 @@ from .campaign import Campaign, Case
 from .deposit import DepositGrid, deposit_shape, surface_profile, wendland
 from .errors import CampaignError, Error, ExtractError, FrameError, RunError
 from .extract import Runout, TerzaghiColumn
-from .frames import SCHEMA_VERSIONS, Frame, Phase, read_frame
+from .frames import SCHEMA_VERSIONS, Frame, Phase, read_frame, read_walls
 from .run import Run, read_series
 
-__all__ = ["Run", "Campaign", "Case", "Frame", "Phase", "read_frame", "read_series", "Runout",
+__all__ = ["Run", "Campaign", "Case", "Frame", "Phase", "read_frame", "read_walls", "read_series", "Runout",
            "TerzaghiColumn", "DepositGrid", "surface_profile", "deposit_shape", "wendland",
            "SCHEMA_VERSIONS", "Error", "RunError", "FrameError", "ExtractError", "CampaignError"]

@@ -1,14 +1,14 @@
 """What `mixsph extract` computes, computed in Python from a run's frames, with its
 definitions (extract/*.cpp, docs/tools.md "Definitions"): the deposit profile, the runout
-numbers, the excess pore pressure over a box (and relative to free water), the series
-per frame, and Terzaghi consolidation. Each takes a `Run`; results are dicts of numpy
+numbers, the excess pore pressure over a box (and relative to free water), a field at
+probe points, the series per frame, and Terzaghi consolidation. Each takes a `Run`; results are dicts of numpy
 arrays (one entry per frame) or, for one frame, a dataclass."""
 import math
 from dataclasses import asdict, dataclass
 
 import numpy as np
 
-from .deposit import DepositGrid, deposit_shape, soil_positions, surface_profile
+from .deposit import DepositGrid, deposit_shape, soil_positions, surface_profile, wendland
 from .errors import ExtractError
 
 #: The soil kinetic energy below this share of its peak so far is a deposit at rest.
@@ -133,6 +133,108 @@ def pressure(run, box=None, relative_to=None, t=None):
             out["relative"].append(mean - out["reference_mean"][-1])
     return {k: np.array(v, dtype=np.int64 if k.endswith("count") else np.float64)
             for k, v in out.items()}
+
+
+#: More points than any sensor layout or profile line needs (extract/probe.cpp).
+MAX_POINTS = 100000
+
+
+def probe_points(points=None, line=None):
+    """The probe's points as an (n, 2) array: `points` as [(x, y), ...] or the text
+    "x,y;x,y;..." (`--points`), or `line` as (x0, y0, x1, y1, N) or its text (`--line`):
+    N >= 2 points evenly from (x0, y0) to (x1, y1), both ends included."""
+    if (points is None) == (line is None):
+        raise ExtractError("probe needs points or line (one of them)")
+    try:
+        if points is not None:
+            items = points.split(";") if isinstance(points, str) else points
+            pts = [tuple(float(v) for v in (p.split(",") if isinstance(p, str) else p)) for p in items]
+            if not pts or any(len(p) != 2 for p in pts):
+                raise ValueError
+            pts = np.array(pts, dtype=np.float64)
+        else:
+            v = [float(x) for x in (line.split(",") if isinstance(line, str) else line)]
+            if len(v) != 5:
+                raise ValueError
+            n = v[4]
+            if n != math.floor(n) or not (2 <= n <= MAX_POINTS):
+                raise ExtractError("line %r: N must be a whole number from 2 to %d" % (line, MAX_POINTS))
+            s = np.arange(int(n)) / (n - 1)
+            pts = np.stack([v[0] + s * (v[2] - v[0]), v[1] + s * (v[3] - v[1])], axis=1)
+    except (TypeError, ValueError):
+        raise ExtractError("%s %r: expected %s" % (("points", points, "x,y;x,y;... (m)") if points is not None
+                                                 else ("line", line, "x0,y0,x1,y1,N (m, and a count)")))
+    if not np.isfinite(pts).all() or len(pts) > MAX_POINTS:
+        raise ExtractError("probe points: finite numbers, at most %d points" % MAX_POINTS)
+    return pts
+
+
+def _probe_field(frame, field):
+    """(phase, dataset name) of `field` ("name" where one phase has it, or "phase/name")."""
+    if "/" in field:
+        phase, name = field.split("/", 1)
+        if phase not in frame:
+            raise ExtractError("%s: no phase '%s'" % (frame.path, phase))
+        if name not in frame[phase] or name == "id":
+            raise ExtractError("%s: /%s has no field '%s'" % (frame.path, phase, name))
+        return phase, name
+    having = [p for p in frame if field in frame[p] and field != "id"]
+    if not having:
+        raise ExtractError("%s: no phase has a field '%s'" % (frame.path, field))
+    if len(having) > 1:
+        raise ExtractError("field %s is a field of %s: say which, e.g. %s/%s"
+                           % (field, " and ".join(having), having[0], field))
+    return having[0], field
+
+
+def _component_names(name, comps):
+    if comps == 1:
+        return [name]
+    if comps == 2:
+        return [name + "_x", name + "_y"]
+    if comps == 4 and name == "stress":
+        return [name + s for s in ("_xx", "_yy", "_xy", "_zz")]
+    return ["%s_%d" % (name, c) for c in range(comps)]
+
+
+def probe(run, field, points=None, line=None, t=None):
+    """`field` of one phase at each point, per frame (or at the frame nearest t), as
+    `extract probe`: {time, point, x, y, kernel_sum, <columns>}, one entry per point per
+    frame; a field of several components gives a column each (velocity_x, stress_xx).
+    The value at x is sum_j V_j W(|x - x_j|) f_j / sum_j V_j W, with the run's kernel
+    and h and V_j = m_j / (density_j volume_fraction_j) (dx^2 for a frame written before
+    `mass`); kernel_sum, the denominator, is about 1 inside the phase and 0 beyond its
+    edge, where the value is NaN."""
+    pts = probe_points(points, line)
+    grid = DepositGrid.of(run.config)
+    frames = [run.frame(t)] if t is not None else run.frames()
+    out, columns, ref = None, None, None
+    for f in frames:
+        if ref is None:
+            ref = _probe_field(f, field)
+        phase, name = ref
+        if phase not in f or name not in f[phase]:
+            raise ExtractError("%s: no field %s/%s" % (f.path, phase, name))
+        ph = f[phase]
+        values = ph[name].reshape(ph.count, -1)
+        if columns is None:
+            columns = _component_names(name, values.shape[1])
+            out = {k: [] for k in ["time", "point", "x", "y", "kernel_sum"] + columns}
+        elif values.shape[1] != len(columns):
+            raise ExtractError("%s: no field %s/%s of %d component(s)" % (f.path, phase, name, len(columns)))
+        volume = ph.volume(grid.dx)
+        pos = ph["position"]
+        for k, (x, y) in enumerate(pts):
+            near = np.nonzero((pos[:, 0] >= x - 2 * grid.h) & (pos[:, 0] <= x + 2 * grid.h))[0]
+            w = volume[near] * wendland(np.hypot(x - pos[near, 0], y - pos[near, 1]), grid.h)
+            total = float(w.sum())
+            for key, v in zip(("time", "point", "x", "y", "kernel_sum"), (f.time, k, x, y, total)):
+                out[key].append(v)
+            for c, col in enumerate(columns):
+                out[col].append(float((w * values[near, c]).sum()) / total if total > 0 else math.nan)
+    if out is None:
+        raise ExtractError("%s: the run has no frames" % run.path)
+    return {k: np.array(v, dtype=np.int64 if k == "point" else np.float64) for k, v in out.items()}
 
 
 def frame_series(run):

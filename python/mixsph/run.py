@@ -7,7 +7,7 @@ import numpy as np
 
 from . import extract
 from .errors import RunError
-from .frames import read_frame, read_frame_time
+from .frames import read_frame, read_frame_time, read_walls
 from .yaml_text import load_file
 
 
@@ -86,6 +86,16 @@ class Run:
         try:
             with open(os.path.join(self.path, "status.json")) as f:
                 return json.load(f)
+        except FileNotFoundError:
+            return None
+
+    @property
+    def walls(self):
+        """The tank's wall particles (walls.h5) as a Phase (`position`, `normal`, `mass`),
+        None for a run without the file (one written before it existed, or a case
+        without walls)."""
+        try:
+            return read_walls(os.path.join(self.path, "walls.h5"))
         except FileNotFoundError:
             return None
 
@@ -169,6 +179,12 @@ class Run:
     def pressure(self, box=None, relative_to=None, t=None):
         """The water's excess pore pressure over a box, per frame (or at t)."""
         return extract.pressure(self, box, relative_to, t)
+
+    def probe(self, field, points=None, line=None, t=None):
+        """`field` ("pressure_excess", or "soil/velocity") interpolated at points
+        [(x, y), ...] or along line (x0, y0, x1, y1, N), per frame or at t
+        (`mixsph extract probe`)."""
+        return extract.probe(self, field, points, line, t)
 
     def frame_series(self):
         """Per frame: time, step, the deposit's front and height, kinetic energies, the

@@ -150,6 +150,83 @@ class AgainstExtract(unittest.TestCase):
             for key, value in p.items():
                 agree(self, got[key][k], value, scale=float(got["max_excess_pore_pressure"][k]), what=key)
 
+    def test_what_a_frame_says_of_its_run_and_the_walls(self):
+        f = self.loose.frame(0.05)
+        with open(os.path.join(self.dir, "config.yaml")) as c:
+            self.assertEqual(f.config_yaml, c.read())
+        self.assertEqual(f.config, self.loose.config)
+        self.assertEqual(f.config_sha256, self.loose.status["config_sha256"])
+        self.assertEqual("%s+%s" % (f.version, f.git_revision), self.loose.status["version"])
+        self.assertEqual((f.dx, f.h, f.dimension, f.time_units), (0.005, 0.0075, 2, "s"))
+        for phase in ("water", "soil"):
+            self.assertEqual(f[phase].smoothing_length, 0.0075)
+            self.assertEqual(f[phase].units["mass"], "kg/m")
+        self.assertTrue(np.all(f["soil"]["density"] == 2700.0))  # the grains', as configured
+        self.assertEqual(self.loose.config["soil"]["density"], 2700.0)
+        # each particle's volume m / (density volume_fraction) starts as its lattice cell
+        for phase in ("water", "soil"):
+            self.assertTrue(np.allclose(self.loose.frame(0)[phase].volume(), 0.005 ** 2, rtol=1e-12, atol=0))
+        walls = self.loose.walls
+        self.assertEqual(walls["position"].shape, (walls.count, 2))
+        self.assertEqual(walls.units["normal"], "1")
+        # the floor's top row lies half a spacing below y = 0, three rows (2h/dx) deep
+        self.assertAlmostEqual(float(walls["position"][:, 1].max()), self.loose.config["tank"]["height"] - 0.0025,
+                               places=12)
+        self.assertAlmostEqual(float(walls["position"][:, 1].min()), -0.0125, places=12)
+
+    def test_a_frame_from_before_its_attributes_reads_in_both(self):
+        # a frame of an earlier mixsph: no provenance, no smoothing length, no mass, no
+        # soil density. The package and extract read it, and the probe takes each
+        # particle's volume as dx^2, which it is at t = 0
+        old = os.path.join(self.tmp.name, "old")
+        shutil.copytree(self.dir, old)
+        for name in sorted(os.listdir(os.path.join(old, "frames"))):
+            with h5py.File(os.path.join(old, "frames", name), "r+") as f:
+                for key in ("version", "git_revision", "config_yaml", "config_sha256", "dx", "h", "dimension",
+                            "time_units", "length_units"):
+                    del f.attrs[key]
+                for phase in ("water", "soil"):
+                    del f[phase].attrs["smoothing_length"]
+                    del f[phase]["mass"]
+                del f["soil"]["density"]
+        os.remove(os.path.join(old, "walls.h5"))
+        run = mixsph.Run(old)
+        f = run.frame(0)
+        self.assertEqual((f.version, f.config, f.h, f["water"].smoothing_length, run.walls), (None, None, None, None, None))
+        self.assertNotIn("mass", f["water"])
+        points = "0.03,0.01;0.2,0.03"
+        for t in (0, 0.15):
+            new, was = (rows(mixsph_cli("extract", "probe", d, "--points", points, "--field", "pressure",
+                                        "--time", repr(t))) for d in (self.dir, old))
+            mine = run.probe("pressure", points=points, t=t)
+            for k, (a, b) in enumerate(zip(new, was)):
+                agree(self, mine["pressure"][k], b["pressure"], scale=1000, what="old frame at %g" % t)
+                if t == 0:  # V = dx^2 exactly there, so the same numbers
+                    self.assertEqual(a, b)
+        self.assertIn("written by mixsph", mixsph_cli("inspect", self.loose.frame_files[0]))
+        self.assertNotIn("written by mixsph", mixsph_cli("inspect", run.frame_files[0]))
+
+    def test_probe_against_extract_probe(self):
+        for field, where in (("pressure_excess", ["--points", "0.03,0.01;0.03,0.03;0.2,0.01;0.2,0.2"]),
+                             ("soil/velocity", ["--line", "0,0.005,0.12,0.005,7"]),
+                             ("stress", ["--points", "0.01,0.01"])):
+            printed = rows(mixsph_cli("extract", "probe", self.dir, "--field", field, *where))
+            kw = {"points": where[1]} if where[0] == "--points" else {"line": where[1]}
+            got = self.loose.probe(field, **kw)
+            self.assertEqual(len(printed), len(got["time"]))
+            self.assertEqual(list(printed[0]), list(got))
+            for key in got:
+                values = np.asarray(got[key], dtype=np.float64)
+                scale = float(np.nanmax(np.abs(values))) if np.isfinite(values).any() else 0.0
+                for k, p in enumerate(printed):
+                    agree(self, float(got[key][k]), p[key], scale=scale, what="%s %s row %d" % (field, key, k))
+        one = self.loose.probe("pressure_excess", points=[(0.03, 0.01)], t=0.1)
+        self.assertEqual(list(one["time"]), [0.1])
+        with self.assertRaisesRegex(mixsph.ExtractError, "say which"):
+            self.loose.probe("velocity", points=[(0, 0)])
+        with self.assertRaisesRegex(mixsph.ExtractError, "whole number"):
+            self.loose.probe("pressure", line=(0, 0, 1, 1, 1))
+
     def test_a_running_run_is_read_as_far_as_it_is_written(self):
         # a frame being written is frames/NAME.tmp until it is whole; series.csv's row
         # being written has no newline yet; a resume removes frames its checkpoint had
