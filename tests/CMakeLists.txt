@@ -49,6 +49,11 @@ add_system_test(extract 900)
 add_system_test(surface 300)
 # the Python package (python/mixsph) against `mixsph extract` on the same frames
 add_system_test(python 300)
+# ParaView (pvbatch) opens a two-phase run's frames.xdmf and interpolates it as extract
+# probe does; skipped, saying so, where ParaView is not installed (docs/outputs.md)
+add_system_test(paraview 300)
+# docs/examples/: the worked example runs, so that it cannot rot
+add_system_test(examples 300)
 add_system_test(jobs 900)
 # symlinks out of a run directory or campaign root, files that are not YAML, the umask
 add_system_test(untrusted_paths 600)
