@@ -471,7 +471,7 @@ class DenseColumnProbe(unittest.TestCase):
         cls.rundir = os.path.join(cls.tmp.name, "dense")
         r = mixsph("run", os.path.join(SRC, "configs", "submerged_dense.yaml"), "--out", cls.rundir,
                    "--set", "resolution.dx=0.005", "--set", "numerics.dt=1e-5", "--set", "time.end=0.1",
-                   "--set", "output.every=0.05", "--threads", "2")
+                   "--set", "output.every=0.05", "--threads", "1")
         assert r.returncode == 0, r.stderr
 
     @classmethod

@@ -30,7 +30,7 @@ class ParaView(unittest.TestCase):
         cls.dir = os.path.join(cls.tmp.name, "dense")
         r = subprocess.run([BIN, "run", os.path.join(SRC, "configs", "submerged_dense.yaml"), "--out", cls.dir,
                             "--set", "resolution.dx=0.005", "--set", "numerics.dt=1e-5", "--set", "time.end=0.04",
-                            "--set", "output.every=0.02", "--threads", "2"],
+                            "--set", "output.every=0.02", "--threads", "1"],
                            capture_output=True, text=True, timeout=600)
         assert r.returncode == 0, r.stderr
         r = subprocess.run([PVBATCH, SCRIPT, os.path.join(cls.dir, "frames.xdmf"), "0.04", LINE, repr(H),
