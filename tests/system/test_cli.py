@@ -260,7 +260,7 @@ class Cli(unittest.TestCase):
 
     def test_a_subcommand_given_alone_names_its_choices(self):
         # "what is required" named a variable of ours, not what the user should type
-        for args, choices in ((["extract"], "profile, runout, series, field, consolidation or pressure"),
+        for args, choices in ((["extract"], "profile, runout, series, field, consolidation, pressure or probe"),
                               (["jobs"], "run, status, slurm or worker")):
             r = mixsph(*args)
             self.assertEqual(r.returncode, 2, args)
