@@ -3,6 +3,8 @@
 # what is missing, so it is cheap to run before every build. With --tests it also
 # installs a SLURM (munge, slurmctld, slurmd, slurm-client) for the queue's SLURM test, and strace
 # for the restart tests; the SLURM daemons are not started here: the test starts and stops its own.
+# ParaView is not installed (about 440 MB): system.paraview skips without it, and
+# `apt-get install paraview python3-paraview` installs it (docs/outputs.md, "In ParaView").
 set -euo pipefail
 packages=(build-essential cmake git pkg-config
           libeigen3-dev libhdf5-dev hdf5-tools libspdlog-dev libyaml-cpp-dev
