@@ -23,7 +23,13 @@ soil:
   volume_fraction: 0.8    # the bars' packing; enters only the bulk density
   sound_speed: 21         # P-wave speed sqrt((K + 4G/3) / rho~) = 20.7 m/s
   floor: rough
+  floor_friction_angle_deg: 19.8   # a Coulomb floor at the bars' own angle: the floor is at
+                                   # least as rough as the bars (docs/soil.md, "Option: a Coulomb floor")
   side_walls: free_slip
+  hourglass_viscosity: 0.1         # damps the row-alternating velocity mode the SPH gradient
+                                   # cannot see; without it the runout is set by alpha (docs/soil.md)
+  stress_smoothing_every: 0        # not needed with the hourglass control; on a step schedule
+                                   # it made the runout depend on dt
 numerics:
   dt: 4.0e-5             # soil acoustic limit 0.3 h / (c_s + v_max) = 4.02e-5 s
 time:

@@ -77,5 +77,32 @@ class CompareSurface(unittest.TestCase):
         self.assertEqual(r.returncode, 2, r.stderr)
 
 
+class BuiDeposit(unittest.TestCase):
+    """The shipped Bui et al. (2008) case at 4 mm (1250 particles, 1 s) against the
+    experiment's final surface: what this coarse resolution already holds of the full
+    validation at 2 and 1 mm (docs/validation.md)."""
+
+    def test_the_deposit_matches_the_experiment_at_four_millimetres(self):
+        with tempfile.TemporaryDirectory() as tmp:
+            run_dir = os.path.join(tmp, "bui")
+            r = subprocess.run([BIN, "run", BUI, "--out", run_dir, "--threads", "2",
+                                "--set", "resolution.dx=0.004", "--set", "numerics.dt=8e-5",
+                                "--set", "output.every=0.5", "--set", "checkpoint.every=1"],
+                               capture_output=True, text=True, timeout=600)
+            self.assertEqual(r.returncode, 0, r.stderr)
+            r = compare(run_dir, MEASURED, "--json", "--depths", "0.008")
+            self.assertEqual(r.returncode, 0, r.stderr)
+            got = json.loads(r.stdout)
+        # the height at the wall within 3% (the full validation's bound; measured +0.6%)
+        self.assertAlmostEqual(got["wall_height"] / got["measured_wall_height"], 1.0, delta=0.03)
+        # where the deposit is 8 mm (two particles) deep, within 5% of the experiment's
+        # 0.382 m (the full validation's bound; measured -0.2%)
+        front, measured = got["fronts"]["0.008"], got["measured_fronts"]["0.008"]
+        self.assertAlmostEqual(front / measured, 1.0, delta=0.05)
+        # the surface within 2.5 mm RMS over the experiment's span (the full validation's
+        # bound, which this spacing meets: measured 2.15 mm)
+        self.assertLess(got["rms_misfit"], 0.0025)
+
+
 if __name__ == "__main__":
     unittest.main()
