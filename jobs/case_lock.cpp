@@ -7,7 +7,9 @@
 
 #include <cerrno>
 #include <chrono>
+#include <cmath>
 #include <csignal>
+#include <cstdio>
 #include <fcntl.h>
 #include <filesystem>
 #include <fstream>
@@ -33,9 +35,13 @@ std::string lock_path(const std::string& case_dir) {
 }
 
 void write_lock(const std::string& case_dir, const LockInfo& l) {
-    const nlohmann::json j = {{"host", l.host},           {"pid", l.pid},
-                              {"child_pid", l.child_pid}, {"start", l.start},
-                              {"heartbeat", l.heartbeat}, {"holder", l.holder}};
+    const nlohmann::json j = {{"host", l.host},
+                              {"pid", l.pid},
+                              {"child_pid", l.child_pid},
+                              {"start", l.start},
+                              {"heartbeat", l.heartbeat},
+                              {"holder", l.holder},
+                              {"stale_after", l.stale_after}};
     write_json_file(lock_path(case_dir), j);
 }
 
@@ -73,6 +79,7 @@ std::optional<LockInfo> read_lock(const std::string& case_dir) {
         l.start = j.at("start").get<double>();
         l.heartbeat = j.at("heartbeat").get<double>();
         l.holder = j.value("holder", std::string());
+        l.stale_after = j.value("stale_after", 0.0); // absent from locks written before it
     } catch (const std::exception&) {
         // unreadable (a torn write cannot happen: it is replaced atomically): treat as
         // a lock with no live holder so the case is not blocked forever
@@ -83,9 +90,19 @@ std::optional<LockInfo> read_lock(const std::string& case_dir) {
 }
 
 bool lock_is_live(const LockInfo& l, double now, double stale_seconds) {
-    if (now - l.heartbeat > stale_seconds) return false;
+    const double stale =
+        l.stale_after > 0 && l.stale_after < stale_seconds ? l.stale_after : stale_seconds;
+    if (!(std::abs(now - l.heartbeat) <= stale)) return false;
     if (l.host != os::host_name()) return true;
     return pid_alive(l.pid) || pid_alive(l.child_pid);
+}
+
+std::string heartbeat_age(const LockInfo& l, double now) {
+    const double age = now - l.heartbeat;
+    char b[64];
+    std::snprintf(b, sizeof b, age < 0 ? "%.6g s ahead of this host's clock" : "%.6g s ago",
+                  std::round(std::abs(age)));
+    return b;
 }
 
 QueueMutex::QueueMutex(const std::string& root) {

@@ -116,6 +116,7 @@ CaseView inspect_case(const ResolvedCase& c, double now) {
                     : !v.lock->readable
                         ? "its lock file could not be read; the next runner takes it over"
                         : "its runner (pid " + std::to_string(v.lock->pid) + " on " + v.lock->host +
+                              ", heartbeat " + heartbeat_age(*v.lock, now) +
                               ") is gone; the next runner takes it over";
         return v;
     }

@@ -11,9 +11,6 @@
 
 namespace mixsph::jobs {
 
-/// A case lock is stale when its heartbeat is older than this (heartbeats come every 5 s).
-inline constexpr double kStaleLockSeconds = 120;
-
 std::string case_config_path(const ResolvedCase& c); ///< CASE/case.yaml: what is run
 std::string case_run_dir(const ResolvedCase& c);     ///< CASE/run: the mixsph run directory
 

@@ -246,10 +246,10 @@ class Queue {
         if (claim.previous && !claim.previous->readable)
             log_->warn("case {}: took over a lock file that could not be read", c.spec.name);
         else if (claim.previous)
-            log_->warn("case {}: took over the lock of {} (pid {} on {}, heartbeat {:.0f} s ago): "
+            log_->warn("case {}: took over the lock of {} (pid {} on {}, heartbeat {}): "
                        "its holder is gone",
                        c.spec.name, claim.previous->holder, claim.previous->pid,
-                       claim.previous->host, now - claim.previous->heartbeat);
+                       claim.previous->host, heartbeat_age(*claim.previous, now));
         if (!rec.attempts.empty() && rec.attempts.back().end == 0 &&
             rec.attempts.back().outcome.empty())
             rec.attempts.back().outcome = "lost";

@@ -312,13 +312,17 @@ class Jobs(unittest.TestCase):
                   "holder": "local runner"},
                  {"host": "other-node", "pid": 1, "child_pid": 0, "start": now - 900, "heartbeat": now - 600,
                   "holder": "slurm job 7_1"},
-                 {"host": "other-node", "pid": 1, "child_pid": 0, "start": now, "heartbeat": now + 3600,
+                 {"host": "other-node", "pid": 1, "child_pid": 0, "start": now, "heartbeat": now,
                   "holder": "slurm job 7_2"}]
         for c, lock in zip(cases, locks):
             os.makedirs(c["dir"])
             spit(os.path.join(c["dir"], "lock"), json.dumps(lock))
+
+        def beat():  # the live holder's heartbeat, as it refreshes it
+            spit(os.path.join(cases[2]["dir"], "lock"), json.dumps(dict(locks[2], heartbeat=time.time())))
         st = [c["state"] for c in status(self.manifest)["cases"]]
         self.assertEqual(st, ["lost", "lost", "running"])
+        beat()
         r = jobs("worker", self.manifest, "--index", "2")  # the live holder keeps its case
         self.assertEqual(r.returncode, 0, r.stderr)
         self.assertIn("run by slurm job 7_2", r.stderr)
@@ -326,6 +330,7 @@ class Jobs(unittest.TestCase):
             r = jobs("worker", self.manifest, "--index", str(i))
             self.assertEqual(r.returncode, 0, r.stderr)
             self.assertIn("took over the lock of " + locks[i]["holder"], r.stderr)
+        beat()
         self.assertEqual([c["state"] for c in status(self.manifest)["cases"]], ["done", "done", "running"])
         self.assertIn("took over the lock", slurp(os.path.join(self.tmp, "camp", "queue.log")))
         # a lock file that is not JSON holds nothing: said so, not as "pid 0 on ?"
@@ -336,6 +341,39 @@ class Jobs(unittest.TestCase):
         r = jobs("worker", self.manifest, "--index", "2")
         self.assertEqual(r.returncode, 0, r.stderr)
         self.assertIn("took over a lock file that could not be read", r.stderr)
+
+    def test_a_heartbeat_ahead_of_the_clock_is_trusted_no_further_than_the_locks_interval(self):
+        # a lock on another host whose heartbeat lay far in the future blocked its case for
+        # ever (live until the clock caught up). A heartbeat ahead by less than the lock's
+        # stated interval is a clock that is a little off: its holder keeps the case.
+        self.write(manifest_text(sweep=THREE))
+        cases = status(self.manifest)["cases"]
+        lock = {"host": "other-node", "pid": 1, "child_pid": 0, "holder": "slurm job 8_1"}
+        ahead = [(1e9, None), (60, 30), (60, 120)]  # (s ahead, stale_after stated)
+
+        def write_locks(which):
+            for i in which:
+                by, stated = ahead[i]
+                now = time.time()
+                extra = {} if stated is None else {"stale_after": stated}
+                spit(os.path.join(cases[i]["dir"], "lock"),
+                     json.dumps(dict(lock, start=now, heartbeat=now + by, **extra)))
+        for c in cases:
+            os.makedirs(c["dir"])
+        write_locks((0, 1, 2))
+        st = status(self.manifest)["cases"]
+        self.assertEqual([c["state"] for c in st], ["lost", "lost", "running"])
+        self.assertIn("heartbeat 1e+09 s ahead of this host's clock", st[0]["message"])
+        r = jobs("worker", self.manifest, "--index", "2")
+        self.assertEqual(r.returncode, 0, r.stderr)
+        self.assertIn("run by slurm job 8_1", r.stderr)
+        for i in (0, 1):
+            r = jobs("worker", self.manifest, "--index", str(i))
+            self.assertEqual(r.returncode, 0, r.stderr)
+            self.assertIn("took over the lock of slurm job 8_1", r.stderr)
+            self.assertIn(" s ahead of this host's clock", r.stderr)
+        write_locks((2,))  # as its holder refreshes it (the cases above took a while)
+        self.assertEqual([c["state"] for c in status(self.manifest)["cases"]], ["done", "done", "running"])
 
     def test_failures_are_classified_and_do_not_stop_the_others(self):
         blowup = ("cases:\n  - name: blows_up\n    set: {water.sound_speed: 0.3, numerics.dt: 2.0e-4, numerics.cfl: 1,"
