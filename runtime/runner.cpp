@@ -202,11 +202,15 @@ class Runner {
                                 " (h:mm:ss, --max-wall " + io::canonical_real(max_wall_) + ")");
             }
         }
-        if (meta_.frames_written == 0 || last_frame_time_ < sim_.state().integrator.time - 0.5 * dt)
-            if (!output_or_fail()) return kInternalError;
-        // a final checkpoint: raising time.end and running again continues from here
+        // a final checkpoint: raising time.end and running again continues from here. It
+        // is written before the end frame that the output cadence does not call for: it
+        // counts only the cadence's frames and series rows, so that a resume past the end
+        // cuts that frame and its row back, and goes on numbering its frames as a run
+        // straight to the new end does (a rerun to the same end writes them again, the same)
         if (sim_.state().integrator.step > first_step || !resumed_)
             if (!checkpoint("end")) return kInternalError;
+        if (meta_.frames_written == 0 || last_frame_time_ < sim_.state().integrator.time - 0.5 * dt)
+            if (!output_or_fail()) return kInternalError;
         const double elapsed = wall_clock() - t_start_;
         const double steps = static_cast<double>(sim_.state().integrator.step - first_step);
         if (steps > 0)

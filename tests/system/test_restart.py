@@ -339,6 +339,25 @@ class Restart(unittest.TestCase):
         self.assertEqual(r.returncode, 0, r.stderr)
         self.assertEqual(len(frames(out)), 21)
 
+    def test_extending_a_run_that_ended_off_the_output_cadence_is_a_straight_run_to_the_new_end(self):
+        # a run to 0.075 s (outputs every 0.01 s) writes a frame at its end; raising time.end
+        # and running again kept that frame and its series row, so every later frame had
+        # the next number and series.csv one row more than a run straight to the new end
+        out = self.out
+
+        def run_to(end):
+            r = run(out, "--set", "time.end=" + end)
+            self.assertEqual(r.returncode, 0, r.stderr[-800:])
+            with h5py.File(os.path.join(out, "frames", frames(out)[-1]), "r") as f:  # a frame at the end
+                self.assertAlmostEqual(float(f.attrs["time"]), float(end), delta=4e-5)
+            return {f: slurp(os.path.join(out, "frames", f), "rb") for f in frames(out)}, \
+                slurp(os.path.join(out, "series.csv"))
+        run_to("0.075")
+        ended = run_to("0.1234")
+        self.assertEqual(run_to("0.1234"), ended)  # a rerun to the same end changes none of it
+        run_to("0.16")
+        self.assertSameRun(out, self.ref[1])
+
     def test_a_damaged_config_yaml_is_restored_from_the_checkpoint(self):
         # the run directory was unusable (exit 2) until someone rebuilt config.yaml by hand;
         # every checkpoint holds the config it was written under, with its SHA-256
