@@ -135,6 +135,9 @@ std::string CheckpointStore::write(const io::CheckpointMeta& meta,
         io::commit_file(tmp, final_path);
     } catch (const CheckpointAborted&) {
         throw;
+    } catch (const std::bad_alloc&) { // not an I/O failure: the caller says what it is
+        std::remove(tmp.c_str());
+        throw;
     } catch (const std::exception& e) {
         std::remove(tmp.c_str());
         throw std::runtime_error(std::string("cannot write checkpoint ") + final_path + ": " +

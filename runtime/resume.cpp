@@ -9,6 +9,7 @@
 #include <filesystem>
 #include <fstream>
 #include <iterator>
+#include <limits>
 #include <sys/stat.h>
 
 namespace fs = std::filesystem;
@@ -93,6 +94,25 @@ std::vector<std::string> cut_back_outputs(const RunDirectory& dir, const io::Che
             removed.push_back("frames/" + n);
         }
     }
+    return removed;
+}
+
+std::vector<std::string> clear_for_start_over(const RunDirectory& dir) {
+    std::vector<std::string> removed;
+    std::error_code ec;
+    // status.json first: naming a checkpoint that is gone, it would refuse the next run
+    if (fs::remove(dir.path("status.json"), ec)) removed.push_back("status.json");
+    if (fs::is_directory(dir.path("checkpoints"), ec))
+        for (const auto& path : CheckpointStore(dir.path("checkpoints"), 1).list()) {
+            fs::remove(path + ".sha256", ec);
+            if (fs::remove(path, ec))
+                removed.push_back("checkpoints/" + fs::path(path).filename().string());
+        }
+    io::CheckpointMeta zero; // no frames, no series rows; the log is kept whole
+    zero.log_bytes = std::numeric_limits<std::int64_t>::max();
+    for (auto& r : cut_back_outputs(dir, zero))
+        removed.push_back(std::move(r));
+    fs::remove(dir.path("series.csv"), ec); // its header too: the new run writes it again
     return removed;
 }
 

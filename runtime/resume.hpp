@@ -31,6 +31,12 @@ ResumeSearch find_resume_point(const CheckpointStore& store);
 /// not written and any diagnostic frame. Returns what was removed, for the log.
 std::vector<std::string> cut_back_outputs(const RunDirectory& dir, const io::CheckpointMeta& meta);
 
+/// For a run started again from t = 0 (StartAction::kStartOverAtZero): removes its
+/// status.json, its checkpoints (at t = 0, of the config it was started with) and every
+/// frame and series row; the log is kept whole. In that order, so that a kill on the way
+/// leaves a directory that starts again the same. Returns what was removed, for the log.
+std::vector<std::string> clear_for_start_over(const RunDirectory& dir);
+
 /// DIR/config.yaml that cannot be read (a hand edit, a copy cut short) or is gone is
 /// given back by the newest checkpoint whose config matches the SHA-256 it records beside
 /// it; a damaged file is kept as config.yaml.damaged. Returns the checkpoint, or "".

@@ -246,6 +246,8 @@ class Runner {
         try {
             write_output();
             return true;
+        } catch (const std::bad_alloc&) { // no disk's fault: run() says out of memory
+            throw;
         } catch (const std::exception& e) {
             fail_resumably(std::string("could not write the output: ") + e.what() +
                            " (the outputs after the checkpoint are written again)");
@@ -373,6 +375,8 @@ class Runner {
         } catch (const CheckpointAborted& e) {
             log_->warn("{}; the last valid checkpoint is {}", e.what(), last_checkpoint_or_none());
             throw;
+        } catch (const std::bad_alloc&) { // no disk's fault: run() says out of memory
+            throw;
         } catch (const std::exception& e) {
             fail_resumably(e.what());
             return false;
@@ -451,6 +455,9 @@ int run_command(const RunOptions& opt) {
     io::CaseConfig cc;
     try {
         cc = io::load_case_config(opt.config_path, opt.overrides);
+        // as `mixsph check`: a case too large for this machine is refused before anything
+        // is created, rather than failing for want of memory in a half-made run directory
+        if (const auto e = memory_refusal(cc)) throw io::ConfigErrors({*e});
     } catch (const io::ConfigErrors& e) {
         std::cerr << e.format() << "mixsph: invalid configuration, nothing was written\n";
         return kBadInput;
@@ -470,14 +477,10 @@ int run_command(const RunOptions& opt) {
         for (const auto& r : cut_back_outputs(dir, start.point->meta))
             notes.push_back("cut back " + r);
         break;
-    case StartAction::kStartOverAtZero: {
-        io::CheckpointMeta zero; // no frames, no series rows; the log is kept whole
-        zero.log_bytes = std::numeric_limits<std::int64_t>::max();
-        for (const auto& r : cut_back_outputs(dir, zero))
+    case StartAction::kStartOverAtZero:
+        for (const auto& r : clear_for_start_over(dir))
             notes.push_back("removed " + r);
-        std::filesystem::remove(dir.path("series.csv"));
         break;
-    }
     case StartAction::kStartNew:
         try {
             const std::string moved = create_run_directory(dir.root, opt.fresh);

@@ -19,13 +19,21 @@ RunStart refused(RunStart start, ExitCode code) {
     return start;
 }
 
-/// No checkpoint to continue from, none ever named by status.json: the run stopped
-/// before its first one, and starting it again loses nothing.
+/// No checkpoint to continue from but the one at t = 0, and none later ever named by
+/// status.json: the run failed or stopped at its start (out of memory building the case or
+/// in its first steps, a physics failure before its second checkpoint, a kill), and a
+/// resume would start it from t = 0 all the same; starting it again loses nothing. (A
+/// checkpoint at t = 0 holds the state the config builds, nothing computed.)
 bool nothing_to_resume(const RunDirectory& dir) {
+    const auto at_start = [](const std::string& path) {
+        return std::filesystem::path(path).filename() == checkpoint_name(0);
+    };
     std::error_code ec;
-    const bool none = !std::filesystem::exists(dir.path("checkpoints"), ec) ||
-                      CheckpointStore(dir.path("checkpoints"), 1).list().empty();
-    return none && checkpoint_named_by_status(dir).empty();
+    if (std::filesystem::exists(dir.path("checkpoints"), ec))
+        for (const auto& p : CheckpointStore(dir.path("checkpoints"), 1).list())
+            if (!at_start(p)) return false;
+    const std::string named = checkpoint_named_by_status(dir);
+    return named.empty() || at_start(named);
 }
 
 /// `dir` holds a run and no --fresh: resume it, start it over at t = 0, or refuse. The
@@ -54,13 +62,12 @@ RunStart resume_or_refuse(const io::CaseConfig& cc, const RunDirectory& dir, Run
     }
     const io::ConfigDrift drift = io::config_drift(stored, cc.config);
     if (!drift.refused.empty() && nothing_to_resume(dir)) {
-        // stopped before its first checkpoint (out of memory while building the case, a
-        // kill at the start): the corrected config starts it again from t = 0
+        // failed or stopped at its start: the corrected config starts it again from t = 0
         for (const auto& d : drift.refused)
-            notes.push_back("changed before the first checkpoint: " + d);
+            notes.push_back("changed before any checkpoint after t = 0: " + d);
         notes.push_back("the config differs from the one " + dir.root +
-                        " was started with, and no checkpoint was written: starting again "
-                        "from t = 0 with the new config");
+                        " was started with, and no checkpoint after t = 0 was written: "
+                        "starting again from t = 0 with the new config");
         start.action = StartAction::kStartOverAtZero;
         return start;
     }

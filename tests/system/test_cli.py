@@ -183,11 +183,13 @@ class Cli(unittest.TestCase):
                 self.assertIn(said, r.stderr, cmd)
                 self.assertFalse(os.path.exists(self.out))
 
-    def test_check_refuses_a_case_larger_than_the_machine_naming_resolution_dx(self):
+    def test_check_and_run_refuse_a_case_larger_than_the_machine_naming_resolution_dx(self):
         # resolution.dx = 1e-6 ended as "internal error: std::bad_alloc", exit 1. A dx whose
         # particles need four times this machine's physical memory (whatever it has) is
-        # refused before anything is allocated; the address-space limit keeps the old
-        # behaviour (building the case) from taking the machine.
+        # refused before anything is allocated, and by run before anything is created (it
+        # made the run directory, then failed out of memory in it, exit 1); the
+        # address-space limit keeps the old behaviour (building the case) from taking the
+        # machine.
         def limit():
             resource.setrlimit(resource.RLIMIT_AS, (2 << 30, 2 << 30))
         double = ["--set", "water.pair_precision=double", "--set", "numerics.dt=auto"]
@@ -203,8 +205,6 @@ class Cli(unittest.TestCase):
         for dx_text, said in (("%.4g" % dx, "ulimit -v if less): use a coarser resolution.dx"),
                               ("1e-6", "more than the 2.15e+09 that mixsph indexes")):
             for cmd in (["check", DAM], ["run", DAM, "--out", self.out]):
-                if cmd[0] == "run" and dx_text != "1e-6":
-                    continue  # the machine's memory is check's; run fails with exit 1 then
                 r = subprocess.run([BIN, *cmd, "--set", "resolution.dx=" + dx_text, *double],
                                    capture_output=True, text=True, timeout=120, preexec_fn=limit)
                 self.assertEqual(r.returncode, 2, (cmd, dx_text, r.stderr[-1000:]))
@@ -612,13 +612,17 @@ class Cli(unittest.TestCase):
         self.assertTrue(os.path.isfile(os.path.join(self.out, "frames", "diagnostic.h5")))
 
     def test_a_case_too_big_for_the_memory_limit_fails_with_a_message_not_an_abort(self):
-        # 680,000 particles under a 400 MB address-space limit: the pair list's growth
+        # 690,000 particles under a 700 MiB address-space limit: the pair list's growth
         # inside an OpenMP region threw std::bad_alloc there, and std::terminate aborted
-        # the run (exit 134, no status) before that was fixed
+        # the run (exit 134, no status) before that was fixed. Their 0.58 GB at 840 bytes a
+        # particle fit the limit, so the run is not refused beforehand; with h = 3 dx the
+        # pair lists take four times what they do at the default 1.5 dx (1.1 GB at its
+        # peak, measured), and the run fails out of memory.
         def limit():
-            resource.setrlimit(resource.RLIMIT_AS, (400 << 20, 400 << 20))
+            resource.setrlimit(resource.RLIMIT_AS, (700 << 20, 700 << 20))
         r = subprocess.run([BIN, "run", os.path.join(SRC, "configs", "submerged_loose.yaml"), "--out", self.out,
-                            "--set", "resolution.dx=0.0002", "--set", "numerics.dt=4e-7", "--set", "time.end=0.001"],
+                            "--set", "resolution.dx=0.0002", "--set", "resolution.h_over_dx=3",
+                            "--set", "numerics.dt=4e-7", "--set", "time.end=0.001"],
                            capture_output=True, text=True, preexec_fn=limit, timeout=120)
         self.assertEqual(r.returncode, 1, r.stderr[-2000:])
         self.assertIn("out of memory", r.stderr)

@@ -767,23 +767,52 @@ class RunDirectoryCreation(unittest.TestCase):
                 # one run's frames and rows, not two interleaved or one started over the other
                 self.assertSameRun(self.out, self.ref)
 
-    def test_a_start_that_ran_out_of_memory_takes_the_corrected_config(self):
-        # the failed start left config.yaml and no checkpoint, and the corrected config
-        # was then refused as drift from the one that did not fit
+    def test_a_case_too_large_for_the_memory_is_refused_before_anything_is_created(self):
+        # run built the case in a new run directory and failed there out of memory, exit 1
         def small_memory():
             resource.setrlimit(resource.RLIMIT_AS, (1 << 30, 1 << 30))
         r = run_short(self.out, "--set", "resolution.dx=0.00002", "--set", "numerics.dt=2e-7",
                       "--set", "water.pair_precision=double", preexec_fn=small_memory)
-        self.assertNotEqual(r.returncode, 0, r.stderr[-800:])
-        left_a_run = os.path.exists(os.path.join(self.out, "config.yaml"))
-        r = run_short(self.out)
-        self.assertEqual(r.returncode, 0, r.stderr[-800:])
-        if left_a_run:  # (one refused before it wrote anything has nothing to say)
-            self.assertIn("changed before the first checkpoint: resolution.dx: was 2e-05, now 0.0028575", r.stderr)
-            self.assertIn("no checkpoint was written: starting again from t = 0 with the new config",
+        self.assertEqual(r.returncode, 2, r.stderr[-800:])
+        self.assertIn("resolution.dx: 2e-05 m makes about", r.stderr)
+        self.assertIn("nothing was written", r.stderr)
+        self.assertFalse(os.path.exists(self.out))
+
+    def test_a_start_that_failed_takes_the_corrected_config(self):
+        # a run that failed at its start, with no checkpoint but the one at t = 0 (out of
+        # memory in its first steps, a physics failure before its second checkpoint),
+        # refused the corrected config as drift from the one that failed, though a resume
+        # from t = 0 is a start from t = 0 all the same
+        ckdir = os.path.join(self.out, "checkpoints")
+
+        def corrected_starts_over(changed):
+            r = run_short(self.out)
+            self.assertEqual(r.returncode, 0, r.stderr[-800:])
+            self.assertIn("changed before any checkpoint after t = 0: " + changed, r.stderr)
+            self.assertIn("no checkpoint after t = 0 was written: starting again from t = 0 with the new config",
                           slurp(os.path.join(self.out, "log.txt")))
-        self.assertSameRun(self.out, self.ref)
-        # once a checkpoint exists, a change is drift again
+            self.assertSameRun(self.out, self.ref)
+        # out of memory: its 690,000 particles pass the estimate (0.58 GB of 700 MiB), and
+        # their pair lists at h = 3 dx do not fit (1.1 GB at their peak)
+        def small_memory():
+            resource.setrlimit(resource.RLIMIT_AS, (700 << 20, 700 << 20))
+        r = subprocess.run([BIN, "run", os.path.join(SRC, "configs", "submerged_loose.yaml"), "--out", self.out,
+                            "--set", "resolution.dx=0.0002", "--set", "resolution.h_over_dx=3",
+                            "--set", "numerics.dt=4e-7", "--set", "time.end=0.001"],
+                           capture_output=True, text=True, timeout=120, preexec_fn=small_memory)
+        self.assertEqual(r.returncode, 1, r.stderr[-800:])
+        self.assertIn("out of memory", r.stderr)
+        corrected_starts_over("name: was submerged_loose, now dam_break")
+        # a physics failure at step 1727, its only checkpoint the one at t = 0 (the next
+        # was due at 10 s): particles thrown out of a tank too low, at a sound speed too low
+        shutil.rmtree(self.out)
+        r = run_short(self.out, "--set", "water.sound_speed=0.3", "--set", "numerics.dt=2e-4", "--set", "numerics.cfl=1",
+                      "--set", "tank.height=0.115", "--set", "time.end=2", "--set", "checkpoint.every=10")
+        self.assertEqual(r.returncode, 4, r.stderr[-800:])
+        self.assertEqual(sorted(os.listdir(ckdir)), [checkpoint_name(0), checkpoint_name(0) + ".sha256"])
+        self.assertGreater(json.loads(slurp(os.path.join(self.out, "status.json")))["step"], 1000)
+        corrected_starts_over("water.sound_speed: was 0.3, now 25")
+        # once a checkpoint after t = 0 exists, a change is drift again
         r = run_short(self.out, "--set", "water.viscosity=0.002")
         self.assertEqual(r.returncode, 2, r.stderr[-800:])
         self.assertIn("cannot change on restart", r.stderr)

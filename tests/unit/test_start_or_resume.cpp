@@ -108,7 +108,8 @@ TEST_F(StartOrResume, ARunWhoseCheckpointsAreGoneIsRefused) {
 
 TEST_F(StartOrResume, AConfigThatChangedWhereARestartCannotIsRefused) {
     write("config.yaml", cc_.config.canonical_yaml());
-    write("checkpoints/checkpoint_000000000000.h5", "a checkpoint to resume from");
+    write("checkpoints/checkpoint_000000000000.h5", "the state at t = 0");
+    write("checkpoints/checkpoint_000000000100.h5", "a checkpoint to resume from");
     cc_ = test::shipped_config("dam_break.yaml", {"tank.length=0.5"});
     const auto start = decide();
     EXPECT_EQ(start.action, StartAction::kRefuse);
@@ -130,8 +131,23 @@ TEST_F(StartOrResume, AChangedConfigBeforeTheFirstCheckpointStartsOverWithIt) {
             if (n.find(what) != std::string::npos) return true;
         return false;
     };
-    EXPECT_TRUE(noted("changed before the first checkpoint: tank.length"));
+    EXPECT_TRUE(noted("changed before any checkpoint after t = 0: tank.length"));
     EXPECT_TRUE(noted("starting again from t = 0 with the new config"));
+}
+
+TEST_F(StartOrResume, AChangedConfigWithOnlyTheCheckpointAtZeroStartsOverWithIt) {
+    // a start that failed after its checkpoint at t = 0 (out of memory in its first steps,
+    // a physics failure before the next checkpoint): a resume would start from t = 0 too
+    write("config.yaml", cc_.config.canonical_yaml());
+    write("checkpoints/checkpoint_000000000000.h5", "the state at t = 0");
+    write("status.json", R"({"last_checkpoint": "run/checkpoints/checkpoint_000000000000.h5"})");
+    cc_ = test::shipped_config("dam_break.yaml", {"tank.length=0.5"});
+    EXPECT_EQ(decide().action, StartAction::kStartOverAtZero) << said_.str();
+    // but not when status.json names a later one, its file since deleted
+    write("status.json", R"({"last_checkpoint": "run/checkpoints/checkpoint_000000000100.h5"})");
+    const auto start = decide();
+    EXPECT_EQ(start.action, StartAction::kRefuse);
+    EXPECT_TRUE(said("in keys that cannot change on restart")) << said_.str();
 }
 
 TEST_F(StartOrResume, ADirectoryAnotherRunHoldsIsBusy) {
