@@ -37,13 +37,14 @@ std::string printable(const std::string& text) {
 }
 
 int inspect_checkpoint(const std::string& path) {
-    if (std::filesystem::exists(path + ".sha256")) {
-        const CheckpointStore store(std::filesystem::path(path).parent_path().string(), 1000);
-        const std::string why = store.check_sum(path);
-        if (!why.empty()) {
-            std::cerr << "mixsph inspect: " << path << ": " << printable(why) << "\n";
-            return kBadInput;
-        }
+    // one without its checksum file is read and shown (what it holds may be what the user
+    // wants to know), and then refused as not usable: a resume skips it
+    const CheckpointStore store(std::filesystem::path(path).parent_path().string(), 1000);
+    const std::string why = store.check_sum(path);
+    const bool sum_missing = !std::filesystem::exists(path + ".sha256");
+    if (!why.empty() && !sum_missing) {
+        std::cerr << "mixsph inspect: " << path << ": " << printable(why) << "\n";
+        return kBadInput;
     }
     SimulationState s;
     std::vector<io::PhaseRef> phases = s.phases();
@@ -60,6 +61,15 @@ int inspect_checkpoint(const std::string& path) {
         for (const auto& f : p.registry.real)
             std::cout << " " << f.name;
         std::cout << "\n";
+    }
+    // what else makes find_resume_point skip a checkpoint that reads whole, in its words
+    const std::string unusable = sum_missing ? printable(why) + " (copied without it? copy it too)"
+                                 : !m.rates_valid ? std::string("rates not valid")
+                                                  : std::string();
+    if (!unusable.empty()) {
+        std::cerr << "mixsph inspect: " << path << ": not usable, a resume skips it: " << unusable
+                  << "\n";
+        return kBadInput;
     }
     return kDone;
 }

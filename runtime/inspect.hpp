@@ -1,6 +1,7 @@
 #pragma once
 // `mixsph inspect FILE.h5`: what a checkpoint or frame holds, after checking every
-// attribute, dataset type and dimension (and the SHA-256 sidecar when present).
+// attribute, dataset type and dimension, and a checkpoint's SHA-256 sidecar: one without
+// it is shown but refused as not usable, since a resume skips it.
 #include <string>
 
 namespace mixsph::runtime {

@@ -425,6 +425,25 @@ class Cli(unittest.TestCase):
         self.assertEqual(r.returncode, 2)
         self.assertIn("truncated or damaged", r.stderr)
 
+    def test_inspect_says_a_checkpoint_without_its_checksum_file_is_not_usable_as_a_resume_does(self):
+        # inspect passed the newest checkpoint, its .sha256 gone, that the resume then skipped
+        run = [DAM, "--out", self.out, *COARSE, "--set", "checkpoint.every=0.02"]
+        self.assertEqual(mixsph("run", *run).returncode, 0)
+        ckdir = os.path.join(self.out, "checkpoints")
+        newest = os.path.join(ckdir, sorted(f for f in os.listdir(ckdir) if f.endswith(".h5"))[-1])
+        os.remove(newest + ".sha256")
+        why = "its checksum file %s.sha256 is missing" % newest
+        for given in (self.out, ckdir, newest):
+            r = mixsph("inspect", given)
+            self.assertEqual(r.returncode, 2, given + ": " + r.stdout + r.stderr)
+            self.assertIn(os.path.basename(newest) + ": mixsph checkpoint", r.stdout)  # what it holds, shown
+            self.assertIn(newest + ": not usable, a resume skips it: " + why, r.stderr)
+        # the resume says the same of it, and goes on from the one before
+        r = mixsph("run", *run, "--set", "time.end=0.06")
+        self.assertEqual(r.returncode, 0, r.stderr[-2000:])
+        self.assertIn("skipping damaged checkpoint " + newest + ": " + why, r.stderr)
+        self.assertEqual(mixsph("inspect", self.out).returncode, 0)  # the new newest has its own
+
     def test_inspect_and_extract_refuse_a_frame_outside_its_schema(self):
         # inspect accepted schema_version 999, a NaN time, a stress of 2 columns and
         # duplicate ids: frames are validated as strictly as checkpoints, exit 2 naming what

@@ -521,8 +521,9 @@ class Restart(unittest.TestCase):
                     n = f[name].shape[0]
                     del f[name]
                     f[name] = np.zeros((n + rng.choice([-1, 1]), 3)) if rng.random() < 0.5 else np.zeros(n, "i4")
-                # a matching checksum, so only the schema checks stand between it and the solver
-                spit(path + ".sha256", hashlib.sha256(slurp(path, "rb")).hexdigest() + "\n")
+            # a matching checksum, so only the reader's own checks stand between it and the
+            # solver (without one it is refused as not usable, whatever it holds)
+            spit(path + ".sha256", hashlib.sha256(slurp(path, "rb")).hexdigest() + "\n")
             r = subprocess.run([BIN, "inspect", path], capture_output=True, text=True, timeout=30)
             self.assertIn(r.returncode, (0, 2), "reader crashed on %s: %s" % (path, r.stderr[-500:]))
             if kind == 3:
