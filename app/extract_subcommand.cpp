@@ -17,6 +17,9 @@ class ExtractSubcommand final : public Subcommand {
             ->required()
             ->check(CLI::IsMember(extract::extraction_names()));
         cli_->add_option("run_dir", opt_.run_dir, "run directory");
+        cli_->add_flag("--follow-symlinks", opt_.follow_symlinks,
+                       "read through symbolic links leading out of the run directory (or, with "
+                       "--campaign, the campaign root)");
         const std::vector<std::string> csv_extractions = {"profile", "runout", "series",
                                                           "consolidation", "pressure"};
         scope_.only_for(cli_->add_option("--campaign", opt_.campaign,

@@ -13,12 +13,15 @@ class InspectSubcommand final : public Subcommand {
         cli_->add_option("file", path_,
                          "checkpoint or frame (.h5), or a run directory (its newest checkpoint)")
             ->required();
+        cli_->add_flag("--follow-symlinks", follow_symlinks_,
+                       "read through symbolic links leading out of the directory given");
     }
 
-    int run() const override { return runtime::inspect_command(path_); }
+    int run() const override { return runtime::inspect_command(path_, follow_symlinks_); }
 
   private:
     std::string path_;
+    bool follow_symlinks_ = false;
 };
 
 } // namespace

@@ -1,7 +1,10 @@
 #include "extract/campaign_runout.hpp"
 
 #include "extract/csv_format.hpp"
+#include "extract/run_reader.hpp"
 #include "extract/runout.hpp"
+#include "io/campaign_layout.hpp"
+#include "io/links_out.hpp"
 #include "jobs/case_state.hpp"
 #include "jobs/manifest.hpp"
 
@@ -14,8 +17,11 @@
 namespace mixsph::extract {
 
 std::string campaign_runout(const std::string& manifest_path, const std::string& root, double time,
-                            double front_fraction, bool json) {
+                            double front_fraction, bool json, bool follow_symlinks) {
     const jobs::Manifest m = jobs::load_manifest(manifest_path, root);
+    if (const auto links = io::links_out_of(m.root, io::kCampaignRootDepth);
+        !links.empty() && !follow_symlinks)
+        throw ExtractError(io::links_out_refusal(links, "campaign root", m.root));
     std::set<std::string> keys; // every parameter any case sets, as columns
     for (const auto& c : m.cases)
         for (const auto& kv : c.spec.parameters)

@@ -8,8 +8,9 @@ namespace mixsph::extract {
 /// CSV (or JSON) text. Cases with no frame yet, or not reaching `time`, get empty
 /// numbers and a note. Throws io::ConfigErrors for a bad manifest.
 /// `root` (if non-empty) replaces the manifest's, as `jobs run --root` did.
-/// `front_fraction` as compute_runout's.
+/// `front_fraction` as compute_runout's. A root holding a symbolic link that leads out
+/// of it (as `jobs run` checks it) is an ExtractError unless `follow_symlinks`.
 std::string campaign_runout(const std::string& manifest, const std::string& root, double time,
-                            double front_fraction, bool json);
+                            double front_fraction, bool json, bool follow_symlinks);
 
 } // namespace mixsph::extract

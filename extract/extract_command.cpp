@@ -10,6 +10,7 @@
 #include "io/atomic_file.hpp"
 #include "io/text_list.hpp"
 #include "os/child_process.hpp"
+#include "runtime/run_directory.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -203,7 +204,8 @@ int extract_command(const ExtractOptions& o) {
             return 2;
         }
         try {
-            emit(o, campaign_runout(o.campaign, o.root, o.time, o.front_height, o.json));
+            emit(o, campaign_runout(o.campaign, o.root, o.time, o.front_height, o.json,
+                                    o.follow_symlinks));
             return 0;
         } catch (const io::ConfigErrors& e) {
             std::cerr << e.format() << "mixsph extract: " << e.errors.size() << " error(s) in "
@@ -225,6 +227,10 @@ int extract_command(const ExtractOptions& o) {
         if (e == std::end(kExtractions))
             throw ExtractError("unknown extraction '" + o.what + "' (" +
                                extraction_names_text(", ") + ")");
+        // what it reads (config.yaml, frames/, each frame, series.csv) as a run reads them
+        if (const std::string links = runtime::links_out_of_run_directory(o.run_dir);
+            !links.empty() && !o.follow_symlinks)
+            throw ExtractError(links);
         return e->run(o, open_run(o.run_dir));
     } catch (const ExtractError& e) {
         std::cerr << "mixsph extract: " << e.what() << "\n";

@@ -16,11 +16,12 @@ struct ExtractOptions {
     bool json = false;                                      ///< runout as JSON
     /// runout: the front where the deposit is this fraction of H_i deep (NaN: dx deep)
     double front_height = std::numeric_limits<double>::quiet_NaN();
-    std::string out;         ///< write here (atomically) instead of stdout
-    std::string field;       ///< field: which one
-    std::string png;         ///< field: the picture to write
-    std::string box;         ///< pressure: "x0,x1,y0,y1" (m); empty: the initial column
-    std::string relative_to; ///< pressure: a reference box, or empty for none
+    std::string out;              ///< write here (atomically) instead of stdout
+    std::string field;            ///< field: which one
+    std::string png;              ///< field: the picture to write
+    std::string box;              ///< pressure: "x0,x1,y0,y1" (m); empty: the initial column
+    std::string relative_to;      ///< pressure: a reference box, or empty for none
+    bool follow_symlinks = false; ///< read through links leading out of the run (or root)
 };
 
 /// The extractions, in the order help lists them.
@@ -28,7 +29,9 @@ std::vector<std::string> extraction_names();
 /// "profile, runout, ..." with `last_separator` before the last name (", " or " or ").
 std::string extraction_names_text(const std::string& last_separator);
 
-/// 0 done, 2 bad input (message on stderr; nothing written).
+/// 0 done, 2 bad input (message on stderr; nothing written). A run directory (or campaign
+/// root) holding a symbolic link that leads out of it is bad input unless
+/// `follow_symlinks`, as `mixsph run` (`jobs run`) refuses it.
 int extract_command(const ExtractOptions& o);
 
 } // namespace mixsph::extract

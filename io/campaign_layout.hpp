@@ -11,6 +11,8 @@ inline constexpr const char* kQueueLogFile = "queue.log"; ///< in the campaign r
 inline constexpr const char* kCaseRecordFile = "job.json";
 inline constexpr const char* kCaseConfigFile = "case.yaml";
 inline constexpr const char* kCaseRunDir = "run";
+/// How deep below ROOT its names go: ROOT/<case>/run/frames/<frame> (io::links_out_of).
+inline constexpr int kCampaignRootDepth = 4;
 
 /// DIR's run directory, when DIR is a campaign case's directory (its job.json marks it).
 inline std::optional<std::filesystem::path> campaign_case_run(const std::filesystem::path& dir) {

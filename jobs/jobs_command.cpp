@@ -1,6 +1,7 @@
 #include "jobs/jobs_command.hpp"
 
 #include "io/atomic_file.hpp"
+#include "io/campaign_layout.hpp"
 #include "io/links_out.hpp"
 #include "jobs/manifest.hpp"
 #include "jobs/queue_runner.hpp"
@@ -82,7 +83,8 @@ int jobs_command(const JobsOptions& opt) {
     }
     // a case directory, run/, queue.log (or anything below) linked out of the root would
     // put runs and logs outside it
-    if (const auto links = io::links_out_of(m.root, 4); !links.empty() && !opt.follow_symlinks) {
+    if (const auto links = io::links_out_of(m.root, io::kCampaignRootDepth);
+        !links.empty() && !opt.follow_symlinks) {
         std::cerr << "mixsph jobs: " << io::links_out_refusal(links, "campaign root", m.root)
                   << "\n";
         return 2;

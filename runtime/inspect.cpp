@@ -5,9 +5,11 @@
 #include "io/checkpoint.hpp"
 #include "io/frame_reader.hpp"
 #include "io/hdf5_handle.hpp"
+#include "io/links_out.hpp"
 #include "io/sha256.hpp"
 #include "runtime/checkpoint_store.hpp"
 #include "runtime/exit_code.hpp"
+#include "runtime/run_directory.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -126,7 +128,7 @@ int inspect_frame(const std::string& path) {
 }
 } // namespace
 
-int inspect_command(const std::string& given) {
+int inspect_command(const std::string& given, bool follow_symlinks) {
     io::hdf5_quiet();
     std::string path = given;
     if (std::filesystem::is_directory(given)) {
@@ -134,15 +136,30 @@ int inspect_command(const std::string& given) {
         // its checkpoints/ given itself, and a campaign case's directory (its run is run/)
         const std::filesystem::path g(given);
         std::filesystem::path dir;
-        if (std::filesystem::is_directory(g / "checkpoints"))
+        std::string links_out; // where it would read: none may lead out of what was named
+        if (std::filesystem::is_directory(g / "checkpoints")) {
             dir = g / "checkpoints";
-        else if (const auto run = io::campaign_case_run(g))
+            links_out = links_out_of_run_directory(given);
+        } else if (const auto run = io::campaign_case_run(g)) {
             dir = *run / "checkpoints";
-        if (dir.empty() && !CheckpointStore(given, 1).list().empty()) dir = g;
+            // CASE/run, CASE/run/checkpoints, and the checkpoints in it
+            const auto links = io::links_out_of(given, 3);
+            if (!links.empty())
+                links_out = io::links_out_refusal(links, "campaign case directory", given);
+        }
+        if (dir.empty() && !CheckpointStore(given, 1).list().empty()) {
+            dir = g;
+            const auto links = io::links_out_of(given, 1);
+            if (!links.empty()) links_out = io::links_out_refusal(links, "directory", given);
+        }
         if (dir.empty()) {
             std::cerr << "mixsph inspect: " << given
                       << ": a directory, and not a run directory (no checkpoints/); give a "
                          "checkpoint or frame file\n";
+            return kBadInput;
+        }
+        if (!links_out.empty() && !follow_symlinks) {
+            std::cerr << "mixsph inspect: " << links_out << "\n";
             return kBadInput;
         }
         const auto files = CheckpointStore(dir.string(), 1).list();

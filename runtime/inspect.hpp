@@ -6,6 +6,8 @@
 
 namespace mixsph::runtime {
 /// Prints a summary to stdout; returns 0, or 2 with a message on stderr for a damaged,
-/// truncated or foreign file.
-int inspect_command(const std::string& path);
+/// truncated or foreign file. A directory holding a symbolic link that leads out of it,
+/// where inspect would read (in it, its checkpoints/, a campaign case's run/), is refused
+/// unless `follow_symlinks`, as `mixsph run` refuses it; a file named is read as named.
+int inspect_command(const std::string& path, bool follow_symlinks);
 } // namespace mixsph::runtime

@@ -160,6 +160,67 @@ class Untrusted(unittest.TestCase):
         self.assertNotIn(MARKER, r.stderr + slurp(os.path.join(out, "log.txt")))
         self.assertTrue(os.path.islink(os.path.join(out, "config.yaml")))  # left as it is
 
+    def test_inspect_and_extract_do_not_read_through_a_link_out_of_the_run_unless_allowed(self):
+        # run refused such a link; inspect and extract read through it, from anywhere
+        out = self.run_dir(end="0.02")
+        elsewhere = os.path.join(self.tmp, "elsewhere")
+        os.makedirs(elsewhere)
+        ckpts = sorted(f for f in os.listdir(os.path.join(out, "checkpoints")) if f.endswith(".h5"))
+        readers = (["inspect", out], ["extract", "series", out])
+        for k, rel in enumerate(("frames", os.path.join("frames", "frame_000001.h5"), "checkpoints",
+                                 os.path.join("checkpoints", ckpts[-1]), "series.csv")):
+            with self.subTest(linked=rel):
+                p, moved = os.path.join(out, rel), os.path.join(elsewhere, "moved%d" % k)
+                shutil.move(p, moved)
+                os.symlink(moved, p)
+                try:
+                    for args in readers:
+                        r = mixsph(*args)
+                        self.assertEqual(r.returncode, 2, "%s: %s" % (args, r.stdout + r.stderr))
+                        self.assertIn(p + " is a symbolic link to " + moved, r.stderr)
+                        self.assertIn("--follow-symlinks", r.stderr)
+                        self.assertEqual(r.stdout, "")
+                        r = mixsph(*args, "--follow-symlinks")  # asked for: read through it
+                        self.assertEqual(r.returncode, 0, "%s: %s" % (args, r.stderr))
+                finally:
+                    os.unlink(p)
+                    shutil.move(moved, p)
+        # a config.yaml linked to a file that is not YAML: refused, its contents not shown
+        os.rename(os.path.join(out, "config.yaml"), os.path.join(self.tmp, "config.yaml"))
+        os.symlink(self.secret, os.path.join(out, "config.yaml"))
+        for args in readers[1:]:
+            r = mixsph(*args)
+            self.assertEqual(r.returncode, 2, r.stderr)
+            self.assertIn(os.path.join(out, "config.yaml") + " is a symbolic link to " + self.secret, r.stderr)
+            self.assertNotIn(MARKER, r.stdout + r.stderr)
+        os.unlink(os.path.join(out, "config.yaml"))
+        os.rename(os.path.join(self.tmp, "config.yaml"), os.path.join(out, "config.yaml"))
+        # a campaign: a case's run/ linked out of the root, for its runouts and its case directory
+        manifest = os.path.join(self.tmp, "m.yaml")
+        spit(manifest, manifest_text(cases="cases:\n  - name: one\n", end=0.02))
+        r = subprocess.run([BIN, "jobs", "run", manifest], capture_output=True, text=True, timeout=300)
+        self.assertEqual(r.returncode, 0, r.stderr)
+        root = os.path.join(self.tmp, "camp")
+        case = [os.path.join(root, d) for d in os.listdir(root) if d.startswith("one-")][0]
+        run = os.path.join(case, "run")
+        shutil.move(run, os.path.join(elsewhere, "run"))
+        os.symlink(os.path.join(elsewhere, "run"), run)
+        for args, what in ((["extract", "runout", "--campaign", manifest], "campaign root " + root),
+                           (["inspect", case], "campaign case directory " + case)):
+            r = mixsph(*args)
+            self.assertEqual(r.returncode, 2, r.stdout + r.stderr)
+            self.assertIn(run + " is a symbolic link to " + os.path.join(elsewhere, "run") + ", out of the " + what,
+                          r.stderr)
+            r = mixsph(*args, "--follow-symlinks")
+            self.assertEqual(r.returncode, 0, r.stderr)
+        # a link inside the run is no escape: read as it is
+        os.unlink(run)
+        shutil.move(os.path.join(elsewhere, "run"), run)
+        shutil.move(os.path.join(out, "frames"), os.path.join(out, "frames_real"))
+        os.symlink("frames_real", os.path.join(out, "frames"))
+        for args in readers:
+            self.assertEqual(mixsph(*args).returncode, 0)
+
     def test_a_campaign_root_with_a_link_leading_out_of_it_is_refused_unless_allowed(self):
         manifest = os.path.join(self.tmp, "m.yaml")
         spit(manifest, manifest_text(cases="cases:\n  - name: one\n", end=0.02))
