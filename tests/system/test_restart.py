@@ -1,8 +1,8 @@
 """Checkpoint/restart as users meet it (issue 5): exact continuation across a stop,
 kill -9 at random moments, damaged checkpoints, config drift, STOP file, wall-clock
-limit, a full disk, and a reader fed mutated checkpoints; and the run directory's
-creation (issue 38): a kill at any point of it, two runs started at once, a start that
-failed for want of memory."""
+limit, a full disk, a finished run extended, and a reader fed mutated checkpoints; and
+the run directory's creation (issue 38): a kill at any point of it, two runs started at
+once, a case too large for the memory, a start that failed."""
 import fcntl
 import glob
 import hashlib
@@ -580,7 +580,7 @@ class RunDirectoryCreation(unittest.TestCase):
     """Issue 38: a run directory is made so that each state a kill can leave is either
     recognisably an unstarted run (started again) or a run (resumed or started over);
     a second run beside one making its directory is busy (exit 5), never "not a run
-    directory" (exit 2); a start that failed before its first checkpoint takes a
+    directory" (exit 2); a start that failed with no checkpoint after t = 0 takes a
     corrected config."""
 
     @classmethod
