@@ -196,12 +196,7 @@ class Untrusted(unittest.TestCase):
         os.unlink(os.path.join(out, "config.yaml"))
         os.rename(os.path.join(self.tmp, "config.yaml"), os.path.join(out, "config.yaml"))
         # a campaign: a case's run/ linked out of the root, for its runouts and its case directory
-        manifest = os.path.join(self.tmp, "m.yaml")
-        spit(manifest, manifest_text(cases="cases:\n  - name: one\n", end=0.02))
-        r = subprocess.run([BIN, "jobs", "run", manifest], capture_output=True, text=True, timeout=300)
-        self.assertEqual(r.returncode, 0, r.stderr)
-        root = os.path.join(self.tmp, "camp")
-        case = [os.path.join(root, d) for d in os.listdir(root) if d.startswith("one-")][0]
+        manifest, root, case = self.campaign_of_one_case()
         run = os.path.join(case, "run")
         shutil.move(run, os.path.join(elsewhere, "run"))
         os.symlink(os.path.join(elsewhere, "run"), run)
@@ -221,13 +216,17 @@ class Untrusted(unittest.TestCase):
         for args in readers:
             self.assertEqual(mixsph(*args).returncode, 0)
 
-    def test_a_campaign_root_with_a_link_leading_out_of_it_is_refused_unless_allowed(self):
+    def campaign_of_one_case(self):
+        """A finished campaign of one case: (its manifest, its root, the case's directory)."""
         manifest = os.path.join(self.tmp, "m.yaml")
         spit(manifest, manifest_text(cases="cases:\n  - name: one\n", end=0.02))
         r = subprocess.run([BIN, "jobs", "run", manifest], capture_output=True, text=True, timeout=300)
         self.assertEqual(r.returncode, 0, r.stderr)
         root = os.path.join(self.tmp, "camp")
-        case = [os.path.join(root, d) for d in os.listdir(root) if d.startswith("one-")][0]
+        return manifest, root, [os.path.join(root, d) for d in os.listdir(root) if d.startswith("one-")][0]
+
+    def test_a_campaign_root_with_a_link_leading_out_of_it_is_refused_unless_allowed(self):
+        manifest, root, case = self.campaign_of_one_case()
         elsewhere = os.path.join(self.tmp, "elsewhere")
         os.makedirs(elsewhere)
         spit(manifest, manifest_text(cases="cases:\n  - name: one\n", end=0.04))  # more to run
