@@ -38,7 +38,8 @@ std::string campaign_runout(const std::string& manifest_path, const std::string&
         std::optional<Runout> r;
         std::string note;
         try {
-            const RunFrames run = open_run(jobs::case_run_dir(c));
+            // the root was looked at for links leading out of it above
+            const RunFrames run = open_run(jobs::case_run_dir(c), true);
             r = compute_runout(run, std::isnan(time) ? run.times.size() - 1 : run.nearest(time),
                                front_fraction);
         } catch (const std::exception& e) {

@@ -10,7 +10,6 @@
 #include "io/atomic_file.hpp"
 #include "io/text_list.hpp"
 #include "os/child_process.hpp"
-#include "runtime/run_directory.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -227,11 +226,7 @@ int extract_command(const ExtractOptions& o) {
         if (e == std::end(kExtractions))
             throw ExtractError("unknown extraction '" + o.what + "' (" +
                                extraction_names_text(", ") + ")");
-        // what it reads (config.yaml, frames/, each frame, series.csv) as a run reads them
-        if (const std::string links = runtime::links_out_of_run_directory(o.run_dir);
-            !links.empty() && !o.follow_symlinks)
-            throw ExtractError(links);
-        return e->run(o, open_run(o.run_dir));
+        return e->run(o, open_run(o.run_dir, o.follow_symlinks));
     } catch (const ExtractError& e) {
         std::cerr << "mixsph extract: " << e.what() << "\n";
         return 2;

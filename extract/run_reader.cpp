@@ -2,6 +2,7 @@
 
 #include "io/campaign_layout.hpp"
 #include "io/frame_writer.hpp"
+#include "runtime/run_directory.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -13,7 +14,7 @@ namespace fs = std::filesystem;
 
 namespace mixsph::extract {
 
-RunFrames open_run(const std::string& dir) {
+RunFrames open_run(const std::string& dir, bool follow_symlinks) {
     const fs::path d(dir), cfg = d / "config.yaml", frames = d / "frames";
     // a file where a run directory goes: a manifest most likely (extract runout m.yaml)
     if (fs::is_regular_file(d))
@@ -34,6 +35,9 @@ RunFrames open_run(const std::string& dir) {
                                dir + "/<case>/run)");
         throw ExtractError(dir + ": not a mixsph run directory (no config.yaml or frames/)");
     }
+    if (const std::string links = runtime::links_out_of_run_directory(dir);
+        !links.empty() && !follow_symlinks)
+        throw ExtractError(links);
     RunFrames r{dir,
                 [&] {
                     try {

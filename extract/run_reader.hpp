@@ -28,7 +28,11 @@ struct RunFrames {
     io::FrameData read(std::size_t k) const;
 };
 
-RunFrames open_run(const std::string& dir);
+/// ExtractError for a directory that is not a run (a campaign's case or root named as
+/// such), and, unless `follow_symlinks`, for one holding a symbolic link that leads out of
+/// it where a run reads (config.yaml, frames/ and each frame, series.csv), as `mixsph
+/// run` refuses it (runtime/run_directory.hpp).
+RunFrames open_run(const std::string& dir, bool follow_symlinks);
 
 /// series.csv as columns by header name (empty if the file is absent).
 std::map<std::string, std::vector<double>> read_series(const std::string& dir);
