@@ -528,8 +528,8 @@ class Cli(unittest.TestCase):
         p = subprocess.Popen([BIN, "run", DAM, "--out", self.out, "--threads", "1", "--set", "time.end=100"],
                              stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True)
         status = os.path.join(self.out, "status.json")
-        deadline = time.time() + 60
-        while time.time() < deadline and not os.path.exists(status):
+        while not os.path.exists(status):  # however long the start takes on this machine
+            self.assertIsNone(p.poll(), "the run ended before its status.json")
             time.sleep(0.1)
         return p, status
 
@@ -598,14 +598,19 @@ class Cli(unittest.TestCase):
     def test_progress_lines_reach_log_txt_while_the_run_is_going(self):
         # `tail -f log.txt` must show progress between checkpoints (a long run's are 30 wall
         # minutes apart). A line every 0.5 s fills a stdio buffer (8 KiB, ~80 lines) in 40 s:
-        # seeing one within 15 s means it was flushed, not pushed out by the buffer.
+        # seeing one before the run has gone 15 s means it was flushed, not pushed out by
+        # the buffer. The run's own clock says how long it has gone (status.json, written
+        # at each progress line), so a slow start on a busy machine counts for nothing.
         p = subprocess.Popen([BIN, "run", DAM, "--out", self.out, "--threads", "1", "--set", "time.end=100",
                               "--set", "checkpoint.every=50", "--set", "output.progress_every=0.5"],
                              stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL)
-        log = os.path.join(self.out, "log.txt")
-        seen = False
-        deadline = time.time() + 15
-        while time.time() < deadline and not seen and p.poll() is None:
+        log, status = os.path.join(self.out, "log.txt"), os.path.join(self.out, "status.json")
+        seen, gone = False, 0.0
+        while not seen and gone < 15 and p.poll() is None:
+            try:
+                gone = json.loads(slurp(status))["wall_seconds"]
+            except (OSError, ValueError):
+                pass
             seen = os.path.exists(log) and "steps/s" in slurp(log)
             time.sleep(0.05)
         p.send_signal(signal.SIGTERM)

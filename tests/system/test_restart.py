@@ -39,24 +39,26 @@ def start(out, *extra, threads=1):
                             stdout=subprocess.DEVNULL, stderr=subprocess.PIPE, text=True)
 
 
-def wait_for_step(out, min_step, timeout=60):
-    deadline = time.time() + timeout
-    while time.time() < deadline:
+def wait_for_step(out, min_step, proc):
+    """Until the run `proc` in `out` has reached min_step, however long that takes on this
+    machine (a hang is the test's timeout's to catch); an error if it ends before."""
+    while True:
         try:
             if json.loads(slurp(os.path.join(out, "status.json")))["step"] >= min_step:
                 return
         except (OSError, ValueError):
             pass
+        if proc.poll() is not None:
+            raise AssertionError("the run ended (exit %d) before step %d" % (proc.returncode, min_step))
         time.sleep(0.02)
-    raise AssertionError("run did not reach step %d" % min_step)
 
 
 def stop_midway(out, min_step, *extra, sig=signal.SIGTERM, threads=1):
     """Starts a run, lets it reach min_step, stops it with sig; returns its stderr."""
     p = start(out, *extra, threads=threads)
-    wait_for_step(out, min_step)
+    wait_for_step(out, min_step, p)
     p.send_signal(sig)
-    _, err = p.communicate(timeout=60)
+    _, err = p.communicate(timeout=600)
     p.stderr.close()
     assert p.returncode == 3, err
     return err
@@ -131,10 +133,10 @@ class Restart(unittest.TestCase):
             for attempt in range(5):
                 shutil.rmtree(out, ignore_errors=True)
                 p = start(out, threads=first)
-                wait_for_step(out, random.randint(500, 2500))
+                wait_for_step(out, random.randint(500, 2500), p)
                 time.sleep(random.uniform(0.02, 0.08))  # status is written at frames: land between them
                 p.send_signal(sig)
-                _, err = p.communicate(timeout=60)
+                _, err = p.communicate(timeout=600)
                 self.assertEqual(p.returncode, 3, err)
                 status = json.loads(slurp(os.path.join(out, "status.json")))
                 self.assertEqual(status["state"], "interrupted")
@@ -155,10 +157,10 @@ class Restart(unittest.TestCase):
         self.assertEqual(r.returncode, 0, r.stderr)
         p = subprocess.Popen([BIN, "run", args[0], "--out", out, "--threads", "2", *args[1:]],
                              stdout=subprocess.DEVNULL, stderr=subprocess.PIPE, text=True)
-        wait_for_step(out, stop_step)
+        wait_for_step(out, stop_step, p)
         time.sleep(random.uniform(0.02, 0.1))
         p.send_signal(signal.SIGTERM)
-        _, err = p.communicate(timeout=60)
+        _, err = p.communicate(timeout=600)
         p.stderr.close()
         self.assertEqual(p.returncode, 3, err)
         r = subprocess.run([BIN, "run", args[0], "--out", out, "--threads", "1", *args[1:]], capture_output=True,
@@ -228,7 +230,7 @@ class Restart(unittest.TestCase):
             except (OSError, ValueError):
                 reached = 0
             p = start(out, *extra)
-            wait_for_step(out, reached + 50 * random.randint(1, 6))
+            wait_for_step(out, reached + 50 * random.randint(1, 6), p)
             time.sleep(random.uniform(0, 0.02))
             self.assertIsNone(p.poll(), "the run ended before its kill, at trial %d" % trial)
             p.kill()
@@ -443,17 +445,21 @@ class Restart(unittest.TestCase):
     def test_stop_file_and_wall_clock_limit(self):
         out = self.out
         p = start(out)
-        wait_for_step(out, 600)
+        wait_for_step(out, 600, p)
         spit(os.path.join(out, "STOP"), "")
-        _, err = p.communicate(timeout=60)
+        _, err = p.communicate(timeout=600)
         self.assertEqual(p.returncode, 3, err)
         self.assertIn("STOP file", err)
         self.assertFalse(os.path.exists(os.path.join(out, "STOP")))
-        t0 = time.time()
-        r = run(out, "--max-wall", "1.0", "--set", "time.end=0.16")
+        # the limit leaves room for a checkpoint and three steps, and at least 0.5 s: a
+        # limit of 0.5 s stops the run after its first step on any machine (a limit of
+        # 1 s and a check on the time it took failed on a slow one, and would let a fast
+        # one finish first)
+        stopped_at = json.loads(slurp(os.path.join(out, "status.json")))["step"]
+        r = run(out, "--max-wall", "0.5")
         self.assertEqual(r.returncode, 3, r.stderr)
-        self.assertLess(time.time() - t0, 1.0 + 1.5)  # process start and exit overheads
         self.assertIn("wall-clock limit", r.stderr)
+        self.assertEqual(json.loads(slurp(os.path.join(out, "status.json")))["step"], stopped_at + 1)
         r = run(out)
         self.assertEqual(r.returncode, 0, r.stderr)
         self.assertSameRun(out, self.ref[1])
