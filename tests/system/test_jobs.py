@@ -45,11 +45,19 @@ def status(manifest):
     return json.loads(r.stdout)
 
 
-def wait_until(pred, timeout=120, what="condition", interval=0.1):
+def wait_until(pred, timeout=120, what="condition", interval=0.1, while_running=None):
+    """Until pred() holds: with `while_running`, the process that is to make it so, for as
+    long as that process runs, however slow this machine (a hang is the test's timeout's
+    to catch); otherwise for at most `timeout` seconds."""
     deadline = time.time() + timeout
-    while time.time() < deadline:
+    while while_running is not None or time.time() < deadline:
         if pred():
             return
+        if while_running is not None and while_running.poll() is not None:
+            if pred():
+                return
+            raise AssertionError("%s ended (exit %d) before %s" % (while_running.args[:3], while_running.returncode,
+                                                                    what))
         time.sleep(interval)
     raise AssertionError("timed out waiting for " + what)
 
@@ -148,7 +156,7 @@ class Jobs(unittest.TestCase):
         table = jobs("status", self.manifest).stdout.splitlines()
         column = table[1].index("STATE")
         self.assertEqual([line[column:column + 7] for line in table[2:5]], ["pending"] * 3, "\n".join(table))
-        over = str((os.cpu_count() or 1) + 1)  # more workers x threads than cores is refused
+        over = str(len(os.sched_getaffinity(0)) + 1)  # more workers x threads than cores is refused
         self.assertEqual(jobs("run", self.manifest, "--workers", over).returncode, 2)
 
     def test_a_campaign_whose_end_time_moves_on_resumes_its_cases(self):
@@ -156,7 +164,7 @@ class Jobs(unittest.TestCase):
         # from t = 0 in new directories (before commit 9d4422f)
         self.write(manifest_text(sweep="sweep:\n  water.viscosity: [0.001, 0.002]\n", end=0.08))
         started = time.time()
-        self.assertEqual(jobs("run", self.manifest, "--workers", "2").returncode, 0)
+        self.assertEqual(jobs("run", self.manifest, "--workers", "2", "--oversubscribe").returncode, 0)
         elapsed = time.time() - started
         before = status(self.manifest)["cases"]
         self.assertEqual([c["state"] for c in before], ["done", "done"])
@@ -169,7 +177,7 @@ class Jobs(unittest.TestCase):
         self.assertEqual([c["dir"] for c in after], [c["dir"] for c in before])
         self.assertEqual([c["state"] for c in after], ["pending", "pending"])
         self.assertIn("done to 0.08 s; the manifest ends at 0.16 s", after[0]["message"])
-        r = jobs("run", self.manifest, "--workers", "2")
+        r = jobs("run", self.manifest, "--workers", "2", "--oversubscribe")
         self.assertEqual(r.returncode, 0, r.stderr)
         self.assertIn("case.yaml follows the manifest: time.end: was 0.08, now 0.16", r.stderr)
         for c in status(self.manifest)["cases"]:
@@ -238,15 +246,16 @@ class Jobs(unittest.TestCase):
         foreign = subprocess.Popen([BIN, "run", os.path.join(case["dir"], "case.yaml"), "--out",
                                     os.path.join(case["dir"], "run"), "--threads", "1", "--set", "time.end=100"],
                                    stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL)
-        wait_until(lambda: os.path.exists(os.path.join(case["dir"], "run", "status.json")), what="the foreign run")
+        wait_until(lambda: os.path.exists(os.path.join(case["dir"], "run", "status.json")), what="the foreign run",
+                   while_running=foreign)
         runner = self.start_runner("--backoff", "0.5")
         wait_until(lambda: "in use by another process" in status(self.manifest)["cases"][0]["message"],
-                   what="the queue to find the directory busy")
+                   what="the queue to find the directory busy", while_running=runner)
         self.assertEqual(status(self.manifest)["cases"][0]["state"], "pending")
         foreign.send_signal(signal.SIGTERM)
         foreign.wait(timeout=60)
         # once free, the case resumes from where the other run stopped and ends
-        _, err = runner.communicate(timeout=120)
+        _, err = runner.communicate(timeout=600)
         runner.stderr.close()
         self.assertEqual(runner.returncode, 0, err)
         after = status(self.manifest)["cases"][0]
@@ -255,25 +264,26 @@ class Jobs(unittest.TestCase):
 
     def test_sigterm_then_kill_9_of_the_runner_resume_exactly(self):
         self.write(manifest_text(sweep=THREE, end=0.4))
-        p = self.start_runner("--workers", "2")
+        # two cases at once, on a machine of one core too
+        p = self.start_runner("--workers", "2", "--oversubscribe")
         wait_until(lambda: sum(c["state"] == "running" and c["time"] > 0.05 for c in status(self.manifest)["cases"]) == 2,
-                   what="two cases running")
+                   what="two cases running", while_running=p)
         p.send_signal(signal.SIGTERM)
-        _, err = p.communicate(timeout=120)
+        _, err = p.communicate(timeout=600)
         self.assertEqual(p.returncode, 3, err)
         states = [c["state"] for c in status(self.manifest)["cases"]]
         self.assertEqual(sorted(states), ["interrupted", "interrupted", "pending"], err)
         # kill -9: the runner cannot tell anyone; its cases see it die and stop after a checkpoint
-        p = self.start_runner("--workers", "2")
+        p = self.start_runner("--workers", "2", "--oversubscribe")
         wait_until(lambda: any(c["state"] == "running" and c["restarts"] >= 1
-                               for c in status(self.manifest)["cases"]), what="a resumed case")
+                               for c in status(self.manifest)["cases"]), what="a resumed case", while_running=p)
         time.sleep(1.0)
         p.kill()
         p.communicate()
         wait_until(lambda: not subprocess.run(["pgrep", "-f", "run.*" + self.tmp], capture_output=True).stdout,
                    what="the cases to stop")
         self.assertIn("lost", [c["state"] for c in status(self.manifest)["cases"]])
-        r = jobs("run", self.manifest, "--workers", "2")
+        r = jobs("run", self.manifest, "--workers", "2", "--oversubscribe")
         self.assertEqual(r.returncode, 0, r.stderr)
         self.assertIn("took over the lock", r.stderr)
         final = status(self.manifest)["cases"]
@@ -293,8 +303,8 @@ class Jobs(unittest.TestCase):
     def test_two_runners_never_run_a_case_twice(self):
         self.write(manifest_text(sweep="sweep:\n  water.viscosity: [0.001, 0.002, 0.003, 0.004]\n"))
         a, b = self.start_runner(), self.start_runner()
-        _, ea = a.communicate(timeout=300)
-        _, eb = b.communicate(timeout=300)
+        _, ea = a.communicate(timeout=600)
+        _, eb = b.communicate(timeout=600)
         self.assertEqual((a.returncode, b.returncode), (0, 0), ea + eb)
         cases = status(self.manifest)["cases"]
         self.assertEqual([c["state"] for c in cases], ["done"] * 4)
@@ -393,10 +403,10 @@ class Jobs(unittest.TestCase):
                 return {}
         for name, sig in (("killed", signal.SIGKILL), ("crashed", signal.SIGSEGV)):
             # a kill from outside (resumed, counted as a retry), a crash (internal error)
-            wait_until(lambda: run_status(name).get("time", 0) > 0.1, what="the case to " + name)
+            wait_until(lambda: run_status(name).get("time", 0) > 0.1, what="the case to " + name, while_running=p)
             os.kill(run_status(name)["pid"], sig)
         killed_dir = dirs["killed"]
-        _, err = p.communicate(timeout=300)
+        _, err = p.communicate(timeout=600)
         self.assertEqual(p.returncode, 4, err)  # a case failed
         cases = {c["name"]: c for c in status(self.manifest)["cases"]}
         self.assertEqual(cases["blows_up"]["state"], "failed")
