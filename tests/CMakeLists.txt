@@ -29,8 +29,10 @@ add_executable(validation_tests validation/test_consolidation.cpp
 target_link_libraries(validation_tests PRIVATE mixsph_runtime mixsph_extract GTest::gtest_main)
 target_compile_definitions(validation_tests PRIVATE ${MIXSPH_TEST_DEFS})
 # (DISCOVERY_TIMEOUT before PROPERTIES: after it, it ends the property list and the
-# ENVIRONMENT that follows is lost)
-gtest_discover_tests(validation_tests DISCOVERY_TIMEOUT 60 PROPERTIES LABELS validation TIMEOUT 900
+# ENVIRONMENT that follows is lost). The timeout only turns a hang into a failure: the
+# fine consolidation column took 677 s of its 900 with the suite pinned to one busy core
+# (taskset -c 0, -j2), so it is 2400, room for a core twice as slow again.
+gtest_discover_tests(validation_tests DISCOVERY_TIMEOUT 60 PROPERTIES LABELS validation TIMEOUT 2400
   ENVIRONMENT OMP_NUM_THREADS=1)
 
 # System tests: tests/system/test_<name>.py run by Debian's python3 against the built
