@@ -113,6 +113,7 @@ std::vector<std::string> clear_for_start_over(const RunDirectory& dir) {
     for (auto& r : cut_back_outputs(dir, zero))
         removed.push_back(std::move(r));
     fs::remove(dir.path("series.csv"), ec); // its header too: the new run writes it again
+    if (fs::remove(dir.path(io::kWallsFile), ec)) removed.push_back(io::kWallsFile);
     return removed;
 }
 

@@ -25,7 +25,7 @@ add_executable(validation_tests validation/test_consolidation.cpp
   validation/test_submerged_collapse.cpp validation/test_hydrostatic.cpp
   validation/test_dam_break.cpp validation/test_soil_layer.cpp validation/test_dry_collapse.cpp
   validation/test_submerged_layer.cpp validation/test_seepage.cpp
-  validation/test_channel_flow.cpp)
+  validation/test_channel_flow.cpp validation/test_floor_friction.cpp)
 target_link_libraries(validation_tests PRIVATE mixsph_runtime mixsph_extract GTest::gtest_main)
 target_compile_definitions(validation_tests PRIVATE ${MIXSPH_TEST_DEFS})
 # (DISCOVERY_TIMEOUT before PROPERTIES: after it, it ends the property list and the
@@ -49,6 +49,13 @@ add_system_test(cli 600)
 add_system_test(restart 1200)
 add_system_test(extract 900)
 add_system_test(surface 300)
+# the Python package (python/mixsph) against `mixsph extract` on the same frames
+add_system_test(python 300)
+# ParaView (pvbatch) opens a two-phase run's frames.xdmf and interpolates it as extract
+# probe does; skipped, saying so, where ParaView is not installed (docs/outputs.md)
+add_system_test(paraview 300)
+# docs/examples/: the worked example runs, so that it cannot rot
+add_system_test(examples 300)
 add_system_test(jobs 900)
 # symlinks out of a run directory or campaign root, files that are not YAML, the umask
 add_system_test(untrusted_paths 600)

@@ -78,6 +78,23 @@ def frames(out):
     return sorted(f for f in os.listdir(d) if f.startswith("frame_"))
 
 
+def hdf5_content(path):
+    """Every dataset's bytes and every attribute of an HDF5 file but the config's text
+    and hash."""
+    found = {}
+    with h5py.File(path, "r") as f:
+        def visit(name, obj):
+            for k, v in obj.attrs.items():
+                found[name + "@" + k] = np.asarray(v).tobytes()
+            if isinstance(obj, h5py.Dataset):
+                found[name] = obj[...].tobytes()
+        visit("/", f)
+        f.visititems(visit)
+    for k in ("/@config_yaml", "/@config_sha256"):
+        found.pop(k)
+    return found
+
+
 def last_checkpoint(out):
     d = os.path.join(out, "checkpoints")
     return os.path.join(d, sorted(f for f in os.listdir(d) if f.endswith(".h5"))[-1])
@@ -107,11 +124,18 @@ class Restart(unittest.TestCase):
         self.out = tempfile.mkdtemp(dir=self.tmp)
         shutil.rmtree(self.out)
 
-    def assertSameRun(self, out, ref):
+    def assertSameRun(self, out, ref, config_changed=False):
+        """The same frames, walls, series and last checkpoint, byte for byte; with
+        config_changed (a restartable key changed on the resume), the frames and walls
+        written since record the new config: every dataset and every other attribute is
+        still the same."""
         self.assertEqual(frames(out), frames(ref))
-        for f in frames(ref):
-            with open(os.path.join(out, "frames", f), "rb") as a, open(os.path.join(ref, "frames", f), "rb") as b:
-                self.assertEqual(a.read(), b.read(), "frame %s differs" % f)
+        for f in ["frames/" + f for f in frames(ref)] + ["walls.h5"]:
+            if config_changed:
+                self.assertEqual(hdf5_content(os.path.join(out, f)), hdf5_content(os.path.join(ref, f)), f)
+                continue
+            with open(os.path.join(out, f), "rb") as a, open(os.path.join(ref, f), "rb") as b:
+                self.assertEqual(a.read(), b.read(), "%s differs" % f)
         self.assertEqual(slurp(os.path.join(out, "series.csv")), slurp(os.path.join(ref, "series.csv")))
         a, b = checkpoint_arrays(last_checkpoint(out)), checkpoint_arrays(last_checkpoint(ref))
         self.assertEqual(sorted(a), sorted(b))
@@ -327,7 +351,7 @@ class Restart(unittest.TestCase):
         r = run(out, "--set", "output.progress_every=5")
         self.assertEqual(r.returncode, 0, r.stderr)
         self.assertIn("changed on restart: output.progress_every", r.stderr)
-        self.assertSameRun(out, self.ref[1])
+        self.assertSameRun(out, self.ref[1], config_changed=True)
         # a resume with nothing to do still names the checkpoint it stands on
         # (status.json once said null)
         r = run(out)
@@ -358,7 +382,7 @@ class Restart(unittest.TestCase):
         ended = run_to("0.1234")
         self.assertEqual(run_to("0.1234"), ended)  # a rerun to the same end changes none of it
         run_to("0.16")
-        self.assertSameRun(out, self.ref[1])
+        self.assertSameRun(out, self.ref[1], config_changed=True)  # frames record their time.end
 
     def test_a_damaged_config_yaml_is_restored_from_the_checkpoint(self):
         # the run directory was unusable (exit 2) until someone rebuilt config.yaml by hand;
@@ -469,7 +493,10 @@ class Restart(unittest.TestCase):
         stop_midway(out, 1000)
         good = last_checkpoint(out)
         digest = hashlib.sha256(slurp(good, "rb")).hexdigest()
-        limit = os.path.getsize(good) // 2  # room for frames, not for a checkpoint
+        # room for frames and the walls' file, not for a checkpoint
+        frame = os.path.getsize(os.path.join(out, "frames", frames(out)[-1]))
+        self.assertLess(os.path.getsize(os.path.join(out, "walls.h5")), frame)
+        limit = (frame + os.path.getsize(good)) // 2
         r = run(out, preexec_fn=files_at_most(limit))
         self.assertEqual(r.returncode, 1, r.stderr)
         self.assertIn("cannot write checkpoint", r.stderr)

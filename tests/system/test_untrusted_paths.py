@@ -201,6 +201,7 @@ class Untrusted(unittest.TestCase):
         shutil.move(run, os.path.join(elsewhere, "run"))
         os.symlink(os.path.join(elsewhere, "run"), run)
         for args, what in ((["extract", "runout", "--campaign", manifest], "campaign root " + root),
+                           (["extract", "series", "--campaign", manifest], "campaign root " + root),
                            (["inspect", case], "campaign case directory " + case)):
             r = mixsph(*args)
             self.assertEqual(r.returncode, 2, r.stdout + r.stderr)
