@@ -12,8 +12,8 @@
 namespace mixsph::extract {
 
 std::string campaign_runout(const std::string& manifest_path, const std::string& root, double time,
-                            double front_fraction, bool json) {
-    const CampaignCases m = campaign_cases(manifest_path, root);
+                            double front_fraction, bool json, bool follow_symlinks) {
+    const CampaignCases m = campaign_cases(manifest_path, root, follow_symlinks);
     nlohmann::ordered_json rows = nlohmann::ordered_json::array();
     std::string csv = m.header() +
                       ",time,front,front_min_height,height,slope,initial_length,initial_height,"
@@ -22,7 +22,8 @@ std::string campaign_runout(const std::string& manifest_path, const std::string&
         std::optional<Runout> r;
         std::string note;
         try {
-            const RunFrames run = open_run(c.run_dir);
+            // the root was looked at for links leading out of it by campaign_cases
+            const RunFrames run = open_run(c.run_dir, true);
             r = compute_runout(run, std::isnan(time) ? run.times.size() - 1 : run.nearest(time),
                                front_fraction);
         } catch (const std::exception& e) {

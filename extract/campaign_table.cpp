@@ -1,6 +1,8 @@
 #include "extract/campaign_table.hpp"
 
 #include "extract/csv_format.hpp"
+#include "io/campaign_layout.hpp"
+#include "io/links_out.hpp"
 #include "jobs/case_state.hpp"
 #include "jobs/manifest.hpp"
 
@@ -11,8 +13,12 @@
 
 namespace mixsph::extract {
 
-CampaignCases campaign_cases(const std::string& manifest, const std::string& root) {
+CampaignCases campaign_cases(const std::string& manifest, const std::string& root,
+                             bool follow_symlinks) {
     const jobs::Manifest m = jobs::load_manifest(manifest, root);
+    if (const auto links = io::links_out_of(m.root, io::kCampaignRootDepth);
+        !links.empty() && !follow_symlinks)
+        throw ExtractError(io::links_out_refusal(links, "campaign root", m.root));
     CampaignCases out;
     out.campaign = m.campaign;
     std::set<std::string> keys;
@@ -74,7 +80,8 @@ std::string campaign_csv(const CampaignCases& cases,
     for (const auto& c : cases.cases) {
         Result res;
         try {
-            res.lines = lines_of(extraction(open_run(c.run_dir)));
+            // the root was looked at for links leading out of it by campaign_cases
+            res.lines = lines_of(extraction(open_run(c.run_dir, true)));
             if (res.lines.empty()) throw ExtractError("no output");
             if (!header) header = res.lines.front();
             if (res.lines.front() != *header)

@@ -28,8 +28,11 @@ struct CampaignCases {
 };
 
 /// The manifest's cases; throws io::ConfigErrors for a bad manifest. `root` (if
-/// non-empty) replaces the manifest's, as `jobs run --root` did.
-CampaignCases campaign_cases(const std::string& manifest, const std::string& root);
+/// non-empty) replaces the manifest's, as `jobs run --root` did. A root holding a symbolic
+/// link that leads out of it (as `jobs run` checks it) is an ExtractError unless
+/// `follow_symlinks`: the cases' runs are then read as they are.
+CampaignCases campaign_cases(const std::string& manifest, const std::string& root,
+                             bool follow_symlinks);
 
 /// CSV: `case,id,state,<parameters>,<the extraction's columns>,note`, each row of a
 /// case's extraction (a CSV with a header) after the case's cells. A case the

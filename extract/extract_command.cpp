@@ -218,9 +218,10 @@ const Extraction* find_extraction(const std::string& name) {
 /// after each case's columns.
 std::string campaign_text(const ExtractOptions& o) {
     if (o.what == "runout")
-        return campaign_runout(o.campaign, o.root, o.time, o.front_height, o.json);
+        return campaign_runout(o.campaign, o.root, o.time, o.front_height, o.json,
+                               o.follow_symlinks);
     const Extraction* e = find_extraction(o.what);
-    return campaign_csv(campaign_cases(o.campaign, o.root),
+    return campaign_csv(campaign_cases(o.campaign, o.root, o.follow_symlinks),
                         [&](const RunFrames& r) { return e->text(o, r); });
 }
 
@@ -270,7 +271,7 @@ int extract_command(const ExtractOptions& o) {
         return 2;
     }
     try {
-        return find_extraction(o.what)->run(o, open_run(o.run_dir));
+        return find_extraction(o.what)->run(o, open_run(o.run_dir, o.follow_symlinks));
     } catch (const ExtractError& e) {
         std::cerr << "mixsph extract: " << e.what() << "\n";
         return 2;

@@ -5,9 +5,11 @@
 #include "io/checkpoint.hpp"
 #include "io/frame_reader.hpp"
 #include "io/hdf5_handle.hpp"
+#include "io/links_out.hpp"
 #include "io/sha256.hpp"
 #include "runtime/checkpoint_store.hpp"
 #include "runtime/exit_code.hpp"
+#include "runtime/run_directory.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -37,13 +39,14 @@ std::string printable(const std::string& text) {
 }
 
 int inspect_checkpoint(const std::string& path) {
-    if (std::filesystem::exists(path + ".sha256")) {
-        const CheckpointStore store(std::filesystem::path(path).parent_path().string(), 1000);
-        const std::string why = store.check_sum(path);
-        if (!why.empty()) {
-            std::cerr << "mixsph inspect: " << path << ": " << printable(why) << "\n";
-            return kBadInput;
-        }
+    // one without its checksum file is read and shown (what it holds may be what the user
+    // wants to know), and then refused as not usable: a resume skips it
+    const CheckpointStore store(std::filesystem::path(path).parent_path().string(), 1000);
+    const std::string why = store.check_sum(path);
+    const bool sum_missing = !std::filesystem::exists(path + ".sha256");
+    if (!why.empty() && !sum_missing) {
+        std::cerr << "mixsph inspect: " << path << ": " << printable(why) << "\n";
+        return kBadInput;
     }
     SimulationState s;
     std::vector<io::PhaseRef> phases = s.phases();
@@ -60,6 +63,15 @@ int inspect_checkpoint(const std::string& path) {
         for (const auto& f : p.registry.real)
             std::cout << " " << f.name;
         std::cout << "\n";
+    }
+    // what else makes find_resume_point skip a checkpoint that reads whole, in its words
+    const std::string unusable = sum_missing ? printable(why) + " (copied without it? copy it too)"
+                                 : !m.rates_valid ? std::string("rates not valid")
+                                                  : std::string();
+    if (!unusable.empty()) {
+        std::cerr << "mixsph inspect: " << path << ": not usable, a resume skips it: " << unusable
+                  << "\n";
+        return kBadInput;
     }
     return kDone;
 }
@@ -120,7 +132,7 @@ int inspect_frame(const std::string& path) {
 }
 } // namespace
 
-int inspect_command(const std::string& given) {
+int inspect_command(const std::string& given, bool follow_symlinks) {
     io::hdf5_quiet();
     std::string path = given;
     if (std::filesystem::is_directory(given)) {
@@ -128,15 +140,30 @@ int inspect_command(const std::string& given) {
         // its checkpoints/ given itself, and a campaign case's directory (its run is run/)
         const std::filesystem::path g(given);
         std::filesystem::path dir;
-        if (std::filesystem::is_directory(g / "checkpoints"))
+        std::string links_out; // where it would read: none may lead out of what was named
+        if (std::filesystem::is_directory(g / "checkpoints")) {
             dir = g / "checkpoints";
-        else if (const auto run = io::campaign_case_run(g))
+            links_out = links_out_of_run_directory(given);
+        } else if (const auto run = io::campaign_case_run(g)) {
             dir = *run / "checkpoints";
-        if (dir.empty() && !CheckpointStore(given, 1).list().empty()) dir = g;
+            // CASE/run, CASE/run/checkpoints, and the checkpoints in it
+            const auto links = io::links_out_of(given, 3);
+            if (!links.empty())
+                links_out = io::links_out_refusal(links, "campaign case directory", given);
+        }
+        if (dir.empty() && !CheckpointStore(given, 1).list().empty()) {
+            dir = g;
+            const auto links = io::links_out_of(given, 1);
+            if (!links.empty()) links_out = io::links_out_refusal(links, "directory", given);
+        }
         if (dir.empty()) {
             std::cerr << "mixsph inspect: " << given
                       << ": a directory, and not a run directory (no checkpoints/); give a "
                          "checkpoint or frame file\n";
+            return kBadInput;
+        }
+        if (!links_out.empty() && !follow_symlinks) {
+            std::cerr << "mixsph inspect: " << links_out << "\n";
             return kBadInput;
         }
         const auto files = CheckpointStore(dir.string(), 1).list();

@@ -209,11 +209,15 @@ class Runner {
                                 " (h:mm:ss, --max-wall " + io::canonical_real(max_wall_) + ")");
             }
         }
-        if (meta_.frames_written == 0 || last_frame_time_ < sim_.state().integrator.time - 0.5 * dt)
-            if (!output_or_fail()) return kInternalError;
-        // a final checkpoint: raising time.end and running again continues from here
+        // a final checkpoint: raising time.end and running again continues from here. It
+        // is written before the end frame that the output cadence does not call for: it
+        // counts only the cadence's frames and series rows, so that a resume past the end
+        // cuts that frame and its row back, and goes on numbering its frames as a run
+        // straight to the new end does (a rerun to the same end writes them again, the same)
         if (sim_.state().integrator.step > first_step || !resumed_)
             if (!checkpoint("end")) return kInternalError;
+        if (meta_.frames_written == 0 || last_frame_time_ < sim_.state().integrator.time - 0.5 * dt)
+            if (!output_or_fail()) return kInternalError;
         const double elapsed = wall_clock() - t_start_;
         const double steps = static_cast<double>(sim_.state().integrator.step - first_step);
         if (steps > 0)
@@ -250,6 +254,8 @@ class Runner {
         try {
             write();
             return true;
+        } catch (const std::bad_alloc&) { // no disk's fault: run() says out of memory
+            throw;
         } catch (const std::exception& e) {
             fail_resumably(std::string("could not write the output: ") + e.what() +
                            " (the outputs after the checkpoint are written again)");
@@ -395,6 +401,8 @@ class Runner {
         } catch (const CheckpointAborted& e) {
             log_->warn("{}; the last valid checkpoint is {}", e.what(), last_checkpoint_or_none());
             throw;
+        } catch (const std::bad_alloc&) { // no disk's fault: run() says out of memory
+            throw;
         } catch (const std::exception& e) {
             fail_resumably(e.what());
             return false;
@@ -475,6 +483,9 @@ int run_command(const RunOptions& opt) {
     io::CaseConfig cc;
     try {
         cc = io::load_case_config(opt.config_path, opt.overrides);
+        // as `mixsph check`: a case too large for this machine is refused before anything
+        // is created, rather than failing for want of memory in a half-made run directory
+        if (const auto e = memory_refusal(cc)) throw io::ConfigErrors({*e});
     } catch (const io::ConfigErrors& e) {
         std::cerr << e.format() << "mixsph: invalid configuration, nothing was written\n";
         return kBadInput;
@@ -494,14 +505,10 @@ int run_command(const RunOptions& opt) {
         for (const auto& r : cut_back_outputs(dir, start.point->meta))
             notes.push_back("cut back " + r);
         break;
-    case StartAction::kStartOverAtZero: {
-        io::CheckpointMeta zero; // no frames, no series rows; the log is kept whole
-        zero.log_bytes = std::numeric_limits<std::int64_t>::max();
-        for (const auto& r : cut_back_outputs(dir, zero))
+    case StartAction::kStartOverAtZero:
+        for (const auto& r : clear_for_start_over(dir))
             notes.push_back("removed " + r);
-        std::filesystem::remove(dir.path("series.csv"));
         break;
-    }
     case StartAction::kStartNew:
         try {
             const std::string moved = create_run_directory(dir.root, opt.fresh);

@@ -184,11 +184,13 @@ class Cli(unittest.TestCase):
                 self.assertIn(said, r.stderr, cmd)
                 self.assertFalse(os.path.exists(self.out))
 
-    def test_check_refuses_a_case_larger_than_the_machine_naming_resolution_dx(self):
+    def test_check_and_run_refuse_a_case_larger_than_the_machine_naming_resolution_dx(self):
         # resolution.dx = 1e-6 ended as "internal error: std::bad_alloc", exit 1. A dx whose
         # particles need four times this machine's physical memory (whatever it has) is
-        # refused before anything is allocated; the address-space limit keeps the old
-        # behaviour (building the case) from taking the machine.
+        # refused before anything is allocated, and by run before anything is created (it
+        # made the run directory, then failed out of memory in it, exit 1); the
+        # address-space limit keeps the old behaviour (building the case) from taking the
+        # machine.
         def limit():
             resource.setrlimit(resource.RLIMIT_AS, (2 << 30, 2 << 30))
         double = ["--set", "water.pair_precision=double", "--set", "numerics.dt=auto"]
@@ -204,8 +206,6 @@ class Cli(unittest.TestCase):
         for dx_text, said in (("%.4g" % dx, "ulimit -v if less): use a coarser resolution.dx"),
                               ("1e-6", "more than the 2.15e+09 that mixsph indexes")):
             for cmd in (["check", DAM], ["run", DAM, "--out", self.out]):
-                if cmd[0] == "run" and dx_text != "1e-6":
-                    continue  # the machine's memory is check's; run fails with exit 1 then
                 r = subprocess.run([BIN, *cmd, "--set", "resolution.dx=" + dx_text, *double],
                                    capture_output=True, text=True, timeout=120, preexec_fn=limit)
                 self.assertEqual(r.returncode, 2, (cmd, dx_text, r.stderr[-1000:]))
@@ -455,6 +455,25 @@ class Cli(unittest.TestCase):
         self.assertEqual(r.returncode, 2)
         self.assertIn("truncated or damaged", r.stderr)
 
+    def test_inspect_says_a_checkpoint_without_its_checksum_file_is_not_usable_as_a_resume_does(self):
+        # inspect passed the newest checkpoint, its .sha256 gone, that the resume then skipped
+        run = [DAM, "--out", self.out, *COARSE, "--set", "checkpoint.every=0.02"]
+        self.assertEqual(mixsph("run", *run).returncode, 0)
+        ckdir = os.path.join(self.out, "checkpoints")
+        newest = os.path.join(ckdir, sorted(f for f in os.listdir(ckdir) if f.endswith(".h5"))[-1])
+        os.remove(newest + ".sha256")
+        why = "its checksum file %s.sha256 is missing" % newest
+        for given in (self.out, ckdir, newest):
+            r = mixsph("inspect", given)
+            self.assertEqual(r.returncode, 2, given + ": " + r.stdout + r.stderr)
+            self.assertIn(os.path.basename(newest) + ": mixsph checkpoint", r.stdout)  # what it holds, shown
+            self.assertIn(newest + ": not usable, a resume skips it: " + why, r.stderr)
+        # the resume says the same of it, and goes on from the one before
+        r = mixsph("run", *run, "--set", "time.end=0.06")
+        self.assertEqual(r.returncode, 0, r.stderr[-2000:])
+        self.assertIn("skipping damaged checkpoint " + newest + ": " + why, r.stderr)
+        self.assertEqual(mixsph("inspect", self.out).returncode, 0)  # the new newest has its own
+
     def test_inspect_and_extract_refuse_a_frame_outside_its_schema(self):
         # inspect accepted schema_version 999, a NaN time, a stress of 2 columns and
         # duplicate ids: frames are validated as strictly as checkpoints, exit 2 naming what
@@ -539,8 +558,8 @@ class Cli(unittest.TestCase):
         p = subprocess.Popen([BIN, "run", DAM, "--out", self.out, "--threads", "1", "--set", "time.end=100"],
                              stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True)
         status = os.path.join(self.out, "status.json")
-        deadline = time.time() + 60
-        while time.time() < deadline and not os.path.exists(status):
+        while not os.path.exists(status):  # however long the start takes on this machine
+            self.assertIsNone(p.poll(), "the run ended before its status.json")
             time.sleep(0.1)
         return p, status
 
@@ -609,14 +628,19 @@ class Cli(unittest.TestCase):
     def test_progress_lines_reach_log_txt_while_the_run_is_going(self):
         # `tail -f log.txt` must show progress between checkpoints (a long run's are 30 wall
         # minutes apart). A line every 0.5 s fills a stdio buffer (8 KiB, ~80 lines) in 40 s:
-        # seeing one within 15 s means it was flushed, not pushed out by the buffer.
+        # seeing one before the run has gone 15 s means it was flushed, not pushed out by
+        # the buffer. The run's own clock says how long it has gone (status.json, written
+        # at each progress line), so a slow start on a busy machine counts for nothing.
         p = subprocess.Popen([BIN, "run", DAM, "--out", self.out, "--threads", "1", "--set", "time.end=100",
                               "--set", "checkpoint.every=50", "--set", "output.progress_every=0.5"],
                              stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL)
-        log = os.path.join(self.out, "log.txt")
-        seen = False
-        deadline = time.time() + 15
-        while time.time() < deadline and not seen and p.poll() is None:
+        log, status = os.path.join(self.out, "log.txt"), os.path.join(self.out, "status.json")
+        seen, gone = False, 0.0
+        while not seen and gone < 15 and p.poll() is None:
+            try:
+                gone = json.loads(slurp(status))["wall_seconds"]
+            except (OSError, ValueError):
+                pass
             seen = os.path.exists(log) and "steps/s" in slurp(log)
             time.sleep(0.05)
         p.send_signal(signal.SIGTERM)
@@ -642,13 +666,17 @@ class Cli(unittest.TestCase):
         self.assertTrue(os.path.isfile(os.path.join(self.out, "frames", "diagnostic.h5")))
 
     def test_a_case_too_big_for_the_memory_limit_fails_with_a_message_not_an_abort(self):
-        # 680,000 particles under a 400 MB address-space limit: the pair list's growth
+        # 690,000 particles under a 700 MiB address-space limit: the pair list's growth
         # inside an OpenMP region threw std::bad_alloc there, and std::terminate aborted
-        # the run (exit 134, no status) before that was fixed
+        # the run (exit 134, no status) before that was fixed. Their 0.58 GB at 840 bytes a
+        # particle fit the limit, so the run is not refused beforehand; with h = 3 dx the
+        # pair lists take four times what they do at the default 1.5 dx (1.1 GB at its
+        # peak, measured), and the run fails out of memory.
         def limit():
-            resource.setrlimit(resource.RLIMIT_AS, (400 << 20, 400 << 20))
+            resource.setrlimit(resource.RLIMIT_AS, (700 << 20, 700 << 20))
         r = subprocess.run([BIN, "run", os.path.join(SRC, "configs", "submerged_loose.yaml"), "--out", self.out,
-                            "--set", "resolution.dx=0.0002", "--set", "numerics.dt=4e-7", "--set", "time.end=0.001"],
+                            "--set", "resolution.dx=0.0002", "--set", "resolution.h_over_dx=3",
+                            "--set", "numerics.dt=4e-7", "--set", "time.end=0.001"],
                            capture_output=True, text=True, preexec_fn=limit, timeout=120)
         self.assertEqual(r.returncode, 1, r.stderr[-2000:])
         self.assertIn("out of memory", r.stderr)

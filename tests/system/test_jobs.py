@@ -45,11 +45,19 @@ def status(manifest):
     return json.loads(r.stdout)
 
 
-def wait_until(pred, timeout=120, what="condition", interval=0.1):
+def wait_until(pred, timeout=120, what="condition", interval=0.1, while_running=None):
+    """Until pred() holds: with `while_running`, the process that is to make it so, for as
+    long as that process runs, however slow this machine (a hang is the test's timeout's
+    to catch); otherwise for at most `timeout` seconds."""
     deadline = time.time() + timeout
-    while time.time() < deadline:
+    while while_running is not None or time.time() < deadline:
         if pred():
             return
+        if while_running is not None and while_running.poll() is not None:
+            if pred():
+                return
+            raise AssertionError("%s ended (exit %d) before %s" % (while_running.args[:3], while_running.returncode,
+                                                                    what))
         time.sleep(interval)
     raise AssertionError("timed out waiting for " + what)
 
@@ -148,7 +156,7 @@ class Jobs(unittest.TestCase):
         table = jobs("status", self.manifest).stdout.splitlines()
         column = table[1].index("STATE")
         self.assertEqual([line[column:column + 7] for line in table[2:5]], ["pending"] * 3, "\n".join(table))
-        over = str((os.cpu_count() or 1) + 1)  # more workers x threads than cores is refused
+        over = str(len(os.sched_getaffinity(0)) + 1)  # more workers x threads than cores is refused
         self.assertEqual(jobs("run", self.manifest, "--workers", over).returncode, 2)
 
     def test_a_campaign_whose_end_time_moves_on_resumes_its_cases(self):
@@ -156,7 +164,7 @@ class Jobs(unittest.TestCase):
         # from t = 0 in new directories (before commit 9d4422f)
         self.write(manifest_text(sweep="sweep:\n  water.viscosity: [0.001, 0.002]\n", end=0.08))
         started = time.time()
-        self.assertEqual(jobs("run", self.manifest, "--workers", "2").returncode, 0)
+        self.assertEqual(jobs("run", self.manifest, "--workers", "2", "--oversubscribe").returncode, 0)
         elapsed = time.time() - started
         before = status(self.manifest)["cases"]
         self.assertEqual([c["state"] for c in before], ["done", "done"])
@@ -169,7 +177,7 @@ class Jobs(unittest.TestCase):
         self.assertEqual([c["dir"] for c in after], [c["dir"] for c in before])
         self.assertEqual([c["state"] for c in after], ["pending", "pending"])
         self.assertIn("done to 0.08 s; the manifest ends at 0.16 s", after[0]["message"])
-        r = jobs("run", self.manifest, "--workers", "2")
+        r = jobs("run", self.manifest, "--workers", "2", "--oversubscribe")
         self.assertEqual(r.returncode, 0, r.stderr)
         self.assertIn("case.yaml follows the manifest: time.end: was 0.08, now 0.16", r.stderr)
         for c in status(self.manifest)["cases"]:
@@ -238,15 +246,16 @@ class Jobs(unittest.TestCase):
         foreign = subprocess.Popen([BIN, "run", os.path.join(case["dir"], "case.yaml"), "--out",
                                     os.path.join(case["dir"], "run"), "--threads", "1", "--set", "time.end=100"],
                                    stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL)
-        wait_until(lambda: os.path.exists(os.path.join(case["dir"], "run", "status.json")), what="the foreign run")
+        wait_until(lambda: os.path.exists(os.path.join(case["dir"], "run", "status.json")), what="the foreign run",
+                   while_running=foreign)
         runner = self.start_runner("--backoff", "0.5")
         wait_until(lambda: "in use by another process" in status(self.manifest)["cases"][0]["message"],
-                   what="the queue to find the directory busy")
+                   what="the queue to find the directory busy", while_running=runner)
         self.assertEqual(status(self.manifest)["cases"][0]["state"], "pending")
         foreign.send_signal(signal.SIGTERM)
         foreign.wait(timeout=60)
         # once free, the case resumes from where the other run stopped and ends
-        _, err = runner.communicate(timeout=120)
+        _, err = runner.communicate(timeout=600)
         runner.stderr.close()
         self.assertEqual(runner.returncode, 0, err)
         after = status(self.manifest)["cases"][0]
@@ -255,25 +264,26 @@ class Jobs(unittest.TestCase):
 
     def test_sigterm_then_kill_9_of_the_runner_resume_exactly(self):
         self.write(manifest_text(sweep=THREE, end=0.4))
-        p = self.start_runner("--workers", "2")
+        # two cases at once, on a machine of one core too
+        p = self.start_runner("--workers", "2", "--oversubscribe")
         wait_until(lambda: sum(c["state"] == "running" and c["time"] > 0.05 for c in status(self.manifest)["cases"]) == 2,
-                   what="two cases running")
+                   what="two cases running", while_running=p)
         p.send_signal(signal.SIGTERM)
-        _, err = p.communicate(timeout=120)
+        _, err = p.communicate(timeout=600)
         self.assertEqual(p.returncode, 3, err)
         states = [c["state"] for c in status(self.manifest)["cases"]]
         self.assertEqual(sorted(states), ["interrupted", "interrupted", "pending"], err)
         # kill -9: the runner cannot tell anyone; its cases see it die and stop after a checkpoint
-        p = self.start_runner("--workers", "2")
+        p = self.start_runner("--workers", "2", "--oversubscribe")
         wait_until(lambda: any(c["state"] == "running" and c["restarts"] >= 1
-                               for c in status(self.manifest)["cases"]), what="a resumed case")
+                               for c in status(self.manifest)["cases"]), what="a resumed case", while_running=p)
         time.sleep(1.0)
         p.kill()
         p.communicate()
         wait_until(lambda: not subprocess.run(["pgrep", "-f", "run.*" + self.tmp], capture_output=True).stdout,
                    what="the cases to stop")
         self.assertIn("lost", [c["state"] for c in status(self.manifest)["cases"]])
-        r = jobs("run", self.manifest, "--workers", "2")
+        r = jobs("run", self.manifest, "--workers", "2", "--oversubscribe")
         self.assertEqual(r.returncode, 0, r.stderr)
         self.assertIn("took over the lock", r.stderr)
         final = status(self.manifest)["cases"]
@@ -293,8 +303,8 @@ class Jobs(unittest.TestCase):
     def test_two_runners_never_run_a_case_twice(self):
         self.write(manifest_text(sweep="sweep:\n  water.viscosity: [0.001, 0.002, 0.003, 0.004]\n"))
         a, b = self.start_runner(), self.start_runner()
-        _, ea = a.communicate(timeout=300)
-        _, eb = b.communicate(timeout=300)
+        _, ea = a.communicate(timeout=600)
+        _, eb = b.communicate(timeout=600)
         self.assertEqual((a.returncode, b.returncode), (0, 0), ea + eb)
         cases = status(self.manifest)["cases"]
         self.assertEqual([c["state"] for c in cases], ["done"] * 4)
@@ -312,13 +322,17 @@ class Jobs(unittest.TestCase):
                   "holder": "local runner"},
                  {"host": "other-node", "pid": 1, "child_pid": 0, "start": now - 900, "heartbeat": now - 600,
                   "holder": "slurm job 7_1"},
-                 {"host": "other-node", "pid": 1, "child_pid": 0, "start": now, "heartbeat": now + 3600,
+                 {"host": "other-node", "pid": 1, "child_pid": 0, "start": now, "heartbeat": now,
                   "holder": "slurm job 7_2"}]
         for c, lock in zip(cases, locks):
             os.makedirs(c["dir"])
             spit(os.path.join(c["dir"], "lock"), json.dumps(lock))
+
+        def beat():  # the live holder's heartbeat, as it refreshes it
+            spit(os.path.join(cases[2]["dir"], "lock"), json.dumps(dict(locks[2], heartbeat=time.time())))
         st = [c["state"] for c in status(self.manifest)["cases"]]
         self.assertEqual(st, ["lost", "lost", "running"])
+        beat()
         r = jobs("worker", self.manifest, "--index", "2")  # the live holder keeps its case
         self.assertEqual(r.returncode, 0, r.stderr)
         self.assertIn("run by slurm job 7_2", r.stderr)
@@ -326,6 +340,7 @@ class Jobs(unittest.TestCase):
             r = jobs("worker", self.manifest, "--index", str(i))
             self.assertEqual(r.returncode, 0, r.stderr)
             self.assertIn("took over the lock of " + locks[i]["holder"], r.stderr)
+        beat()
         self.assertEqual([c["state"] for c in status(self.manifest)["cases"]], ["done", "done", "running"])
         self.assertIn("took over the lock", slurp(os.path.join(self.tmp, "camp", "queue.log")))
         # a lock file that is not JSON holds nothing: said so, not as "pid 0 on ?"
@@ -336,6 +351,39 @@ class Jobs(unittest.TestCase):
         r = jobs("worker", self.manifest, "--index", "2")
         self.assertEqual(r.returncode, 0, r.stderr)
         self.assertIn("took over a lock file that could not be read", r.stderr)
+
+    def test_a_heartbeat_ahead_of_the_clock_is_trusted_no_further_than_the_locks_interval(self):
+        # a lock on another host whose heartbeat lay far in the future blocked its case for
+        # ever (live until the clock caught up). A heartbeat ahead by less than the lock's
+        # stated interval is a clock that is a little off: its holder keeps the case.
+        self.write(manifest_text(sweep=THREE))
+        cases = status(self.manifest)["cases"]
+        lock = {"host": "other-node", "pid": 1, "child_pid": 0, "holder": "slurm job 8_1"}
+        ahead = [(1e9, None), (60, 30), (60, 120)]  # (s ahead, stale_after stated)
+
+        def write_locks(which):
+            for i in which:
+                by, stated = ahead[i]
+                now = time.time()
+                extra = {} if stated is None else {"stale_after": stated}
+                spit(os.path.join(cases[i]["dir"], "lock"),
+                     json.dumps(dict(lock, start=now, heartbeat=now + by, **extra)))
+        for c in cases:
+            os.makedirs(c["dir"])
+        write_locks((0, 1, 2))
+        st = status(self.manifest)["cases"]
+        self.assertEqual([c["state"] for c in st], ["lost", "lost", "running"])
+        self.assertIn("heartbeat 1e+09 s ahead of this host's clock", st[0]["message"])
+        r = jobs("worker", self.manifest, "--index", "2")
+        self.assertEqual(r.returncode, 0, r.stderr)
+        self.assertIn("run by slurm job 8_1", r.stderr)
+        for i in (0, 1):
+            r = jobs("worker", self.manifest, "--index", str(i))
+            self.assertEqual(r.returncode, 0, r.stderr)
+            self.assertIn("took over the lock of slurm job 8_1", r.stderr)
+            self.assertIn(" s ahead of this host's clock", r.stderr)
+        write_locks((2,))  # as its holder refreshes it (the cases above took a while)
+        self.assertEqual([c["state"] for c in status(self.manifest)["cases"]], ["done", "done", "running"])
 
     def test_failures_are_classified_and_do_not_stop_the_others(self):
         blowup = ("cases:\n  - name: blows_up\n    set: {water.sound_speed: 0.3, numerics.dt: 2.0e-4, numerics.cfl: 1,"
@@ -355,10 +403,10 @@ class Jobs(unittest.TestCase):
                 return {}
         for name, sig in (("killed", signal.SIGKILL), ("crashed", signal.SIGSEGV)):
             # a kill from outside (resumed, counted as a retry), a crash (internal error)
-            wait_until(lambda: run_status(name).get("time", 0) > 0.1, what="the case to " + name)
+            wait_until(lambda: run_status(name).get("time", 0) > 0.1, what="the case to " + name, while_running=p)
             os.kill(run_status(name)["pid"], sig)
         killed_dir = dirs["killed"]
-        _, err = p.communicate(timeout=300)
+        _, err = p.communicate(timeout=600)
         self.assertEqual(p.returncode, 4, err)  # a case failed
         cases = {c["name"]: c for c in status(self.manifest)["cases"]}
         self.assertEqual(cases["blows_up"]["state"], "failed")

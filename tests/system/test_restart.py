@@ -1,8 +1,8 @@
 """Checkpoint/restart as users meet it (issue 5): exact continuation across a stop,
 kill -9 at random moments, damaged checkpoints, config drift, STOP file, wall-clock
-limit, a full disk, and a reader fed mutated checkpoints; and the run directory's
-creation (issue 38): a kill at any point of it, two runs started at once, a start that
-failed for want of memory."""
+limit, a full disk, a finished run extended, and a reader fed mutated checkpoints; and
+the run directory's creation (issue 38): a kill at any point of it, two runs started at
+once, a case too large for the memory, a start that failed."""
 import fcntl
 import glob
 import hashlib
@@ -39,24 +39,26 @@ def start(out, *extra, threads=1):
                             stdout=subprocess.DEVNULL, stderr=subprocess.PIPE, text=True)
 
 
-def wait_for_step(out, min_step, timeout=60):
-    deadline = time.time() + timeout
-    while time.time() < deadline:
+def wait_for_step(out, min_step, proc):
+    """Until the run `proc` in `out` has reached min_step, however long that takes on this
+    machine (a hang is the test's timeout's to catch); an error if it ends before."""
+    while True:
         try:
             if json.loads(slurp(os.path.join(out, "status.json")))["step"] >= min_step:
                 return
         except (OSError, ValueError):
             pass
+        if proc.poll() is not None:
+            raise AssertionError("the run ended (exit %d) before step %d" % (proc.returncode, min_step))
         time.sleep(0.02)
-    raise AssertionError("run did not reach step %d" % min_step)
 
 
 def stop_midway(out, min_step, *extra, sig=signal.SIGTERM, threads=1):
     """Starts a run, lets it reach min_step, stops it with sig; returns its stderr."""
     p = start(out, *extra, threads=threads)
-    wait_for_step(out, min_step)
+    wait_for_step(out, min_step, p)
     p.send_signal(sig)
-    _, err = p.communicate(timeout=60)
+    _, err = p.communicate(timeout=600)
     p.stderr.close()
     assert p.returncode == 3, err
     return err
@@ -155,10 +157,10 @@ class Restart(unittest.TestCase):
             for attempt in range(5):
                 shutil.rmtree(out, ignore_errors=True)
                 p = start(out, threads=first)
-                wait_for_step(out, random.randint(500, 2500))
+                wait_for_step(out, random.randint(500, 2500), p)
                 time.sleep(random.uniform(0.02, 0.08))  # status is written at frames: land between them
                 p.send_signal(sig)
-                _, err = p.communicate(timeout=60)
+                _, err = p.communicate(timeout=600)
                 self.assertEqual(p.returncode, 3, err)
                 status = json.loads(slurp(os.path.join(out, "status.json")))
                 self.assertEqual(status["state"], "interrupted")
@@ -179,10 +181,10 @@ class Restart(unittest.TestCase):
         self.assertEqual(r.returncode, 0, r.stderr)
         p = subprocess.Popen([BIN, "run", args[0], "--out", out, "--threads", "2", *args[1:]],
                              stdout=subprocess.DEVNULL, stderr=subprocess.PIPE, text=True)
-        wait_for_step(out, stop_step)
+        wait_for_step(out, stop_step, p)
         time.sleep(random.uniform(0.02, 0.1))
         p.send_signal(signal.SIGTERM)
-        _, err = p.communicate(timeout=60)
+        _, err = p.communicate(timeout=600)
         p.stderr.close()
         self.assertEqual(p.returncode, 3, err)
         r = subprocess.run([BIN, "run", args[0], "--out", out, "--threads", "1", *args[1:]], capture_output=True,
@@ -252,7 +254,7 @@ class Restart(unittest.TestCase):
             except (OSError, ValueError):
                 reached = 0
             p = start(out, *extra)
-            wait_for_step(out, reached + 50 * random.randint(1, 6))
+            wait_for_step(out, reached + 50 * random.randint(1, 6), p)
             time.sleep(random.uniform(0, 0.02))
             self.assertIsNone(p.poll(), "the run ended before its kill, at trial %d" % trial)
             p.kill()
@@ -363,6 +365,25 @@ class Restart(unittest.TestCase):
         self.assertEqual(r.returncode, 0, r.stderr)
         self.assertEqual(len(frames(out)), 21)
 
+    def test_extending_a_run_that_ended_off_the_output_cadence_is_a_straight_run_to_the_new_end(self):
+        # a run to 0.075 s (outputs every 0.01 s) writes a frame at its end; raising time.end
+        # and running again kept that frame and its series row, so every later frame had
+        # the next number and series.csv one row more than a run straight to the new end
+        out = self.out
+
+        def run_to(end):
+            r = run(out, "--set", "time.end=" + end)
+            self.assertEqual(r.returncode, 0, r.stderr[-800:])
+            with h5py.File(os.path.join(out, "frames", frames(out)[-1]), "r") as f:  # a frame at the end
+                self.assertAlmostEqual(float(f.attrs["time"]), float(end), delta=4e-5)
+            return {f: slurp(os.path.join(out, "frames", f), "rb") for f in frames(out)}, \
+                slurp(os.path.join(out, "series.csv"))
+        run_to("0.075")
+        ended = run_to("0.1234")
+        self.assertEqual(run_to("0.1234"), ended)  # a rerun to the same end changes none of it
+        run_to("0.16")
+        self.assertSameRun(out, self.ref[1], config_changed=True)  # frames record their time.end
+
     def test_a_damaged_config_yaml_is_restored_from_the_checkpoint(self):
         # the run directory was unusable (exit 2) until someone rebuilt config.yaml by hand;
         # every checkpoint holds the config it was written under, with its SHA-256
@@ -448,17 +469,21 @@ class Restart(unittest.TestCase):
     def test_stop_file_and_wall_clock_limit(self):
         out = self.out
         p = start(out)
-        wait_for_step(out, 600)
+        wait_for_step(out, 600, p)
         spit(os.path.join(out, "STOP"), "")
-        _, err = p.communicate(timeout=60)
+        _, err = p.communicate(timeout=600)
         self.assertEqual(p.returncode, 3, err)
         self.assertIn("STOP file", err)
         self.assertFalse(os.path.exists(os.path.join(out, "STOP")))
-        t0 = time.time()
-        r = run(out, "--max-wall", "1.0", "--set", "time.end=0.16")
+        # the limit leaves room for a checkpoint and three steps, and at least 0.5 s: a
+        # limit of 0.5 s stops the run after its first step on any machine (a limit of
+        # 1 s and a check on the time it took failed on a slow one, and would let a fast
+        # one finish first)
+        stopped_at = json.loads(slurp(os.path.join(out, "status.json")))["step"]
+        r = run(out, "--max-wall", "0.5")
         self.assertEqual(r.returncode, 3, r.stderr)
-        self.assertLess(time.time() - t0, 1.0 + 1.5)  # process start and exit overheads
         self.assertIn("wall-clock limit", r.stderr)
+        self.assertEqual(json.loads(slurp(os.path.join(out, "status.json")))["step"], stopped_at + 1)
         r = run(out)
         self.assertEqual(r.returncode, 0, r.stderr)
         self.assertSameRun(out, self.ref[1])
@@ -529,8 +554,9 @@ class Restart(unittest.TestCase):
                     n = f[name].shape[0]
                     del f[name]
                     f[name] = np.zeros((n + rng.choice([-1, 1]), 3)) if rng.random() < 0.5 else np.zeros(n, "i4")
-                # a matching checksum, so only the schema checks stand between it and the solver
-                spit(path + ".sha256", hashlib.sha256(slurp(path, "rb")).hexdigest() + "\n")
+            # a matching checksum, so only the reader's own checks stand between it and the
+            # solver (without one it is refused as not usable, whatever it holds)
+            spit(path + ".sha256", hashlib.sha256(slurp(path, "rb")).hexdigest() + "\n")
             r = subprocess.run([BIN, "inspect", path], capture_output=True, text=True, timeout=30)
             self.assertIn(r.returncode, (0, 2), "reader crashed on %s: %s" % (path, r.stderr[-500:]))
             if kind == 3:
@@ -587,7 +613,7 @@ class RunDirectoryCreation(unittest.TestCase):
     """Issue 38: a run directory is made so that each state a kill can leave is either
     recognisably an unstarted run (started again) or a run (resumed or started over);
     a second run beside one making its directory is busy (exit 5), never "not a run
-    directory" (exit 2); a start that failed before its first checkpoint takes a
+    directory" (exit 2); a start that failed with no checkpoint after t = 0 takes a
     corrected config."""
 
     @classmethod
@@ -775,23 +801,52 @@ class RunDirectoryCreation(unittest.TestCase):
                 # one run's frames and rows, not two interleaved or one started over the other
                 self.assertSameRun(self.out, self.ref)
 
-    def test_a_start_that_ran_out_of_memory_takes_the_corrected_config(self):
-        # the failed start left config.yaml and no checkpoint, and the corrected config
-        # was then refused as drift from the one that did not fit
+    def test_a_case_too_large_for_the_memory_is_refused_before_anything_is_created(self):
+        # run built the case in a new run directory and failed there out of memory, exit 1
         def small_memory():
             resource.setrlimit(resource.RLIMIT_AS, (1 << 30, 1 << 30))
         r = run_short(self.out, "--set", "resolution.dx=0.00002", "--set", "numerics.dt=2e-7",
                       "--set", "water.pair_precision=double", preexec_fn=small_memory)
-        self.assertNotEqual(r.returncode, 0, r.stderr[-800:])
-        left_a_run = os.path.exists(os.path.join(self.out, "config.yaml"))
-        r = run_short(self.out)
-        self.assertEqual(r.returncode, 0, r.stderr[-800:])
-        if left_a_run:  # (one refused before it wrote anything has nothing to say)
-            self.assertIn("changed before the first checkpoint: resolution.dx: was 2e-05, now 0.0028575", r.stderr)
-            self.assertIn("no checkpoint was written: starting again from t = 0 with the new config",
+        self.assertEqual(r.returncode, 2, r.stderr[-800:])
+        self.assertIn("resolution.dx: 2e-05 m makes about", r.stderr)
+        self.assertIn("nothing was written", r.stderr)
+        self.assertFalse(os.path.exists(self.out))
+
+    def test_a_start_that_failed_takes_the_corrected_config(self):
+        # a run that failed at its start, with no checkpoint but the one at t = 0 (out of
+        # memory in its first steps, a physics failure before its second checkpoint),
+        # refused the corrected config as drift from the one that failed, though a resume
+        # from t = 0 is a start from t = 0 all the same
+        ckdir = os.path.join(self.out, "checkpoints")
+
+        def corrected_starts_over(changed):
+            r = run_short(self.out)
+            self.assertEqual(r.returncode, 0, r.stderr[-800:])
+            self.assertIn("changed before any checkpoint after t = 0: " + changed, r.stderr)
+            self.assertIn("no checkpoint after t = 0 was written: starting again from t = 0 with the new config",
                           slurp(os.path.join(self.out, "log.txt")))
-        self.assertSameRun(self.out, self.ref)
-        # once a checkpoint exists, a change is drift again
+            self.assertSameRun(self.out, self.ref)
+        # out of memory: its 690,000 particles pass the estimate (0.58 GB of 700 MiB), and
+        # their pair lists at h = 3 dx do not fit (1.1 GB at their peak)
+        def small_memory():
+            resource.setrlimit(resource.RLIMIT_AS, (700 << 20, 700 << 20))
+        r = subprocess.run([BIN, "run", os.path.join(SRC, "configs", "submerged_loose.yaml"), "--out", self.out,
+                            "--set", "resolution.dx=0.0002", "--set", "resolution.h_over_dx=3",
+                            "--set", "numerics.dt=4e-7", "--set", "time.end=0.001"],
+                           capture_output=True, text=True, timeout=120, preexec_fn=small_memory)
+        self.assertEqual(r.returncode, 1, r.stderr[-800:])
+        self.assertIn("out of memory", r.stderr)
+        corrected_starts_over("name: was submerged_loose, now dam_break")
+        # a physics failure at step 1727, its only checkpoint the one at t = 0 (the next
+        # was due at 10 s): particles thrown out of a tank too low, at a sound speed too low
+        shutil.rmtree(self.out)
+        r = run_short(self.out, "--set", "water.sound_speed=0.3", "--set", "numerics.dt=2e-4", "--set", "numerics.cfl=1",
+                      "--set", "tank.height=0.115", "--set", "time.end=2", "--set", "checkpoint.every=10")
+        self.assertEqual(r.returncode, 4, r.stderr[-800:])
+        self.assertEqual(sorted(os.listdir(ckdir)), [checkpoint_name(0), checkpoint_name(0) + ".sha256"])
+        self.assertGreater(json.loads(slurp(os.path.join(self.out, "status.json")))["step"], 1000)
+        corrected_starts_over("water.sound_speed: was 0.3, now 25")
+        # once a checkpoint after t = 0 exists, a change is drift again
         r = run_short(self.out, "--set", "water.viscosity=0.002")
         self.assertEqual(r.returncode, 2, r.stderr[-800:])
         self.assertIn("cannot change on restart", r.stderr)
