@@ -249,6 +249,15 @@ TEST(Config, ASoilStifferThanItsSoundSpeedNeedsTheShorterStep) {
                     "numerics.dt", "exceeds the soil acoustic stability limit"));
 }
 
+// The hourglass control is a viscosity nu = zeta c_s h, whose explicit limit 0.125 h^2 / nu
+// is 2.18e-6 s / zeta for the column (h = 3.75 mm, c_s = 215 m/s): dt = 5e-6 s holds at
+// zeta = 0.3 (7.3e-6 s) and not at 0.5 (4.4e-6 s).
+TEST(Config, AStepTheHourglassControlWouldMakeUnstableIsRefused) {
+    EXPECT_TRUE(errors_of(kValid, column({"soil.hourglass_viscosity=0.3"})).empty());
+    EXPECT_TRUE(has(errors_of(kValid, column({"soil.hourglass_viscosity=0.5"})), "numerics.dt",
+                    "exceeds the soil hourglass stability limit 4.36e-06 s"));
+}
+
 TEST(Config, ADilatancyAboveTheFrictionAngleIsRefused) {
     // psi <= theta (Mohr-Coulomb); the paper's Fig. 2 runs psi up to 5 deg at theta = 25
     std::ifstream in(test::source_path("configs/dry_column.yaml"));
