@@ -38,7 +38,8 @@ std::vector<Sample> slide(double incline_deg, double friction_deg,
         "bui2008_aluminium.yaml",
         {"tank.length=0.3", "tank.height=0.06", "column.length=0.08", "column.height=0.04",
          "soil.cohesion=10000", "soil.friction_angle_deg=30",
-         "tank.incline_deg=" + std::to_string(incline_deg),
+         // with the stress regularisation, whose view of the floor's shear this guards
+         "soil.stress_smoothing_every=20", "tank.incline_deg=" + std::to_string(incline_deg),
          "soil.floor_friction_angle_deg=" + std::to_string(friction_deg)});
     const SimulationParams& p = cc.sim;
     SimulationState state = build_case(p);
