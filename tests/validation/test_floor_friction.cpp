@@ -6,7 +6,7 @@
 // g (sin beta - cos beta tan delta) = 1.813 m/s^2 along the floor; on a frictionless
 // floor (delta = 0) at g sin beta.
 // Measured (dx = 2 mm, 800 particles): at 15 deg the centre moves 9 um from 0.1 to 0.3 s;
-// at 30 deg the mean acceleration over 0.05-0.3 s is 1.8209 m/s^2 (+0.45%), at delta = 0
+// at 30 deg the mean acceleration over 0.05-0.3 s is 1.8218 m/s^2 (+0.50%), at delta = 0
 // 4.9050 (g sin beta to 5 digits).
 #include "../test_support.hpp"
 
