@@ -5,7 +5,7 @@
 // beta = 30 deg it slides, its centre of mass accelerating at
 // g (sin beta - cos beta tan delta) = 1.813 m/s^2 along the floor; on a frictionless
 // floor (delta = 0) at g sin beta.
-// Measured (dx = 2 mm, 800 particles): at 15 deg the centre moves 9 um from 0.1 to 0.3 s;
+// Measured (dx = 2 mm, 800 particles): at 15 deg the centre moves 10 um from 0.1 to 0.3 s;
 // at 30 deg the mean acceleration over 0.05-0.3 s is 1.8218 m/s^2 (+0.50%), at delta = 0
 // 4.9050 (g sin beta to 5 digits).
 #include "../test_support.hpp"
@@ -79,7 +79,7 @@ const double kG = 9.81, kDx = 0.002;
 } // namespace
 
 // Static friction: below the friction angle the floor holds the block. After the first
-// 0.1 s of elastic settling its centre moves by less than 0.05 dx (measured 0.0045 dx, a
+// 0.1 s of elastic settling its centre moves by less than 0.05 dx (measured 0.005 dx, a
 // vibration of the block) and no particle of its base row by more than 0.01 dx (measured
 // 0.0016 dx: a micro-slip under the rear of the block, where the friction's torque leaves
 // the least normal force). A floor that lets the block creep fails both: with the shear
