@@ -689,8 +689,8 @@ class Cli(unittest.TestCase):
     def test_bench_reports_its_parts_and_precision_as_json(self):
         # `mixsph bench` (docs/performance.md) on the coupled quick case scaled to about
         # 3000 particles: one result per thread count (and for 2, two one-thread copies), the parts of the step (which the
-        # step is made of, timed around each group of passes) adding up to the total
-        # within 10% (the untimed glue between groups), the precision it ran in said.
+        # step is made of, timed around each group of passes) adding up to no more than the
+        # total, the precision it ran in said.
         loose = os.path.join(SRC, "configs", "submerged_loose_quick.yaml")
         runs = {}
         for precision in ("single", "double"):
@@ -716,8 +716,11 @@ class Cli(unittest.TestCase):
                 self.assertGreater(total, 0)
                 for name in ("water", "soil", "coupling"):
                     self.assertGreater(parts[name], 0, name)
+                # the parts are timed inside the total, so they cannot exceed it; how much of
+                # the total they cover is not asserted: over 4 steps one preemption of a
+                # thread in the untimed glue between groups moves it (measured 39% once on a
+                # loaded 2-core machine, 99.8-99.9% unloaded)
                 self.assertLessEqual(sum(parts.values()), 1.01 * total)
-                self.assertGreaterEqual(sum(parts.values()), 0.9 * total)
                 # --passes: no pass is timed inside another (it would count twice and break
                 # the upper bound). No lower bound: the glue between passes is untimed, and
                 # on a loaded CI machine one 4 ms preemption there is most of these 4 steps
