@@ -39,17 +39,25 @@ def valid_png(test, path, width, height):
     test.assertGreater(float(np.std(img[..., :3])), 0.01)  # not blank
 
 
-class Extract(unittest.TestCase):
+class OneRun(unittest.TestCase):
+    """A test class over one run of CONFIG with ARGS, made once in a temporary directory
+    (its `rundir`) and removed after the class."""
+    CONFIG, NAME, ARGS = None, None, ()
+
     @classmethod
     def setUpClass(cls):
         cls.tmp = tempfile.TemporaryDirectory()
-        cls.rundir = os.path.join(cls.tmp.name, "loose")
-        r = mixsph("run", LOOSE, "--out", cls.rundir, *SMALL)
+        cls.rundir = os.path.join(cls.tmp.name, cls.NAME)
+        r = mixsph("run", cls.CONFIG, "--out", cls.rundir, *cls.ARGS)
         assert r.returncode == 0, r.stderr
 
     @classmethod
     def tearDownClass(cls):
         cls.tmp.cleanup()
+
+
+class Extract(OneRun):
+    CONFIG, NAME, ARGS = LOOSE, "loose", SMALL
 
     def test_initial_profile_is_the_column(self):
         # the surface sits on the lattice's edge, H_i rounded to whole rows (dx = 5 mm:
@@ -377,21 +385,11 @@ class Extract(unittest.TestCase):
 TERZAGHI = os.path.join(SRC, "configs", "consolidation.yaml")
 
 
-class ConsolidationExtract(unittest.TestCase):
+class ConsolidationExtract(OneRun):
     """`extract consolidation` and its figure on the first 0.04 s of the Terzaghi case;
     the long-time comparison is the validation test's."""
-
-    @classmethod
-    def setUpClass(cls):
-        cls.tmp = tempfile.TemporaryDirectory()
-        cls.rundir = os.path.join(cls.tmp.name, "terzaghi")
-        r = mixsph("run", TERZAGHI, "--out", cls.rundir, "--set", "time.end=0.04",
-                   "--set", "output.every=0.02", "--threads", "1")
-        assert r.returncode == 0, r.stderr
-
-    @classmethod
-    def tearDownClass(cls):
-        cls.tmp.cleanup()
+    CONFIG, NAME = TERZAGHI, "terzaghi"
+    ARGS = ("--set", "time.end=0.04", "--set", "output.every=0.02", "--threads", "1")
 
     def test_a_row_per_frame_beside_the_series(self):
         r = mixsph("extract", "consolidation", self.rundir)
@@ -461,22 +459,13 @@ class ChannelFlowFigure(unittest.TestCase):
 DRY = os.path.join(SRC, "configs", "dry_column.yaml")
 
 
-class DenseColumnProbe(unittest.TestCase):
+class DenseColumnProbe(OneRun):
     """A pore-pressure sensor in a dense column (dx = 5 mm, to 0.1 s): the dense packing
     dilates as it starts to collapse and draws water in (Rondon et al. 2011)."""
 
-    @classmethod
-    def setUpClass(cls):
-        cls.tmp = tempfile.TemporaryDirectory()
-        cls.rundir = os.path.join(cls.tmp.name, "dense")
-        r = mixsph("run", os.path.join(SRC, "configs", "submerged_dense.yaml"), "--out", cls.rundir,
-                   "--set", "resolution.dx=0.005", "--set", "numerics.dt=1e-5", "--set", "time.end=0.1",
-                   "--set", "output.every=0.05", "--threads", "1")
-        assert r.returncode == 0, r.stderr
-
-    @classmethod
-    def tearDownClass(cls):
-        cls.tmp.cleanup()
+    CONFIG, NAME = os.path.join(SRC, "configs", "submerged_dense.yaml"), "dense"
+    ARGS = ("--set", "resolution.dx=0.005", "--set", "numerics.dt=1e-5", "--set", "time.end=0.1",
+            "--set", "output.every=0.05", "--threads", "1")
 
     def test_a_probe_in_the_column_reads_what_a_box_around_it_reads(self):
         # the probe at (x, y) weighs the water particles within 2h = 15 mm; the box of
