@@ -21,6 +21,10 @@ class BenchSubcommand final : public Subcommand {
             ->check(CLI::Range(0L, 100000000L));
         cli_->add_option("--threads", opt_.threads, "thread counts, e.g. --threads 1 2")
             ->check(CLI::Range(1, 4096));
+        cli_->add_option("--substeps", opt_.substeps,
+                         "numerics.substeps values to time the case with in this run, e.g. "
+                         "--substeps 1 auto")
+            ->take_all();
         cli_->add_flag("--json", opt_.json, "as JSON");
         cli_->add_flag("--passes", opt_.passes,
                        "also each pass's time and speed-up (which loops the parts are)");

@@ -180,9 +180,15 @@ struct WallParams {
 };
 
 struct NumericsParams {
-    double dt = 2.5e-6;    ///< fixed time step, s
+    double dt = 2.5e-6; ///< fixed time step of the soil (and of everything at substeps = 1), s
+    /// Soil sub-steps of dt per water step (multi-rate stepping, docs/coupling.md): the
+    /// water advances substeps dt per step; 1 is the single-rate scheme.
+    int substeps = 1;
     double cfl = 0.3;      ///< acoustic Courant number on h: dt <= cfl h / (c + v_max)
     double gravity = 9.81; ///< its magnitude g; tank.incline_deg sets its direction
+    /// The water's step, substeps dt: what one Simulation::step() advances, the step the
+    /// run counts and a checkpoint's dt.
+    double water_dt() const { return substeps * dt; }
 };
 
 struct SimulationParams {

@@ -83,6 +83,9 @@ FieldRegistry SoilParticles::registry() {
         {"partial_density_rate", "kg/m^3/s", FieldRole::BetweenStep, {&drho}},
         {"stress_rate", "Pa/s", FieldRole::BetweenStep, {&dsxx, &dsyy, &dsxy, &dszz}},
         {"plastic_strain_rate", "1/s", FieldRole::BetweenStep, {&deps_p}},
+        // optional: a checkpoint from before it existed is single-rate, whose rates
+        // compute it again before they read it
+        {"pore_pressure_gradient", "Pa/m", FieldRole::BetweenStep, {&gpx, &gpy}, true},
     };
     r.index = {{"id", &id}};
     return r;

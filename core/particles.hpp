@@ -37,6 +37,9 @@ struct SoilParticles {
     RealColumn load_ay; ///< constant external load per unit mass (a surcharge), m/s^2
     // between-step rates
     RealColumn ax, ay, drho, dsxx, dsyy, dsxy, dszz, deps_p;
+    /// between-step: the water's pressure gradient at the particle, from the last
+    /// coupled rates; the soil's sub-steps of a multi-rate step hold it (docs/coupling.md)
+    RealColumn gpx, gpy;
     IndexColumn id;
 
     FieldRegistry registry();

@@ -63,17 +63,27 @@ CellTable Simulation::sorted_walls() {
 
 StepHealth Simulation::sort_particles() {
     const PassTimer pass(timings_, "sort_particles");
-    coupling_.particles_sorted();
     StepHealth h;
-    h.escaped = sort_phase(grid_, state_.water, water_columns_, water_cells_, sorter_,
-                           permute_scratch_, permute_index_scratch_) +
-                sort_phase(grid_, state_.soil, soil_columns_, soil_cells_, sorter_,
-                           permute_scratch_, permute_index_scratch_);
-    if (soil_.has_platen())
-        h.escaped += sort_phase(grid_, state_.platen, platen_columns_, platen_cells_, sorter_,
-                                permute_scratch_, permute_index_scratch_);
+    h.escaped = sort_water();
+    h.escaped += sort_soil();
     if (h.escaped) h.first_escape = describe_first_escape();
     return h;
+}
+
+std::size_t Simulation::sort_water() {
+    coupling_.particles_sorted();
+    return sort_phase(grid_, state_.water, water_columns_, water_cells_, sorter_, permute_scratch_,
+                      permute_index_scratch_);
+}
+
+std::size_t Simulation::sort_soil() {
+    coupling_.particles_sorted();
+    std::size_t escaped = sort_phase(grid_, state_.soil, soil_columns_, soil_cells_, sorter_,
+                                     permute_scratch_, permute_index_scratch_);
+    if (soil_.has_platen())
+        escaped += sort_phase(grid_, state_.platen, platen_columns_, platen_cells_, sorter_,
+                              permute_scratch_, permute_index_scratch_);
+    return escaped;
 }
 
 std::string Simulation::describe_first_escape() const {
@@ -120,11 +130,24 @@ StepHealth Simulation::resume() {
     // changes; the stable sort therefore leaves them as they are.
     StepHealth h = sort_particles();
     water_.resumed();
+    // A checkpoint from before the soil carried its pore-pressure gradient reads it as
+    // NaN; it was single-rate, whose rates compute the gradient before reading it (and
+    // a dry soil's is zero)
+    auto& s = state_.soil;
+    if (s.n > 0 && std::isnan(s.gpx.front()))
+        for (RealColumn* c : {&s.gpx, &s.gpy})
+            std::fill(c->begin(), c->end(), 0.0);
     if (h.escaped) return h;
     return health();
 }
 
 void Simulation::evaluate_rates() {
+    water_and_coupling_rates();
+    // the rates are evaluated at t_{n+1}
+    if (state_.soil.n > 0) soil_rates(state_.integrator.step + 1);
+}
+
+void Simulation::water_and_coupling_rates() {
     const WaterForCoupling water = water_.for_coupling();
     const SoilForCoupling soil = soil_.for_coupling();
     if (state_.water.n > 0) {
@@ -135,18 +158,27 @@ void Simulation::evaluate_rates() {
         PartTimer t(timings_, StepPart::Coupling);
         if (coupled()) coupling_.volume_fraction_rate(water, soil);
     }
-    if (state_.soil.n > 0) {
-        if (coupled()) {
-            // reads only the water and the soil's positions: no soil pass before it
-            // changes what it reads, or reads what it writes
-            PartTimer t(timings_, StepPart::Coupling);
-            coupling_.pore_pressure_gradient(water, soil);
-        }
+    if (state_.soil.n > 0 && coupled()) {
+        // reads only the water and the soil's positions: no soil pass before it
+        // changes what it reads, or reads what it writes
+        PartTimer t(timings_, StepPart::Coupling);
+        coupling_.pore_pressure_gradient(water, soil);
+    }
+}
+
+void Simulation::soil_rates(std::int64_t soil_step_end) {
+    PartTimer t(timings_, StepPart::Soil);
+    const auto& s = state_.soil;
+    soil_.rates({{s.gpx, s.gpy}, static_cast<double>(soil_step_end) * params_.numerics.dt});
+}
+
+void Simulation::smooth_stress_on_schedule(std::int64_t soil_step_end) {
+    // stress regularisation on a fixed schedule of soil steps (a function of the step
+    // count only, so a restart reproduces it)
+    const int every = params_.soil.stress_smoothing_every;
+    if (state_.soil.n > 0 && every > 0 && soil_step_end % every == 0) {
         PartTimer t(timings_, StepPart::Soil);
-        const auto& it = state_.integrator;
-        // the rates are evaluated at t_{n+1}
-        soil_.rates({coupling_.pore_pressure_gradient(),
-                     static_cast<double>(it.step + 1) * params_.numerics.dt});
+        soil_.smooth_stress();
     }
 }
 
@@ -215,6 +247,23 @@ StepHealth Simulation::step() {
     soil_.reserve_threads(omp_get_max_threads());
     coupling_.reserve_threads(omp_get_max_threads());
     auto& it = state_.integrator;
+    const StepHealth escaped =
+        params_.numerics.substeps > 1 ? multi_rate_step() : single_rate_step();
+    it.time = static_cast<double>(it.step + 1) * params_.numerics.water_dt();
+    ++it.step;
+    PartTimer t(timings_, StepPart::Update);
+    StepHealth h;
+    {
+        const PassTimer pass(timings_, "health"); // health() is const
+        h = health();
+    }
+    h.escaped = escaped.escaped;
+    h.first_escape = escaped.first_escape;
+    return h;
+}
+
+StepHealth Simulation::single_rate_step() {
+    auto& it = state_.integrator;
     const double dt = params_.numerics.dt;
     const bool coupled = this->coupled();
     // The drag is split off (Strang): half a step of implicit drag on either side of
@@ -267,35 +316,115 @@ StepHealth Simulation::step() {
             soil_.kick(0.5 * dt);
         }
     }
-    // stress regularisation on a fixed step schedule (a function of the step count only,
-    // so a restart reproduces it)
-    const int every = params_.soil.stress_smoothing_every;
-    if (state_.soil.n > 0 && every > 0 && (it.step + 1) % every == 0) {
-        PartTimer t(timings_, StepPart::Soil);
-        soil_.smooth_stress();
-    }
+    smooth_stress_on_schedule(it.step + 1);
+    close_coupled_step(dt);
+    return escaped;
+}
+
+void Simulation::close_coupled_step(double water_dt) {
+    if (!coupled()) return;
+    PartTimer t(timings_, StepPart::Coupling);
     const int reinit = params_.coupling.volume_fraction_reinit_every;
-    {
+    if (reinit > 0 && (state_.integrator.step + 1) % reinit == 0)
+        coupling_.reinitialise_volume_fraction(water_.for_coupling(), soil_.for_coupling());
+    // the stiffness it leaves holds for the next step's first drag: positions, phi and
+    // rho stay until the next drift
+    drag_step(0.5 * water_dt, Coupling::DragPlacement::AfterKick);
+}
+
+StepHealth Simulation::multi_rate_step() {
+    // The water's kick-drift-kick over N dt, and inside it N kick-drift-kick steps of dt
+    // of the soil and its platen, which hold the pore-pressure gradient of the last
+    // rates. The drag is Strang-split at the water's step: half of it, implicit over
+    // N dt / 2, on either side; the volume fraction's rate comes from the soil's
+    // velocity at the end of its sub-steps (docs/coupling.md, "Multi-rate stepping").
+    auto& it = state_.integrator;
+    const int substeps = params_.numerics.substeps;
+    const double water_dt = params_.numerics.water_dt();
+    const bool coupled = this->coupled();
+    if (coupled) {
         PartTimer t(timings_, StepPart::Coupling);
-        if (coupled && reinit > 0 && (it.step + 1) % reinit == 0)
-            coupling_.reinitialise_volume_fraction(water_.for_coupling(), soil_.for_coupling());
-        if (coupled) {
-            // the stiffness it leaves holds for the next step's first drag: positions, phi
-            // and rho stay until the next drift
-            drag_step(0.5 * dt, Coupling::DragPlacement::AfterKick);
+        drag_step(0.5 * water_dt, Coupling::DragPlacement::BeforeKick);
+    }
+    {
+        PartTimer t(timings_, StepPart::Update);
+        const PassTimer pass(timings_, "kick_and_drift");
+#pragma omp parallel
+        {
+            water_.kick(0.5 * water_dt);
+            water_.drift(water_dt);
         }
     }
-    it.time = static_cast<double>(it.step + 1) * dt;
-    ++it.step;
-    PartTimer t(timings_, StepPart::Update);
-    StepHealth h;
+    std::size_t escaped = 0;
+    for (int k = 0; k < substeps; ++k)
+        escaped += soil_step(it.step * substeps + k + 1);
     {
-        const PassTimer pass(timings_, "health"); // health() is const
-        h = health();
+        PartTimer t(timings_, StepPart::Sort);
+        const PassTimer pass(timings_, "sort_particles");
+        escaped += sort_water();
     }
-    h.escaped = escaped.escaped;
-    h.first_escape = escaped.first_escape;
+    {
+        // the water predicted to n+1; the soil is there already, and its prediction is
+        // its state (for the drag on the prediction and the volume fraction's rate)
+        PartTimer t(timings_, StepPart::Update);
+        const PassTimer pass(timings_, "predict");
+#pragma omp parallel
+        {
+            water_.predict(0.5 * water_dt);
+            soil_.predict(0.0);
+        }
+    }
+    if (coupled) {
+        PartTimer t(timings_, StepPart::Coupling);
+        drag_step(0.5 * water_dt, Coupling::DragPlacement::OnPrediction);
+    }
+    water_and_coupling_rates();
+    {
+        PartTimer t(timings_, StepPart::Update);
+        const PassTimer pass(timings_, "closing_kick");
+#pragma omp parallel
+        water_.kick(0.5 * water_dt);
+    }
+    close_coupled_step(water_dt);
+    StepHealth h;
+    h.escaped = escaped;
+    if (escaped) h.first_escape = describe_first_escape();
     return h;
+}
+
+std::size_t Simulation::soil_step(std::int64_t soil_step_end) {
+    // one soil step of dt: kick, drift, sort, predict, rates, kick (SoilPhase)
+    const double dt = params_.numerics.dt;
+    {
+        PartTimer t(timings_, StepPart::Update);
+        const PassTimer pass(timings_, "kick_and_drift");
+#pragma omp parallel
+        {
+            soil_.kick(0.5 * dt);
+            soil_.drift(dt);
+        }
+    }
+    std::size_t escaped;
+    {
+        PartTimer t(timings_, StepPart::Sort);
+        const PassTimer pass(timings_, "sort_particles");
+        escaped = sort_soil();
+    }
+    {
+        PartTimer t(timings_, StepPart::Update);
+        const PassTimer pass(timings_, "predict");
+#pragma omp parallel
+        soil_.predict(0.5 * dt);
+    }
+    soil_rates(soil_step_end);
+    {
+        PartTimer t(timings_, StepPart::Update);
+        const PassTimer pass(timings_, "closing_kick");
+#pragma omp parallel
+        soil_.kick(0.5 * dt);
+    }
+    smooth_stress_on_schedule(soil_step_end);
+    return escaped;
 }
 
 } // namespace mixsph

@@ -70,9 +70,29 @@ class Simulation {
     /// built geometry.
     CellTable sorted_walls();
     StepHealth sort_particles();
+    /// Each sorts its phases by cell (and makes the coupling's pairs stale); the number
+    /// of particles that escaped the grid.
+    std::size_t sort_water();
+    std::size_t sort_soil(); ///< the soil and its platen
     std::string describe_first_escape() const;
     bool coupled() const { return state_.water.n > 0 && state_.soil.n > 0; }
     void evaluate_rates();
+    /// The water's rates and the coupling's: the volume fraction's rate and the
+    /// pore-pressure gradient on the soil (into its between-step columns).
+    void water_and_coupling_rates();
+    /// The soil's rates at the end of soil step `soil_step_end` (counted from 1), with
+    /// the pore-pressure gradient its columns hold.
+    void soil_rates(std::int64_t soil_step_end);
+    void smooth_stress_on_schedule(std::int64_t soil_step_end);
+    /// Single-rate: everything at numerics.dt (the reference scheme).
+    StepHealth single_rate_step();
+    /// Multi-rate: the water at substeps dt, the soil in substeps of dt inside it.
+    StepHealth multi_rate_step();
+    /// One soil step inside a multi-rate step; the particles that escaped.
+    std::size_t soil_step(std::int64_t soil_step_end);
+    /// The volume fraction's re-initialisation on its schedule and the drag that closes
+    /// a coupled step of the water's dt.
+    void close_coupled_step(double water_dt);
     /// The rates' inputs predicted to n+1 (v*, rho*, stress*), every phase.
     void predict(double half_dt);
     void drag_step(double tau, Coupling::DragPlacement placement);

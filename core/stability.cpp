@@ -3,8 +3,10 @@
 #include "core/case_builder.hpp"
 #include "core/soil/drucker_prager.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <limits>
 
 namespace mixsph {
 
@@ -38,7 +40,8 @@ std::vector<TimeStepLimit> time_step_limits(const SimulationParams& p) {
         const double vs = std::sqrt(2.0 * p.numerics.gravity * p.column.height);
         out.push_back({"soil acoustic", p.numerics.cfl * h / (p.soil.sound_speed + vs),
                        fmt("cfl h / (c_s + v_max) = %.3g * %.3g m / (%.3g + %.3g m/s)",
-                           p.numerics.cfl, h, p.soil.sound_speed, vs)});
+                           p.numerics.cfl, h, p.soil.sound_speed, vs),
+                       true});
         // The stress follows Hooke's law with E and nu whatever soil.sound_speed says: a
         // soil stiffer than c_s (the paper's c_s is sqrt(K / rho~_s) of Table 1's soil)
         // carries waves faster than c_s, and the step must resolve them too
@@ -49,14 +52,16 @@ std::vector<TimeStepLimit> time_step_limits(const SimulationParams& p) {
                            fmt("cfl h / (sqrt(K / rho~_s) + v_max) = %.3g * %.3g m / (%.4g + "
                                "%.3g m/s), K = E / (3 (1 - 2 nu)); soil.sound_speed is below "
                                "this soil's bulk wave speed",
-                               p.numerics.cfl, h, c_bulk, vs)});
+                               p.numerics.cfl, h, c_bulk, vs),
+                           true});
         // the hourglass control is a viscosity nu = zeta c_s h (its mu over rho~_s phi_s0)
         if (p.soil.hourglass_viscosity > 0) {
             const double nu = p.soil.hourglass_viscosity * p.soil.sound_speed * h;
             out.push_back({"soil hourglass", 0.125 * h * h / nu,
                            fmt("0.125 h^2 / nu = 0.125 * (%.3g m)^2 / %.3g m^2/s, nu = "
                                "soil.hourglass_viscosity c_s h%.0s",
-                               h, nu, 0)});
+                               h, nu, 0),
+                           true});
         }
     }
     // the body force per unit mass: gravity, and along x a hydraulic gradient's i g
@@ -66,6 +71,18 @@ std::vector<TimeStepLimit> time_step_limits(const SimulationParams& p) {
                    fmt("0.25 sqrt(h / f) = 0.25 sqrt(%.3g m / %.3g m/s^2), f = g sqrt(1 + i^2)%.0s",
                        h, f, 0)});
     return out;
+}
+
+int largest_substeps(const std::vector<TimeStepLimit>& limits, double dt) {
+    double limit = std::numeric_limits<double>::infinity();
+    for (const auto& l : limits)
+        if (!l.soil) limit = std::min(limit, l.limit);
+    if (!(dt > 0) || !(limit >= 2 * dt)) return 1;
+    // at most 10^6 (the key's range); the product N dt as the run computes it
+    int n = static_cast<int>(std::min(std::floor(limit / dt), 1e6));
+    while (n > 1 && n * dt > limit)
+        --n;
+    return n;
 }
 
 std::vector<AccuracyWarning> accuracy_warnings(const SimulationParams& p) {

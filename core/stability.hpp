@@ -12,10 +12,18 @@ struct TimeStepLimit {
     std::string name; ///< "acoustic", "viscous", "soil acoustic", "soil elastic", "force"
     double limit;     ///< largest stable dt for this criterion, s
     std::string why;  ///< the formula with numbers, for the message
+    /// A limit of the soil's own step: multi-rate stepping checks numerics.dt against
+    /// it, and the water's step (numerics.substeps dt) against the others.
+    bool soil = false;
 };
 
-/// Every limit that applies to the case; the scheme is stable for dt <= min(limit).
+/// Every limit that applies to the case; the scheme is stable for dt <= min(limit) of the
+/// soil's limits and substeps dt <= min(limit) of the others.
 std::vector<TimeStepLimit> time_step_limits(const SimulationParams& p);
+
+/// The largest number of soil steps of numerics.dt the water's step may hold: N dt
+/// within every limit that is not the soil's; 1 when none allows 2.
+int largest_substeps(const std::vector<TimeStepLimit>& limits, double dt);
 
 /// A choice that is stable but likely inaccurate: the key that makes it, and why.
 struct AccuracyWarning {

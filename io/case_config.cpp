@@ -254,9 +254,10 @@ void check_single_precision_resolves_the_tank(const SimulationParams& p, const C
                    "resolution.dx");
 }
 
-/// Works out numerics.dt when it is `auto` (then the resolved config holds the number)
-/// and checks it against the stability limits; adds the accuracy warnings. The limits
-/// are computed from several keys: when one of them is already wrong, neither.
+/// Works out numerics.dt and numerics.substeps when they are `auto` (then the resolved
+/// config holds the numbers) and checks the soil's step dt and the water's substeps dt
+/// against their stability limits; adds the accuracy warnings. The limits are computed
+/// from several keys: when one of them is already wrong, neither.
 void resolve_and_check_time_step(CaseConfig& out, const CrossKeyErrors& e) {
     const Config& c = e.config();
     SimulationParams& p = out.sim;
@@ -267,18 +268,45 @@ void resolve_and_check_time_step(CaseConfig& out, const CrossKeyErrors& e) {
         "soil.youngs_modulus", "soil.poisson_ratio",   "soil.density",  "soil.hourglass_viscosity"};
     const bool limits_known = std::all_of(std::begin(limit_inputs), std::end(limit_inputs),
                                           [&](const char* key) { return c.is_valid(key); });
-    const auto limits = limits_known ? time_step_limits(p) : std::vector<TimeStepLimit>{};
+    auto limits = limits_known ? time_step_limits(p) : std::vector<TimeStepLimit>{};
     const bool dt_auto = c.text("numerics.dt") == "auto";
+    const bool substeps_auto = c.text("numerics.substeps") == "auto";
+    int& substeps = p.numerics.substeps;
+    if (substeps_auto) substeps = 1; // until the limits say more
+    if (substeps > 1 && !p.coupled())
+        e.fail("numerics.substeps",
+               "sub-steps of the soil inside the water's step need both phases, and this case "
+               "has " +
+                   std::string(has_soil(p.kind) ? "no water" : "no soil") +
+                   ": set numerics.dt instead");
     if (dt_auto && !limits.empty()) {
-        p.numerics.dt = largest_round_step(limits);
+        // a given number of sub-steps: the water's limits bound substeps dt
+        auto scaled = limits;
+        for (auto& lim : scaled)
+            if (!lim.soil) lim.limit /= std::max(substeps, 1);
+        p.numerics.dt = largest_round_step(scaled);
         // config.yaml, the case id and a resume's comparison all see the number
         out.config.values["numerics.dt"].text = canonical_real(p.numerics.dt);
     }
-    for (const auto& lim : limits)
-        if (p.numerics.dt > lim.limit)
-            e.fail("numerics.dt", "dt = " + num(p.numerics.dt) + " s exceeds the " + lim.name +
-                                      " stability limit " + num(lim.limit) + " s (" + lim.why +
-                                      ")");
+    if (substeps_auto && !limits.empty()) {
+        if (p.coupled()) substeps = largest_substeps(limits, p.numerics.dt);
+        out.config.values["numerics.substeps"].text = std::to_string(substeps);
+    }
+    const double water_dt = p.numerics.water_dt();
+    for (const auto& lim : limits) {
+        const std::string why = " stability limit " + num(lim.limit) + " s (" + lim.why + ")";
+        if (lim.soil || substeps == 1) {
+            if (p.numerics.dt > lim.limit)
+                e.fail("numerics.dt",
+                       "dt = " + num(p.numerics.dt) + " s exceeds the " + lim.name + why);
+        } else if (water_dt > lim.limit) {
+            e.fail("numerics.substeps",
+                   "the water's step substeps dt = " + std::to_string(substeps) + " x " +
+                       num(p.numerics.dt) + " s = " + num(water_dt) + " s exceeds the " + lim.name +
+                       why,
+                   "numerics.dt");
+        }
+    }
     if (limits_known)
         for (const auto& w : accuracy_warnings(p))
             out.warnings.push_back({c.where(w.key), w.key, w.message});
@@ -294,9 +322,10 @@ void check_output_interval(CaseConfig& out, const CrossKeyErrors& e) {
              "output interval " + num(out.run.output_every) +
                  " s is longer than the run (time.end = " + num(out.run.end_time) +
                  " s): only the frame at t = 0 will be written"});
-    if (out.run.output_every < out.sim.numerics.dt)
+    if (out.run.output_every < out.sim.numerics.water_dt())
         e.fail("output.every",
-               "output interval " + num(out.run.output_every) + " s is shorter than dt",
+               "output interval " + num(out.run.output_every) + " s is shorter than " +
+                   (out.sim.numerics.substeps > 1 ? "the water's step substeps dt" : "dt"),
                "numerics.dt");
 }
 
@@ -304,7 +333,7 @@ void check_output_interval(CaseConfig& out, const CrossKeyErrors& e) {
 /// steps (9.0e15) cannot count its steps exactly, and one past 2^63 overflowed to a
 /// negative count (a run that "finished" at step 0). Refused, naming time.end.
 void check_step_count(const CaseConfig& out, const CrossKeyErrors& e) {
-    const double dt = out.sim.numerics.dt;
+    const double dt = out.sim.numerics.water_dt(); // the step the run counts
     if (!(dt > 0)) return;
     const double steps = out.run.end_time / dt;
     if (steps <= kMaxSteps) return;

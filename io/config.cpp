@@ -98,9 +98,15 @@ bool check_value(const KeySpec& k, const std::string& raw, std::string& canonica
         return true;
     }
     case ValueType::Integer: {
+        if (!k.keyword.empty() && raw == k.keyword) {
+            canonical = raw;
+            return true;
+        }
         long v;
         if (!parse_integer(raw, v)) {
-            why = "expected a whole number (decimal), got '" + value_as_shown(raw) + "'";
+            why = "expected a whole number (decimal)" +
+                  (k.keyword.empty() ? "" : " or " + k.keyword) + ", got '" + value_as_shown(raw) +
+                  "'";
             return false;
         }
         const double x = static_cast<double>(v);

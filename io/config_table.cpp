@@ -122,6 +122,21 @@ template <class Of> class Section {
             [of = of_, member](const CaseConfig& in) { return std::to_string(of(in).*member); });
     }
 
+    /// A whole number, or `keyword` for one to_case_config works out (the member reads 0).
+    template <class S>
+    RowEdit integer_or(const char* keyword, const char* name, int S::*member, Range range,
+                       const char* units, const char* doc) {
+        KeySpec k = spec(name, ValueType::Integer, range, units, doc);
+        k.keyword = keyword;
+        const std::string word = keyword;
+        return add(
+            std::move(k),
+            [of = of_, member, key = key(name), word](const Config& c, CaseConfig& out) {
+                of(out).*member = c.text(key) == word ? 0 : static_cast<int>(c.integer(key));
+            },
+            [of = of_, member](const CaseConfig& in) { return std::to_string(of(in).*member); });
+    }
+
     template <class S, class E>
     RowEdit choice(const char* name, E S::*member, const Choices<E>& choices, const char* doc) {
         KeySpec k = spec(name, ValueType::Choice, Range{}, "", doc);
@@ -482,6 +497,14 @@ void numerics_rows(std::vector<ConfigRow>& rows) {
               "`auto`: the smallest of those limits, rounded down to 3 significant digits, "
               "worked out once from the config (so it stays fixed and the run deterministic); "
               "config.yaml and `mixsph check` show the number.");
+    s.integer_or("auto", "substeps", &N::substeps, closed(1, 1e6), "1",
+                 "Soil sub-steps of numerics.dt in each step of the water, which advances "
+                 "substeps dt at a time (multi-rate stepping, docs/coupling.md); 1 = every "
+                 "particle at numerics.dt. substeps dt is checked against the water's "
+                 "stability limits (acoustic, viscous, force), numerics.dt against the soil's. "
+                 "`auto`: the largest number with substeps dt within the water's limits, 1 for "
+                 "a case without both phases; worked out once from the config, config.yaml and "
+                 "`mixsph check` show the number.");
     s.real("cfl", &N::cfl, open_closed(0, 1), "1",
            "Courant number of the acoustic limit dt <= cfl h / (c + v_max).");
     s.real("gravity", &N::gravity, kNonNegative, "m/s^2", "Magnitude of gravity, acting along -y.");

@@ -528,7 +528,7 @@ Manifest load_manifest(const std::string& path, const std::string& root_override
         rc.id = io::sha256_hex(cc.config.identity_yaml()).substr(0, 12);
         rc.dir = (fs::path(m.root) / (s.name + "-" + rc.id.substr(0, 8))).string();
         rc.end_time = cc.run.end_time;
-        rc.dt = cc.sim.numerics.dt;
+        rc.dt = cc.sim.numerics.water_dt();
         const auto [it, fresh] = name_of_id.emplace(rc.id, s.name);
         if (fresh) config_of_id.emplace(rc.id, cc.config);
         if (!fresh) {

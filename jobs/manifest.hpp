@@ -48,7 +48,7 @@ struct ResolvedCase {
     std::string id;          ///< first 12 hex digits of sha256(config_yaml)
     std::string dir;         ///< ROOT/<name>-<id>: the case directory
     double end_time = 0;
-    double dt = 0; ///< its fixed step (with end_time, the step its run stops at)
+    double dt = 0; ///< its fixed (water's) step (with end_time, the step its run stops at)
 };
 
 struct Manifest {

@@ -26,7 +26,9 @@ constexpr int kParts = static_cast<int>(StepPart::Count);
 
 struct BenchResult {
     int threads = 1;
+    int substeps = 1;
     double ns_per_particle_step = 0, steps_per_second = 0;
+    double wall_per_simulated_second = 0;
     double part_ns[kParts] = {};
     std::vector<std::pair<std::string, double>> pass_ns; ///< each pass, in step order
     std::vector<double> positions; ///< every particle's x and y after the timed steps
@@ -85,8 +87,10 @@ BenchResult time_case(const io::CaseConfig& cc, int threads, long warmup, long s
     const double wall = timed_steps(sim, steps);
     BenchResult r;
     r.threads = threads;
+    r.substeps = cc.sim.numerics.substeps;
     r.ns_per_particle_step = wall * 1e9 / (static_cast<double>(steps) * n);
     r.steps_per_second = static_cast<double>(steps) / wall;
+    r.wall_per_simulated_second = wall / (static_cast<double>(steps) * cc.sim.numerics.water_dt());
     for (int p = 0; p < kParts; ++p)
         r.part_ns[p] = sim.timings().seconds[p] * 1e9 / (static_cast<double>(steps) * n);
     for (const auto& [name, seconds] : sim.timings().pass_seconds)
@@ -144,7 +148,7 @@ SideBySide time_side_by_side(const io::CaseConfig& cc, int copies, long warmup, 
 void print_passes(const std::vector<BenchResult>& results) {
     std::printf("\n%-30s", "pass (ns per particle-step)");
     for (const auto& r : results)
-        std::printf(" %7d thr", r.threads);
+        std::printf(" %4dx%2dthr", r.substeps, r.threads); // substeps x threads
     for (std::size_t k = 1; k < results.size(); ++k)
         std::printf("  speed-up %d", results[k].threads);
     std::printf("\n");
@@ -169,6 +173,7 @@ void print_passes(const std::vector<BenchResult>& results) {
 
 int bench_command(const BenchOptions& opt) {
     io::CaseConfig cc;
+    std::vector<io::CaseConfig> cases; ///< one a numerics.substeps asked
     std::vector<std::string> overrides = opt.overrides;
     try {
         cc = io::load_case_config(opt.config_path, overrides);
@@ -181,6 +186,12 @@ int bench_command(const BenchOptions& opt) {
             overrides.push_back("numerics.dt=" + shortest(cc.sim.numerics.dt * f));
             cc = io::load_case_config(opt.config_path, overrides);
         }
+        for (const std::string& substeps : opt.substeps) {
+            auto with = overrides;
+            with.push_back("numerics.substeps=" + substeps);
+            cases.push_back(io::load_case_config(opt.config_path, with));
+        }
+        if (cases.empty()) cases.push_back(cc);
     } catch (const io::ConfigErrors& e) {
         std::cerr << e.format() << "mixsph bench: invalid configuration\n";
         return kBadInput;
@@ -199,8 +210,9 @@ int bench_command(const BenchOptions& opt) {
         if (const std::string busy = os::start_warning(most); !busy.empty())
             std::cerr << "mixsph bench: " << busy << "\n";
     }
-    for (const int t : opt.threads)
-        results.push_back(time_case(cc, t, opt.warmup, opt.steps));
+    for (const auto& c : cases)
+        for (const int t : opt.threads)
+            results.push_back(time_case(c, t, opt.warmup, opt.steps));
     // before the copies, which hold one case each
     const double rss = peak_rss_bytes();
     std::vector<SideBySide> side;
@@ -208,12 +220,23 @@ int bench_command(const BenchOptions& opt) {
         const auto one = std::find_if(results.begin(), results.end(),
                                       [](const BenchResult& r) { return r.threads == 1; });
         const BenchResult alone =
-            one != results.end() ? *one : time_case(cc, 1, opt.warmup, opt.steps);
+            one != results.end() ? *one : time_case(cases.front(), 1, opt.warmup, opt.steps);
         for (const auto& r : results)
-            if (r.threads > 1)
-                side.push_back(time_side_by_side(cc, r.threads, opt.warmup, opt.steps, alone));
+            if (r.threads > 1 && r.substeps == results.front().substeps)
+                side.push_back(
+                    time_side_by_side(cases.front(), r.threads, opt.warmup, opt.steps, alone));
     }
     const double n = static_cast<double>(nw + ns);
+    // the speed-up of a thread count over the first, at the same substeps; and of a
+    // substeps over the first, at the same thread count
+    const auto first_of = [&](const BenchResult& r) -> const BenchResult& {
+        return *std::find_if(results.begin(), results.end(),
+                             [&](const BenchResult& q) { return q.substeps == r.substeps; });
+    };
+    const auto same_threads = [&](const BenchResult& r) -> const BenchResult& {
+        return *std::find_if(results.begin(), results.end(),
+                             [&](const BenchResult& q) { return q.threads == r.threads; });
+    };
     // the figures depend on it (docs/performance.md, "Precision"): say which was measured
     const auto name = [](PairPrecision q) {
         return q == PairPrecision::Single ? "single" : "double";
@@ -237,9 +260,13 @@ int bench_command(const BenchOptions& opt) {
         for (const auto& r : results) {
             nlohmann::ordered_json e;
             e["threads"] = r.threads;
+            e["substeps"] = r.substeps;
             e["ns_per_particle_step"] = r.ns_per_particle_step;
             e["steps_per_second"] = r.steps_per_second;
-            e["speed_up"] = results.front().ns_per_particle_step / r.ns_per_particle_step;
+            e["wall_per_simulated_second"] = r.wall_per_simulated_second;
+            e["speed_up"] = first_of(r).ns_per_particle_step / r.ns_per_particle_step;
+            e["simulated_speed_up"] =
+                same_threads(r).wall_per_simulated_second / r.wall_per_simulated_second;
             for (int p = 0; p < kParts; ++p)
                 e["parts_ns"][step_part_name(static_cast<StepPart>(p))] = r.part_ns[p];
             if (opt.passes)
@@ -262,14 +289,17 @@ int bench_command(const BenchOptions& opt) {
         "in %s\n",
         cc.run.name.c_str(), nw, ns, nw + ns, nwall, cc.sim.resolution.dx, opt.steps, opt.warmup,
         precision, soil_precision, coupling_precision);
-    std::printf("%7s %12s %9s %8s |", "threads", "ns/part-step", "steps/s", "speed-up");
+    std::printf("%8s %7s %12s %9s %8s %11s %8s |", "substeps", "threads", "ns/part-step", "steps/s",
+                "speed-up", "wall s/sim s", "vs first");
     for (int p = 0; p < kParts; ++p)
         std::printf(" %8s", step_part_name(static_cast<StepPart>(p)));
     std::printf("   (ns per particle-step)\n");
     for (const auto& r : results) {
-        std::printf("%7d %12.1f %9.1f %8.2f |", r.threads, r.ns_per_particle_step,
-                    r.steps_per_second,
-                    results.front().ns_per_particle_step / r.ns_per_particle_step);
+        std::printf("%8d %7d %12.1f %9.1f %8.2f %11.4g %8.2f |", r.substeps, r.threads,
+                    r.ns_per_particle_step, r.steps_per_second,
+                    first_of(r).ns_per_particle_step / r.ns_per_particle_step,
+                    r.wall_per_simulated_second,
+                    same_threads(r).wall_per_simulated_second / r.wall_per_simulated_second);
         for (int p = 0; p < kParts; ++p)
             std::printf(" %8.1f", r.part_ns[p]);
         std::printf("\n");

@@ -1,7 +1,9 @@
 #pragma once
 // `mixsph bench CONFIG`: the cost of a case's step, in ns per particle-step in total and
-// per part (sort, water, soil, coupling, update), steps per second and peak memory, for
-// each thread count asked (docs/performance.md). Measures; asserts nothing.
+// per part (sort, water, soil, coupling, update), steps per second, wall seconds per
+// simulated second and peak memory, for each thread count (and numerics.substeps) asked
+// (docs/performance.md). A step is the run's step, the water's (with its soil sub-steps).
+// Measures; asserts nothing.
 #include <string>
 #include <vector>
 
@@ -20,6 +22,9 @@ struct BenchOptions {
     bool side_by_side = false;
     /// also each pass's time by name (core's PassTimer), per thread count
     bool passes = false;
+    /// numerics.substeps values ("auto" or a number) to time the case with, each at
+    /// every thread count, in one run; empty: the config's own
+    std::vector<std::string> substeps;
 };
 
 int bench_command(const BenchOptions& opt);

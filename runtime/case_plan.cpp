@@ -52,22 +52,32 @@ std::optional<io::ConfigError> memory_refusal(const io::CaseConfig& cc) {
 
 std::string case_plan(const io::CaseConfig& cc) {
     const SimulationState s = build_case(cc.sim);
-    const double dt = cc.sim.numerics.dt;
+    const NumericsParams& num = cc.sim.numerics;
+    const double dt = num.water_dt(); // the step the run counts
     const std::int64_t steps = steps_to(cc.run.end_time, dt);
+    // a particle-step is one particle's advance by one step of the run (with its soil
+    // sub-steps), the unit mixsph bench prices
     const double particle_steps =
         static_cast<double>(steps) * static_cast<double>(s.water.n + s.soil.n);
     // a frame at t = 0 and one each output interval to the end
     const long frames =
         static_cast<long>(std::floor(cc.run.end_time / cc.run.output_every + 1e-9)) + 1;
-    char line[512];
+    char steps_text[160];
+    if (num.substeps > 1)
+        std::snprintf(steps_text, sizeof steps_text,
+                      "%lld water steps of %.3g s, each %d soil steps of %.3g s,",
+                      static_cast<long long>(steps), dt, num.substeps, num.dt);
+    else
+        std::snprintf(steps_text, sizeof steps_text, "%lld steps of %.3g s",
+                      static_cast<long long>(steps), dt);
+    char line[640];
     std::snprintf(
         line, sizeof line,
-        "%zu water + %zu soil particles (+ %zu wall); %lld steps of %.3g s to t = %g s: "
+        "%zu water + %zu soil particles (+ %zu wall); %s to t = %g s: "
         "%.3g particle-steps, %s of wall time (h:mm:ss) for each 100 ns per particle-step "
         "(mixsph bench measures it); %ld frames, a checkpoint every %g s",
-        s.water.n, s.soil.n, s.walls.n, static_cast<long long>(steps), dt, cc.run.end_time,
-        particle_steps, format_duration(particle_steps * 100e-9).c_str(), frames,
-        cc.run.checkpoint_every);
+        s.water.n, s.soil.n, s.walls.n, steps_text, cc.run.end_time, particle_steps,
+        format_duration(particle_steps * 100e-9).c_str(), frames, cc.run.checkpoint_every);
     return line;
 }
 

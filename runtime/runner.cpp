@@ -138,10 +138,15 @@ class Runner {
         const auto& w = sim_.state().water;
         t_start_ = wall_clock();
         last_load_check_ = t_start_; // the start was checked by run_command
-        log_->info("case {} ({}): {} water, {} soil, {} wall particles, dt = {:.3g} s, end = {} s, "
-                   "{} thread(s)",
+        const NumericsParams& num = sim_.params().numerics;
+        const std::string water_step =
+            num.substeps > 1 ? fmt::format(" (the soil's; the water's {} dt = {:.3g} s)",
+                                           num.substeps, num.water_dt())
+                             : "";
+        log_->info("case {} ({}): {} water, {} soil, {} wall particles, dt = {:.3g} s{}, end = {} "
+                   "s, {} thread(s)",
                    cc_.run.name, cc_.config.text("case"), w.n, sim_.state().soil.n,
-                   sim_.state().walls.n, sim_.params().numerics.dt, cc_.run.end_time,
+                   sim_.state().walls.n, num.dt, water_step, cc_.run.end_time,
                    omp_get_max_threads());
         if (resumed_) {
             const StepHealth h = sim_.resume();
@@ -162,7 +167,7 @@ class Runner {
         ProgressMeter meter(sim_.state().integrator.time, cc_.run.end_time,
                             sim_.state().integrator.step, t_start_);
         update_status("running", "", -1);
-        const double dt = sim_.params().numerics.dt;
+        const double dt = sim_.params().numerics.water_dt();
         // the last step may overshoot end_time by less than dt/2 (fixed dt)
         const std::int64_t last_step = steps_to(cc_.run.end_time, dt);
         const std::int64_t first_step = sim_.state().integrator.step;
@@ -301,7 +306,7 @@ class Runner {
         io::write_xdmf(dir_.path("frames.xdmf"), frames_, walls_layout_);
         ++meta_.frames_written;
         last_frame_time_ = it.time;
-        while (meta_.next_output_time <= it.time + 0.5 * sim_.params().numerics.dt)
+        while (meta_.next_output_time <= it.time + 0.5 * sim_.params().numerics.water_dt())
             meta_.next_output_time += cc_.run.output_every;
         if (!frame_size_said_) say_frame_size(rel);
     }
@@ -378,9 +383,9 @@ class Runner {
         const auto& it = sim_.state().integrator;
         meta_.step = it.step;
         meta_.time = it.time;
-        meta_.dt = sim_.params().numerics.dt;
+        meta_.dt = sim_.params().numerics.water_dt();
         meta_.rates_valid = it.rates_valid;
-        while (meta_.next_checkpoint_time <= it.time + 0.5 * sim_.params().numerics.dt)
+        while (meta_.next_checkpoint_time <= it.time + 0.5 * sim_.params().numerics.water_dt())
             meta_.next_checkpoint_time += cc_.run.checkpoint_every;
         meta_.config_yaml = cc_.config.canonical_yaml();
         meta_.config_sha256 = config_sha_;

@@ -35,7 +35,6 @@ Coupling::Coupling(const SimulationParams& params, const CellGrid& grid,
                      .any();
     water_drag_.resize(water_count);
     soil_drag_.resize(soil_count);
-    pore_pressure_.resize(soil_count);
     const CouplingParams& cp = params.coupling;
     conductivity_.kozeny_carman = cp.conductivity_model == ConductivityModel::KozenyCarman;
     conductivity_.k = cp.conductivity;
@@ -173,7 +172,7 @@ void Coupling::pore_pressure_gradient_with(const WaterForCoupling& water,
     // Shepard pore pressure, over water (the pair list) and walls (whose Adami pressure
     // completes the support at the floor, so a hydrostatic field has its exact gradient
     // there too).
-    const auto& s = soil.particles;
+    auto& s = soil.particles;
     const auto& w = walls_;
     const SoilWaterPairs& sw = pairs_;
     const int *soil_begin = sw.soil_begin.data(), *pair_water = sw.water.data();
@@ -206,8 +205,8 @@ void Coupling::pore_pressure_gradient_with(const WaterForCoupling& water,
                 gx = t(Sum::PressureGradientX) - p_star * t(Sum::GradientX);
                 gy = t(Sum::PressureGradientY) - p_star * t(Sum::GradientY);
             }
-            pore_pressure_.x[i] = gx;
-            pore_pressure_.y[i] = gy;
+            s.gpx[i] = gx;
+            s.gpy[i] = gy;
         }
     }
 }

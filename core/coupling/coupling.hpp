@@ -43,9 +43,9 @@ class Coupling {
     void volume_fraction_rate(const WaterForCoupling& water, const SoilForCoupling& soil);
     /// The water's phi from the soil around it, with the walls' share of the support.
     void reinitialise_volume_fraction(const WaterForCoupling& water, const SoilForCoupling& soil);
-    /// The gradient of the water's pressure at each soil particle, for the soil's rates.
+    /// The gradient of the water's pressure at each soil particle, for the soil's rates:
+    /// into its between-step columns SoilParticles::gpx, gpy.
     void pore_pressure_gradient(const WaterForCoupling& water, const SoilForCoupling& soil);
-    const PorePressureGradient& pore_pressure_gradient() const { return pore_pressure_; }
 
   private:
     /// The soil-water pair arrays are stored in float (coupling.pair_precision).
@@ -81,7 +81,6 @@ class Coupling {
     PairScratch pair_scratch_;
     DragScratch water_drag_, soil_drag_;
     RealColumn soil_volume_; ///< m / rho per soil particle, for the normalised phi
-    PorePressureGradient pore_pressure_;
     /// The pair list holds for the positions since the last drift (and sort).
     bool pairs_current_ = false;
     /// The drag stiffness depends on positions, phi and rho only, which do not change

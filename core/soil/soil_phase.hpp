@@ -31,8 +31,8 @@ struct SoilForCoupling {
 
 /// What the soil's rates take from outside the soil.
 struct SoilRateInputs {
-    const PorePressureGradient& pore_pressure_gradient; ///< of the water; zero without it
-    double time;                                        ///< t_{n+1}, for the surcharge's rise
+    PorePressureGradient pore_pressure_gradient; ///< of the water; zero without it
+    double time;                                 ///< t_{n+1}, for the surcharge's rise
 };
 
 class SoilPhase {

@@ -13,11 +13,6 @@ void SoilScratch::resize(std::size_t n) {
         assign_padded(*c, n, 0.0f);
 }
 
-void PorePressureGradient::resize(std::size_t n) {
-    assign_padded(x, n, 0.0);
-    assign_padded(y, n, 0.0);
-}
-
 void WallSoilScratch::resize(std::size_t n) {
     for (auto* c : {&mass, &vol, &sxx, &syy, &sxy, &szz, &Sxx, &Syy, &Sxy, &vx, &vy, &zero,
                     &floor_tangential, &floor_normal})

@@ -22,11 +22,10 @@ struct SoilScratch {
 };
 
 /// The pore-pressure gradient at each soil particle: what the soil's momentum takes of
-/// the water, as the buoyancy -(1/rho~_s) grad p. The coupling computes it; zero without
-/// water.
+/// the water, as the buoyancy -(1/rho~_s) grad p. The coupling computes it into the soil's
+/// between-step columns (SoilParticles::gpx, gpy); zero without water.
 struct PorePressureGradient {
-    RealColumn x, y;
-    void resize(std::size_t n);
+    const RealColumn &x, &y;
 };
 
 /// What the walls carry for the soil: Shepard-extrapolated from the soil neighbours.

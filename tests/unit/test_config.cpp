@@ -155,6 +155,55 @@ TEST(Config, AnAutoTimeStepIsTheSmallestLimitToThreeDigitsAndIsWrittenAsANumber)
                     "expected a number, got 'auto'"));
 }
 
+TEST(Config, AutoSubstepsFillTheWatersLimitsAndAreWrittenAsANumber) {
+    // the paper's dense case: the soil's step 2.5e-6 s, the water's acoustic limit
+    // 0.3 h / (c_f + sqrt(2 g H)) = 5.0e-5 s, so 19 soil steps fit in a water step
+    const auto cc = test::shipped_config("submerged_dense.yaml", {"numerics.substeps=auto"});
+    const int n = cc.sim.numerics.substeps;
+    EXPECT_EQ(n, 19);
+    EXPECT_EQ(cc.config.text("numerics.substeps"), "19");
+    double water_limit = 1e300;
+    for (const auto& l : time_step_limits(cc.sim))
+        if (!l.soil) water_limit = std::min(water_limit, l.limit);
+    EXPECT_LE(n * cc.sim.numerics.dt, water_limit);
+    EXPECT_GT((n + 1) * cc.sim.numerics.dt, water_limit); // the largest that fits
+    // the number resolves to the same config, so a resume and a case id compare equal
+    const auto again =
+        test::shipped_config("submerged_dense.yaml", {"numerics.substeps=" + std::to_string(n)});
+    EXPECT_EQ(again.config.canonical_yaml(), cc.config.canonical_yaml());
+    // a case without both phases has nothing to sub-step: auto is 1, a number refused
+    const auto dry = io::to_case_config(
+        io::read_config_text(kValid, "case.yaml", column({"numerics.substeps=auto"})));
+    EXPECT_EQ(dry.sim.numerics.substeps, 1);
+    EXPECT_TRUE(
+        has(errors_of(kValid, {"numerics.substeps=4"}), "numerics.substeps", "need both phases"));
+    EXPECT_TRUE(has(errors_of(kValid, {"numerics.substeps=fast"}), "numerics.substeps",
+                    "expected a whole number (decimal) or auto, got 'fast'"));
+    EXPECT_TRUE(
+        has(errors_of(kValid, {"numerics.substeps=0"}), "numerics.substeps", "out of range"));
+}
+
+TEST(Config, AWaterStepBeyondTheWatersLimitIsRefusedNamingSubsteps) {
+    const std::string dense = "submerged_dense.yaml";
+    const auto errors = [&](const std::vector<std::string>& sets) {
+        try {
+            test::shipped_config(dense, sets);
+        } catch (const io::ConfigErrors& e) {
+            return e.errors;
+        }
+        return std::vector<io::ConfigError>{};
+    };
+    EXPECT_TRUE(errors({"numerics.substeps=19"}).empty());
+    EXPECT_TRUE(has(errors({"numerics.substeps=21"}), "numerics.substeps",
+                    "the water's step substeps dt = 21 x 2.5e-06 s = 5.25e-05 s exceeds the "
+                    "acoustic stability limit"));
+    // an auto dt with a given number of sub-steps keeps substeps dt within the water's
+    // limits and dt within the soil's
+    const auto cc = test::shipped_config(dense, {"numerics.dt=auto", "numerics.substeps=40"});
+    for (const auto& l : time_step_limits(cc.sim))
+        EXPECT_LE(l.soil ? cc.sim.numerics.dt : cc.sim.numerics.water_dt(), l.limit) << l.name;
+}
+
 TEST(Config, WrongTypesAndRanges) {
     const auto es =
         errors_of(std::string(kValid) + "walls: {water_slip: sticky, repulsion_strength: -1}\n" +

@@ -43,7 +43,8 @@ template <class Particles> std::vector<double> masses_by_id(const Particles& p) 
 }
 } // namespace
 
-TEST(Conservation, DragExchangeAmongThousandsOfPairsConservesMomentumToRoundOff) {
+namespace {
+void expect_drag_exchange_conserves_momentum(int substeps) {
     // The loose quick column in its tank with the walls taken away, no water pressure
     // (a vanishing c_f, so B and the pore pressure on the soil vanish) and zero initial
     // stress: what is left between the phases is the drag, within each phase pair
@@ -77,6 +78,7 @@ TEST(Conservation, DragExchangeAmongThousandsOfPairsConservesMomentumToRoundOff)
     // the momentum scale; it scales with B and reads 1e-13 at c_f = 1e-6 m/s. c_f = 0
     // would make the hydrostatic density the delta term compares with 0/0.
     p.water.sound_speed = 1e-8;
+    p.numerics.substeps = substeps;
     Simulation sim(p, s, domain_grid(p));
     const auto h0 = sim.prepare();
     ASSERT_TRUE(h0.ok()) << h0.non_finite << " " << h0.first_bad_field;
@@ -96,7 +98,7 @@ TEST(Conservation, DragExchangeAmongThousandsOfPairsConservesMomentumToRoundOff)
         const auto h = sim.step();
         ASSERT_TRUE(h.ok()) << "step " << n;
         const Momentum now = total_momentum(sim.state());
-        const long double gravity_impulse = p.numerics.gravity * n * p.numerics.dt * mass;
+        const long double gravity_impulse = p.numerics.gravity * n * p.numerics.water_dt() * mass;
         // Every velocity is rounded to 1.1e-16 of itself about four times a step (the
         // kicks, the drag's half-steps): if all of that added up over 200 steps it would
         // reach 9e-14 of sum m |v|. Measured: 7e-15 in x, 4e-14 in y (gravity's
@@ -115,4 +117,16 @@ TEST(Conservation, DragExchangeAmongThousandsOfPairsConservesMomentumToRoundOff)
     // no step reassigns a particle's mass, so each phase's total is exact
     EXPECT_EQ(masses_by_id(sim.state().water), water_mass);
     EXPECT_EQ(masses_by_id(sim.state().soil), soil_mass);
+}
+} // namespace
+
+TEST(Conservation, DragExchangeAmongThousandsOfPairsConservesMomentumToRoundOff) {
+    expect_drag_exchange_conserves_momentum(1);
+}
+
+// Multi-rate: the water's step holds 4 soil steps and the drag is exchanged at the water's
+// step, in the same equal and opposite pair impulses: the soil's own steps exchange
+// nothing with the water, so the total still moves by round-off only
+TEST(Conservation, MultiRateDragExchangeConservesMomentumToRoundOff) {
+    expect_drag_exchange_conserves_momentum(4);
 }

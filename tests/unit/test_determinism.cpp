@@ -91,22 +91,25 @@ TEST(Determinism, OneAndTwoThreadsGiveBitIdenticalState) {
     EXPECT_GT(vmax, 0.1);
 }
 
-TEST(Determinism, CoupledStepOnOneTwoAndThreeThreadsIsBitIdentical) {
-    // the two-fluid step: volume fraction, pore pressure, implicit drag, the Eq. (19)
-    // re-initialisation schedule
-    const auto steps = [](int threads) {
-        const auto cc = test::shipped_config("submerged_loose.yaml",
-                                             {"resolution.dx=0.005", "numerics.dt=1e-5"});
+namespace {
+/// The two-fluid step: volume fraction, pore pressure, implicit drag, the Eq. (19)
+/// re-initialisation schedule; `steps` steps with `sets` on 1, 2 and 3 threads, every
+/// array of the registries compared byte for byte.
+void expect_coupled_steps_bit_identical(const std::vector<std::string>& sets, int steps) {
+    const auto run = [&](int threads) {
+        std::vector<std::string> all = {"resolution.dx=0.005", "numerics.dt=1e-5"};
+        all.insert(all.end(), sets.begin(), sets.end());
+        const auto cc = test::shipped_config("submerged_loose.yaml", all);
         omp_set_num_threads(threads);
         auto sim = test::make_simulation(cc.sim);
-        for (int s = 0; s < 300; ++s)
+        for (int s = 0; s < steps; ++s)
             EXPECT_TRUE(sim->step().ok());
         omp_set_num_threads(omp_get_num_procs());
         return sim->state();
     };
     // 3 threads on 2 cores: other range boundaries (core/sph/thread_split.hpp), moved by
     // other timings
-    SimulationState a = steps(1), b = steps(2), c = steps(3);
+    SimulationState a = run(1), b = run(2), c = run(3);
     for (auto [pa, pb] : {std::pair{a.water.registry(), b.water.registry()},
                           std::pair{a.soil.registry(), b.soil.registry()},
                           std::pair{a.water.registry(), c.water.registry()},
@@ -122,6 +125,17 @@ TEST(Determinism, CoupledStepOnOneTwoAndThreeThreadsIsBitIdentical) {
     for (std::size_t i = 0; i < a.soil.n; ++i)
         vmax = std::max(vmax, std::abs(a.soil.vx[i]));
     EXPECT_GT(vmax, 1e-3); // the column has started to move
+}
+} // namespace
+
+TEST(Determinism, CoupledStepOnOneTwoAndThreeThreadsIsBitIdentical) {
+    expect_coupled_steps_bit_identical({}, 300);
+}
+
+// multi-rate: 19 soil steps in each water step (the soil's sort, its held pore-pressure
+// gradient, the drag at the water's step): 16 water steps, about the time of the 300 above
+TEST(Determinism, MultiRateCoupledStepOnOneTwoAndThreeThreadsIsBitIdentical) {
+    expect_coupled_steps_bit_identical({"numerics.substeps=19"}, 16);
 }
 
 // Across a periodic edge (tank.x_boundary: periodic): water driven along a periodic
