@@ -212,6 +212,27 @@ class Restart(unittest.TestCase):
             self.assertLess(f["water"]["volume_fraction"][...].min(), 0.6)  # the mixture is there
             self.assertGreater(np.abs(f["soil"]["velocity"][...]).max(), 0.01)  # and collapsing
 
+    def test_multi_rate_submerged_collapse_stop_and_resume_is_bit_identical(self):
+        # multi-rate: 19 soil steps of dt in each water step, the soil's held pore-pressure
+        # gradient carried by the checkpoint, which lands on a water step's end
+        wet = [os.path.join(SRC, "configs", "submerged_loose.yaml"), "--set", "resolution.dx=0.005", "--set",
+               "numerics.dt=1e-5", "--set", "numerics.substeps=auto", "--set", "time.end=0.05", "--set",
+               "output.every=0.01", "--set", "checkpoint.every=0.02"]
+        out = self.assertStopResumeMatches(wet, "multirate", 130)
+        with open(os.path.join(out, "config.yaml")) as f:
+            self.assertIn("substeps: 19", f.read())  # auto, resolved and recorded
+        with h5py.File(last_checkpoint(out), "r") as f:
+            self.assertGreater(np.abs(f["soil"]["velocity"][...]).max(), 0.01)  # collapsing
+            self.assertGreater(np.abs(f["soil"]["pore_pressure_gradient"][...]).max(), 1e3)  # held
+
+    def test_multi_rate_platen_consolidation_stop_and_resume_is_bit_identical(self):
+        # the platen's sub-steps with the soil's, and the load's rise on the soil's clock
+        tz = [os.path.join(SRC, "configs", "consolidation.yaml"), "--set", "numerics.substeps=2",
+              "--set", "time.end=0.03", "--set", "output.every=0.005", "--set", "checkpoint.every=0.01"]
+        out = self.assertStopResumeMatches(tz, "multirate_platen", 600)
+        with h5py.File(last_checkpoint(out), "r") as f:
+            self.assertLess(f["platen"]["velocity"][...][:, 1].max(), -1e-4)  # settling
+
     def test_periodic_seepage_stop_and_resume_is_bit_identical(self):
         # a periodic tank driven by a hydraulic gradient, the water sped up so that
         # particles cross the periodic edge before the stop and after the resume
