@@ -26,15 +26,16 @@ using namespace mixsph;
 namespace {
 /// One water and one soil particle at the same point, free of walls: gravity moves
 /// both alike and the water's pressure is zero (intrinsic density rho0), so only the
-/// drag changes their relative velocity.
+/// drag changes their relative velocity. `substeps` soil steps of dt in each water step.
 std::unique_ptr<Simulation> two_body(double k, double dt, double w0, double soil_load,
-                                     PairPrecision precision) {
+                                     PairPrecision precision, int substeps) {
     SimulationParams p;
     p.kind = CaseKind::ColumnCollapse;
     p.coupling.conductivity = k;
     p.coupling.pair_precision = precision;
     p.coupling.volume_fraction_reinit_every = 0; // keep phi as built
     p.numerics.dt = dt;
+    p.numerics.substeps = substeps;
     const double dx = p.resolution.dx;
     SimulationState s;
     s.walls.resize(0);
@@ -80,35 +81,42 @@ double two_body_tolerance(PairPrecision precision, double lambda_dt, int n) {
 }
 } // namespace
 
+// Each with the soil sub-stepped too (4 soil steps in a water step): the drag, Strang-split
+// at the water's step, relaxes the pair exactly over the water's step; the soil's own
+// steps between its halves only kick the soil.
 TEST(Drag, TwoBodiesRelaxAsTheAnalyticSolution) {
     // k = 5e-3 m/s: lambda dt << 1, the drag is resolved by the step
-    for (const PairPrecision precision : {PairPrecision::Double, PairPrecision::Single})
-        for (double k : {5e-3, 5e-6}) {
-            // a tiny relative speed, so the pair stays at r = 0 (W(r) would change as (r/h)^2)
-            const double dt = 2.5e-6, w0 = 1e-6;
-            auto sim = two_body(k, dt, w0, 0.0, precision);
-            const double lambda = pair_stiffness(*sim);
-            const auto& w = sim->state().water;
-            const auto& s = sim->state().soil;
-            const double m_a = w.mass[0], m_i = s.mass[0];
-            const double p0 = m_a * w.vx[0] + m_i * s.vx[0];
-            const int steps = 40;
-            for (int n = 1; n <= steps; ++n) {
-                ASSERT_TRUE(sim->step().ok());
-                const double rel = w.vx[0] - s.vx[0];
-                const double exact = w0 * std::exp(-lambda * n * dt);
-                // exact integration of the linear relaxation: only rounding separates them
-                ASSERT_NEAR(rel, exact,
-                            1e-12 * w0 + two_body_tolerance(precision, lambda * dt, n) * exact)
-                    << "k " << k << " step " << n;
-                // the exchange is equal and opposite in either precision (the impulses
-                // stay double): horizontal momentum is conserved
-                ASSERT_NEAR(m_a * w.vx[0] + m_i * s.vx[0], p0, 1e-14 * std::abs(p0));
+    for (const int substeps : {1, 4})
+        for (const PairPrecision precision : {PairPrecision::Double, PairPrecision::Single})
+            for (double k : {5e-3, 5e-6}) {
+                // a tiny relative speed, so the pair stays at r = 0 (W(r) would change as
+                // (r/h)^2)
+                const double dt = 2.5e-6, w0 = 1e-6, step = substeps * dt;
+                auto sim = two_body(k, dt, w0, 0.0, precision, substeps);
+                const double lambda = pair_stiffness(*sim);
+                const auto& w = sim->state().water;
+                const auto& s = sim->state().soil;
+                const double m_a = w.mass[0], m_i = s.mass[0];
+                const double p0 = m_a * w.vx[0] + m_i * s.vx[0];
+                const int steps = 40;
+                for (int n = 1; n <= steps; ++n) {
+                    ASSERT_TRUE(sim->step().ok());
+                    const double rel = w.vx[0] - s.vx[0];
+                    const double exact = w0 * std::exp(-lambda * n * step);
+                    // exact integration of the linear relaxation: only rounding separates
+                    // them
+                    ASSERT_NEAR(rel, exact,
+                                1e-12 * w0 +
+                                    two_body_tolerance(precision, lambda * step, n) * exact)
+                        << "k " << k << " substeps " << substeps << " step " << n;
+                    // the exchange is equal and opposite in either precision (the impulses
+                    // stay double): horizontal momentum is conserved
+                    ASSERT_NEAR(m_a * w.vx[0] + m_i * s.vx[0], p0, 1e-14 * std::abs(p0));
+                }
+                if (k == 5e-6) {
+                    EXPECT_GT(lambda * dt, 0.5); // stiff: an explicit drag would diverge
+                }
             }
-            if (k == 5e-6) {
-                EXPECT_GT(lambda * dt, 0.5); // stiff: an explicit drag would diverge
-            }
-        }
 }
 
 TEST(Drag, ForcedPairSlipsAtItsTerminalVelocity) {
@@ -117,37 +125,45 @@ TEST(Drag, ForcedPairSlipsAtItsTerminalVelocity) {
     // stiffness. A drag split from the kicks without the forcing lead ends each step
     // near 0 for a stiff pair and drifts at A dt / 2 whatever k is (60 times the Darcy
     // slip in the k = 5e-7 m/s consolidation run, docs/coupling.md).
-    for (const PairPrecision precision : {PairPrecision::Double, PairPrecision::Single})
-        for (double k : {5e-3, 5e-6, 5e-8}) {
-            const double dt = 2.5e-6, A = 1.0;
-            auto sim = two_body(k, dt, 0.0, -A, precision);
-            const double lambda = pair_stiffness(*sim);
-            const auto& w = sim->state().water;
-            const auto& s = sim->state().soil;
-            for (int n = 1; n <= 40; ++n) {
-                ASSERT_TRUE(sim->step().ok());
-                const double rel = w.vy[0] - s.vy[0];
-                const double exact = A / lambda * -std::expm1(-lambda * n * dt);
-                // exact for a force constant over the step: only rounding separates them
-                ASSERT_NEAR(rel, exact, two_body_tolerance(precision, lambda * dt, n) * exact)
-                    << "k " << k << " step " << n;
+    for (const int substeps : {1, 4})
+        for (const PairPrecision precision : {PairPrecision::Double, PairPrecision::Single})
+            for (double k : {5e-3, 5e-6, 5e-8}) {
+                const double dt = 2.5e-6, A = 1.0, step = substeps * dt;
+                auto sim = two_body(k, dt, 0.0, -A, precision, substeps);
+                const double lambda = pair_stiffness(*sim);
+                const auto& w = sim->state().water;
+                const auto& s = sim->state().soil;
+                for (int n = 1; n <= 40; ++n) {
+                    ASSERT_TRUE(sim->step().ok());
+                    const double rel = w.vy[0] - s.vy[0];
+                    const double exact = A / lambda * -std::expm1(-lambda * n * step);
+                    // exact for a force constant over the step: only rounding separates
+                    // them (the soil's sub-steps add their kicks' rounding, 1e-16 each)
+                    ASSERT_NEAR(rel, exact, two_body_tolerance(precision, lambda * step, n) * exact)
+                        << "k " << k << " substeps " << substeps << " step " << n;
+                }
+                if (k == 5e-8) {
+                    EXPECT_GT(lambda * dt, 50.0); // far stiffer than the step
+                }
             }
-            if (k == 5e-8) {
-                EXPECT_GT(lambda * dt, 50.0); // far stiffer than the step
-            }
-        }
 }
 
 TEST(Drag, TinyConductivityStaysStableInAMixture) {
     // k = 5e-6 m/s at the paper's dt: the relaxation time (~1e-6 s) is below dt. The
-    // submerged layer must stay at rest (no growth of any velocity).
-    const auto cc = test::shipped_config("soil_layer_submerged.yaml",
-                                         {"coupling.conductivity=5e-6", "numerics.dt=2.5e-6"});
-    auto sim = test::make_simulation(cc.sim);
-    for (int n = 0; n < 2000; ++n)
-        ASSERT_TRUE(sim->step().ok()) << "step " << n;
-    EXPECT_LT(water_diagnostics(sim->state().water).max_speed, 5e-3);
-    EXPECT_LT(soil_diagnostics(sim->state().soil).max_speed, 5e-3);
+    // submerged layer must stay at rest (no growth of any velocity), single-rate and
+    // with the soil sub-stepped in water steps as long as the water's limits allow
+    // (40 soil steps, the drag then implicit over 1e-4 s), for the same 5 ms.
+    for (const char* substeps : {"1", "auto"}) {
+        const auto cc = test::shipped_config("soil_layer_submerged.yaml",
+                                             {"coupling.conductivity=5e-6", "numerics.dt=2.5e-6",
+                                              std::string("numerics.substeps=") + substeps});
+        auto sim = test::make_simulation(cc.sim);
+        const int steps = 2000 / cc.sim.numerics.substeps;
+        for (int n = 0; n < steps; ++n)
+            ASSERT_TRUE(sim->step().ok()) << "substeps " << substeps << ", step " << n;
+        EXPECT_LT(water_diagnostics(sim->state().water).max_speed, 5e-3) << substeps;
+        EXPECT_LT(soil_diagnostics(sim->state().soil).max_speed, 5e-3) << substeps;
+    }
 }
 
 namespace {

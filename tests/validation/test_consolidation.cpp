@@ -72,7 +72,7 @@ void follows_terzaghi_to_tv1(const std::vector<std::string>& sets) {
     const double H = p.column.height, dx = p.resolution.dx;
     const auto c = extract::TerzaghiColumn::of(p);
     const double Bq = c.B * c.surcharge;
-    const double dt = p.numerics.dt;
+    const double dt = p.numerics.water_dt(); // the step Simulation::step() takes
 
     // the gauge: the top two rows, by id (an even and an odd row, so that the rows'
     // alternating settlement, the soil's zero-energy mode, averages out), and the
@@ -134,6 +134,13 @@ void follows_terzaghi_to_tv1(const std::vector<std::string>& sets) {
 
 TEST(Consolidation, BasePressureAndSettlementFollowTerzaghiToTv1) {
     follows_terzaghi_to_tv1({});
+}
+
+// Multi-rate: the water's step holds 2 of the soil's (its limits allow no more at this
+// water's c_f): the soil's sub-steps hold the pore-pressure gradient over the water's
+// step, and the drainage still follows the series to the same 0.05
+TEST(Consolidation, MultiRateBasePressureAndSettlementFollowTerzaghiToTv1) {
+    follows_terzaghi_to_tv1({"numerics.substeps=auto"});
 }
 
 // The same column at half the spacing with the normalised summation and no soil delta

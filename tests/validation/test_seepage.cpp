@@ -21,14 +21,15 @@
 
 using namespace mixsph;
 
-TEST(Seepage, WaterPassesASettlingLayerAtTheDarcyFlux) {
-    const auto cc = test::shipped_config("settling_layer.yaml");
+namespace {
+void settling_layer_passes_water_at_the_darcy_flux(const std::vector<std::string>& sets) {
+    const auto cc = test::shipped_config("settling_layer.yaml", sets);
     const auto& p = cc.sim;
     auto sim = test::make_simulation(p);
     const double phi_s = p.soil.volume_fraction, dx = p.resolution.dx;
     const double i = phi_s * (p.soil.density - p.water.density) / p.water.density;
     const double darcy = p.coupling.conductivity * i;
-    const double dt = p.numerics.dt;
+    const double dt = p.numerics.water_dt(); // the step Simulation::step() takes
     double sum = 0;
     int samples = 0;
     long n = 0;
@@ -59,6 +60,16 @@ TEST(Seepage, WaterPassesASettlingLayerAtTheDarcyFlux) {
     const double flux = sum / samples;
     std::printf("mean %.4e m/s, Darcy k i = %.4e m/s\n", flux, darcy);
     EXPECT_NEAR(flux, darcy, 0.1 * darcy);
+}
+} // namespace
+
+TEST(Seepage, WaterPassesASettlingLayerAtTheDarcyFlux) {
+    settling_layer_passes_water_at_the_darcy_flux({});
+}
+
+// multi-rate: 19 soil steps in each water step, the same flux to the same 10%
+TEST(Seepage, MultiRateWaterPassesASettlingLayerAtTheDarcyFlux) {
+    settling_layer_passes_water_at_the_darcy_flux({"numerics.substeps=auto"});
 }
 
 namespace {
@@ -96,16 +107,19 @@ InteriorFlux interior_flux(const Simulation& sim) {
 // 0.03), so the flux is sampled at 0.04 and 0.05 s. Tolerance 2% of k i:
 // the drag's kernel sum over the soil lattice and the summed phi_f (0.397 against
 // 1 - phi_s0 = 0.40) each differ from their continuum values by under 1%.
-TEST(Seepage, SteadyFluxThroughALayerIsKTimesI) {
+namespace {
+void steady_flux_is_k_times_i(const std::vector<std::string>& sets) {
     for (const double k : {1e-2, 1e-3, 1e-4}) {
-        const auto cc = test::shipped_config("seepage_channel.yaml",
-                                             {"coupling.conductivity=" + std::to_string(k)});
+        auto all = sets;
+        all.push_back("coupling.conductivity=" + std::to_string(k));
+        const auto cc = test::shipped_config("seepage_channel.yaml", all);
         const auto& p = cc.sim;
         ASSERT_TRUE(p.tank.x_boundary == XBoundary::Periodic);
         const double darcy = k * p.tank.hydraulic_gradient;
         auto sim = test::make_simulation(p);
         InteriorFlux at[2];
-        const long n1 = std::lround(0.04 / p.numerics.dt), n2 = std::lround(0.05 / p.numerics.dt);
+        const double dt = p.numerics.water_dt(); // the step Simulation::step() takes
+        const long n1 = std::lround(0.04 / dt), n2 = std::lround(0.05 / dt);
         for (long n = 0; n < n2; ++n) {
             ASSERT_TRUE(sim->step().ok()) << "k = " << k << ", step " << n;
             if (n + 1 == n1) at[0] = interior_flux(*sim);
@@ -122,4 +136,15 @@ TEST(Seepage, SteadyFluxThroughALayerIsKTimesI) {
         const double slip = darcy / (1.0 - p.soil.volume_fraction);
         EXPECT_LT(std::fabs(at[1].soil_v), 0.01 * slip) << "k = " << k;
     }
+}
+} // namespace
+
+TEST(Seepage, SteadyFluxThroughALayerIsKTimesI) {
+    steady_flux_is_k_times_i({});
+}
+
+// multi-rate: 20 soil steps in each water step of 1e-4 s, the drag implicit over it; the
+// same 2% and the same steadiness
+TEST(Seepage, MultiRateSteadyFluxThroughALayerIsKTimesI) {
+    steady_flux_is_k_times_i({"numerics.substeps=auto"});
 }

@@ -11,8 +11,12 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
+#include <cmath>
 #include <cstdio>
 #include <map>
+#include <string>
+#include <vector>
 
 using namespace mixsph;
 
@@ -21,6 +25,7 @@ const std::vector<std::string> kCoarse = {"resolution.dx=0.005", "numerics.dt=1e
 
 struct Snapshot {
     double front;          ///< furthest soil particle, m
+    double height;         ///< highest soil particle (H_f), m
     double mixture_excess; ///< mean excess pore pressure of the water in the column, Pa
 };
 
@@ -32,7 +37,7 @@ std::map<double, Snapshot> run(const std::string& config, std::vector<std::strin
     auto sim = test::make_simulation(cc.sim);
     std::map<double, Snapshot> out;
     for (double t : times) {
-        const auto steps = std::lround(t / cc.sim.numerics.dt);
+        const auto steps = std::lround(t / cc.sim.numerics.water_dt());
         while (sim->state().integrator.step < steps)
             EXPECT_TRUE(sim->step().ok());
         const auto& w = sim->state().water;
@@ -43,7 +48,8 @@ std::map<double, Snapshot> run(const std::string& config, std::vector<std::strin
                 sum += sim->eos().pressure(w.rho[a] / w.phi[a]) - sim->hydrostatic_pressure(w.y[a]);
                 ++n;
             }
-        out[t] = {soil_diagnostics(sim->state().soil).front, n ? sum / n : 0.0};
+        const auto soil = soil_diagnostics(sim->state().soil);
+        out[t] = {soil.front, soil.max_height, n ? sum / n : 0.0};
     }
     return out;
 }
@@ -78,5 +84,31 @@ TEST(SubmergedCollapse, DenseSlowsAsConductivityFalls) {
         EXPECT_LT(advance, 0.8 * previous) << "k = " << k; // each decade at least 20% slower
         EXPECT_GT(advance, 0.0);
         previous = advance;
+    }
+}
+
+// Multi-rate against single-rate (numerics.substeps: auto, 19 soil steps in a water step
+// here): the loose and the dense column at the coarse spacing agree at 0.25 and 0.5 s
+// (50,000 single-rate steps each, what CI affords; docs/validation.md has the comparison
+// to 1 s) to the issue's tolerances: the front within one
+// spacing, the column's height H_f within 2%, and the column's mean excess pore pressure
+// within 10% or 2 Pa (the resting layer's noise floor, above), whichever is larger.
+TEST(SubmergedCollapse, MultiRateAgreesWithSingleRate) {
+    const std::vector<double> times = {0.25, 0.5};
+    for (const char* config : {"submerged_loose.yaml", "submerged_dense.yaml"}) {
+        const auto single = run(config, {}, times);
+        const auto multi = run(config, {"numerics.substeps=auto"}, times);
+        for (const double t : times) {
+            const Snapshot &a = single.at(t), &b = multi.at(t);
+            std::printf("%s t = %.1f s: front %.4f / %.4f m, H_f %.4f / %.4f m, excess %.2f / "
+                        "%.2f Pa (single / multi-rate)\n",
+                        config, t, a.front, b.front, a.height, b.height, a.mixture_excess,
+                        b.mixture_excess);
+            EXPECT_NEAR(b.front, a.front, 0.005) << config << " t " << t;
+            EXPECT_NEAR(b.height, a.height, 0.02 * a.height) << config << " t " << t;
+            EXPECT_NEAR(b.mixture_excess, a.mixture_excess,
+                        std::max(2.0, 0.1 * std::abs(a.mixture_excess)))
+                << config << " t " << t;
+        }
     }
 }

@@ -10,11 +10,14 @@
 #include <gtest/gtest.h>
 
 #include <map>
+#include <string>
+#include <vector>
 
 using namespace mixsph;
 
-TEST(SubmergedLayer, MixtureStaysAtRest) {
-    const auto cc = test::shipped_config("soil_layer_submerged.yaml");
+namespace {
+void mixture_stays_at_rest(const std::vector<std::string>& sets) {
+    const auto cc = test::shipped_config("soil_layer_submerged.yaml", sets);
     ASSERT_DOUBLE_EQ(cc.run.end_time, 0.5);
     auto sim = test::make_simulation(cc.sim);
     std::map<std::int64_t, std::pair<double, double>> soil0, water0;
@@ -24,7 +27,8 @@ TEST(SubmergedLayer, MixtureStaysAtRest) {
     };
     record(sim->state().soil, soil0);
     record(sim->state().water, water0);
-    const auto steps = static_cast<long>(std::ceil(cc.run.end_time / cc.sim.numerics.dt - 1e-9));
+    const auto steps =
+        static_cast<long>(std::ceil(cc.run.end_time / cc.sim.numerics.water_dt() - 1e-9));
     for (long k = 0; k < steps; ++k)
         ASSERT_TRUE(sim->step().ok()) << "step " << k;
 
@@ -66,4 +70,15 @@ TEST(SubmergedLayer, MixtureStaysAtRest) {
         EXPECT_NEAR(acc.first / acc.second, 1.0, 0.03) << "soil row " << row;
     for (const auto& [row, acc] : pressure_rows)
         EXPECT_NEAR(acc.first / acc.second, 0.0, 0.01) << "water row " << row;
+}
+} // namespace
+
+TEST(SubmergedLayer, MixtureStaysAtRest) {
+    mixture_stays_at_rest({});
+}
+
+// multi-rate: 20 soil steps in each water step; the soil's held pore-pressure gradient
+// balances its weight as the single-rate one does, to the same tolerances
+TEST(SubmergedLayer, MultiRateMixtureStaysAtRest) {
+    mixture_stays_at_rest({"numerics.substeps=auto"});
 }
