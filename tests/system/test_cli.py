@@ -686,6 +686,31 @@ class Cli(unittest.TestCase):
         if os.path.exists(status):  # absent only if building the case itself failed
             self.assertEqual(json.loads(slurp(status))["state"], "failed")
 
+    def test_check_plans_a_multi_rate_case_and_bench_times_both_rates_in_one_run(self):
+        # numerics.substeps: auto on the quick loose case: 0.3 h / (c_f + sqrt(2 g H)) =
+        # 1.6e-4 s holds 19 soil steps of 8e-6 s. check resolves it to the number in the
+        # config it prints, and its plan names both steps and the count
+        loose = os.path.join(SRC, "configs", "submerged_loose_quick.yaml")
+        r = mixsph("check", loose, "--set", "numerics.substeps=auto")
+        self.assertEqual(r.returncode, 0, r.stderr)
+        self.assertIn("  substeps: 19\n", r.stdout)
+        self.assertRegex(r.stderr, r"; (\d+) water steps of 0.000152 s, each 19 soil steps of 8e-06 s, "
+                                   r"to t = 1.5 s")
+        # a water step beyond the water's limit is refused at its key
+        r = mixsph("check", loose, "--set", "numerics.substeps=25")
+        self.assertEqual(r.returncode, 2)
+        self.assertIn("numerics.substeps", r.stderr)
+        # bench --substeps: each value at each thread count, the wall time per simulated
+        # second of each, in one run (figures measured, so only their signs asserted)
+        r = mixsph("bench", loose, "--steps", "2", "--warmup", "1", "--threads", "1",
+                   "--substeps", "1", "auto", "--json")
+        self.assertEqual(r.returncode, 0, r.stderr[-2000:])
+        results = json.loads(r.stdout)["results"]
+        self.assertEqual([e["substeps"] for e in results], [1, 19])
+        for e in results:
+            self.assertGreater(e["wall_per_simulated_second"], 0)
+            self.assertGreater(e["simulated_speed_up"], 0)
+
     def test_bench_reports_its_parts_and_precision_as_json(self):
         # `mixsph bench` (docs/performance.md) on the coupled quick case scaled to about
         # 3000 particles: one result per thread count (and for 2, two one-thread copies), the parts of the step (which the
