@@ -63,26 +63,32 @@ CellTable Simulation::sorted_walls() {
 
 StepHealth Simulation::sort_particles() {
     const PassTimer pass(timings_, "sort_particles");
+    coupling_.particles_sorted();
     StepHealth h;
-    h.escaped = sort_water();
-    h.escaped += sort_soil();
+    h.escaped = sort_phase(grid_, state_.water, water_columns_, water_cells_, sorter_,
+                           permute_scratch_, permute_index_scratch_) +
+                sort_phase(grid_, state_.soil, soil_columns_, soil_cells_, sorter_,
+                           permute_scratch_, permute_index_scratch_);
+    if (soil_.has_platen())
+        h.escaped += sort_phase(grid_, state_.platen, platen_columns_, platen_cells_, sorter_,
+                                permute_scratch_, permute_index_scratch_);
     if (h.escaped) h.first_escape = describe_first_escape();
     return h;
 }
 
-std::size_t Simulation::sort_water() {
-    coupling_.particles_sorted();
-    return sort_phase(grid_, state_.water, water_columns_, water_cells_, sorter_, permute_scratch_,
-                      permute_index_scratch_);
-}
-
-std::size_t Simulation::sort_soil() {
-    coupling_.particles_sorted();
+std::size_t Simulation::sort_soil_within_water_step() {
+    const PassTimer pass(timings_, "sort_particles");
     std::size_t escaped = sort_phase(grid_, state_.soil, soil_columns_, soil_cells_, sorter_,
                                      permute_scratch_, permute_index_scratch_);
-    if (soil_.has_platen())
+    bool reordered = !sorter_.identity();
+    if (soil_.has_platen()) {
         escaped += sort_phase(grid_, state_.platen, platen_columns_, platen_cells_, sorter_,
                               permute_scratch_, permute_index_scratch_);
+        reordered = reordered || !sorter_.identity();
+    }
+    // the coupling's pairs name soil particles by index: listed again only when an index
+    // changed (the soil's neighbours are always found in the cells just sorted)
+    if (reordered) coupling_.particles_sorted();
     return escaped;
 }
 
@@ -317,51 +323,46 @@ StepHealth Simulation::single_rate_step() {
         }
     }
     smooth_stress_on_schedule(it.step + 1);
-    close_coupled_step(dt);
+    const int reinit = params_.coupling.volume_fraction_reinit_every;
+    {
+        PartTimer t(timings_, StepPart::Coupling);
+        if (coupled && reinit > 0 && (it.step + 1) % reinit == 0)
+            coupling_.reinitialise_volume_fraction(water_.for_coupling(), soil_.for_coupling());
+        if (coupled) {
+            // the stiffness it leaves holds for the next step's first drag: positions, phi
+            // and rho stay until the next drift
+            drag_step(0.5 * dt, Coupling::DragPlacement::AfterKick);
+        }
+    }
     return escaped;
 }
 
-void Simulation::close_coupled_step(double water_dt) {
-    if (!coupled()) return;
-    PartTimer t(timings_, StepPart::Coupling);
-    const int reinit = params_.coupling.volume_fraction_reinit_every;
-    if (reinit > 0 && (state_.integrator.step + 1) % reinit == 0)
-        coupling_.reinitialise_volume_fraction(water_.for_coupling(), soil_.for_coupling());
-    // the stiffness it leaves holds for the next step's first drag: positions, phi and
-    // rho stay until the next drift
-    drag_step(0.5 * water_dt, Coupling::DragPlacement::AfterKick);
-}
-
 StepHealth Simulation::multi_rate_step() {
-    // The water's kick-drift-kick over N dt, and inside it N kick-drift-kick steps of dt
-    // of the soil and its platen, which hold the pore-pressure gradient of the last
-    // rates. The drag is Strang-split at the water's step: half of it, implicit over
-    // N dt / 2, on either side; the volume fraction's rate comes from the soil's
-    // velocity at the end of its sub-steps (docs/coupling.md, "Multi-rate stepping").
+    // The water's kick-drift-kick over N dt, and inside it N steps of dt of the soil and
+    // its platen, each between two halves of implicit drag on both phases, with the
+    // water drifting along; the soil holds the pore-pressure gradient of the last rates
+    // and nothing is sorted until the water's rates (docs/coupling.md, "Multi-rate
+    // stepping").
     auto& it = state_.integrator;
     const int substeps = params_.numerics.substeps;
     const double water_dt = params_.numerics.water_dt();
-    const bool coupled = this->coupled();
-    if (coupled) {
-        PartTimer t(timings_, StepPart::Coupling);
-        drag_step(0.5 * water_dt, Coupling::DragPlacement::BeforeKick);
-    }
     {
         PartTimer t(timings_, StepPart::Update);
         const PassTimer pass(timings_, "kick_and_drift");
 #pragma omp parallel
-        {
-            water_.kick(0.5 * water_dt);
-            water_.drift(water_dt);
-        }
+        water_.kick(0.5 * water_dt);
     }
-    std::size_t escaped = 0;
+    std::size_t escaped_inside = 0;
     for (int k = 0; k < substeps; ++k)
-        escaped += soil_step(it.step * substeps + k + 1);
+        escaped_inside = std::max(escaped_inside, soil_step(it.step * substeps + k + 1));
+    StepHealth escaped;
     {
         PartTimer t(timings_, StepPart::Sort);
-        const PassTimer pass(timings_, "sort_particles");
-        escaped += sort_water();
+        escaped = sort_particles();
+        if (escaped_inside > escaped.escaped) {
+            escaped.escaped = escaped_inside;
+            escaped.first_escape = describe_first_escape();
+        }
     }
     {
         // the water predicted to n+1; the soil is there already, and its prediction is
@@ -374,7 +375,7 @@ StepHealth Simulation::multi_rate_step() {
             soil_.predict(0.0);
         }
     }
-    if (coupled) {
+    if (coupled()) {
         PartTimer t(timings_, StepPart::Coupling);
         drag_step(0.5 * water_dt, Coupling::DragPlacement::OnPrediction);
     }
@@ -385,16 +386,26 @@ StepHealth Simulation::multi_rate_step() {
 #pragma omp parallel
         water_.kick(0.5 * water_dt);
     }
-    close_coupled_step(water_dt);
-    StepHealth h;
-    h.escaped = escaped;
-    if (escaped) h.first_escape = describe_first_escape();
-    return h;
+    const int reinit = params_.coupling.volume_fraction_reinit_every;
+    if (coupled() && reinit > 0 && (it.step + 1) % reinit == 0) {
+        PartTimer t(timings_, StepPart::Coupling);
+        coupling_.reinitialise_volume_fraction(water_.for_coupling(), soil_.for_coupling());
+    }
+    return escaped;
 }
 
 std::size_t Simulation::soil_step(std::int64_t soil_step_end) {
-    // one soil step of dt: kick, drift, sort, predict, rates, kick (SoilPhase)
+    // one soil step of dt inside a water step: drag, kick, drift (the water's too), sort
+    // (the soil's), predict, drag on the prediction, rates, kick, drag (SoilPhase;
+    // docs/coupling.md)
     const double dt = params_.numerics.dt;
+    const bool coupled = this->coupled();
+    const auto drag = [&](Coupling::DragPlacement placement) {
+        if (!coupled) return;
+        PartTimer t(timings_, StepPart::Coupling);
+        coupling_.drag_step(0.5 * dt, placement, water_.for_coupling(), soil_.for_coupling(), true);
+    };
+    drag(Coupling::DragPlacement::BeforeKick);
     {
         PartTimer t(timings_, StepPart::Update);
         const PassTimer pass(timings_, "kick_and_drift");
@@ -402,20 +413,24 @@ std::size_t Simulation::soil_step(std::int64_t soil_step_end) {
         {
             soil_.kick(0.5 * dt);
             soil_.drift(dt);
+            water_.drift(dt);
         }
     }
     std::size_t escaped;
     {
         PartTimer t(timings_, StepPart::Sort);
-        const PassTimer pass(timings_, "sort_particles");
-        escaped = sort_soil();
+        escaped = sort_soil_within_water_step();
     }
     {
         PartTimer t(timings_, StepPart::Update);
         const PassTimer pass(timings_, "predict");
 #pragma omp parallel
-        soil_.predict(0.5 * dt);
+        {
+            soil_.predict(0.5 * dt);
+            if (coupled) water_.predict(0.0);
+        }
     }
+    drag(Coupling::DragPlacement::OnPrediction);
     soil_rates(soil_step_end);
     {
         PartTimer t(timings_, StepPart::Update);
@@ -424,6 +439,7 @@ std::size_t Simulation::soil_step(std::int64_t soil_step_end) {
         soil_.kick(0.5 * dt);
     }
     smooth_stress_on_schedule(soil_step_end);
+    drag(Coupling::DragPlacement::AfterKick);
     return escaped;
 }
 

@@ -70,10 +70,6 @@ class Simulation {
     /// built geometry.
     CellTable sorted_walls();
     StepHealth sort_particles();
-    /// Each sorts its phases by cell (and makes the coupling's pairs stale); the number
-    /// of particles that escaped the grid.
-    std::size_t sort_water();
-    std::size_t sort_soil(); ///< the soil and its platen
     std::string describe_first_escape() const;
     bool coupled() const { return state_.water.n > 0 && state_.soil.n > 0; }
     void evaluate_rates();
@@ -88,11 +84,9 @@ class Simulation {
     StepHealth single_rate_step();
     /// Multi-rate: the water at substeps dt, the soil in substeps of dt inside it.
     StepHealth multi_rate_step();
-    /// One soil step inside a multi-rate step; the particles that escaped.
+    /// One soil step inside a multi-rate step; the particles that escaped the grid.
     std::size_t soil_step(std::int64_t soil_step_end);
-    /// The volume fraction's re-initialisation on its schedule and the drag that closes
-    /// a coupled step of the water's dt.
-    void close_coupled_step(double water_dt);
+    std::size_t sort_soil_within_water_step();
     /// The rates' inputs predicted to n+1 (v*, rho*, stress*), every phase.
     void predict(double half_dt);
     void drag_step(double tau, Coupling::DragPlacement placement);

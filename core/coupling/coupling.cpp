@@ -318,18 +318,27 @@ void Coupling::drag_stiffness_with(double tau, const WaterForCoupling& water,
 }
 
 void Coupling::drag_step(double tau, DragPlacement placement, const WaterForCoupling& water,
-                         const SoilForCoupling& soil) {
-    if (!stiffness_current_) drag_stiffness(tau, water, soil);
+                         const SoilForCoupling& soil, bool soil_step) {
+    if (!stiffness_current_ || (soil_step && tau != stiffness_tau_)) {
+        drag_stiffness(tau, water, soil);
+        stiffness_tau_ = tau;
+    }
     const PassTimer pass(timings_, "drag_step");
-    pairs_single() ? drag_step_with<float>(tau, placement, water, soil)
-                   : drag_step_with<double>(tau, placement, water, soil);
+    if (soil_step)
+        pairs_single() ? drag_step_with<float, false>(tau, placement, water, soil)
+                       : drag_step_with<double, false>(tau, placement, water, soil);
+    else
+        pairs_single() ? drag_step_with<float, true>(tau, placement, water, soil)
+                       : drag_step_with<double, true>(tau, placement, water, soil);
     pair_split_.rebalance();
     contact_split_.rebalance();
-    // the drag that closes a step leaves a stiffness the next step's first drag may use
-    stiffness_current_ = placement == DragPlacement::AfterKick;
+    // the drag that closes a step leaves a stiffness the next step's first drag may use;
+    // inside a water step the positions move by a small part of a spacing between its
+    // soil steps and the pairs stay listed until its sort: the stiffness holds for them
+    stiffness_current_ = soil_step || placement == DragPlacement::AfterKick;
 }
 
-template <class Real>
+template <class Real, bool WaterLeads>
 void Coupling::drag_step_with(double tau, DragPlacement placement, const WaterForCoupling& water,
                               const SoilForCoupling& soil) {
     // Implicit Darcy drag over tau (docs/coupling.md): every pair's relative velocity is
@@ -372,8 +381,10 @@ void Coupling::drag_step_with(double tau, DragPlacement placement, const WaterFo
                 for (int p = soil_begin[i]; p < soil_begin[i + 1]; ++p) {
                     const long a = pair_water[p];
                     const double c = lead[p] - shift;
-                    const double ux = (wvx[a] + c * wax[a]) - (vxi + c * axi);
-                    const double uy = (wvy[a] + c * way[a]) - (vyi + c * ayi);
+                    // the water kicked alongside the soil leads its side as the soil does
+                    const double cw = WaterLeads ? c : 0.0;
+                    const double ux = (wvx[a] + cw * wax[a]) - (vxi + c * axi);
+                    const double uy = (wvy[a] + cw * way[a]) - (vyi + c * ayi);
                     jx[p] = relax[p] * ux;
                     jy[p] = relax[p] * uy;
                     sx += jx[p];

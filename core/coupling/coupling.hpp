@@ -36,9 +36,12 @@ class Coupling {
     /// Where the half-step of drag sits against the kick by the other forces; on the
     /// prediction it acts on the predicted velocities the rates are evaluated with.
     enum class DragPlacement { BeforeKick, AfterKick, OnPrediction };
-    /// Half a step (tau) of implicit drag on both phases' velocities.
+    /// Half a step (tau) of implicit drag on both phases' velocities. `soil_step`: a
+    /// soil step's drag inside a multi-rate water step, where the water is not kicked
+    /// alongside (its acceleration does not lead) and nothing is sorted until the water
+    /// step ends (the stiffness of this tau is kept for the soil steps that follow).
     void drag_step(double tau, DragPlacement placement, const WaterForCoupling& water,
-                   const SoilForCoupling& soil);
+                   const SoilForCoupling& soil, bool soil_step = false);
     /// The water's dphi/dt from the soil's motion relative to it.
     void volume_fraction_rate(const WaterForCoupling& water, const SoilForCoupling& soil);
     /// The water's phi from the soil around it, with the walls' share of the support.
@@ -62,7 +65,7 @@ class Coupling {
     template <class Real>
     void drag_stiffness_with(double tau, const WaterForCoupling& water,
                              const SoilForCoupling& soil);
-    template <class Real>
+    template <class Real, bool WaterLeads>
     void drag_step_with(double tau, DragPlacement placement, const WaterForCoupling& water,
                         const SoilForCoupling& soil);
 
@@ -87,6 +90,7 @@ class Coupling {
     /// between the drag that closes a step and the one that opens the next: the second
     /// reuses it (bit-identical to recomputing, so a restart, which recomputes, agrees).
     bool stiffness_current_ = false;
+    double stiffness_tau_ = 0; ///< the tau the stiffness's factors are for
     /// The per-thread ranges of the soil-major pair loops (the drag impulses) and of the
     /// water in contact with soil (the drag's water sums), each timed by the drag step.
     ThreadSplit pair_split_, contact_split_;
