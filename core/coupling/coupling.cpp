@@ -381,8 +381,11 @@ void Coupling::drag_step_with(double tau, DragPlacement placement, const WaterFo
                 for (int p = soil_begin[i]; p < soil_begin[i + 1]; ++p) {
                     const long a = pair_water[p];
                     const double c = lead[p] - shift;
-                    // the water kicked alongside the soil leads its side as the soil does
-                    const double cw = WaterLeads ? c : 0.0;
+                    // the water kicked alongside the soil leads its side as the soil does;
+                    // a water not kicked between the halves (a multi-rate water step's
+                    // inside) leads as if its kick had come: a stiff pair then relaxes to
+                    // the terminal slip its acceleration drives, (a_a - a_i) / lambda
+                    const double cw = WaterLeads ? c : lead[p] - tau;
                     const double ux = (wvx[a] + cw * wax[a]) - (vxi + c * axi);
                     const double uy = (wvy[a] + cw * way[a]) - (vyi + c * ayi);
                     jx[p] = relax[p] * ux;

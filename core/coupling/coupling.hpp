@@ -38,8 +38,8 @@ class Coupling {
     enum class DragPlacement { BeforeKick, AfterKick, OnPrediction };
     /// Half a step (tau) of implicit drag on both phases' velocities. `soil_step`: a
     /// soil step's drag inside a multi-rate water step, where the water is not kicked
-    /// alongside (its acceleration does not lead) and nothing is sorted until the water
-    /// step ends (the stiffness of this tau is kept for the soil steps that follow).
+    /// alongside (its side is led as if its kick had come) and the pairs stay listed
+    /// until the soil's order changes (the stiffness of this tau is kept meanwhile).
     void drag_step(double tau, DragPlacement placement, const WaterForCoupling& water,
                    const SoilForCoupling& soil, bool soil_step = false);
     /// The water's dphi/dt from the soil's motion relative to it.

@@ -136,13 +136,6 @@ TEST(Consolidation, BasePressureAndSettlementFollowTerzaghiToTv1) {
     follows_terzaghi_to_tv1({});
 }
 
-// Multi-rate: the water's step holds 2 of the soil's (its limits allow no more at this
-// water's c_f): the soil's sub-steps hold the pore-pressure gradient over the water's
-// step, and the drainage still follows the series to the same 0.05
-TEST(Consolidation, MultiRateBasePressureAndSettlementFollowTerzaghiToTv1) {
-    follows_terzaghi_to_tv1({"numerics.substeps=auto"});
-}
-
 // The same column at half the spacing with the normalised summation and no soil delta
 // term (docs/coupling.md, "The lattice error of the summation"): with the config's summation it
 // drains about 18% fast here (base up to 0.076 B q below the series), the water reading

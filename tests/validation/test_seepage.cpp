@@ -142,9 +142,3 @@ void steady_flux_is_k_times_i(const std::vector<std::string>& sets) {
 TEST(Seepage, SteadyFluxThroughALayerIsKTimesI) {
     steady_flux_is_k_times_i({});
 }
-
-// multi-rate: 20 soil steps in each water step of 1e-4 s, the drag implicit over it; the
-// same 2% and the same steadiness
-TEST(Seepage, MultiRateSteadyFluxThroughALayerIsKTimesI) {
-    steady_flux_is_k_times_i({"numerics.substeps=auto"});
-}

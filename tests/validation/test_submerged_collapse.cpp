@@ -102,7 +102,7 @@ TEST(SubmergedCollapse, MultiRateAgreesWithSingleRate) {
         const auto multi = run(config, {"numerics.substeps=10"}, times);
         for (const double t : times) {
             const Snapshot &a = single.at(t), &b = multi.at(t);
-            std::printf("%s t = %.1f s: front %.4f / %.4f m, H_f %.4f / %.4f m, excess %.2f / "
+            std::printf("%s t = %.2f s: front %.4f / %.4f m, H_f %.4f / %.4f m, excess %.2f / "
                         "%.2f Pa (single / multi-rate)\n",
                         config, t, a.front, b.front, a.height, b.height, a.mixture_excess,
                         b.mixture_excess);
