@@ -338,20 +338,16 @@ StepHealth Simulation::single_rate_step() {
 }
 
 StepHealth Simulation::multi_rate_step() {
-    // The water's kick-drift-kick over N dt, and inside it N steps of dt of the soil and
-    // its platen, each between two halves of implicit drag on both phases, with the
-    // water drifting along; the soil holds the pore-pressure gradient of the last rates
-    // and nothing is sorted until the water's rates (docs/coupling.md, "Multi-rate
-    // stepping").
+    // N steps of dt of the soil and its platen inside one water step of N dt. The water
+    // is kicked alongside the soil at every soil step with its acceleration held from the
+    // last rates (a^n), so that the implicit drag balances the water's forces at the
+    // soil's rate; its rates are evaluated once, at the end, where the half of the step's
+    // a^n impulse that a kick-drift-kick of N dt would have taken from a^{n+1} is
+    // exchanged for it: positions and velocities are then those of a water
+    // kick-drift-kick of N dt (docs/coupling.md, "Multi-rate stepping").
     auto& it = state_.integrator;
     const int substeps = params_.numerics.substeps;
     const double water_dt = params_.numerics.water_dt();
-    {
-        PartTimer t(timings_, StepPart::Update);
-        const PassTimer pass(timings_, "kick_and_drift");
-#pragma omp parallel
-        water_.kick(0.5 * water_dt);
-    }
     std::size_t escaped_inside = 0;
     for (int k = 0; k < substeps; ++k)
         escaped_inside = std::max(escaped_inside, soil_step(it.step * substeps + k + 1));
@@ -365,19 +361,16 @@ StepHealth Simulation::multi_rate_step() {
         }
     }
     {
-        // the water predicted to n+1; the soil is there already, and its prediction is
-        // its state (for the drag on the prediction and the volume fraction's rate)
+        // the state is the prediction to n+1 (v^n + N dt a^n with the drag): the rates'
+        // inputs; then back to the half step, whose closing kick takes the new rates
         PartTimer t(timings_, StepPart::Update);
         const PassTimer pass(timings_, "predict");
 #pragma omp parallel
         {
-            water_.predict(0.5 * water_dt);
+            water_.predict(0.0);
             soil_.predict(0.0);
+            water_.kick(-0.5 * water_dt);
         }
-    }
-    if (coupled()) {
-        PartTimer t(timings_, StepPart::Coupling);
-        drag_step(0.5 * water_dt, Coupling::DragPlacement::OnPrediction);
     }
     water_and_coupling_rates();
     {
@@ -386,8 +379,13 @@ StepHealth Simulation::multi_rate_step() {
 #pragma omp parallel
         water_.kick(0.5 * water_dt);
     }
-    const int reinit = params_.coupling.volume_fraction_reinit_every;
-    if (coupled() && reinit > 0 && (it.step + 1) % reinit == 0) {
+    // phi is re-initialised on the soil's clock, as often per simulated second as
+    // single-rate: at the end of each water step in which the soil's step count passed a
+    // multiple of the schedule (between two, the held rate's drift builds up N times
+    // longer, and its correction is a pressure jump K_w dphi / phi_f)
+    const std::int64_t reinit = params_.coupling.volume_fraction_reinit_every;
+    const std::int64_t soil_steps = (it.step + 1) * substeps;
+    if (coupled() && reinit > 0 && soil_steps / reinit > (soil_steps - substeps) / reinit) {
         PartTimer t(timings_, StepPart::Coupling);
         coupling_.reinitialise_volume_fraction(water_.for_coupling(), soil_.for_coupling());
     }
@@ -411,9 +409,10 @@ std::size_t Simulation::soil_step(std::int64_t soil_step_end) {
         const PassTimer pass(timings_, "kick_and_drift");
 #pragma omp parallel
         {
+            water_.kick(0.5 * dt);
+            water_.drift(dt);
             soil_.kick(0.5 * dt);
             soil_.drift(dt);
-            water_.drift(dt);
         }
     }
     std::size_t escaped;
@@ -427,7 +426,7 @@ std::size_t Simulation::soil_step(std::int64_t soil_step_end) {
 #pragma omp parallel
         {
             soil_.predict(0.5 * dt);
-            if (coupled) water_.predict(0.0);
+            if (coupled) water_.predict(0.5 * dt);
         }
     }
     drag(Coupling::DragPlacement::OnPrediction);
@@ -436,7 +435,10 @@ std::size_t Simulation::soil_step(std::int64_t soil_step_end) {
         PartTimer t(timings_, StepPart::Update);
         const PassTimer pass(timings_, "closing_kick");
 #pragma omp parallel
-        soil_.kick(0.5 * dt);
+        {
+            water_.kick(0.5 * dt);
+            soil_.kick(0.5 * dt);
+        }
     }
     smooth_stress_on_schedule(soil_step_end);
     drag(Coupling::DragPlacement::AfterKick);

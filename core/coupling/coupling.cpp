@@ -324,12 +324,8 @@ void Coupling::drag_step(double tau, DragPlacement placement, const WaterForCoup
         stiffness_tau_ = tau;
     }
     const PassTimer pass(timings_, "drag_step");
-    if (soil_step)
-        pairs_single() ? drag_step_with<float, false>(tau, placement, water, soil)
-                       : drag_step_with<double, false>(tau, placement, water, soil);
-    else
-        pairs_single() ? drag_step_with<float, true>(tau, placement, water, soil)
-                       : drag_step_with<double, true>(tau, placement, water, soil);
+    pairs_single() ? drag_step_with<float>(tau, placement, water, soil)
+                   : drag_step_with<double>(tau, placement, water, soil);
     pair_split_.rebalance();
     contact_split_.rebalance();
     // the drag that closes a step leaves a stiffness the next step's first drag may use;
@@ -338,7 +334,7 @@ void Coupling::drag_step(double tau, DragPlacement placement, const WaterForCoup
     stiffness_current_ = soil_step || placement == DragPlacement::AfterKick;
 }
 
-template <class Real, bool WaterLeads>
+template <class Real>
 void Coupling::drag_step_with(double tau, DragPlacement placement, const WaterForCoupling& water,
                               const SoilForCoupling& soil) {
     // Implicit Darcy drag over tau (docs/coupling.md): every pair's relative velocity is
@@ -381,13 +377,8 @@ void Coupling::drag_step_with(double tau, DragPlacement placement, const WaterFo
                 for (int p = soil_begin[i]; p < soil_begin[i + 1]; ++p) {
                     const long a = pair_water[p];
                     const double c = lead[p] - shift;
-                    // the water kicked alongside the soil leads its side as the soil does;
-                    // a water not kicked between the halves (a multi-rate water step's
-                    // inside) leads as if its kick had come: a stiff pair then relaxes to
-                    // the terminal slip its acceleration drives, (a_a - a_i) / lambda
-                    const double cw = WaterLeads ? c : lead[p] - tau;
-                    const double ux = (wvx[a] + cw * wax[a]) - (vxi + c * axi);
-                    const double uy = (wvy[a] + cw * way[a]) - (vyi + c * ayi);
+                    const double ux = (wvx[a] + c * wax[a]) - (vxi + c * axi);
+                    const double uy = (wvy[a] + c * way[a]) - (vyi + c * ayi);
                     jx[p] = relax[p] * ux;
                     jy[p] = relax[p] * uy;
                     sx += jx[p];

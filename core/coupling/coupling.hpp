@@ -65,7 +65,7 @@ class Coupling {
     template <class Real>
     void drag_stiffness_with(double tau, const WaterForCoupling& water,
                              const SoilForCoupling& soil);
-    template <class Real, bool WaterLeads>
+    template <class Real>
     void drag_step_with(double tau, DragPlacement placement, const WaterForCoupling& water,
                         const SoilForCoupling& soil);
 

@@ -136,6 +136,12 @@ TEST(Consolidation, BasePressureAndSettlementFollowTerzaghiToTv1) {
     follows_terzaghi_to_tv1({});
 }
 
+// The same with the soil and its platen sub-stepped inside the water's step (auto: 2 soil
+// steps of the config's dt in each water step, the water's acoustic limit at c_f = 50 m/s)
+TEST(Consolidation, MultiRateFollowsTerzaghiToTv1) {
+    follows_terzaghi_to_tv1({"numerics.substeps=auto"});
+}
+
 // The same column at half the spacing with the normalised summation and no soil delta
 // term (docs/coupling.md, "The lattice error of the summation"): with the config's summation it
 // drains about 18% fast here (base up to 0.076 B q below the series), the water reading

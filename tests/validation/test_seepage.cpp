@@ -142,3 +142,10 @@ void steady_flux_is_k_times_i(const std::vector<std::string>& sets) {
 TEST(Seepage, SteadyFluxThroughALayerIsKTimesI) {
     steady_flux_is_k_times_i({});
 }
+
+// The same with the soil sub-stepped inside the water's step: the water's held force is
+// applied at every soil step, where the drag balances it, so the steady flux is the
+// single-rate one.
+TEST(Seepage, MultiRateSteadyFluxThroughALayerIsKTimesI) {
+    steady_flux_is_k_times_i({"numerics.substeps=auto"});
+}
