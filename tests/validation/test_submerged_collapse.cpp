@@ -88,18 +88,17 @@ TEST(SubmergedCollapse, DenseSlowsAsConductivityFalls) {
 }
 
 // Multi-rate against single-rate: the loose and the dense column at the coarse spacing
-// with 10 soil steps in each water step (1e-4 s, half the water's acoustic limit) agree
-// at 0.25 and 0.5 s (50,000 single-rate steps each, what CI affords) to the issue's
-// tolerances: the front within one spacing, the column's height H_f within 2%, and the
-// column's mean excess pore pressure within 10% or 2 Pa (the resting layer's noise
-// floor, above), whichever is larger. Measured to 1 s (docs/validation.md): fronts
-// within 0.22 dx, H_f within 0.4%, the dense pore pressure within 0.05 Pa; with auto (19,
-// the water's step at its acoustic limit) the pore pressure drifts 2-4 Pa by 0.5 s.
+// with auto sub-steps (19 soil steps in each water step of 1.9e-4 s, the water's acoustic
+// limit) agree at 0.25 and 0.5 s (50,000 single-rate steps each, what CI affords) to the
+// issue's tolerances: the front within one spacing, the column's height H_f within 2%,
+// and the column's mean excess pore pressure within 10% or 2 Pa (the resting layer's
+// noise floor, above), whichever is larger. Measured to 1 s (docs/validation.md): fronts
+// and H_f the same to 0.1 mm, the pore pressure within 0.25 Pa.
 TEST(SubmergedCollapse, MultiRateAgreesWithSingleRate) {
     const std::vector<double> times = {0.25, 0.5};
     for (const char* config : {"submerged_loose.yaml", "submerged_dense.yaml"}) {
         const auto single = run(config, {}, times);
-        const auto multi = run(config, {"numerics.substeps=10"}, times);
+        const auto multi = run(config, {"numerics.substeps=auto"}, times);
         for (const double t : times) {
             const Snapshot &a = single.at(t), &b = multi.at(t);
             std::printf("%s t = %.2f s: front %.4f / %.4f m, H_f %.4f / %.4f m, excess %.2f / "
