@@ -76,6 +76,22 @@ StepHealth Simulation::sort_particles() {
     return h;
 }
 
+std::size_t Simulation::sort_soil_within_water_step() {
+    const PassTimer pass(timings_, "sort_particles");
+    std::size_t escaped = sort_phase(grid_, state_.soil, soil_columns_, soil_cells_, sorter_,
+                                     permute_scratch_, permute_index_scratch_);
+    bool reordered = !sorter_.identity();
+    if (soil_.has_platen()) {
+        escaped += sort_phase(grid_, state_.platen, platen_columns_, platen_cells_, sorter_,
+                              permute_scratch_, permute_index_scratch_);
+        reordered = reordered || !sorter_.identity();
+    }
+    // the coupling's pairs name soil particles by index: listed again only when an index
+    // changed (the soil's neighbours are always found in the cells just sorted)
+    if (reordered) coupling_.particles_sorted();
+    return escaped;
+}
+
 std::string Simulation::describe_first_escape() const {
     // the failure path only: which particle, where, how fast, so the message says
     // whether it splashed over a wall, fell through the floor or was shot out
@@ -120,11 +136,24 @@ StepHealth Simulation::resume() {
     // changes; the stable sort therefore leaves them as they are.
     StepHealth h = sort_particles();
     water_.resumed();
+    // A checkpoint from before the soil carried its pore-pressure gradient reads it as
+    // NaN; it was single-rate, whose rates compute the gradient before reading it (and
+    // a dry soil's is zero)
+    auto& s = state_.soil;
+    if (s.n > 0 && std::isnan(s.gpx.front()))
+        for (RealColumn* c : {&s.gpx, &s.gpy})
+            std::fill(c->begin(), c->end(), 0.0);
     if (h.escaped) return h;
     return health();
 }
 
 void Simulation::evaluate_rates() {
+    water_and_coupling_rates();
+    // the rates are evaluated at t_{n+1}
+    if (state_.soil.n > 0) soil_rates(state_.integrator.step + 1);
+}
+
+void Simulation::water_and_coupling_rates() {
     const WaterForCoupling water = water_.for_coupling();
     const SoilForCoupling soil = soil_.for_coupling();
     if (state_.water.n > 0) {
@@ -135,18 +164,27 @@ void Simulation::evaluate_rates() {
         PartTimer t(timings_, StepPart::Coupling);
         if (coupled()) coupling_.volume_fraction_rate(water, soil);
     }
-    if (state_.soil.n > 0) {
-        if (coupled()) {
-            // reads only the water and the soil's positions: no soil pass before it
-            // changes what it reads, or reads what it writes
-            PartTimer t(timings_, StepPart::Coupling);
-            coupling_.pore_pressure_gradient(water, soil);
-        }
+    if (state_.soil.n > 0 && coupled()) {
+        // reads only the water and the soil's positions: no soil pass before it
+        // changes what it reads, or reads what it writes
+        PartTimer t(timings_, StepPart::Coupling);
+        coupling_.pore_pressure_gradient(water, soil);
+    }
+}
+
+void Simulation::soil_rates(std::int64_t soil_step_end) {
+    PartTimer t(timings_, StepPart::Soil);
+    const auto& s = state_.soil;
+    soil_.rates({{s.gpx, s.gpy}, static_cast<double>(soil_step_end) * params_.numerics.dt});
+}
+
+void Simulation::smooth_stress_on_schedule(std::int64_t soil_step_end) {
+    // stress regularisation on a fixed schedule of soil steps (a function of the step
+    // count only, so a restart reproduces it)
+    const int every = params_.soil.stress_smoothing_every;
+    if (state_.soil.n > 0 && every > 0 && soil_step_end % every == 0) {
         PartTimer t(timings_, StepPart::Soil);
-        const auto& it = state_.integrator;
-        // the rates are evaluated at t_{n+1}
-        soil_.rates({coupling_.pore_pressure_gradient(),
-                     static_cast<double>(it.step + 1) * params_.numerics.dt});
+        soil_.smooth_stress();
     }
 }
 
@@ -215,6 +253,23 @@ StepHealth Simulation::step() {
     soil_.reserve_threads(omp_get_max_threads());
     coupling_.reserve_threads(omp_get_max_threads());
     auto& it = state_.integrator;
+    const StepHealth escaped =
+        params_.numerics.substeps > 1 ? multi_rate_step() : single_rate_step();
+    it.time = static_cast<double>(it.step + 1) * params_.numerics.water_dt();
+    ++it.step;
+    PartTimer t(timings_, StepPart::Update);
+    StepHealth h;
+    {
+        const PassTimer pass(timings_, "health"); // health() is const
+        h = health();
+    }
+    h.escaped = escaped.escaped;
+    h.first_escape = escaped.first_escape;
+    return h;
+}
+
+StepHealth Simulation::single_rate_step() {
+    auto& it = state_.integrator;
     const double dt = params_.numerics.dt;
     const bool coupled = this->coupled();
     // The drag is split off (Strang): half a step of implicit drag on either side of
@@ -267,13 +322,7 @@ StepHealth Simulation::step() {
             soil_.kick(0.5 * dt);
         }
     }
-    // stress regularisation on a fixed step schedule (a function of the step count only,
-    // so a restart reproduces it)
-    const int every = params_.soil.stress_smoothing_every;
-    if (state_.soil.n > 0 && every > 0 && (it.step + 1) % every == 0) {
-        PartTimer t(timings_, StepPart::Soil);
-        soil_.smooth_stress();
-    }
+    smooth_stress_on_schedule(it.step + 1);
     const int reinit = params_.coupling.volume_fraction_reinit_every;
     {
         PartTimer t(timings_, StepPart::Coupling);
@@ -285,17 +334,115 @@ StepHealth Simulation::step() {
             drag_step(0.5 * dt, Coupling::DragPlacement::AfterKick);
         }
     }
-    it.time = static_cast<double>(it.step + 1) * dt;
-    ++it.step;
-    PartTimer t(timings_, StepPart::Update);
-    StepHealth h;
+    return escaped;
+}
+
+StepHealth Simulation::multi_rate_step() {
+    // N steps of dt of the soil and its platen inside one water step of N dt. The water
+    // is kicked alongside the soil at every soil step with its acceleration held from the
+    // last rates (a^n), so that the implicit drag balances the water's forces at the
+    // soil's rate; its rates are evaluated once, at the end, where the half of the step's
+    // a^n impulse that a kick-drift-kick of N dt would have taken from a^{n+1} is
+    // exchanged for it: positions and velocities are then those of a water
+    // kick-drift-kick of N dt (docs/coupling.md, "Multi-rate stepping").
+    auto& it = state_.integrator;
+    const int substeps = params_.numerics.substeps;
+    const double water_dt = params_.numerics.water_dt();
+    std::size_t escaped_inside = 0;
+    for (int k = 0; k < substeps; ++k)
+        escaped_inside = std::max(escaped_inside, soil_step(it.step * substeps + k + 1));
+    StepHealth escaped;
     {
-        const PassTimer pass(timings_, "health"); // health() is const
-        h = health();
+        PartTimer t(timings_, StepPart::Sort);
+        escaped = sort_particles();
+        if (escaped_inside > escaped.escaped) {
+            escaped.escaped = escaped_inside;
+            escaped.first_escape = describe_first_escape();
+        }
     }
-    h.escaped = escaped.escaped;
-    h.first_escape = escaped.first_escape;
-    return h;
+    {
+        // the state is the prediction to n+1 (v^n + N dt a^n with the drag): the rates'
+        // inputs; then back to the half step, whose closing kick takes the new rates
+        PartTimer t(timings_, StepPart::Update);
+        const PassTimer pass(timings_, "predict");
+#pragma omp parallel
+        {
+            water_.predict(0.0);
+            soil_.predict(0.0);
+            water_.kick(-0.5 * water_dt);
+        }
+    }
+    water_and_coupling_rates();
+    {
+        PartTimer t(timings_, StepPart::Update);
+        const PassTimer pass(timings_, "closing_kick");
+#pragma omp parallel
+        water_.kick(0.5 * water_dt);
+    }
+    // phi is re-initialised on the soil's clock, as often per simulated second as
+    // single-rate: at the end of each water step in which the soil's step count passed a
+    // multiple of the schedule (between two, the held rate's drift builds up N times
+    // longer, and its correction is a pressure jump K_w dphi / phi_f)
+    const std::int64_t reinit = params_.coupling.volume_fraction_reinit_every;
+    const std::int64_t soil_steps = (it.step + 1) * substeps;
+    if (coupled() && reinit > 0 && soil_steps / reinit > (soil_steps - substeps) / reinit) {
+        PartTimer t(timings_, StepPart::Coupling);
+        coupling_.reinitialise_volume_fraction(water_.for_coupling(), soil_.for_coupling());
+    }
+    return escaped;
+}
+
+std::size_t Simulation::soil_step(std::int64_t soil_step_end) {
+    // one soil step of dt inside a water step: drag, kick, drift (the water's too), sort
+    // (the soil's), predict, drag on the prediction, rates, kick, drag (SoilPhase;
+    // docs/coupling.md)
+    const double dt = params_.numerics.dt;
+    const bool coupled = this->coupled();
+    const auto drag = [&](Coupling::DragPlacement placement) {
+        if (!coupled) return;
+        PartTimer t(timings_, StepPart::Coupling);
+        coupling_.drag_step(0.5 * dt, placement, water_.for_coupling(), soil_.for_coupling(), true);
+    };
+    drag(Coupling::DragPlacement::BeforeKick);
+    {
+        PartTimer t(timings_, StepPart::Update);
+        const PassTimer pass(timings_, "kick_and_drift");
+#pragma omp parallel
+        {
+            water_.kick(0.5 * dt);
+            water_.drift(dt);
+            soil_.kick(0.5 * dt);
+            soil_.drift(dt);
+        }
+    }
+    std::size_t escaped;
+    {
+        PartTimer t(timings_, StepPart::Sort);
+        escaped = sort_soil_within_water_step();
+    }
+    {
+        PartTimer t(timings_, StepPart::Update);
+        const PassTimer pass(timings_, "predict");
+#pragma omp parallel
+        {
+            soil_.predict(0.5 * dt);
+            if (coupled) water_.predict(0.5 * dt);
+        }
+    }
+    drag(Coupling::DragPlacement::OnPrediction);
+    soil_rates(soil_step_end);
+    {
+        PartTimer t(timings_, StepPart::Update);
+        const PassTimer pass(timings_, "closing_kick");
+#pragma omp parallel
+        {
+            water_.kick(0.5 * dt);
+            soil_.kick(0.5 * dt);
+        }
+    }
+    smooth_stress_on_schedule(soil_step_end);
+    drag(Coupling::DragPlacement::AfterKick);
+    return escaped;
 }
 
 } // namespace mixsph

@@ -36,16 +36,19 @@ class Coupling {
     /// Where the half-step of drag sits against the kick by the other forces; on the
     /// prediction it acts on the predicted velocities the rates are evaluated with.
     enum class DragPlacement { BeforeKick, AfterKick, OnPrediction };
-    /// Half a step (tau) of implicit drag on both phases' velocities.
+    /// Half a step (tau) of implicit drag on both phases' velocities. `soil_step`: a
+    /// soil step's drag inside a multi-rate water step, where the water is not kicked
+    /// alongside (its side is led as if its kick had come) and the pairs stay listed
+    /// until the soil's order changes (the stiffness of this tau is kept meanwhile).
     void drag_step(double tau, DragPlacement placement, const WaterForCoupling& water,
-                   const SoilForCoupling& soil);
+                   const SoilForCoupling& soil, bool soil_step = false);
     /// The water's dphi/dt from the soil's motion relative to it.
     void volume_fraction_rate(const WaterForCoupling& water, const SoilForCoupling& soil);
     /// The water's phi from the soil around it, with the walls' share of the support.
     void reinitialise_volume_fraction(const WaterForCoupling& water, const SoilForCoupling& soil);
-    /// The gradient of the water's pressure at each soil particle, for the soil's rates.
+    /// The gradient of the water's pressure at each soil particle, for the soil's rates:
+    /// into its between-step columns SoilParticles::gpx, gpy.
     void pore_pressure_gradient(const WaterForCoupling& water, const SoilForCoupling& soil);
-    const PorePressureGradient& pore_pressure_gradient() const { return pore_pressure_; }
 
   private:
     /// The soil-water pair arrays are stored in float (coupling.pair_precision).
@@ -81,13 +84,13 @@ class Coupling {
     PairScratch pair_scratch_;
     DragScratch water_drag_, soil_drag_;
     RealColumn soil_volume_; ///< m / rho per soil particle, for the normalised phi
-    PorePressureGradient pore_pressure_;
     /// The pair list holds for the positions since the last drift (and sort).
     bool pairs_current_ = false;
     /// The drag stiffness depends on positions, phi and rho only, which do not change
     /// between the drag that closes a step and the one that opens the next: the second
     /// reuses it (bit-identical to recomputing, so a restart, which recomputes, agrees).
     bool stiffness_current_ = false;
+    double stiffness_tau_ = 0; ///< the tau the stiffness's factors are for
     /// The per-thread ranges of the soil-major pair loops (the drag impulses) and of the
     /// water in contact with soil (the drag's water sums), each timed by the drag step.
     ThreadSplit pair_split_, contact_split_;

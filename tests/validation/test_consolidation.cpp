@@ -72,7 +72,7 @@ void follows_terzaghi_to_tv1(const std::vector<std::string>& sets) {
     const double H = p.column.height, dx = p.resolution.dx;
     const auto c = extract::TerzaghiColumn::of(p);
     const double Bq = c.B * c.surcharge;
-    const double dt = p.numerics.dt;
+    const double dt = p.numerics.water_dt(); // the step Simulation::step() takes
 
     // the gauge: the top two rows, by id (an even and an odd row, so that the rows'
     // alternating settlement, the soil's zero-energy mode, averages out), and the
@@ -134,6 +134,12 @@ void follows_terzaghi_to_tv1(const std::vector<std::string>& sets) {
 
 TEST(Consolidation, BasePressureAndSettlementFollowTerzaghiToTv1) {
     follows_terzaghi_to_tv1({});
+}
+
+// The same with the soil and its platen sub-stepped inside the water's step (auto: 2 soil
+// steps of the config's dt in each water step, the water's acoustic limit at c_f = 50 m/s)
+TEST(Consolidation, MultiRateFollowsTerzaghiToTv1) {
+    follows_terzaghi_to_tv1({"numerics.substeps=auto"});
 }
 
 // The same column at half the spacing with the normalised summation and no soil delta
