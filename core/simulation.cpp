@@ -268,6 +268,32 @@ StepHealth Simulation::step() {
     return h;
 }
 
+void Simulation::kick_and_drift(double dt) {
+    // Kick (half) and drift of both phases: v, rho (and stress) hold their half-step
+    // values until the closing kick
+    PartTimer t(timings_, StepPart::Update);
+    const PassTimer pass(timings_, "kick_and_drift");
+    // one parallel region for the streaming loops (each region is a barrier, and on
+    // these VMs a barrier waits for the slower vCPU)
+#pragma omp parallel
+    {
+        water_.kick(0.5 * dt);
+        water_.drift(dt);
+        soil_.kick(0.5 * dt);
+        soil_.drift(dt);
+    }
+}
+
+void Simulation::closing_kick(double dt) {
+    PartTimer t(timings_, StepPart::Update);
+    const PassTimer pass(timings_, "closing_kick");
+#pragma omp parallel
+    {
+        water_.kick(0.5 * dt);
+        soil_.kick(0.5 * dt);
+    }
+}
+
 StepHealth Simulation::single_rate_step() {
     auto& it = state_.integrator;
     const double dt = params_.numerics.dt;
@@ -278,21 +304,7 @@ StepHealth Simulation::single_rate_step() {
         PartTimer t(timings_, StepPart::Coupling);
         drag_step(0.5 * dt, Coupling::DragPlacement::BeforeKick);
     }
-    // Kick (half) and drift. v, rho (and stress) hold their half-step values until the
-    // closing kick.
-    {
-        PartTimer t(timings_, StepPart::Update);
-        const PassTimer pass(timings_, "kick_and_drift");
-        // one parallel region for the streaming loops (each region is a barrier, and on
-        // these VMs a barrier waits for the slower vCPU)
-#pragma omp parallel
-        {
-            water_.kick(0.5 * dt);
-            water_.drift(dt);
-            soil_.kick(0.5 * dt);
-            soil_.drift(dt);
-        }
-    }
+    kick_and_drift(dt);
     StepHealth escaped;
     {
         PartTimer t(timings_, StepPart::Sort);
@@ -312,16 +324,7 @@ StepHealth Simulation::single_rate_step() {
         drag_step(0.5 * dt, Coupling::DragPlacement::OnPrediction);
     }
     evaluate_rates();
-    {
-        // Closing kick with the new rates.
-        PartTimer t(timings_, StepPart::Update);
-        const PassTimer pass(timings_, "closing_kick");
-#pragma omp parallel
-        {
-            water_.kick(0.5 * dt);
-            soil_.kick(0.5 * dt);
-        }
-    }
+    closing_kick(dt); // with the new rates
     smooth_stress_on_schedule(it.step + 1);
     const int reinit = params_.coupling.volume_fraction_reinit_every;
     {
@@ -404,17 +407,7 @@ std::size_t Simulation::soil_step(std::int64_t soil_step_end) {
         coupling_.drag_step(0.5 * dt, placement, water_.for_coupling(), soil_.for_coupling(), true);
     };
     drag(Coupling::DragPlacement::BeforeKick);
-    {
-        PartTimer t(timings_, StepPart::Update);
-        const PassTimer pass(timings_, "kick_and_drift");
-#pragma omp parallel
-        {
-            water_.kick(0.5 * dt);
-            water_.drift(dt);
-            soil_.kick(0.5 * dt);
-            soil_.drift(dt);
-        }
-    }
+    kick_and_drift(dt);
     std::size_t escaped;
     {
         PartTimer t(timings_, StepPart::Sort);
@@ -431,15 +424,7 @@ std::size_t Simulation::soil_step(std::int64_t soil_step_end) {
     }
     drag(Coupling::DragPlacement::OnPrediction);
     soil_rates(soil_step_end);
-    {
-        PartTimer t(timings_, StepPart::Update);
-        const PassTimer pass(timings_, "closing_kick");
-#pragma omp parallel
-        {
-            water_.kick(0.5 * dt);
-            soil_.kick(0.5 * dt);
-        }
-    }
+    closing_kick(dt);
     smooth_stress_on_schedule(soil_step_end);
     drag(Coupling::DragPlacement::AfterKick);
     return escaped;

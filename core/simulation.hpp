@@ -89,6 +89,9 @@ class Simulation {
     std::size_t sort_soil_within_water_step();
     /// The rates' inputs predicted to n+1 (v*, rho*, stress*), every phase.
     void predict(double half_dt);
+    /// Both phases' half kick and drift over dt, and their closing half kick.
+    void kick_and_drift(double dt);
+    void closing_kick(double dt);
     void drag_step(double tau, Coupling::DragPlacement placement);
     StepHealth health() const;
 
