@@ -27,6 +27,9 @@ struct Snapshot {
     double front;          ///< furthest soil particle, m
     double height;         ///< highest soil particle (H_f), m
     double mixture_excess; ///< mean excess pore pressure of the water in the column, Pa
+    /// the pore water in the column's core (x < 0.04 m, y < 0.02 m) relative to the free
+    /// water at the same depths (0.2 < x < 0.28 m): the paper's sense of "negative", Pa
+    double core_relative;
 };
 
 /// Runs a shipped config at the coarse resolution, sampling at the given times.
@@ -41,15 +44,27 @@ std::map<double, Snapshot> run(const std::string& config, std::vector<std::strin
         while (sim->state().integrator.step < steps)
             EXPECT_TRUE(sim->step().ok());
         const auto& w = sim->state().water;
-        double sum = 0;
-        int n = 0;
-        for (std::size_t a = 0; a < w.n; ++a)
+        double sum = 0, core = 0, free = 0;
+        int n = 0, n_core = 0, n_free = 0;
+        for (std::size_t a = 0; a < w.n; ++a) {
+            const double excess =
+                sim->eos().pressure(w.rho[a] / w.phi[a]) - sim->hydrostatic_pressure(w.y[a]);
             if (w.phi[a] < 0.6) { // in the pores of the column (ambient water has phi = 1)
-                sum += sim->eos().pressure(w.rho[a] / w.phi[a]) - sim->hydrostatic_pressure(w.y[a]);
+                sum += excess;
                 ++n;
             }
+            if (w.y[a] >= 0.02) continue;
+            if (w.x[a] < 0.04) {
+                core += excess;
+                ++n_core;
+            } else if (w.x[a] > 0.2 && w.x[a] < 0.28) {
+                free += excess;
+                ++n_free;
+            }
+        }
         const auto soil = soil_diagnostics(sim->state().soil);
-        out[t] = {soil.front, soil.max_height, n ? sum / n : 0.0};
+        out[t] = {soil.front, soil.max_height, n ? sum / n : 0.0,
+                  n_core && n_free ? core / n_core - free / n_free : 0.0};
     }
     return out;
 }
@@ -57,7 +72,7 @@ std::map<double, Snapshot> run(const std::string& config, std::vector<std::strin
 
 TEST(SubmergedCollapse, LooseRunsOutFarDenseCreepsWithOppositePorePressures) {
     const auto loose = run("submerged_loose.yaml", {}, {1.0, 2.0});
-    const auto dense = run("submerged_dense.yaml", {}, {1.0, 2.0});
+    const auto dense = run("submerged_dense.yaml", {}, {0.5, 1.0, 2.0});
     const double front0 = 0.06 - 0.0025; // the column's last particle at t = 0
     const double loose_runout = loose.at(1.0).front - front0;
     const double dense_runout = dense.at(1.0).front - front0;
@@ -72,6 +87,15 @@ TEST(SubmergedCollapse, LooseRunsOutFarDenseCreepsWithOppositePorePressures) {
     // hydrostatic, so 2 Pa is above the noise floor
     EXPECT_LT(dense.at(2.0).mixture_excess, -2.0);
     EXPECT_GT(loose.at(2.0).mixture_excess, 2.0);
+    // During the flow the dense core is below the free water at the same depths, the
+    // paper's Fig. 9 "negative" (measured -23.5 and -28.4 Pa at 0.5 and 1 s; -22.6 Pa at
+    // 0.5 s at the paper's spacing). The same 2 Pa noise floor. The loose core is below
+    // the free water too during the flow, the paper's opposite, and is not asserted
+    // (docs/validation.md, "The loose column dilates").
+    std::printf("dense core relative to the free water: %.2f Pa at 0.5 s, %.2f Pa at 1 s\n",
+                dense.at(0.5).core_relative, dense.at(1.0).core_relative);
+    EXPECT_LT(dense.at(0.5).core_relative, -2.0);
+    EXPECT_LT(dense.at(1.0).core_relative, -2.0);
 }
 
 TEST(SubmergedCollapse, DenseSlowsAsConductivityFalls) {
