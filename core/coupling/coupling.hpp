@@ -37,8 +37,7 @@ class Coupling {
     /// prediction it acts on the predicted velocities the rates are evaluated with.
     enum class DragPlacement { BeforeKick, AfterKick, OnPrediction };
     /// Half a step (tau) of implicit drag on both phases' velocities. `soil_step`: a
-    /// soil step's drag inside a multi-rate water step, where the water is not kicked
-    /// alongside (its side is led as if its kick had come) and the pairs stay listed
+    /// soil step's drag inside a multi-rate water step, where the pairs stay listed
     /// until the soil's order changes (the stiffness of this tau is kept meanwhile).
     void drag_step(double tau, DragPlacement placement, const WaterForCoupling& water,
                    const SoilForCoupling& soil, bool soil_step = false);
